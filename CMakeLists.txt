@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.20)
+project(splice VERSION 0.1.0 LANGUAGES CXX)
+
+# Build type: Release unless told otherwise (the Makefile passes it too).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SPLICE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(SPLICE_WERROR "Treat warnings as errors" OFF)
+
+add_library(splice_warnings INTERFACE)
+target_compile_options(splice_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+if(SPLICE_WERROR)
+  target_compile_options(splice_warnings INTERFACE -Werror)
+endif()
+
+# Debian packages: libcairo2-dev librsvg2-dev libcli11-dev doctest-dev (see the Makefile).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(formats)
+add_subdirectory(cmd)
+
+if(SPLICE_BUILD_TESTS)
+  find_package(doctest CONFIG REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,96 @@
+// splice convert: control points → cubic Bézier segments → svg | path | bezier | json.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <splice/basis.hpp>
+#include <splice/formats/errors.hpp>
+#include <splice/formats/input.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/pts_reader.hpp>
+#include <splice/formats/writers.hpp>
+
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct ConvertOptions {
+    std::string input = "-";
+    std::string output = "-";
+    std::string to;
+    std::string basis;
+    std::optional<double> tension;
+    bool closed = false;
+    bool open = false;
+    std::string ends;
+    int precision = 0;
+    std::optional<double> margin;
+};
+
+OutputFormat choose_format(const ConvertOptions& o) {
+    if (!o.to.empty()) return *parse_format(o.to);
+    if (o.output != "-")
+        if (auto f = format_for_path(o.output)) return *f;
+    return OutputFormat::svg;
+}
+
+int run_convert(const ConvertOptions& o) {
+    Overrides ov;
+    if (!o.basis.empty()) ov.basis = o.basis;
+    ov.tension = o.tension;
+    if (o.closed) ov.closed = true;
+    if (o.open) ov.closed = false;
+    if (o.ends == "interpolate") ov.ends = Ends::interpolate;
+    else if (o.ends == "free") ov.ends = Ends::free;
+
+    OutputFormat format = choose_format(o);
+    LineReader in(o.input);
+    Output out(o.output, is_streamable(format), o.input);
+    WriterOptions wo;
+    wo.precision = o.precision;
+    wo.margin = o.margin;
+    auto writer = make_writer(format, out, wo);
+    read_pts(in, ov, *writer);
+    writer->finish();
+    out.commit();
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_convert(CLI::App& app) {
+    auto opts = std::make_shared<ConvertOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "convert",
+        "Convert control points to cubic Bézier segments.\n\n"
+        "Reads a .pts control-point file (or stdin) and writes SVG, path data, Bézier text or JSON.\n"
+        "Bases: " + basis_names() + ".\n\n"
+        "Examples:\n"
+        "  splice convert examples/demo.pts -o demo.svg\n"
+        "  splice convert --basis bspline --closed --to path loop.pts\n"
+        "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier");
+    sub->add_option("input", opts->input, "control-point file, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
+        ->check(CLI::IsMember({"svg", "path", "bezier", "json"}));
+    std::vector<std::string> names;
+    for (const auto& b : bases()) names.emplace_back(b.name);
+    sub->add_option("--basis", opts->basis, "spline basis for every curve (overrides the file)")
+        ->check(CLI::IsMember(names, CLI::ignore_case));
+    sub->add_option("--tension", opts->tension, "Catmull-Rom tension τ (default 0.5)");
+    auto* closed = sub->add_flag("--closed", opts->closed, "make every curve a closed loop");
+    sub->add_flag("--open", opts->open, "make every curve open (overrides `closed` in the file)")->excludes(closed);
+    sub->add_option("--ends", opts->ends, "end handling: interpolate (default) or free")
+        ->check(CLI::IsMember({"interpolate", "free"}));
+    sub->add_option("--precision", opts->precision,
+                    "significant digits (1-17); default: shortest form that reads back exactly")
+        ->check(CLI::Range(1, 17));
+    sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
+        ->check(CLI::NonNegativeNumber);
+    sub->callback([opts] { g_status = run_convert(*opts); });
+}
+
+}  // namespace splice::cmd

@@ -1,0 +1,65 @@
+// splice: the single error boundary. Options are parsed by CLI11, the chosen
+// subcommand runs, and every failure becomes one line on stderr and a
+// sysexits(3) status: splice::formats::Error carries its own status, CLI11's
+// parse errors are usage errors (64), anything else is internal (70).
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include <splice/formats/errors.hpp>
+
+#include "commands.hpp"
+
+namespace splice::cmd {
+int g_status = 0;
+}
+
+namespace {
+
+constexpr const char* kDescription =
+    "splice turns parametric curves (Bézier, Catmull-Rom, B-spline, ...) into cubic Bézier\n"
+    "segments and writes them as SVG, path data, Bézier text or JSON.\n\n"
+    "Examples:\n"
+    "  splice convert curve.pts -o curve.svg        # SVG document\n"
+    "  splice convert --to path < curve.pts          # bare path data on stdout\n"
+    "  printf '0 0\\n1 2\\n3 1\\n4 3\\n' | splice convert --to bezier\n\n"
+    "Exit status: 0 success, 64 usage, 65 bad input data, 66 input missing, 70 internal\n"
+    "error, 73 output cannot be created, 74 I/O error.";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using splice::formats::Error;
+    CLI::App app{kDescription, "splice"};
+    app.set_version_flag("--version", "splice 0.1.0");
+    app.require_subcommand(1);
+    app.fallthrough(false);
+    splice::cmd::setup_convert(app);
+    try {
+        try {
+            app.parse(argc, argv);
+        } catch (const CLI::CallForHelp& e) {
+            return app.exit(e);
+        } catch (const CLI::CallForAllHelp& e) {
+            return app.exit(e);
+        } catch (const CLI::CallForVersion& e) {
+            return app.exit(e);
+        } catch (const CLI::ParseError& e) {
+            std::fprintf(stderr, "splice: %s\nRun 'splice --help' for usage.\n", e.what());
+            return splice::formats::kExitUsage;
+        }
+        return splice::cmd::g_status;
+    } catch (const Error& e) {
+        std::fflush(stdout);
+        std::fprintf(stderr, "splice: %s\n", e.what());
+        return e.exit_code();
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "splice: out of memory\n");
+        return splice::formats::kExitSoftware;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "splice: internal error: %s\n", e.what());
+        return splice::formats::kExitSoftware;
+    }
+}

@@ -1,0 +1,52 @@
+// Input: files and standard input, read in chunks and split into lines.
+//
+// "-" is standard input, shown as "<stdin>" in messages. A missing or
+// unreadable input is Error 66; a read error later is 74. Lines end at LF;
+// a CR before the LF is dropped; a UTF-8 byte-order mark at the start of the
+// input is skipped. Memory is one buffer, grown only for very long lines (up
+// to kMaxLine; longer lines are an error).
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace splice::formats {
+
+class LineReader {
+public:
+    static constexpr std::size_t kMaxLine = 64u << 20;
+
+    explicit LineReader(const std::string& path);
+    ~LineReader();
+    LineReader(const LineReader&) = delete;
+    LineReader& operator=(const LineReader&) = delete;
+
+    // The next line without its end; false at the end of the input.
+    bool next(std::string_view& line);
+    long long line_number() const { return line_no_; }
+    const std::string& name() const { return name_; }
+    // The first bytes of the input (for format sniffing), without consuming them.
+    std::string_view peek();
+    // The whole remaining input (for formats that need it all, e.g. SVG).
+    std::string read_all(std::size_t limit);
+
+private:
+    bool fill();
+
+    std::string name_;
+    int fd_ = -1;
+    std::FILE* file_ = nullptr;
+    bool eof_ = false;
+    bool started_ = false;
+    std::vector<char> buf_;
+    std::size_t begin_ = 0, end_ = 0;
+    long long line_no_ = 0;
+};
+
+// The name shown for a path in messages ("-" → "<stdin>").
+std::string display_name(const std::string& path);
+
+}  // namespace splice::formats

@@ -1,0 +1,75 @@
+// Output: atomic files and held-back standard output.
+//
+// A file is written to a temporary beside the target (".NAME.XXXXXX"),
+// checked on every write, fsync'ed, given the mode the umask allows and
+// renamed into place by commit(). Until then the target is untouched; on any
+// error, destruction, SIGINT or SIGTERM the temporary is removed.
+//
+// Standard output ("-") is held in memory up to kHoldBytes so that a run that
+// fails early writes nothing; past that a streamable output is flushed as it
+// goes (a later failure is then signalled by the exit status only). A
+// non-streamable output (an SVG document, whose header is patched at the
+// end) is held whole.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace splice::formats {
+
+class Output {
+public:
+    static constexpr std::size_t kHoldBytes = 64u << 20;
+
+    // `path` "-" means standard output. `input` (may be empty or "-") is refused
+    // as a target when it names the same file. Throws Error (73) when the
+    // temporary cannot be created.
+    Output(const std::string& path, bool streamable, const std::string& input = {});
+    ~Output();
+    Output(const Output&) = delete;
+    Output& operator=(const Output&) = delete;
+
+    void write(std::string_view s) {
+        if (len_ + s.size() > buf_.size()) make_room(s.size());
+        s.copy(buf_.data() + len_, s.size());
+        len_ += s.size();
+    }
+    void put(char c) {
+        if (len_ + 1 > buf_.size()) make_room(1);
+        buf_[len_++] = c;
+    }
+    // Room for `n` bytes at the end; advance with `advance(end)`.
+    char* reserve(std::size_t n) {
+        if (len_ + n > buf_.size()) make_room(n);
+        return buf_.data() + len_;
+    }
+    void advance(char* end) { len_ = static_cast<std::size_t>(end - buf_.data()); }
+
+    // Bytes written so far (the offset of the next byte).
+    std::size_t offset() const { return flushed_ + len_; }
+    // Overwrites bytes already written (same length). For held stdout or files.
+    void patch(std::size_t at, std::string_view bytes);
+
+    // Makes the output final: renames the file into place, or writes stdout.
+    void commit();
+    const std::string& name() const { return display_; }
+
+private:
+    void make_room(std::size_t n);
+    void flush_buffer();
+    void write_all(const char* p, std::size_t n);
+    void discard() noexcept;
+
+    std::string path_, display_, temp_;
+    int fd_ = -1;
+    bool to_stdout_;
+    bool streamable_;
+    bool committed_ = false;
+    std::vector<char> buf_;
+    std::size_t len_ = 0;
+    std::size_t flushed_ = 0;
+};
+
+}  // namespace splice::formats

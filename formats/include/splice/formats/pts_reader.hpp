@@ -1,0 +1,61 @@
+// The control-point text format (.pts): reader and converter driver.
+//
+// read_pts() reads a .pts input line by line, applies the file's directives,
+// the curve's directives and the command line's overrides, runs each curve
+// through its basis converter and hands the results to a CurveHandler as it
+// goes: one curve's segments stream through without the file being held in
+// memory (closed curves and global bases keep their own points).
+//
+// Grammar (one item per line; `#` starts a comment; blank lines ignored;
+// UTF-8, LF or CRLF, optional BOM):
+//   point     := number sep number [sep number …]    sep := spaces/tabs, or one comma
+//   directive := word [argument …]
+//   curve     := "curve" [name …]
+// Directives before the first point are file defaults; after a `curve` line
+// they apply to that curve; a directive after a curve's first point is an
+// error. Errors are Error(65) with "FILE:LINE:COL: message".
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <splice/basis.hpp>
+#include <splice/formats/input.hpp>
+
+namespace splice::formats {
+
+// Command-line values that override every curve's directives.
+struct Overrides {
+    std::optional<std::string> basis;
+    std::optional<double> tension;
+    std::optional<bool> closed;
+    std::optional<Ends> ends;
+    std::optional<int> degree;
+};
+
+struct CurveInfo {
+    std::string name;  // from `curve NAME`; empty when unnamed
+    const BasisSpec* basis = nullptr;
+    BasisParams params;
+    long long index = 0;  // 0-based position in the input
+};
+
+// Receives curves in input order: begin_curve, control points and segments
+// (interleaved as they are produced), end_curve.
+class CurveHandler : public SegmentSink {
+public:
+    virtual void begin_curve(const CurveInfo& info) = 0;
+    virtual void control_point(std::span<const double> /*record*/) {}
+    virtual void end_curve() = 0;
+};
+
+// Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
+void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler);
+
+// Parses one .pts number token exactly as the reader does: a finite decimal
+// (`.5`, `5.`, `+1e1`); nullopt for anything else (NaN, inf, hex, junk, 1e400).
+std::optional<double> parse_number(std::string_view token);
+
+}  // namespace splice::formats

@@ -1,0 +1,50 @@
+#include <splice/formats/errors.hpp>
+
+#include <cstdio>
+
+namespace splice::formats {
+
+std::string quote(std::string_view token) {
+    constexpr std::size_t kMaxShown = 40;
+    std::string out = "\"";
+    std::size_t shown = 0, i = 0;
+    while (i < token.size()) {
+        if (shown >= kMaxShown) {
+            out += "…";
+            break;
+        }
+        unsigned char c = static_cast<unsigned char>(token[i]);
+        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+        bool valid = len > 0 && i + len <= token.size();
+        for (std::size_t k = 1; valid && k < len; ++k)
+            valid = (static_cast<unsigned char>(token[i + k]) & 0xC0) == 0x80;
+        char esc[8];
+        if (!valid || c < 0x20 || c == 0x7F) {
+            if (c == '\t') out += "\\t";
+            else {
+                std::snprintf(esc, sizeof esc, "\\x%02X", c);
+                out += esc;
+            }
+            i += 1;
+        } else if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+            i += 1;
+        } else {
+            out.append(token.substr(i, len));
+            i += len;
+        }
+        ++shown;
+    }
+    out += '"';
+    return out;
+}
+
+std::string located(std::string_view file, long long line, long long column, std::string_view message) {
+    std::string s(file);
+    s += ':' + std::to_string(line) + ':' + std::to_string(column) + ": ";
+    s += message;
+    return s;
+}
+
+}  // namespace splice::formats

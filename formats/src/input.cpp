@@ -1,0 +1,117 @@
+#include <splice/formats/input.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <cstdio>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <splice/formats/errors.hpp>
+
+namespace splice::formats {
+
+std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
+LineReader::LineReader(const std::string& path) : name_(display_name(path)) {
+    if (path == "-") {
+        fd_ = STDIN_FILENO;
+    } else {
+        // <fcntl.h> declares a function named splice, which would clash with
+        // our namespace; fopen gives the same descriptor.
+        file_ = std::fopen(path.c_str(), "rbe");
+        if (!file_) throw Error(kExitNoInput, name_ + ": cannot open: " + std::strerror(errno));
+        fd_ = fileno(file_);
+        struct stat st {};
+        if (fstat(fd_, &st) == 0 && S_ISDIR(st.st_mode)) {
+            std::fclose(file_);
+            file_ = nullptr;
+            fd_ = -1;
+            throw Error(kExitNoInput, name_ + ": cannot read: is a directory");
+        }
+    }
+    buf_.resize(256u << 10);
+}
+
+LineReader::~LineReader() {
+    if (file_) std::fclose(file_);
+}
+
+// Appends more input after end_; false at end of input.
+bool LineReader::fill() {
+    if (eof_) return false;
+    if (begin_ > 0 && begin_ == end_) begin_ = end_ = 0;
+    if (end_ == buf_.size()) {
+        if (begin_ > 0) {
+            std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+            end_ -= begin_;
+            begin_ = 0;
+        } else {
+            if (buf_.size() >= kMaxLine)
+                throw Error(kExitData, located(name_, line_no_ + 1, 1, "line longer than 64 MiB"));
+            buf_.resize(buf_.size() * 2);
+        }
+    }
+    for (;;) {
+        ssize_t n = read(fd_, buf_.data() + end_, buf_.size() - end_);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            int e = errno;
+            throw Error(e == EISDIR ? kExitNoInput : kExitIo, name_ + ": read error: " + std::strerror(e));
+        }
+        if (n == 0) {
+            eof_ = true;
+            return false;
+        }
+        end_ += static_cast<std::size_t>(n);
+        return true;
+    }
+}
+
+std::string_view LineReader::peek() {
+    while (end_ - begin_ < 512 && fill()) {}
+    return {buf_.data() + begin_, end_ - begin_};
+}
+
+bool LineReader::next(std::string_view& line) {
+    std::size_t searched = 0;  // bytes after begin_ known to hold no newline
+    for (;;) {
+        const char* base = buf_.data() + begin_;
+        std::size_t avail = end_ - begin_;
+        const char* nl = static_cast<const char*>(std::memchr(base + searched, '\n', avail - searched));
+        std::size_t len;
+        if (nl) {
+            len = static_cast<std::size_t>(nl - base);
+        } else {
+            searched = avail;
+            if (fill()) continue;  // fill() keeps offsets relative to begin_
+            if (avail == 0) return false;
+            len = avail;  // a last line without a newline
+        }
+        std::size_t b = begin_, e = begin_ + len;
+        begin_ = nl ? e + 1 : e;
+        if (e > b && buf_[e - 1] == '\r') --e;
+        if (!started_) {
+            started_ = true;
+            if (e - b >= 3 && std::memcmp(buf_.data() + b, "\xEF\xBB\xBF", 3) == 0) b += 3;
+        }
+        ++line_no_;
+        line = std::string_view(buf_.data() + b, e - b);
+        return true;
+    }
+}
+
+std::string LineReader::read_all(std::size_t limit) {
+    std::string all(buf_.data() + begin_, end_ - begin_);
+    begin_ = end_ = 0;
+    while (!eof_) {
+        if (all.size() > limit) break;
+        if (!fill()) break;
+        all.append(buf_.data(), end_);
+        begin_ = end_ = 0;
+    }
+    if (all.size() > limit)
+        throw Error(kExitData, name_ + ": input larger than the limit of " + std::to_string(limit) + " bytes");
+    return all;
+}
+
+}  // namespace splice::formats

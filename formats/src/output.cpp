@@ -1,0 +1,158 @@
+#include <splice/formats/output.hpp>
+
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <splice/formats/errors.hpp>
+#include <splice/formats/input.hpp>
+
+namespace splice::formats {
+namespace {
+
+// The temporary to remove when a signal ends the process. One output file is
+// open at a time in splice; the path is copied into static storage so the
+// handler only calls async-signal-safe functions.
+char g_temp[4096];
+volatile std::sig_atomic_t g_have_temp = 0;
+
+extern "C" void remove_temp_and_die(int sig) {
+    if (g_have_temp) unlink(g_temp);
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+}
+
+void register_temp(const std::string& path) {
+    if (path.size() >= sizeof g_temp) return;
+    std::memcpy(g_temp, path.c_str(), path.size() + 1);
+    g_have_temp = 1;
+    struct sigaction sa {};
+    sa.sa_handler = remove_temp_and_die;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    sigaction(SIGHUP, &sa, nullptr);
+}
+
+void unregister_temp() { g_have_temp = 0; }
+
+std::string errno_text(int e) { return std::strerror(e); }
+
+mode_t current_umask() {
+    mode_t m = umask(0);
+    umask(m);
+    return m;
+}
+
+}  // namespace
+
+Output::Output(const std::string& path, bool streamable, const std::string& input)
+    : path_(path), display_(display_name(path)), to_stdout_(path == "-"), streamable_(streamable) {
+    buf_.resize(1u << 20);
+    if (to_stdout_) return;
+    struct stat target {};
+    if (!input.empty() && input != "-" && stat(path.c_str(), &target) == 0) {
+        struct stat in {};
+        if (stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev && in.st_ino == target.st_ino)
+            throw Error(kExitCantCreate, display_ + ": refusing to overwrite the input file");
+    }
+    if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
+        throw Error(kExitCantCreate, display_ + ": is a directory");
+    std::string dir = ".", base = path;
+    if (auto slash = path.rfind('/'); slash != std::string::npos) {
+        dir = slash == 0 ? "/" : path.substr(0, slash);
+        base = path.substr(slash + 1);
+    }
+    temp_ = (dir == "/" ? "" : dir) + "/." + base + ".XXXXXX";
+    fd_ = mkstemp(temp_.data());
+    if (fd_ < 0) {
+        int e = errno;
+        temp_.clear();
+        throw Error(kExitCantCreate, display_ + ": cannot create: " + errno_text(e));
+    }
+    register_temp(temp_);
+}
+
+Output::~Output() {
+    if (!committed_) discard();
+}
+
+void Output::discard() noexcept {
+    if (fd_ >= 0) close(fd_);
+    fd_ = -1;
+    if (!temp_.empty()) {
+        unlink(temp_.c_str());
+        unregister_temp();
+        temp_.clear();
+    }
+}
+
+void Output::write_all(const char* p, std::size_t n) {
+    int fd = to_stdout_ ? STDOUT_FILENO : fd_;
+    while (n > 0) {
+        ssize_t w = ::write(fd, p, n);
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            throw Error(kExitIo, display_ + ": write error: " + errno_text(errno));
+        }
+        p += w;
+        n -= static_cast<std::size_t>(w);
+    }
+}
+
+void Output::flush_buffer() {
+    write_all(buf_.data(), len_);
+    flushed_ += len_;
+    len_ = 0;
+}
+
+void Output::make_room(std::size_t n) {
+    // Files flush whenever the buffer fills; stdout only once past kHoldBytes
+    // and only when the format allows it.
+    bool may_flush = !to_stdout_ || (streamable_ && (flushed_ > 0 || len_ >= kHoldBytes));
+    if (may_flush && len_ > 0) flush_buffer();
+    if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() * 2, len_ + n));
+}
+
+void Output::patch(std::size_t at, std::string_view bytes) {
+    if (at >= flushed_) {
+        bytes.copy(buf_.data() + (at - flushed_), bytes.size());
+        return;
+    }
+    // Only files flush before commit when patching is needed (stdout SVG is held).
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        ssize_t w = pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(at + done));
+        if (w < 0) {
+            if (errno == EINTR) continue;
+            throw Error(kExitIo, display_ + ": write error: " + errno_text(errno));
+        }
+        done += static_cast<std::size_t>(w);
+    }
+}
+
+void Output::commit() {
+    flush_buffer();
+    if (to_stdout_) {
+        committed_ = true;
+        return;
+    }
+    if (fsync(fd_) != 0) throw Error(kExitIo, display_ + ": cannot sync: " + errno_text(errno));
+    if (fchmod(fd_, 0666 & ~current_umask()) != 0)
+        throw Error(kExitIo, display_ + ": cannot set mode: " + errno_text(errno));
+    if (close(fd_) != 0) {
+        fd_ = -1;
+        throw Error(kExitIo, display_ + ": write error: " + errno_text(errno));
+    }
+    fd_ = -1;
+    if (rename(temp_.c_str(), path_.c_str()) != 0)
+        throw Error(kExitCantCreate, display_ + ": cannot create: " + errno_text(errno));
+    unregister_temp();
+    temp_.clear();
+    committed_ = true;
+}
+
+}  // namespace splice::formats

@@ -1,0 +1,326 @@
+#include <splice/formats/pts_reader.hpp>
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <splice/formats/errors.hpp>
+
+namespace splice::formats {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+
+char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+bool iequals(std::string_view a, std::string_view b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (lower(a[i]) != lower(b[i])) return false;
+    return true;
+}
+
+struct Token {
+    std::string_view text;
+    std::size_t offset;  // byte offset in the line
+};
+
+// 1-based column in code points of a byte offset within a line.
+long long column_of(std::string_view line, std::size_t offset) {
+    long long col = 1;
+    for (std::size_t i = 0; i < offset && i < line.size(); ++i)
+        if ((static_cast<unsigned char>(line[i]) & 0xC0) != 0x80) ++col;
+    return col;
+}
+
+struct Pos {
+    long long line = 0, column = 0;
+};
+
+// Settings of a curve, with where each came from (for messages).
+struct Settings {
+    std::string basis = "catmull-rom";
+    BasisParams params;
+    Pos basis_pos, tension_pos, degree_pos, closed_pos, ends_pos;
+};
+
+class Reader {
+public:
+    Reader(LineReader& in, const Overrides& o, CurveHandler& h) : in_(in), overrides_(o), handler_(h) {}
+
+    void run() {
+        std::string_view line;
+        while (in_.next(line)) parse_line(line);
+        end_of_curve();
+        if (declared_ && !has_points_) fail(curve_pos_, "curve " + quote(name_) + " has no points");
+        if (curves_ == 0) throw Error(kExitData, in_.name() + ": no control points");
+    }
+
+private:
+    [[noreturn]] void fail(Pos p, const std::string& message) {
+        throw Error(kExitData, located(in_.name(), p.line, p.column, message));
+    }
+    Pos pos_of(const Token& t) const { return {in_.line_number(), column_of(line_, t.offset)}; }
+    Pos end_pos() const { return {in_.line_number(), column_of(line_, line_.size())}; }
+
+    // Splits a line (comment removed) into tokens: separators are blanks or one comma.
+    void tokenize(std::string_view line) {
+        tokens_.clear();
+        std::size_t i = 0, n = line.size();
+        bool after_token = false, comma = false;
+        while (i < n) {
+            char c = line[i];
+            if (is_space(c)) { ++i; continue; }
+            if (c == ',') {
+                if (!after_token || comma) fail({in_.line_number(), column_of(line_, i)}, "unexpected ','");
+                comma = true;
+                ++i;
+                continue;
+            }
+            std::size_t start = i;
+            while (i < n && !is_space(line[i]) && line[i] != ',') ++i;
+            tokens_.push_back({line.substr(start, i - start), start});
+            after_token = true;
+            comma = false;
+        }
+        if (comma) fail(end_pos(), "expected a number after ','");
+    }
+
+    void parse_line(std::string_view line) {
+        line_ = line;
+        std::size_t hash = line.find('#');
+        tokenize(hash == std::string_view::npos ? line : line.substr(0, hash));
+        if (tokens_.empty()) return;
+        const Token& first = tokens_[0];
+        std::string_view w = first.text;
+        bool word = is_alpha(w[0]) && !iequals(w, "nan") && !iequals(w, "inf") && !iequals(w, "infinity");
+        if (word) directive(hash == std::string_view::npos ? line : line.substr(0, hash));
+        else point();
+    }
+
+    double number(const Token& t) {
+        auto v = parse_number(t.text);
+        if (!v) {
+            std::string_view s = t.text;
+            bool nonfinite = iequals(s, "nan") || iequals(s, "inf") || iequals(s, "infinity") ||
+                             iequals(s, "+inf") || iequals(s, "-inf") || iequals(s, "-nan") || iequals(s, "+nan") ||
+                             iequals(s, "-infinity") || iequals(s, "+infinity");
+            double big;
+            auto r = std::from_chars(s.data() + (s[0] == '+'), s.data() + s.size(), big);
+            if (!nonfinite && r.ec == std::errc::result_out_of_range && r.ptr == s.data() + s.size())
+                fail(pos_of(t), "number out of range, found " + quote(s));
+            fail(pos_of(t), std::string(nonfinite ? "expected a finite number" : "expected a number") + ", found " +
+                                quote(s));
+        }
+        return *v;
+    }
+
+    long long integer(const Token& t) {
+        long long v = 0;
+        auto r = std::from_chars(t.text.data() + (t.text[0] == '+'), t.text.data() + t.text.size(), v);
+        if (r.ec != std::errc() || r.ptr != t.text.data() + t.text.size())
+            fail(pos_of(t), "expected an integer, found " + quote(t.text));
+        return v;
+    }
+
+    void expect_args(std::size_t count) {
+        std::string_view name = tokens_[0].text;
+        if (tokens_.size() - 1 < count) fail(end_pos(), "directive " + quote(name) + " needs a value");
+        if (tokens_.size() - 1 > count) fail(pos_of(tokens_[count + 1]), "unexpected " + quote(tokens_[count + 1].text) +
+                                                                               " after " + quote(name));
+    }
+
+    Settings& target(const Token& directive) {
+        if (has_points_)
+            fail(pos_of(directive), "directive " + quote(directive.text) +
+                                        " must come before the curve's first point (start a new curve with `curve`)");
+        return declared_ ? current_ : defaults_;
+    }
+
+    void directive(std::string_view line) {
+        const Token& d = tokens_[0];
+        std::string_view name = d.text;
+        if (iequals(name, "curve")) {
+            end_of_curve();
+            if (declared_ && !has_points_) fail(curve_pos_, "curve " + quote(name_) + " has no points");
+            declared_ = true;
+            has_points_ = false;
+            current_ = defaults_;
+            curve_pos_ = pos_of(d);
+            std::string_view rest = line.substr(d.offset + d.text.size());
+            while (!rest.empty() && is_space(rest.front())) rest.remove_prefix(1);
+            while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+            name_ = std::string(rest);
+            return;
+        }
+        if (iequals(name, "basis")) {
+            expect_args(1);
+            Settings& s = target(d);
+            if (!find_basis(tokens_[1].text))
+                fail(pos_of(tokens_[1]), "unknown basis " + quote(tokens_[1].text) + " (expected one of: " +
+                                             basis_names() + ")");
+            s.basis = std::string(tokens_[1].text);
+            s.basis_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "tension")) {
+            expect_args(1);
+            Settings& s = target(d);
+            s.params.tension = number(tokens_[1]);
+            s.tension_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "degree")) {
+            expect_args(1);
+            Settings& s = target(d);
+            long long v = integer(tokens_[1]);
+            if (v < 1 || v > 64) fail(pos_of(tokens_[1]), "degree must be between 1 and 64, found " + quote(tokens_[1].text));
+            s.params.degree = static_cast<int>(v);
+            s.degree_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "closed")) {
+            if (tokens_.size() > 2) expect_args(1);
+            Settings& s = target(d);
+            bool v = true;
+            if (tokens_.size() == 2) {
+                std::string_view a = tokens_[1].text;
+                if (iequals(a, "true") || iequals(a, "yes") || iequals(a, "on") || a == "1") v = true;
+                else if (iequals(a, "false") || iequals(a, "no") || iequals(a, "off") || a == "0") v = false;
+                else fail(pos_of(tokens_[1]), "expected true or false, found " + quote(a));
+            }
+            s.params.closed = v;
+            s.closed_pos = pos_of(tokens_.size() == 2 ? tokens_[1] : d);
+        } else if (iequals(name, "ends")) {
+            expect_args(1);
+            Settings& s = target(d);
+            std::string_view a = tokens_[1].text;
+            if (iequals(a, "interpolate")) s.params.ends = Ends::interpolate;
+            else if (iequals(a, "free")) s.params.ends = Ends::free;
+            else fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
+            s.ends_pos = pos_of(tokens_[1]);
+        } else {
+            fail(pos_of(d), "unknown directive " + quote(name));
+        }
+    }
+
+    // Applies the command line over the file, validates, starts the converter.
+    void start_curve(Pos first_point) {
+        Settings s = declared_ ? current_ : defaults_;
+        if (!declared_) curve_pos_ = first_point;
+        if (overrides_.basis) s.basis = *overrides_.basis;
+        if (overrides_.tension) s.params.tension = *overrides_.tension;
+        if (overrides_.closed) s.params.closed = *overrides_.closed;
+        if (overrides_.ends) s.params.ends = *overrides_.ends;
+        if (overrides_.degree) s.params.degree = *overrides_.degree;
+        const BasisSpec* spec = find_basis(s.basis);
+        if (!spec) throw Error(kExitUsage, "--basis: unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")");
+        if (auto diag = validate(*spec, s.params)) report_setting(*diag, s);
+        info_.name = declared_ ? name_ : std::string();
+        info_.basis = spec;
+        info_.params = s.params;
+        info_.index = curves_;
+        settings_ = s;
+        handler_.begin_curve(info_);
+        converter_ = make_converter(*spec, s.params, handler_);
+        points_in_curve_ = 0;
+        ++curves_;
+    }
+
+    [[noreturn]] void report_setting(const Diagnostic& d, const Settings& s) {
+        struct Field {
+            const char* name;
+            bool overridden;
+            Pos pos;
+        };
+        const Field fields[] = {{"tension", overrides_.tension.has_value(), s.tension_pos},
+                                {"degree", overrides_.degree.has_value(), s.degree_pos},
+                                {"closed", overrides_.closed.has_value(), s.closed_pos},
+                                {"ends", overrides_.ends.has_value(), s.ends_pos},
+                                {"basis", overrides_.basis.has_value(), s.basis_pos}};
+        for (const Field& f : fields) {
+            if (d.field != f.name) continue;
+            if (f.overridden) throw Error(kExitUsage, "--" + d.field + ": " + d.message);
+            if (f.pos.line > 0) fail(f.pos, d.message);
+        }
+        fail(curve_pos_, d.message);
+    }
+
+    [[noreturn]] void report_curve(const Diagnostic& d) {
+        if (d.field == "point" && d.index >= 0) {
+            if (points_in_curve_ - d.index <= static_cast<long long>(recent_.size()))
+                fail(recent_[static_cast<std::size_t>(d.index) % recent_.size()], d.message);
+            fail(curve_pos_, d.message + " (point " + std::to_string(d.index + 1) + ")");
+        }
+        if (!d.field.empty()) report_setting(d, settings_);
+        fail(curve_pos_, d.message);
+    }
+
+    void point() {
+        Pos first = pos_of(tokens_[0]);
+        if (!has_points_) start_curve(first);
+        has_points_ = true;
+        const int columns = info_.basis->columns;
+        if (tokens_.size() > static_cast<std::size_t>(columns)) {
+            const Token& extra = tokens_[static_cast<std::size_t>(columns)];
+            fail(pos_of(extra), "expected " + std::to_string(columns) + " numbers per point, found " +
+                                    std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")");
+        }
+        std::array<double, 8> record{};
+        for (std::size_t i = 0; i < tokens_.size(); ++i) record[i] = number(tokens_[i]);
+        if (tokens_.size() < static_cast<std::size_t>(columns))
+            fail(end_pos(), "expected " + std::to_string(columns) + " numbers per point, found " +
+                                std::to_string(tokens_.size()));
+        recent_[static_cast<std::size_t>(points_in_curve_ % recent_.size())] = first;
+        ++points_in_curve_;
+        std::span<const double> r(record.data(), static_cast<std::size_t>(columns));
+        handler_.control_point(r);
+        if (auto d = converter_->push(r)) report_curve(*d);
+    }
+
+    void end_of_curve() {
+        if (!converter_) return;
+        if (auto d = converter_->finish()) report_curve(*d);
+        converter_.reset();
+        handler_.end_curve();
+    }
+
+    LineReader& in_;
+    const Overrides& overrides_;
+    CurveHandler& handler_;
+    std::string_view line_;
+    std::vector<Token> tokens_;
+    Settings defaults_, current_, settings_;
+    bool declared_ = false;    // a `curve` line opened the current curve
+    bool has_points_ = false;  // the current curve has points
+    std::string name_;
+    Pos curve_pos_;
+    CurveInfo info_;
+    std::unique_ptr<Converter> converter_;
+    long long curves_ = 0;
+    long long points_in_curve_ = 0;
+    std::array<Pos, 16> recent_{};
+};
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view s) {
+    if (s.empty()) return std::nullopt;
+    const char* b = s.data();
+    const char* e = s.data() + s.size();
+    if (*b == '+') ++b;
+    if (b == e) return std::nullopt;
+    // Only decimal digits, one dot, one exponent: rules out inf, nan, hex floats.
+    char c0 = *b == '-' ? (b + 1 < e ? b[1] : '\0') : *b;
+    if (!((c0 >= '0' && c0 <= '9') || c0 == '.')) return std::nullopt;
+    for (const char* p = b; p < e; ++p) {
+        char c = *p;
+        if (c == 'x' || c == 'X' || c == 'p' || c == 'P') return std::nullopt;
+    }
+    double v = 0;
+    auto r = std::from_chars(b, e, v, std::chars_format::general);
+    if (r.ec != std::errc() || r.ptr != e || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler) {
+    Reader(in, overrides, handler).run();
+}
+
+}  // namespace splice::formats

@@ -1,0 +1,270 @@
+#include <splice/formats/writers.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include <splice/formats/errors.hpp>
+#include <splice/formats/number.hpp>
+#include <splice/frame.hpp>
+
+namespace splice::formats {
+namespace {
+
+bool ends_with(std::string_view s, std::string_view suffix) {
+    return s.size() >= suffix.size() && s.substr(s.size() - suffix.size()) == suffix;
+}
+
+// Shared by the writers: numbers through format_number, joined by `sep`.
+class NumberOut {
+public:
+    NumberOut(Output& out, int precision) : out_(out), precision_(precision) {}
+    void num(double v) {
+        char* p = out_.reserve(kMaxNumberChars);
+        out_.advance(format_number(p, v, precision_));
+    }
+    void pair(Vec2 p, char sep = ' ') {
+        num(p.x);
+        out_.put(sep);
+        num(p.y);
+    }
+    Output& out() { return out_; }
+
+private:
+    Output& out_;
+    int precision_;
+};
+
+std::string xml_escape(std::string_view s) {
+    std::string r;
+    for (char c : s) {
+        switch (c) {
+        case '&': r += "&amp;"; break;
+        case '<': r += "&lt;"; break;
+        case '>': r += "&gt;"; break;
+        case '"': r += "&quot;"; break;
+        default:
+            if (static_cast<unsigned char>(c) < 0x20 && c != '\t') r += ' ';
+            else r += c;
+        }
+    }
+    return r;
+}
+
+std::string json_escape(std::string_view s) {
+    std::string r = "\"";
+    for (char c : s) {
+        unsigned char u = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            r += '\\';
+            r += c;
+        } else if (u < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", u);
+            r += buf;
+        } else {
+            r += c;
+        }
+    }
+    return r + "\"";
+}
+
+// Path data: "M x y C x y x y x y … Z". Shared by the svg and path writers.
+class PathData {
+public:
+    explicit PathData(NumberOut& n) : n_(n) {}
+    void begin(bool closed) {
+        closed_ = closed;
+        started_ = false;
+    }
+    void start(Vec2 p) {
+        if (started_) return;
+        n_.out().put('M');
+        n_.pair(p);
+        started_ = true;
+    }
+    void cubic(const CubicBezier& c) {
+        start(c.p0);
+        n_.out().write(" C");
+        n_.pair(c.p1);
+        n_.out().put(' ');
+        n_.pair(c.p2);
+        n_.out().put(' ');
+        n_.pair(c.p3);
+    }
+    void line(Vec2 a, Vec2 b) {
+        start(a);
+        n_.out().write(" L");
+        n_.pair(b);
+    }
+    void end() {
+        if (closed_ && started_) n_.out().write(" Z");
+    }
+
+private:
+    NumberOut& n_;
+    bool closed_ = false, started_ = false;
+};
+
+class PathWriter final : public CurveWriter {
+public:
+    PathWriter(Output& out, const WriterOptions& o) : n_(out, o.precision), d_(n_) {}
+    void begin_curve(const CurveInfo& info) override { d_.begin(info.params.closed); }
+    void segment(const CubicBezier& c) override { d_.cubic(c); }
+    void line(Vec2 a, Vec2 b) override { d_.line(a, b); }
+    void end_curve() override {
+        d_.end();
+        n_.out().put('\n');
+    }
+    void finish() override {}
+
+private:
+    NumberOut n_;
+    PathData d_;
+};
+
+class SvgWriter final : public CurveWriter {
+public:
+    // Room for the <svg> and <g> start tags, filled in by finish().
+    static constexpr std::size_t kHeaderRoom = 400;
+
+    SvgWriter(Output& out, const WriterOptions& o) : n_(out, o.precision), d_(n_), margin_(o.margin) {
+        out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+        header_at_ = out.offset();
+        out.write(std::string(kHeaderRoom, ' '));
+        out.put('\n');
+    }
+    void begin_curve(const CurveInfo& info) override {
+        Output& o = n_.out();
+        o.write("<path");
+        if (!info.name.empty()) {
+            o.write(" id=\"");
+            o.write(xml_escape(info.name));
+            o.put('"');
+        }
+        o.write(" d=\"");
+        d_.begin(info.params.closed);
+    }
+    void segment(const CubicBezier& c) override {
+        bounds_.add(tight_bounds(c));
+        d_.cubic(c);
+    }
+    void line(Vec2 a, Vec2 b) override {
+        bounds_.add(a);
+        bounds_.add(b);
+        d_.line(a, b);
+    }
+    void end_curve() override {
+        d_.end();
+        n_.out().write("\"/>\n");
+    }
+    void finish() override {
+        Output& o = n_.out();
+        o.write("</g>\n</svg>\n");
+        Frame f = frame_for(bounds_, margin_);
+        std::string h = "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(f.width) +
+                        "\" height=\"" + num(f.height) + "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' +
+                        num(f.width) + ' ' + num(f.height) + "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +
+                        num(f.stroke_width) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">";
+        if (h.size() > kHeaderRoom) throw Error(kExitSoftware, o.name() + ": SVG header too long");
+        h.resize(kHeaderRoom, ' ');
+        o.patch(header_at_, h);
+    }
+
+private:
+    static std::string num(double v) {
+        char buf[kMaxNumberChars];
+        return std::string(buf, format_number(buf, v, 0));
+    }
+
+    NumberOut n_;
+    PathData d_;
+    std::optional<double> margin_;
+    std::size_t header_at_ = 0;
+    Rect bounds_;
+};
+
+class BezierWriter final : public CurveWriter {
+public:
+    BezierWriter(Output& out, const WriterOptions& o) : n_(out, o.precision) {}
+    void begin_curve(const CurveInfo&) override {
+        if (curves_++ > 0) n_.out().put('\n');
+    }
+    void segment(const CubicBezier& c) override {
+        n_.pair(c.p0);
+        n_.out().put(' ');
+        n_.pair(c.p1);
+        n_.out().put(' ');
+        n_.pair(c.p2);
+        n_.out().put(' ');
+        n_.pair(c.p3);
+        n_.out().put('\n');
+    }
+    void end_curve() override {}
+    void finish() override {}
+
+private:
+    NumberOut n_;
+    long long curves_ = 0;
+};
+
+class JsonWriter final : public CurveWriter {
+public:
+    JsonWriter(Output& out, const WriterOptions& o) : n_(out, o.precision) { out.write("{\"curves\": ["); }
+    void begin_curve(const CurveInfo& info) override {
+        Output& o = n_.out();
+        o.write(curves_++ > 0 ? ",\n  {" : "\n  {");
+        o.write("\"name\": " + json_escape(info.name) + ", \"basis\": " + json_escape(info.basis->name) +
+                ", \"closed\": " + (info.params.closed ? "true" : "false") + ", \"segments\": [");
+        segments_ = 0;
+    }
+    void segment(const CubicBezier& c) override {
+        Output& o = n_.out();
+        o.write(segments_++ > 0 ? ",\n    [" : "\n    [");
+        n_.pair(c.p0, ',');
+        o.put(',');
+        n_.pair(c.p1, ',');
+        o.put(',');
+        n_.pair(c.p2, ',');
+        o.put(',');
+        n_.pair(c.p3, ',');
+        o.put(']');
+    }
+    void end_curve() override { n_.out().write(segments_ > 0 ? "\n  ]}" : "]}"); }
+    void finish() override { n_.out().write(curves_ > 0 ? "\n]}\n" : "]}\n"); }
+
+private:
+    NumberOut n_;
+    long long curves_ = 0, segments_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options) {
+    switch (format) {
+    case OutputFormat::svg: return std::make_unique<SvgWriter>(out, options);
+    case OutputFormat::path: return std::make_unique<PathWriter>(out, options);
+    case OutputFormat::bezier: return std::make_unique<BezierWriter>(out, options);
+    case OutputFormat::json: return std::make_unique<JsonWriter>(out, options);
+    }
+    return nullptr;
+}
+
+bool is_streamable(OutputFormat format) { return format != OutputFormat::svg; }
+
+std::optional<OutputFormat> parse_format(std::string_view name) {
+    if (name == "svg") return OutputFormat::svg;
+    if (name == "path") return OutputFormat::path;
+    if (name == "bezier") return OutputFormat::bezier;
+    if (name == "json") return OutputFormat::json;
+    return std::nullopt;
+}
+
+std::optional<OutputFormat> format_for_path(std::string_view path) {
+    if (ends_with(path, ".svg")) return OutputFormat::svg;
+    if (ends_with(path, ".json")) return OutputFormat::json;
+    if (ends_with(path, ".bezier") || ends_with(path, ".txt")) return OutputFormat::bezier;
+    if (ends_with(path, ".path") || ends_with(path, ".d")) return OutputFormat::path;
+    return std::nullopt;
+}
+
+}  // namespace splice::formats

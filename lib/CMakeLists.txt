@@ -1,0 +1,10 @@
+# splice::curves — the curve mathematics. No I/O, no graphics libraries.
+add_library(splice_curves STATIC
+  src/basis.cpp
+  src/bezier.cpp
+  src/cubic_bezier.cpp
+  src/frame.cpp
+)
+add_library(splice::curves ALIAS splice_curves)
+target_include_directories(splice_curves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(splice_curves PRIVATE splice_warnings)

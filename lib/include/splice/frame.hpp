@@ -1,0 +1,24 @@
+// Frame: how a picture of curves is framed, shared by every SVG writer and
+// renderer so that `splice convert` and `splice render` draw the same picture.
+//
+// The frame is the curves' tight bounds grown by a margin on every side. The
+// default margin is 5 % of the bounds' larger side (1 unit when the curves
+// are a single point). The default stroke is 1 unit wide, or 1 % of the
+// frame's larger side when that side is under 100 units, so that curves in
+// small coordinates stay visible.
+#pragma once
+
+#include <optional>
+
+#include <splice/cubic_bezier.hpp>
+
+namespace splice {
+
+struct Frame {
+    double x = 0, y = 0, width = 0, height = 0;
+    double stroke_width = 1;
+};
+
+Frame frame_for(const Rect& bounds, std::optional<double> margin = std::nullopt);
+
+}  // namespace splice
