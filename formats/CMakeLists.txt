@@ -2,6 +2,7 @@
 # lib/, so `splice convert` starts like a bare C++ process; the Cairo and
 # librsvg back ends live behind their own boundary.
 add_library(splice_formats STATIC
+  src/document.cpp
   src/errors.cpp
   src/input.cpp
   src/number.cpp

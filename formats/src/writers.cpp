@@ -99,6 +99,13 @@ public:
     void end() {
         if (closed_ && started_) n_.out().write(" Z");
     }
+    // Ends a subpath and starts another: the next segment writes its own M.
+    void next(bool closed) {
+        end();
+        closed_ = closed;
+        if (started_) n_.out().put(' ');
+        started_ = false;
+    }
 
 private:
     NumberOut& n_;
@@ -111,6 +118,7 @@ public:
     void begin_curve(const CurveInfo& info) override { d_.begin(info.params.closed); }
     void segment(const CubicBezier& c) override { d_.cubic(c); }
     void line(Vec2 a, Vec2 b) override { d_.line(a, b); }
+    void next_subpath(bool closed) override { d_.next(closed); }
     void end_curve() override {
         d_.end();
         n_.out().put('\n');
@@ -153,6 +161,7 @@ public:
         bounds_.add(b);
         d_.line(a, b);
     }
+    void next_subpath(bool closed) override { d_.next(closed); }
     void end_curve() override {
         d_.end();
         n_.out().write("\"/>\n");

@@ -43,11 +43,18 @@ struct CurveInfo {
 };
 
 // Receives curves in input order: begin_curve, control points and segments
-// (interleaved as they are produced), end_curve.
+// (interleaved as they are produced), end_curve. A curve is one subpath,
+// closed when info.params.closed, unless the source has several (an SVG path
+// with several `M`): then next_subpath(closed) starts each further one with
+// its own flag. A closed subpath's last segment ends exactly at its first
+// segment's start and is written with Z.
 class CurveHandler : public SegmentSink {
 public:
     virtual void begin_curve(const CurveInfo& info) = 0;
     virtual void control_point(std::span<const double> /*record*/) {}
+    // Ends the current subpath and starts another, closed or not; the next
+    // segment's start is its move-to point.
+    virtual void next_subpath(bool /*closed*/) {}
     virtual void end_curve() = 0;
 };
 

@@ -1,0 +1,56 @@
+// Document: converted curves held in memory, for the commands that need the
+// whole picture (render, info, sample, flatten, distance). `convert` streams
+// instead and never builds one.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <splice/formats/pts_reader.hpp>
+
+namespace splice::formats {
+
+struct Segment {
+    CubicBezier c;      // a line is stored as the cubic with controls at 1/3, 2/3
+    bool line = false;  // written as L by path writers
+};
+
+struct Subpath {
+    std::vector<Segment> segments;
+    bool closed = false;  // the last segment ends exactly at the first one's start
+};
+
+struct CurveRecord {
+    CurveInfo info;
+    std::vector<std::vector<double>> points;  // the control-point records, as read
+    std::vector<Subpath> subpaths;
+};
+
+struct Document {
+    std::vector<CurveRecord> curves;
+    Rect bounds() const;  // tight bounds of every segment
+};
+
+// A CurveHandler that builds a Document.
+class DocumentBuilder : public CurveHandler {
+public:
+    explicit DocumentBuilder(Document& doc) : doc_(doc) {}
+    void begin_curve(const CurveInfo& info) override;
+    void control_point(std::span<const double> record) override;
+    void segment(const CubicBezier& c) override;
+    void line(Vec2 a, Vec2 b) override;
+    void next_subpath(bool closed) override;
+    void end_curve() override {}
+
+private:
+    Document& doc_;
+};
+
+// Replays a document into a handler (e.g. a writer), in order.
+void replay(const Document& doc, CurveHandler& handler);
+
+// Reads any input splice understands into a Document. Today: .pts text.
+// Throws Error like read_pts.
+Document read_document(const std::string& path, const Overrides& overrides);
+
+}  // namespace splice::formats

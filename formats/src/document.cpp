@@ -1,0 +1,59 @@
+#include <splice/formats/document.hpp>
+
+#include <splice/formats/input.hpp>
+
+namespace splice::formats {
+
+Rect Document::bounds() const {
+    Rect r;
+    for (const auto& c : curves)
+        for (const auto& sp : c.subpaths)
+            for (const auto& s : sp.segments) r.add(s.line ? control_bounds(s.c) : tight_bounds(s.c));
+    return r;
+}
+
+void DocumentBuilder::begin_curve(const CurveInfo& info) {
+    CurveRecord rec;
+    rec.info = info;
+    rec.subpaths.push_back(Subpath{{}, info.params.closed});
+    doc_.curves.push_back(std::move(rec));
+}
+
+void DocumentBuilder::control_point(std::span<const double> record) {
+    doc_.curves.back().points.emplace_back(record.begin(), record.end());
+}
+
+void DocumentBuilder::segment(const CubicBezier& c) { doc_.curves.back().subpaths.back().segments.push_back({c, false}); }
+
+void DocumentBuilder::line(Vec2 a, Vec2 b) {
+    doc_.curves.back().subpaths.back().segments.push_back({CubicBezier::line(a, b), true});
+}
+
+void DocumentBuilder::next_subpath(bool closed) { doc_.curves.back().subpaths.push_back(Subpath{{}, closed}); }
+
+void replay(const Document& doc, CurveHandler& h) {
+    for (const auto& c : doc.curves) {
+        CurveInfo info = c.info;
+        if (!c.subpaths.empty()) info.params.closed = c.subpaths.front().closed;
+        h.begin_curve(info);
+        for (const auto& p : c.points) h.control_point(p);
+        for (size_t i = 0; i < c.subpaths.size(); ++i) {
+            if (i > 0) h.next_subpath(c.subpaths[i].closed);
+            for (const auto& s : c.subpaths[i].segments) {
+                if (s.line) h.line(s.c.p0, s.c.p3);
+                else h.segment(s.c);
+            }
+        }
+        h.end_curve();
+    }
+}
+
+Document read_document(const std::string& path, const Overrides& overrides) {
+    Document doc;
+    LineReader in(path);
+    DocumentBuilder b(doc);
+    read_pts(in, overrides, b);
+    return doc;
+}
+
+}  // namespace splice::formats
