@@ -1,5 +1,6 @@
 #include <splice/formats/pts_reader.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -257,13 +258,15 @@ private:
         if (!has_points_) start_curve(first);
         has_points_ = true;
         const int columns = info_.basis->columns;
+        // Problems are reported left to right: a bad number before a surplus one.
+        std::array<double, 8> record{};
+        const std::size_t used = std::min(tokens_.size(), static_cast<std::size_t>(columns));
+        for (std::size_t i = 0; i < used; ++i) record[i] = number(tokens_[i]);
         if (tokens_.size() > static_cast<std::size_t>(columns)) {
             const Token& extra = tokens_[static_cast<std::size_t>(columns)];
             fail(pos_of(extra), "expected " + std::to_string(columns) + " numbers per point, found " +
                                     std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")");
         }
-        std::array<double, 8> record{};
-        for (std::size_t i = 0; i < tokens_.size(); ++i) record[i] = number(tokens_[i]);
         if (tokens_.size() < static_cast<std::size_t>(columns))
             fail(end_pos(), "expected " + std::to_string(columns) + " numbers per point, found " +
                                 std::to_string(tokens_.size()));

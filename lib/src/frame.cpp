@@ -1,8 +1,20 @@
 #include <splice/frame.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace splice {
+namespace {
+
+// Three significant digits, as the correctly rounded quotient of integers, so
+// the SVG shows "0.011" rather than 0.011000000000000001.
+double round_to_3_digits(double v) {
+    if (!(v > 0)) return v;
+    double scale = std::pow(10.0, 2 - std::floor(std::log10(v)));
+    return std::round(v * scale) / scale;
+}
+
+}  // namespace
 
 Frame frame_for(const Rect& bounds, std::optional<double> margin) {
     double w = bounds.width(), h = bounds.height();
@@ -16,7 +28,7 @@ Frame frame_for(const Rect& bounds, std::optional<double> margin) {
     if (f.width <= 0) f.width = 1;  // a zero margin around a point or a line
     if (f.height <= 0) f.height = 1;
     double big = std::max(f.width, f.height);
-    f.stroke_width = big >= 100 ? 1.0 : big / 100;
+    f.stroke_width = big >= 100 ? 1.0 : round_to_3_digits(big / 100);
     return f;
 }
 

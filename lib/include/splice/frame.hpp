@@ -4,8 +4,8 @@
 // The frame is the curves' tight bounds grown by a margin on every side. The
 // default margin is 5 % of the bounds' larger side (1 unit when the curves
 // are a single point). The default stroke is 1 unit wide, or 1 % of the
-// frame's larger side when that side is under 100 units, so that curves in
-// small coordinates stay visible.
+// frame's larger side (rounded to 3 significant digits) when that side is
+// under 100 units, so that curves in small coordinates stay visible.
 #pragma once
 
 #include <optional>
