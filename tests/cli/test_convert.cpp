@@ -189,3 +189,27 @@ TEST_CASE("streams a long input; stdout past the hold buffer still completes") {
     CHECK(r.status == 0);
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 199999);
 }
+
+TEST_CASE("-o naming a device or FIFO writes to it directly and never replaces it") {
+    auto r = run({"convert", "-o", "/dev/null"}, kCurve);
+    CHECK(r.status == 0);
+    struct stat st {};
+    REQUIRE(stat("/dev/null", &st) == 0);
+    CHECK(S_ISCHR(st.st_mode));
+    auto s = run({"convert", "--to", "path", "-o", "/dev/stdout"}, kCurve);
+    CHECK(s.status == 0);
+    CHECK(s.out.rfind("M0 0 C", 0) == 0);
+}
+
+TEST_CASE("-o through a symbolic link replaces the file it names, keeps the link") {
+    test::TempDir dir;
+    std::string real = dir.write("real.svg", "old");
+    std::string link = dir.file("link.svg");
+    REQUIRE(symlink(real.c_str(), link.c_str()) == 0);
+    auto r = run({"convert", "-o", link}, kCurve);
+    CHECK(r.status == 0);
+    struct stat st {};
+    REQUIRE(lstat(link.c_str(), &st) == 0);
+    CHECK(S_ISLNK(st.st_mode));
+    CHECK(test::slurp(real).rfind("<?xml", 0) == 0);
+}
