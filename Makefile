@@ -37,7 +37,9 @@ demo: deps
 	$(BUILD)/splice convert examples/demo.pts -o out/demo.svg
 	@echo "demo: wrote $(CURDIR)/out/demo.svg (a Catmull-Rom curve through $$(grep -cE '^[-0-9.]' examples/demo.pts) points)"
 
-bench: build
+bench: deps
+	@./scripts/install-deps hyperfine time
+	@$(MAKE) --no-print-directory build
 	@./bench/run $(BUILD)/splice
 
 clean:
