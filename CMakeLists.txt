@@ -13,6 +13,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPLICE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(SPLICE_WERROR "Treat warnings as errors" OFF)
+option(SPLICE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPLICE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+if(SPLICE_FUZZ)
+  # Coverage instrumentation and sanitizers everywhere; fuzz targets add libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(SPLICE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 
 add_library(splice_warnings INTERFACE)
 target_compile_options(splice_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
@@ -29,6 +40,10 @@ find_package(CLI11 CONFIG REQUIRED)
 add_subdirectory(lib)
 add_subdirectory(formats)
 add_subdirectory(cmd)
+
+if(SPLICE_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SPLICE_BUILD_TESTS)
   find_package(doctest CONFIG REQUIRED)

@@ -4,6 +4,8 @@
 #   make test     install what is missing, build, run every test (ctest)
 #   make demo     install what is missing, build, convert examples/demo.pts to out/demo.svg
 #   make bench    benchmarks (speed targets live here, never in tests)
+#   make test-sanitize   the whole suite under AddressSanitizer + UBSan (build-sanitize/)
+#   make fuzz     each libFuzzer target for FUZZ_SECONDS (default 60) with clang (build-fuzz/)
 #   make clean    remove build/ and out/
 
 BUILD     ?= build
@@ -14,7 +16,10 @@ CMAKE_FLAGS ?=
 DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-dev doctest-dev \
                 libpugixml-dev fonts-dejavu-core librsvg2-bin
 
-.PHONY: all build test demo bench clean deps
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= pts
+
+.PHONY: all build test test-sanitize fuzz demo bench clean deps
 
 all: build
 
@@ -31,6 +36,23 @@ test: deps
 	@$(MAKE) --no-print-directory build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+test-sanitize: deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPLICE_SANITIZE=ON $(CMAKE_FLAGS)
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	    ctest --output-on-failure -j $(JOBS)
+
+fuzz: deps
+	@./scripts/install-deps clang libclang-rt-14-dev
+	CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPLICE_FUZZ=ON -DSPLICE_BUILD_TESTS=OFF
+	cmake --build build-fuzz -j $(JOBS)
+	@for t in $(FUZZ_TARGETS); do \
+	    mkdir -p build-fuzz/corpus/$$t build-fuzz/findings/$$t; \
+	    echo "fuzz: $$t for $(FUZZ_SECONDS) s"; \
+	    build-fuzz/tests/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	        -artifact_prefix=build-fuzz/findings/$$t/ build-fuzz/corpus/$$t tests/fuzz/corpus/$$t || exit 1; \
+	done
+
 demo: deps
 	@$(MAKE) --no-print-directory build
 	@mkdir -p out
@@ -43,4 +65,4 @@ bench: deps
 	@./bench/run $(BUILD)/splice
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-sanitize build-fuzz out

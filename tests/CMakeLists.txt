@@ -19,3 +19,12 @@ add_splice_test(unit_writers unit/test_writers.cpp)
 add_splice_test(unit_layering unit/test_layering.cpp)
 add_splice_test(cli_convert cli/test_convert.cpp)
 add_dependencies(cli_convert splice)
+
+# Fuzz corpora replayed with the normal compiler: every saved input (seeds,
+# and each crash or hang ever found) stays a regression test.
+function(add_fuzz_replay name)
+  add_executable(fuzz_replay_${name} fuzz/replay_main.cpp fuzz/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_replay_${name} PRIVATE splice::formats)
+  add_test(NAME fuzz_replay_${name} COMMAND fuzz_replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${name})
+endfunction()
+add_fuzz_replay(pts)

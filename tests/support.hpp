@@ -3,6 +3,7 @@
 #pragma once
 
 #include <poll.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -118,12 +119,16 @@ inline std::string error_of(const std::string& text, int* status = nullptr,
 }
 
 struct Run {
-    int status = -1;
+    int status = -1;     // exit status, or 128 + signal number
+    bool signaled = false;
+    long max_rss_kib = 0;  // peak resident memory of the child
     std::string out, err;
 };
 
 // Runs the splice binary with `args`, feeding `input` on stdin.
-inline Run run(const std::vector<std::string>& args, const std::string& input = "", const std::string& cwd = "") {
+// `timeout_s` > 0 kills a hung run with SIGALRM (status 142).
+inline Run run(const std::vector<std::string>& args, const std::string& input = "", const std::string& cwd = "",
+               unsigned timeout_s = 0) {
     std::signal(SIGPIPE, SIG_IGN);
     int in_pipe[2], out_pipe[2], err_pipe[2];
     if (pipe(in_pipe) || pipe(out_pipe) || pipe(err_pipe)) return {};
@@ -136,6 +141,7 @@ inline Run run(const std::vector<std::string>& args, const std::string& input = 
         close(out_pipe[0]);
         close(err_pipe[0]);
         if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
+        if (timeout_s > 0) alarm(timeout_s);  // pending alarms survive execve
         std::vector<char*> argv;
         std::string bin = SPLICE_BINARY;
         argv.push_back(bin.data());
@@ -187,8 +193,11 @@ inline Run run(const std::vector<std::string>& args, const std::string& input = 
     close(out_pipe[0]);
     close(err_pipe[0]);
     int st = 0;
-    waitpid(pid, &st, 0);
+    struct rusage ru {};
+    wait4(pid, &st, 0, &ru);
     r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    r.signaled = WIFSIGNALED(st);
+    r.max_rss_kib = ru.ru_maxrss;
     return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <utility>
 #include <cstdio>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -30,6 +31,23 @@ LineReader::LineReader(const std::string& path) : name_(display_name(path)) {
         }
     }
     buf_.resize(256u << 10);
+}
+
+LineReader::LineReader(std::string name, std::string_view data) : name_(std::move(name)), eof_(true) {
+    buf_.assign(data.begin(), data.end());
+    end_ = buf_.size();
+    if (buf_.size() > kMaxLine) {
+        // Keep the line-length rule of file inputs: find a line longer than the limit.
+        std::size_t start = 0;
+        long long line = 1;
+        for (std::size_t i = 0; i <= buf_.size(); ++i) {
+            if (i == buf_.size() || buf_[i] == '\n') {
+                if (i - start > kMaxLine) throw Error(kExitData, located(name_, line, 1, "line longer than 64 MiB"));
+                start = i + 1;
+                ++line;
+            }
+        }
+    }
 }
 
 LineReader::~LineReader() {

@@ -20,6 +20,8 @@ public:
     static constexpr std::size_t kMaxLine = 64u << 20;
 
     explicit LineReader(const std::string& path);
+    // Reads from memory (tests, fuzzers); `name` is shown in messages.
+    LineReader(std::string name, std::string_view data);
     ~LineReader();
     LineReader(const LineReader&) = delete;
     LineReader& operator=(const LineReader&) = delete;
@@ -37,7 +39,7 @@ private:
     bool fill();
 
     std::string name_;
-    int fd_ = -1;
+    int fd_ = -1;  // -1: in-memory input, all of it already in buf_
     std::FILE* file_ = nullptr;
     bool eof_ = false;
     bool started_ = false;

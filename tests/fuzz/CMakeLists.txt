@@ -1,0 +1,10 @@
+# libFuzzer targets (configure with CXX=clang++ -DSPLICE_FUZZ=ON; `make fuzz`).
+# Each target is one file defining LLVMFuzzerTestOneInput; its seed corpus is
+# tests/fuzz/corpus/<name>/ and is replayed by ctest in the normal build.
+function(add_splice_fuzzer name)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_${name} PRIVATE splice::formats)
+endfunction()
+
+add_splice_fuzzer(pts)
