@@ -11,7 +11,8 @@ namespace {
 double round_to_3_digits(double v) {
     if (!(v > 0)) return v;
     double scale = std::pow(10.0, 2 - std::floor(std::log10(v)));
-    return std::round(v * scale) / scale;
+    double r = std::round(v * scale) / scale;
+    return std::isfinite(scale) && std::isfinite(r) && r > 0 ? r : v;  // subnormal sizes stay as they are
 }
 
 }  // namespace
@@ -29,6 +30,7 @@ Frame frame_for(const Rect& bounds, std::optional<double> margin) {
     if (f.height <= 0) f.height = 1;
     double big = std::max(f.width, f.height);
     f.stroke_width = big >= 100 ? 1.0 : round_to_3_digits(big / 100);
+    if (!(f.stroke_width > 0)) f.stroke_width = big;  // frames a few subnormals wide
     return f;
 }
 
