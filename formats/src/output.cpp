@@ -1,8 +1,10 @@
 #include <splice/formats/output.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -52,19 +54,38 @@ mode_t current_umask() {
 Output::Output(const std::string& path, bool streamable, const std::string& input)
     : path_(path), display_(display_name(path)), to_stdout_(path == "-"), streamable_(streamable) {
     buf_.resize(1u << 20);
-    if (to_stdout_) return;
+    if (to_stdout_) {
+        fd_ = STDOUT_FILENO;
+        return;
+    }
     struct stat target {};
-    if (!input.empty() && input != "-" && stat(path.c_str(), &target) == 0) {
+    bool exists = stat(path.c_str(), &target) == 0;
+    if (exists && !input.empty() && input != "-") {
         struct stat in {};
         if (stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev && in.st_ino == target.st_ino)
             throw Error(kExitCantCreate, display_ + ": refusing to overwrite the input file");
     }
-    if (stat(path.c_str(), &target) == 0 && S_ISDIR(target.st_mode))
-        throw Error(kExitCantCreate, display_ + ": is a directory");
-    std::string dir = ".", base = path;
-    if (auto slash = path.rfind('/'); slash != std::string::npos) {
-        dir = slash == 0 ? "/" : path.substr(0, slash);
-        base = path.substr(slash + 1);
+    if (exists && S_ISDIR(target.st_mode)) throw Error(kExitCantCreate, display_ + ": is a directory");
+    if (exists && !S_ISREG(target.st_mode)) {
+        // A device, FIFO or socket (/dev/null, /dev/stdout, a named pipe): write
+        // to it directly, like standard output. Renaming over it would replace it.
+        direct_ = std::fopen(path.c_str(), "we");
+        if (!direct_) throw Error(kExitCantCreate, display_ + ": cannot open: " + errno_text(errno));
+        fd_ = fileno(direct_);
+        to_stdout_ = true;
+        return;
+    }
+    if (exists) {
+        // Write through a symbolic link: the temporary goes beside the real file.
+        if (char* real = realpath(path.c_str(), nullptr)) {
+            path_ = real;
+            std::free(real);
+        }
+    }
+    std::string dir = ".", base = path_;
+    if (auto slash = path_.rfind('/'); slash != std::string::npos) {
+        dir = slash == 0 ? "/" : path_.substr(0, slash);
+        base = path_.substr(slash + 1);
     }
     temp_ = (dir == "/" ? "" : dir) + "/." + base + ".XXXXXX";
     fd_ = mkstemp(temp_.data());
@@ -81,7 +102,9 @@ Output::~Output() {
 }
 
 void Output::discard() noexcept {
-    if (fd_ >= 0) close(fd_);
+    if (direct_) std::fclose(direct_);
+    else if (fd_ >= 0 && !to_stdout_) close(fd_);
+    direct_ = nullptr;
     fd_ = -1;
     if (!temp_.empty()) {
         unlink(temp_.c_str());
@@ -91,7 +114,7 @@ void Output::discard() noexcept {
 }
 
 void Output::write_all(const char* p, std::size_t n) {
-    int fd = to_stdout_ ? STDOUT_FILENO : fd_;
+    int fd = fd_;
     while (n > 0) {
         ssize_t w = ::write(fd, p, n);
         if (w < 0) {
@@ -114,7 +137,12 @@ void Output::make_room(std::size_t n) {
     // and only when the format allows it.
     bool may_flush = !to_stdout_ || (streamable_ && (flushed_ > 0 || len_ >= kHoldBytes));
     if (may_flush && len_ > 0) flush_buffer();
-    if (len_ + n > buf_.size()) buf_.resize(std::max(buf_.size() * 2, len_ + n));
+    if (len_ + n > buf_.size()) {
+        // Grow geometrically, but a streamable stdout never past the hold size.
+        std::size_t want = std::max(buf_.size() * 2, len_ + n);
+        if (to_stdout_ && streamable_) want = std::max(std::min(want, kHoldBytes + (1u << 20)), len_ + n);
+        buf_.resize(want);
+    }
 }
 
 void Output::patch(std::size_t at, std::string_view bytes) {
@@ -137,6 +165,11 @@ void Output::patch(std::size_t at, std::string_view bytes) {
 void Output::commit() {
     flush_buffer();
     if (to_stdout_) {
+        if (direct_ && std::fclose(direct_) != 0) {
+            direct_ = nullptr;
+            throw Error(kExitIo, display_ + ": write error: " + errno_text(errno));
+        }
+        direct_ = nullptr;
         committed_ = true;
         return;
     }

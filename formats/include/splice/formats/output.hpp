@@ -1,9 +1,13 @@
 // Output: atomic files and held-back standard output.
 //
-// A file is written to a temporary beside the target (".NAME.XXXXXX"),
+// A regular file is written to a temporary beside the target (".NAME.XXXXXX"),
 // checked on every write, fsync'ed, given the mode the umask allows and
 // renamed into place by commit(). Until then the target is untouched; on any
 // error, destruction, SIGINT or SIGTERM the temporary is removed.
+//
+// A target that exists and is not a regular file (/dev/null, /dev/stdout, a
+// FIFO) is written directly, like standard output; a symbolic link is written
+// through (the temporary goes beside the file it names).
 //
 // Standard output ("-") is held in memory up to kHoldBytes so that a run that
 // fails early writes nothing; past that a streamable output is flushed as it
@@ -13,6 +17,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +69,7 @@ private:
 
     std::string path_, display_, temp_;
     int fd_ = -1;
+    std::FILE* direct_ = nullptr;  // a device or FIFO named by -o, written like stdout
     bool to_stdout_;
     bool streamable_;
     bool committed_ = false;
