@@ -2,7 +2,12 @@
 # lib/, so `splice convert` starts like a bare C++ process; the Cairo and
 # librsvg back ends live behind their own boundary.
 add_library(splice_formats STATIC
+  src/color.cpp
   src/document.cpp
+  src/golden.cpp
+  src/graphics_loader.cpp
+  src/image_diff.cpp
+  src/scene.cpp
   src/errors.cpp
   src/input.cpp
   src/number.cpp
@@ -13,3 +18,5 @@ add_library(splice_formats STATIC
 add_library(splice::formats ALIAS splice_formats)
 target_include_directories(splice_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(splice_formats PUBLIC splice::curves PRIVATE splice_warnings)
+
+add_subdirectory(graphics)

@@ -4,6 +4,7 @@ add_library(splice_curves STATIC
   src/bezier.cpp
   src/cubic_bezier.cpp
   src/frame.cpp
+  src/overlay.cpp
 )
 add_library(splice::curves ALIAS splice_curves)
 target_include_directories(splice_curves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

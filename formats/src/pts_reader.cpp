@@ -44,6 +44,7 @@ struct Settings {
     std::string basis = "catmull-rom";
     BasisParams params;
     Pos basis_pos, tension_pos, degree_pos, closed_pos, ends_pos;
+    CurveStyle style;
 };
 
 class Reader {
@@ -195,6 +196,36 @@ private:
             else if (iequals(a, "free")) s.params.ends = Ends::free;
             else fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
             s.ends_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "stroke") || iequals(name, "fill")) {
+            expect_args(1);
+            Settings& s = target(d);
+            auto p = parse_paint(tokens_[1].text);
+            if (!p) fail(pos_of(tokens_[1]), "expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found " +
+                                                 quote(tokens_[1].text));
+            (iequals(name, "stroke") ? s.style.stroke : s.style.fill) = *p;
+        } else if (iequals(name, "stroke-width")) {
+            expect_args(1);
+            Settings& s = target(d);
+            double w = number(tokens_[1]);
+            if (!(w > 0)) fail(pos_of(tokens_[1]), "stroke-width must be positive, found " + quote(tokens_[1].text));
+            s.style.stroke_width = w;
+        } else if (iequals(name, "dash")) {
+            if (tokens_.size() < 2) expect_args(1);
+            Settings& s = target(d);
+            std::vector<double> dash;
+            if (tokens_.size() == 2 && iequals(tokens_[1].text, "none")) {
+                s.style.dash = dash;
+                return;
+            }
+            double sum = 0;
+            for (std::size_t i = 1; i < tokens_.size(); ++i) {
+                double v = number(tokens_[i]);
+                if (v < 0) fail(pos_of(tokens_[i]), "dash lengths must not be negative, found " + quote(tokens_[i].text));
+                dash.push_back(v);
+                sum += v;
+            }
+            if (sum <= 0) fail(pos_of(tokens_[1]), "dash lengths must not all be 0 (use `dash none` for a solid line)");
+            s.style.dash = dash;
         } else {
             fail(pos_of(d), "unknown directive " + quote(name));
         }
@@ -216,6 +247,7 @@ private:
         info_.basis = spec;
         info_.params = s.params;
         info_.index = curves_;
+        info_.style = s.style;
         settings_ = s;
         handler_.begin_curve(info_);
         converter_ = make_converter(*spec, s.params, handler_);

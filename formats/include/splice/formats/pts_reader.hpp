@@ -14,14 +14,22 @@
 // Directives before the first point are file defaults; after a `curve` line
 // they apply to that curve; a directive after a curve's first point is an
 // error. Errors are Error(65) with "FILE:LINE:COL: message".
+//
+// Style directives (used by `splice render`, which lets them override its
+// command-line defaults; `convert` accepts and ignores them):
+//   stroke COLOR|none   stroke-width W (> 0)   fill COLOR|none
+//   dash L [L …] | dash none   (dash lengths ≥ 0, not all 0, in input units)
+// Colors as in color.hpp (#rgb, #rrggbb, #rrggbbaa, CSS names).
 #pragma once
 
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <splice/basis.hpp>
+#include <splice/formats/color.hpp>
 #include <splice/formats/input.hpp>
 
 namespace splice::formats {
@@ -35,11 +43,19 @@ struct Overrides {
     std::optional<int> degree;
 };
 
+// A curve's style as the file sets it; unset fields take the renderer's defaults.
+struct CurveStyle {
+    std::optional<Paint> stroke, fill;
+    std::optional<double> stroke_width;
+    std::optional<std::vector<double>> dash;  // empty vector: solid (`dash none`)
+};
+
 struct CurveInfo {
     std::string name;  // from `curve NAME`; empty when unnamed
     const BasisSpec* basis = nullptr;
     BasisParams params;
     long long index = 0;  // 0-based position in the input
+    CurveStyle style;
 };
 
 // Receives curves in input order: begin_curve, control points and segments

@@ -1,0 +1,17 @@
+# libsplice-graphics.so — Cairo, librsvg, poppler, FreeType and libpng behind
+# one dlopen()ed boundary (see formats/include/splice/formats/graphics.hpp),
+# built next to the splice binary, where the loader looks for it.
+pkg_check_modules(GRAPHICS_DEPS REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-ps cairo-svg
+                  librsvg-2.0 poppler-glib freetype2 libpng)
+add_library(splice_graphics MODULE graphics.cpp)
+set_target_properties(splice_graphics PROPERTIES
+  OUTPUT_NAME splice-graphics
+  PREFIX lib
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+# Headers only from formats/ and lib/ (the structs of the boundary); no code.
+target_include_directories(splice_graphics PRIVATE
+  ${PROJECT_SOURCE_DIR}/formats/include ${PROJECT_SOURCE_DIR}/lib/include)
+target_link_libraries(splice_graphics PRIVATE PkgConfig::GRAPHICS_DEPS splice_warnings)
+target_link_options(splice_graphics PRIVATE -Wl,--no-undefined -Wl,--as-needed)

@@ -1,0 +1,554 @@
+// libsplice-graphics.so: the only code that touches Cairo, librsvg, poppler,
+// FreeType and libpng. Loaded by formats/src/graphics_loader.cpp with
+// dlopen; see graphics.hpp for the contract. Every entry point catches its
+// own failures and returns a GraphicsStatus; nothing here writes files (the
+// caller writes the returned bytes atomically).
+#include <cairo-ft.h>
+#include <cairo-pdf.h>
+#include <cairo-ps.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+#include <librsvg/rsvg.h>
+#include <png.h>
+#include <poppler.h>
+
+#include <algorithm>
+#include <cmath>
+#include <csetjmp>
+#include <cstring>
+#include <ctime>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <splice/formats/graphics.hpp>
+
+namespace sf = splice::formats;
+
+namespace {
+
+// A failure with its exit status, turned into a GraphicsStatus at the entry.
+struct Failure {
+    int code;
+    std::string message;
+};
+
+[[noreturn]] void fail(int code, const std::string& m) { throw Failure{code, m}; }
+
+template <class F>
+sf::GraphicsStatus guarded(F&& f) {
+    try {
+        f();
+        return {};
+    } catch (const Failure& e) {
+        return {e.code, e.message};
+    } catch (const std::bad_alloc&) {
+        return {70, "out of memory"};
+    } catch (const std::exception& e) {
+        return {70, std::string("internal error: ") + e.what()};
+    }
+}
+
+void check_cairo(cairo_status_t s, const char* what) {
+    if (s != CAIRO_STATUS_SUCCESS) fail(70, std::string("Cairo failed (") + what + "): " + cairo_status_to_string(s));
+}
+
+struct SurfaceDeleter {
+    void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+    void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+cairo_status_t append(void* closure, const unsigned char* data, unsigned int length) {
+    try {
+        static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+        return CAIRO_STATUS_SUCCESS;
+    } catch (...) {
+        return CAIRO_STATUS_NO_MEMORY;
+    }
+}
+
+// ---------------------------------------------------------------- PNG ----
+
+struct PngWriteState {
+    std::string* out;
+};
+
+void png_write_cb(png_structp png, png_bytep data, png_size_t n) {
+    auto* st = static_cast<PngWriteState*>(png_get_io_ptr(png));
+    st->out->append(reinterpret_cast<const char*>(data), n);
+}
+void png_flush_cb(png_structp) {}
+
+[[noreturn]] void png_error_cb(png_structp png, png_const_charp msg) {
+    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+    if (text) *text = msg;
+    png_longjmp(png, 1);
+}
+void png_warning_cb(png_structp, png_const_charp) {}
+
+// Straight RGBA → PNG (8-bit RGBA, pHYs from dpi, no time stamp, no text).
+void encode_png_impl(const sf::Image& im, double dpi, std::string& out) {
+    std::string err;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
+    if (!png) fail(70, "libpng: cannot create a writer");
+    png_infop info = png_create_info_struct(png);
+    PngWriteState st{&out};
+    std::vector<png_bytep> rows(static_cast<std::size_t>(im.height));
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_write_struct(&png, &info);
+        fail(70, "libpng: " + err);
+    }
+    if (!info) png_error(png, "cannot create info");
+    png_set_write_fn(png, &st, png_write_cb, png_flush_cb);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(im.width), static_cast<png_uint_32>(im.height), 8,
+                 PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
+    png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
+    png_write_info(png, info);
+    for (int y = 0; y < im.height; ++y)
+        rows[static_cast<std::size_t>(y)] =
+            const_cast<png_bytep>(im.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) * 4);
+    png_write_image(png, rows.data());
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+}
+
+struct PngReadState {
+    const std::string* data;
+    std::size_t at;
+};
+
+void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
+    auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
+    if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
+    std::memcpy(out, st->data->data() + st->at, n);
+    st->at += n;
+}
+
+// Defensive decoding: signature, then the header alone; the dimensions are
+// checked against the limits before any row memory is allocated; every
+// chunk's CRC is checked (critical and ancillary alike).
+void decode_png_impl(const std::string& data, const std::string& name, long long max_pixels, sf::Image& im) {
+    if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8) != 0)
+        fail(65, name + ": not a PNG file (bad signature)");
+    std::string err;
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
+    if (!png) fail(70, "libpng: cannot create a reader");
+    png_infop info = png_create_info_struct(png);
+    PngReadState st{&data, 0};
+    std::vector<png_bytep> rows;
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        fail(65, name + ": invalid PNG: " + err);
+    }
+    if (!info) png_error(png, "cannot create info");
+    png_set_read_fn(png, &st, png_read_cb);
+    png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
+    png_set_user_limits(png, sf::kMaxSide, sf::kMaxSide);
+    png_set_chunk_malloc_max(png, 64u << 20);
+    png_read_info(png, info);
+    png_uint_32 w = 0, h = 0;
+    int depth = 0, color = 0, interlace = 0;
+    png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
+    if (static_cast<long long>(w) * static_cast<long long>(h) > max_pixels) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        fail(65, name + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) + " px is larger than the limit of " +
+                     std::to_string(max_pixels) + " px");
+    }
+    // Everything to 8-bit straight RGBA.
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (depth == 16) png_set_strip_16(png);
+    if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != static_cast<png_size_t>(w) * 4) png_error(png, "unexpected row layout");
+    im.width = static_cast<int>(w);
+    im.height = static_cast<int>(h);
+    im.rgba.assign(static_cast<std::size_t>(w) * h * 4, 0);
+    rows.resize(h);
+    for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+}
+
+// Premultiplied native-endian ARGB32 → straight RGBA.
+sf::Image image_of(cairo_surface_t* s) {
+    cairo_surface_flush(s);
+    sf::Image im;
+    im.width = cairo_image_surface_get_width(s);
+    im.height = cairo_image_surface_get_height(s);
+    int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    im.rgba.resize(static_cast<std::size_t>(im.width) * im.height * 4);
+    for (int y = 0; y < im.height; ++y) {
+        auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride);
+        std::uint8_t* o = im.rgba.data() + static_cast<std::size_t>(y) * im.width * 4;
+        for (int x = 0; x < im.width; ++x, o += 4) {
+            std::uint32_t p = row[x];
+            unsigned a = p >> 24, r = (p >> 16) & 0xff, g = (p >> 8) & 0xff, b = p & 0xff;
+            if (a == 0) {
+                o[0] = o[1] = o[2] = o[3] = 0;
+                continue;
+            }
+            // Round to nearest when undoing premultiplication.
+            o[0] = static_cast<std::uint8_t>(std::min(255u, (r * 255 + a / 2) / a));
+            o[1] = static_cast<std::uint8_t>(std::min(255u, (g * 255 + a / 2) / a));
+            o[2] = static_cast<std::uint8_t>(std::min(255u, (b * 255 + a / 2) / a));
+            o[3] = static_cast<std::uint8_t>(a);
+        }
+    }
+    return im;
+}
+
+// ------------------------------------------------------------ surfaces ----
+
+// "D:YYYYMMDDHHMMSS" pieces of SOURCE_DATE_EPOCH in UTC.
+bool utc(long long epoch, std::tm& tm) {
+    std::time_t t = static_cast<std::time_t>(epoch);
+    return gmtime_r(&t, &tm) != nullptr;
+}
+
+// One output surface for a target; vector surfaces write into `bytes`.
+struct Page {
+    Surface surface;
+    std::string* bytes = nullptr;
+    sf::RenderFormat format;
+    double unit = 1;  // device units per px (72/dpi for PDF/PS pages in pt)
+
+    Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.format) {
+        const sf::Canvas& c = t.canvas;
+        switch (t.format) {
+        case sf::RenderFormat::png:
+            surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.px_width, c.px_height));
+            break;
+        case sf::RenderFormat::pdf:
+            unit = 72.0 / t.dpi;
+            surface.reset(cairo_pdf_surface_create_for_stream(append, &out, c.width * unit, c.height * unit));
+            check_cairo(cairo_surface_status(surface.get()), "PDF surface");
+            set_pdf_dates(t.source_date_epoch);
+            break;
+        case sf::RenderFormat::ps:
+        case sf::RenderFormat::eps:
+            unit = 72.0 / t.dpi;
+            surface.reset(cairo_ps_surface_create_for_stream(append, &out, c.width * unit, c.height * unit));
+            check_cairo(cairo_surface_status(surface.get()), "PostScript surface");
+            if (t.format == sf::RenderFormat::eps) cairo_ps_surface_set_eps(surface.get(), 1);
+            break;
+        case sf::RenderFormat::svg:
+            surface.reset(cairo_svg_surface_create_for_stream(append, &out, c.width, c.height));
+            check_cairo(cairo_surface_status(surface.get()), "SVG surface");
+            cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
+            cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
+            break;
+        }
+        check_cairo(cairo_surface_status(surface.get()), "surface");
+        if (t.format != sf::RenderFormat::png) cairo_surface_set_fallback_resolution(surface.get(), t.dpi, t.dpi);
+    }
+
+    void set_pdf_dates(long long epoch) {
+        std::tm tm{};
+        if (epoch < 0 || !utc(epoch, tm)) {
+            // No date at all: cairo writes the current time unless told a value.
+            cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
+            cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_MOD_DATE, "");
+            return;
+        }
+        char iso[32];
+        std::strftime(iso, sizeof iso, "%Y-%m-%dT%H:%M:%SZ", &tm);
+        cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, iso);
+        cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_MOD_DATE, iso);
+    }
+
+    // Finishes the surface; PNG pixels go through our encoder.
+    void finish(const sf::RenderTarget& t) {
+        cairo_surface_flush(surface.get());
+        check_cairo(cairo_surface_status(surface.get()), "drawing");
+        if (format == sf::RenderFormat::png) {
+            encode_png_impl(image_of(surface.get()), t.dpi, *bytes);
+            return;
+        }
+        cairo_surface_finish(surface.get());
+        check_cairo(cairo_surface_status(surface.get()), "writing");
+        if (format == sf::RenderFormat::ps || format == sf::RenderFormat::eps) fix_ps_date(t.source_date_epoch);
+    }
+
+    // Cairo 1.16 stamps PostScript with the current time; make it
+    // SOURCE_DATE_EPOCH's, or drop the comment when that is unset.
+    void fix_ps_date(long long epoch) {
+        const std::string key = "%%CreationDate: ";
+        auto at = bytes->find(key);
+        if (at == std::string::npos) return;
+        auto end = bytes->find('\n', at);
+        if (end == std::string::npos) return;
+        std::tm tm{};
+        if (epoch >= 0 && utc(epoch, tm)) {
+            char buf[64];
+            std::strftime(buf, sizeof buf, "%a %b %e %H:%M:%S %Y", &tm);
+            bytes->replace(at, end - at, key + buf);
+        } else {
+            bytes->erase(at, end - at + 1);
+        }
+    }
+};
+
+Context context_for(Page& page, const sf::RenderTarget& t) {
+    Context cr(cairo_create(page.surface.get()));
+    check_cairo(cairo_status(cr.get()), "context");
+    cairo_scale(cr.get(), page.unit, page.unit);
+    if (t.background.a > 0) {
+        cairo_save(cr.get());
+        cairo_set_source_rgba(cr.get(), t.background.r, t.background.g, t.background.b, t.background.a);
+        cairo_rectangle(cr.get(), 0, 0, page.format == sf::RenderFormat::png ? t.canvas.px_width : t.canvas.width,
+                        page.format == sf::RenderFormat::png ? t.canvas.px_height : t.canvas.height);
+        cairo_fill(cr.get());
+        cairo_restore(cr.get());
+    }
+    return cr;
+}
+
+// ---------------------------------------------------------------- text ----
+
+// Labels use DejaVu Sans from its file, through FreeType, never through
+// fontconfig: the same glyphs on every machine with fonts-dejavu-core.
+struct Font {
+    FT_Library lib = nullptr;
+    FT_Face face = nullptr;
+    cairo_font_face_t* cairo = nullptr;
+};
+
+const char* const kFontFiles[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                                  "/usr/share/fonts/dejavu/DejaVuSans.ttf"};
+
+cairo_font_face_t* label_font() {
+    static std::once_flag once;
+    static Font font;
+    static std::string error;
+    std::call_once(once, [] {
+        if (FT_Init_FreeType(&font.lib) != 0) {
+            error = "cannot initialise FreeType";
+            return;
+        }
+        for (const char* f : kFontFiles)
+            if (FT_New_Face(font.lib, f, 0, &font.face) == 0) break;
+        if (!font.face) {
+            error = std::string("labels need DejaVu Sans (Debian package fonts-dejavu-core): cannot open ") + kFontFiles[0];
+            return;
+        }
+        font.cairo = cairo_ft_font_face_create_for_ft_face(font.face, 0);
+    });
+    if (!font.cairo) fail(66, error);
+    return font.cairo;
+}
+
+void draw_text(cairo_t* cr, const sf::SceneItem& it) {
+    double x = it.at.x, y = it.at.y;
+    cairo_user_to_device(cr, &x, &y);
+    double dx = 1, dy = 0;
+    cairo_user_to_device_distance(cr, &dx, &dy);
+    const double k = std::hypot(dx, dy);  // device units per user unit
+    cairo_save(cr);
+    cairo_identity_matrix(cr);  // upright text, also under --y-up
+    cairo_set_font_face(cr, label_font());
+    cairo_font_options_t* fo = cairo_font_options_create();
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
+    cairo_set_font_options(cr, fo);
+    cairo_font_options_destroy(fo);
+    cairo_set_font_size(cr, it.font_size * k);
+    cairo_set_source_rgba(cr, it.color.r, it.color.g, it.color.b, it.color.a);
+    cairo_move_to(cr, x + it.dx * k, y + it.dy * k);
+    cairo_show_text(cr, it.text.c_str());
+    cairo_restore(cr);
+}
+
+// --------------------------------------------------------------- scene ----
+
+void add_path(cairo_t* cr, const std::vector<sf::Subpath>& sps) {
+    for (const auto& sp : sps) {
+        if (sp.segments.empty()) continue;
+        const auto& first = sp.segments.front().c.p0;
+        cairo_move_to(cr, first.x, first.y);
+        for (const auto& s : sp.segments) {
+            if (s.line) cairo_line_to(cr, s.c.p3.x, s.c.p3.y);
+            else cairo_curve_to(cr, s.c.p1.x, s.c.p1.y, s.c.p2.x, s.c.p2.y, s.c.p3.x, s.c.p3.y);
+        }
+        if (sp.closed) cairo_close_path(cr);
+    }
+}
+
+void draw_path(cairo_t* cr, const sf::SceneItem& it) {
+    cairo_new_path(cr);
+    add_path(cr, it.subpaths);
+    if (!it.fill.none) {
+        cairo_set_source_rgba(cr, it.fill.color.r, it.fill.color.g, it.fill.color.b, it.fill.color.a);
+        cairo_fill_preserve(cr);
+    }
+    if (!it.stroke.none && it.stroke_width > 0) {
+        cairo_set_source_rgba(cr, it.stroke.color.r, it.stroke.color.g, it.stroke.color.b, it.stroke.color.a);
+        cairo_set_line_width(cr, it.stroke_width);
+        cairo_set_dash(cr, it.dash.data(), static_cast<int>(it.dash.size()), 0);
+        cairo_stroke_preserve(cr);
+    }
+    cairo_new_path(cr);
+}
+
+void render_scene_impl(const sf::Scene& scene, const sf::RenderTarget& t, std::string& out) {
+    Page page(t, out);
+    Context ctx = context_for(page, t);
+    cairo_t* cr = ctx.get();
+    const sf::Frame& f = scene.frame;
+    const double s = t.canvas.scale;
+    // User units → px: scale, then move the frame's corner to the origin
+    // (y-up: the frame's top edge, y flipped).
+    if (scene.y_up) {
+        cairo_scale(cr, s, -s);
+        cairo_translate(cr, -f.x, -(f.y + f.height));
+    } else {
+        cairo_scale(cr, s, s);
+        cairo_translate(cr, -f.x, -f.y);
+    }
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+    for (const auto& it : scene.items) {
+        if (it.kind == sf::SceneItem::Kind::text) draw_text(cr, it);
+        else draw_path(cr, it);
+        check_cairo(cairo_status(cr), "drawing");
+    }
+    ctx.reset();
+    page.finish(t);
+}
+
+// ---------------------------------------------------------------- rsvg ----
+
+struct GObjectDeleter {
+    void operator()(gpointer p) const {
+        if (p) g_object_unref(p);
+    }
+};
+
+std::string take(GError*& e) {
+    std::string m = e && e->message ? e->message : "unknown error";
+    if (e) g_error_free(e);
+    e = nullptr;
+    return m;
+}
+
+std::unique_ptr<RsvgHandle, GObjectDeleter> load_svg(const std::string& data, const std::string& name, double dpi) {
+    GError* e = nullptr;
+    RsvgHandle* h = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(data.data()), data.size(), &e);
+    if (!h) fail(65, name + ": invalid SVG: " + take(e));
+    rsvg_handle_set_dpi(h, dpi);
+    return std::unique_ptr<RsvgHandle, GObjectDeleter>(h);
+}
+
+void svg_size_impl(const std::string& data, const std::string& name, double dpi, sf::VectorSize& size) {
+    auto h = load_svg(data, name, dpi);
+    double w = 0, ht = 0;
+    if (!rsvg_handle_get_intrinsic_size_in_pixels(h.get(), &w, &ht)) {
+        gboolean has_w, has_h, has_vb;
+        RsvgLength lw, lh;
+        RsvgRectangle vb;
+        rsvg_handle_get_intrinsic_dimensions(h.get(), &has_w, &lw, &has_h, &lh, &has_vb, &vb);
+        if (!has_vb) fail(65, name + ": the SVG has no size (no width/height in absolute units and no viewBox)");
+        w = vb.width;
+        ht = vb.height;
+    }
+    if (!(w > 0 && ht > 0)) fail(65, name + ": the SVG's size is empty");
+    size = {w, ht};
+}
+
+void render_svg_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, std::string& out) {
+    auto h = load_svg(data, name, t.dpi);
+    Page page(t, out);
+    Context ctx = context_for(page, t);
+    RsvgRectangle viewport{0, 0, t.canvas.width, t.canvas.height};
+    GError* e = nullptr;
+    if (!rsvg_handle_render_document(h.get(), ctx.get(), &viewport, &e)) fail(65, name + ": cannot render: " + take(e));
+    check_cairo(cairo_status(ctx.get()), "drawing");
+    ctx.reset();
+    page.finish(t);
+}
+
+// ------------------------------------------------------------- poppler ----
+
+std::unique_ptr<PopplerDocument, GObjectDeleter> load_pdf(const std::string& data, const std::string& name) {
+    GBytes* bytes = g_bytes_new(data.data(), data.size());
+    GError* e = nullptr;
+    PopplerDocument* d = poppler_document_new_from_bytes(bytes, nullptr, &e);
+    g_bytes_unref(bytes);
+    if (!d) fail(65, name + ": invalid PDF: " + take(e));
+    std::unique_ptr<PopplerDocument, GObjectDeleter> doc(d);
+    if (poppler_document_get_n_pages(d) < 1) fail(65, name + ": the PDF has no pages");
+    return doc;
+}
+
+void pdf_size_impl(const std::string& data, const std::string& name, double dpi, sf::VectorSize& size) {
+    auto doc = load_pdf(data, name);
+    std::unique_ptr<PopplerPage, GObjectDeleter> page(poppler_document_get_page(doc.get(), 0));
+    double w = 0, h = 0;
+    poppler_page_get_size(page.get(), &w, &h);
+    size = {w * dpi / 72, h * dpi / 72};
+}
+
+void render_pdf_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, std::string& out) {
+    auto doc = load_pdf(data, name);
+    std::unique_ptr<PopplerPage, GObjectDeleter> pp(poppler_document_get_page(doc.get(), 0));
+    Page page(t, out);
+    Context ctx = context_for(page, t);
+    double k = t.canvas.scale * t.dpi / 72;  // pt → px, then the canvas scale
+    cairo_scale(ctx.get(), k, k);
+    poppler_page_render(pp.get(), ctx.get());
+    check_cairo(cairo_status(ctx.get()), "drawing");
+    ctx.reset();
+    page.finish(t);
+}
+
+const char* versions_impl() {
+    static std::string v = std::string("cairo ") + cairo_version_string() + ", librsvg " +
+                           std::to_string(LIBRSVG_MAJOR_VERSION) + "." + std::to_string(LIBRSVG_MINOR_VERSION) + "." +
+                           std::to_string(LIBRSVG_MICRO_VERSION) + ", poppler " + poppler_get_version() + ", libpng " +
+                           png_get_libpng_ver(nullptr);
+    return v.c_str();
+}
+
+const sf::GraphicsApi kApi = {
+    sf::kGraphicsApiVersion,
+    sizeof(sf::GraphicsApi),
+    [](const sf::Scene& s, const sf::RenderTarget& t, std::string& b) {
+        return guarded([&] { render_scene_impl(s, t, b); });
+    },
+    [](const std::string& d, const std::string& n, double dpi, sf::VectorSize& v) {
+        return guarded([&] { svg_size_impl(d, n, dpi, v); });
+    },
+    [](const std::string& d, const std::string& n, const sf::RenderTarget& t, std::string& b) {
+        return guarded([&] { render_svg_impl(d, n, t, b); });
+    },
+    [](const std::string& d, const std::string& n, double dpi, sf::VectorSize& v) {
+        return guarded([&] { pdf_size_impl(d, n, dpi, v); });
+    },
+    [](const std::string& d, const std::string& n, const sf::RenderTarget& t, std::string& b) {
+        return guarded([&] { render_pdf_impl(d, n, t, b); });
+    },
+    [](const std::string& d, const std::string& n, long long max, sf::Image& im) {
+        return guarded([&] { decode_png_impl(d, n, max, im); });
+    },
+    [](const sf::Image& im, double dpi, std::string& b) { return guarded([&] { encode_png_impl(im, dpi, b); }); },
+    versions_impl,
+};
+
+}  // namespace
+
+extern "C" __attribute__((visibility("default"))) const sf::GraphicsApi* splice_graphics_v1() { return &kApi; }

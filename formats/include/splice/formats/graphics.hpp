@@ -1,0 +1,80 @@
+// The graphics boundary: Cairo, librsvg, poppler and libpng live in a
+// separate shared module, libsplice-graphics.so, built next to the splice
+// binary and loaded with dlopen() the first time a command needs it
+// (render, compare, golden). `splice convert` never loads it, so it starts
+// like a bare C++ process: no GLib, Cairo, fontconfig or librsvg start-up.
+//
+// The module exports one C symbol, splice_graphics_v1, returning a table of
+// function pointers. Every entry catches its own exceptions and reports
+// failure as a Status (exit code + one-line message), so no exception
+// crosses the boundary; graphics() rethrows it as Error on this side. The
+// table's `version` and `size` are checked when it is loaded.
+//
+// The module is found at, in order: $SPLICE_GRAPHICS_MODULE (tests, odd
+// installs), the directory of /proc/self/exe, ../lib/splice/ from there.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include <splice/formats/image_diff.hpp>
+#include <splice/formats/scene.hpp>
+
+namespace splice::formats {
+
+enum class RenderFormat { png, pdf, ps, eps, svg };
+
+struct RenderTarget {
+    RenderFormat format = RenderFormat::png;
+    Canvas canvas;
+    double dpi = 96;               // PNG pHYs; vector page = px · 72 / dpi pt; SVG/PDF input units
+    Color background{0, 0, 0, 0};  // alpha 0: transparent
+    long long source_date_epoch = -1;  // PDF/PS dates; -1: no date at all
+};
+
+struct GraphicsStatus {
+    int code = 0;  // 0 ok, else an exit status (65, 70, …)
+    std::string message;
+};
+
+struct VectorSize {
+    double width = 0, height = 0;  // px at the given dpi
+};
+
+struct GraphicsApi {
+    int version;
+    std::size_t size;
+    // Draws a scene; `bytes` receives the whole file (PNG, PDF, PS, EPS or SVG).
+    GraphicsStatus (*render_scene)(const Scene& scene, const RenderTarget& target, std::string& bytes);
+    // The natural size of an SVG (librsvg's intrinsic size in px at dpi).
+    GraphicsStatus (*svg_size)(const std::string& data, const std::string& name, double dpi, VectorSize& size);
+    // Renders an SVG document with rsvg_handle_render_document into the canvas.
+    GraphicsStatus (*render_svg)(const std::string& data, const std::string& name, const RenderTarget& target,
+                                 std::string& bytes);
+    // The first page's size of a PDF (poppler), in px at dpi.
+    GraphicsStatus (*pdf_size)(const std::string& data, const std::string& name, double dpi, VectorSize& size);
+    GraphicsStatus (*render_pdf)(const std::string& data, const std::string& name, const RenderTarget& target,
+                                 std::string& bytes);
+    // Decodes a PNG defensively (signature, CRCs, header and size limits
+    // before any pixel memory). Invalid data: 65.
+    GraphicsStatus (*decode_png)(const std::string& data, const std::string& name, long long max_pixels, Image& image);
+    GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
+    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39".
+    const char* (*versions)();
+};
+
+constexpr int kGraphicsApiVersion = 1;
+
+// Loads the module once (thread-safe); throws Error(70) when it cannot.
+const GraphicsApi& graphics();
+
+// The calls, with a failed Status rethrown as Error.
+std::string render_scene(const Scene& scene, const RenderTarget& target);
+VectorSize svg_size(const std::string& data, const std::string& name, double dpi);
+std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target);
+VectorSize pdf_size(const std::string& data, const std::string& name, double dpi);
+std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target);
+Image decode_png(const std::string& data, const std::string& name, long long max_pixels = 100'000'000);
+std::string encode_png(const Image& image, double dpi = 96);
+
+}  // namespace splice::formats

@@ -1,0 +1,100 @@
+// Loads libsplice-graphics.so. Kept out of `namespace splice` at file scope
+// where <dlfcn.h>/<unistd.h> are included (see COMMON notes on <fcntl.h>).
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <splice/formats/errors.hpp>
+#include <splice/formats/graphics.hpp>
+
+namespace splice::formats {
+namespace {
+
+std::string exe_dir() {
+    std::vector<char> buf(4096);
+    ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+    if (n <= 0) return ".";
+    std::string p(buf.data(), static_cast<std::size_t>(n));
+    auto slash = p.rfind('/');
+    return slash == std::string::npos ? "." : p.substr(0, slash);
+}
+
+const GraphicsApi* load() {
+    std::vector<std::string> candidates;
+    if (const char* env = std::getenv("SPLICE_GRAPHICS_MODULE"); env && *env) candidates.emplace_back(env);
+    std::string dir = exe_dir();
+    candidates.push_back(dir + "/libsplice-graphics.so");
+    candidates.push_back(dir + "/../lib/splice/libsplice-graphics.so");
+    std::string errors;
+    for (const auto& path : candidates) {
+        void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+        if (!h) {
+            const char* e = dlerror();
+            if (!errors.empty()) errors += "; ";
+            errors += e ? e : path;
+            continue;
+        }
+        using Entry = const GraphicsApi* (*)();
+        auto entry = reinterpret_cast<Entry>(dlsym(h, "splice_graphics_v1"));
+        const GraphicsApi* api = entry ? entry() : nullptr;
+        if (!api || api->version != kGraphicsApiVersion || api->size != sizeof(GraphicsApi))
+            throw Error(kExitSoftware, path + ": not a splice graphics module of this version (rebuild splice)");
+        return api;
+    }
+    throw Error(kExitSoftware, "cannot load the graphics module (render, compare and golden need it): " + errors);
+}
+
+void check(const GraphicsStatus& s) {
+    if (s.code != 0) throw Error(s.code, s.message);
+}
+
+}  // namespace
+
+const GraphicsApi& graphics() {
+    static std::once_flag once;
+    static const GraphicsApi* api = nullptr;
+    std::call_once(once, [] { api = load(); });
+    return *api;
+}
+
+std::string render_scene(const Scene& scene, const RenderTarget& target) {
+    std::string b;
+    check(graphics().render_scene(scene, target, b));
+    return b;
+}
+VectorSize svg_size(const std::string& data, const std::string& name, double dpi) {
+    VectorSize v;
+    check(graphics().svg_size(data, name, dpi, v));
+    return v;
+}
+std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target) {
+    std::string b;
+    check(graphics().render_svg(data, name, target, b));
+    return b;
+}
+VectorSize pdf_size(const std::string& data, const std::string& name, double dpi) {
+    VectorSize v;
+    check(graphics().pdf_size(data, name, dpi, v));
+    return v;
+}
+std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target) {
+    std::string b;
+    check(graphics().render_pdf(data, name, target, b));
+    return b;
+}
+Image decode_png(const std::string& data, const std::string& name, long long max_pixels) {
+    Image im;
+    check(graphics().decode_png(data, name, max_pixels, im));
+    return im;
+}
+std::string encode_png(const Image& image, double dpi) {
+    std::string b;
+    check(graphics().encode_png(image, dpi, b));
+    return b;
+}
+
+}  // namespace splice::formats

@@ -1,0 +1,221 @@
+#include <splice/formats/image_diff.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include <splice/formats/number.hpp>
+
+namespace splice::formats {
+namespace {
+
+using Px = const std::uint8_t*;
+
+// Blend a straight RGBA pixel over white: channel * a + 255 * (1 - a).
+double blend(int c, double a) { return 255 + (c - 255) * a; }
+
+double luma(double r, double g, double b) { return r * 0.29889531 + g * 0.58662247 + b * 0.11448223; }
+double chroma_i(double r, double g, double b) { return r * 0.59597799 - g * 0.27417610 - b * 0.32180189; }
+double chroma_q(double r, double g, double b) { return r * 0.21147017 - g * 0.52261711 + b * 0.31114694; }
+
+// pixelmatch's colorDelta: squared YIQ distance (brightness difference only
+// when y_only, signed). Pixels are blended over white first.
+double color_delta(Px p, Px q, bool y_only) {
+    if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2] && p[3] == q[3]) return 0;
+    double a1 = p[3] / 255.0, a2 = q[3] / 255.0;
+    double r1 = blend(p[0], a1), g1 = blend(p[1], a1), b1 = blend(p[2], a1);
+    double r2 = blend(q[0], a2), g2 = blend(q[1], a2), b2 = blend(q[2], a2);
+    double y = luma(r1, g1, b1) - luma(r2, g2, b2);
+    if (y_only) return y;
+    double i = chroma_i(r1, g1, b1) - chroma_i(r2, g2, b2);
+    double qd = chroma_q(r1, g1, b1) - chroma_q(r2, g2, b2);
+    return 0.5053 * y * y + 0.299 * i * i + 0.1957 * qd * qd;
+}
+
+Px at(const Image& im, int x, int y) { return im.rgba.data() + (static_cast<std::size_t>(y) * im.width + x) * 4; }
+
+bool same(Px p, Px q) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2] && p[3] == q[3]; }
+
+// More than two of the 3×3 neighbours (border counts) equal the pixel.
+bool has_many_siblings(const Image& im, int x1, int y1) {
+    int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
+    int x2 = std::min(x1 + 1, im.width - 1), y2 = std::min(y1 + 1, im.height - 1);
+    int zeroes = (x1 == x0 || x1 == x2 || y1 == y0 || y1 == y2) ? 1 : 0;
+    Px p = at(im, x1, y1);
+    for (int x = x0; x <= x2; ++x)
+        for (int y = y0; y <= y2; ++y) {
+            if (x == x1 && y == y1) continue;
+            if (same(p, at(im, x, y)) && ++zeroes > 2) return true;
+        }
+    return false;
+}
+
+// Whether (x1, y1) of `a` is an anti-aliased edge pixel (pixelmatch's test).
+bool antialiased(const Image& a, int x1, int y1, const Image& b) {
+    int x0 = std::max(x1 - 1, 0), y0 = std::max(y1 - 1, 0);
+    int x2 = std::min(x1 + 1, a.width - 1), y2 = std::min(y1 + 1, a.height - 1);
+    int zeroes = (x1 == x0 || x1 == x2 || y1 == y0 || y1 == y2) ? 1 : 0;
+    double lo = 0, hi = 0;
+    int lo_x = 0, lo_y = 0, hi_x = 0, hi_y = 0;
+    Px p = at(a, x1, y1);
+    for (int x = x0; x <= x2; ++x)
+        for (int y = y0; y <= y2; ++y) {
+            if (x == x1 && y == y1) continue;
+            double d = color_delta(p, at(a, x, y), true);
+            if (d == 0) {
+                if (++zeroes > 2) return false;
+            } else if (d < lo) {
+                lo = d, lo_x = x, lo_y = y;
+            } else if (d > hi) {
+                hi = d, hi_x = x, hi_y = y;
+            }
+        }
+    if (lo == 0 || hi == 0) return false;
+    return (has_many_siblings(a, lo_x, lo_y) && has_many_siblings(b, lo_x, lo_y)) ||
+           (has_many_siblings(a, hi_x, hi_y) && has_many_siblings(b, hi_x, hi_y));
+}
+
+bool ignored(const std::vector<IgnoreRect>& rects, int x, int y) {
+    for (const auto& r : rects)
+        if (x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height) return true;
+    return false;
+}
+
+void put(Image& im, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    std::uint8_t* p = im.rgba.data() + (static_cast<std::size_t>(y) * im.width + x) * 4;
+    p[0] = r, p[1] = g, p[2] = b, p[3] = 255;
+}
+
+// Faded grey copy of a pixel (pixelmatch's drawGrayPixel with alpha 0.1).
+void put_faded(Image& im, int x, int y, Px p) {
+    double a = p[3] / 255.0;
+    double yv = luma(blend(p[0], a), blend(p[1], a), blend(p[2], a));
+    auto v = static_cast<std::uint8_t>(std::lround(255 + (yv - 255) * 0.1));
+    put(im, x, y, v, v, v);
+}
+
+void blit(Image& dst, const Image& src, int ox) {
+    for (int y = 0; y < src.height; ++y)
+        for (int x = 0; x < src.width; ++x) {
+            Px p = at(src, x, y);
+            double a = p[3] / 255.0;  // over white, so transparent areas read as paper
+            put(dst, ox + x, y, static_cast<std::uint8_t>(std::lround(blend(p[0], a))),
+                static_cast<std::uint8_t>(std::lround(blend(p[1], a))),
+                static_cast<std::uint8_t>(std::lround(blend(p[2], a))));
+        }
+}
+
+Image make_canvas(const Image& actual, const Image& expected, int& w, int& h) {
+    w = std::max(actual.width, expected.width);
+    h = std::max(actual.height, expected.height);
+    Image d;
+    d.width = expected.width + w + actual.width + 2 * 4;  // 4 px gutters
+    d.height = h;
+    d.rgba.assign(static_cast<std::size_t>(d.width) * d.height * 4, 255);
+    return d;
+}
+
+std::string fmt(double v, int precision = 6) {
+    char buf[kMaxNumberChars];
+    return std::string(buf, format_number(buf, v, precision));
+}
+
+}  // namespace
+
+DiffResult diff_images(const Image& actual, const Image& expected, const DiffOptions& o, Image* diff) {
+    DiffResult r;
+    int w = 0, h = 0;
+    if (diff) *diff = make_canvas(actual, expected, w, h);
+    const int mid = expected.width + 4;
+    if (diff) {
+        blit(*diff, expected, 0);
+        blit(*diff, actual, mid + std::max(actual.width, expected.width) + 4);
+    }
+    if (actual.width != expected.width || actual.height != expected.height) {
+        r.same_size = false;
+        long long all = static_cast<long long>(std::max(actual.width, expected.width)) *
+                        std::max(actual.height, expected.height);
+        r.different = r.compared = all;
+        r.ratio = 1;
+        r.max_channel_diff = 255;
+        r.rmse = 255;
+        if (diff)
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) put(*diff, mid + x, y, 255, 0, 0);
+        return r;
+    }
+    const double max_delta = 35215 * o.threshold * o.threshold;
+    double sum_sq = 0;
+    for (int y = 0; y < actual.height; ++y)
+        for (int x = 0; x < actual.width; ++x) {
+            Px p = at(actual, x, y), q = at(expected, x, y);
+            if (!o.ignore.empty() && ignored(o.ignore, x, y)) {
+                if (diff) put(*diff, mid + x, y, 0, 0, 255);
+                continue;
+            }
+            ++r.compared;
+            int cd = 0;
+            if (p[3] != 0 || q[3] != 0)
+                for (int c = 0; c < 4; ++c) {
+                    int d = std::abs(p[c] - q[c]);
+                    cd = std::max(cd, d);
+                    sum_sq += static_cast<double>(d) * d;
+                }
+            r.max_channel_diff = std::max(r.max_channel_diff, cd);
+            bool equal = cd <= o.channel_tolerance || (o.threshold > 0 && color_delta(p, q, false) <= max_delta);
+            if (equal) {
+                if (diff) put_faded(*diff, mid + x, y, q);
+                continue;
+            }
+            if (o.ignore_antialiasing && (antialiased(actual, x, y, expected) || antialiased(expected, x, y, actual))) {
+                ++r.antialiased;
+                if (diff) put(*diff, mid + x, y, 255, 255, 0);
+                continue;
+            }
+            ++r.different;
+            if (diff) put(*diff, mid + x, y, 255, 0, 0);
+        }
+    long long all = static_cast<long long>(actual.width) * actual.height;
+    r.ratio = all > 0 ? static_cast<double>(r.different) / static_cast<double>(all) : 0;
+    r.rmse = r.compared > 0 ? std::sqrt(sum_sq / (4.0 * static_cast<double>(r.compared))) : 0;
+    r.psnr = r.rmse > 0 ? 20 * std::log10(255 / r.rmse) : std::numeric_limits<double>::infinity();
+    return r;
+}
+
+bool within_limits(const DiffResult& r, const DiffLimits& l) {
+    if (!r.same_size) return false;
+    bool any = l.max_diff_pixels >= 0 || l.max_diff_ratio >= 0;
+    if (!any) return r.different == 0;
+    if (l.max_diff_pixels >= 0 && r.different > l.max_diff_pixels) return false;
+    if (l.max_diff_ratio >= 0 && r.ratio > l.max_diff_ratio) return false;
+    return true;
+}
+
+std::string describe(const DiffResult& r, bool pass, const Image& a, const Image& e) {
+    std::string s = pass ? "equal" : "different";
+    if (!r.same_size)
+        return s + ": sizes differ (actual " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+               ", expected " + std::to_string(e.width) + "x" + std::to_string(e.height) + ")";
+    s += ": " + std::to_string(r.different) + " pixel" + (r.different == 1 ? "" : "s") + " differ (" +
+         fmt(100 * r.ratio, 4) + "%)";
+    if (r.antialiased > 0) s += ", " + std::to_string(r.antialiased) + " anti-aliased ignored";
+    s += ", max channel diff " + std::to_string(r.max_channel_diff) + ", RMSE " + fmt(r.rmse, 4) + ", PSNR " +
+         (std::isinf(r.psnr) ? std::string("inf") : fmt(r.psnr, 4)) + " dB";
+    return s;
+}
+
+std::string describe_json(const DiffResult& r, bool pass, const Image& a, const Image& e) {
+    std::string s = "{\"equal\": " + std::string(pass ? "true" : "false") +
+                    ", \"same_size\": " + (r.same_size ? "true" : "false") +
+                    ", \"actual_size\": [" + std::to_string(a.width) + ", " + std::to_string(a.height) + "]" +
+                    ", \"expected_size\": [" + std::to_string(e.width) + ", " + std::to_string(e.height) + "]" +
+                    ", \"different_pixels\": " + std::to_string(r.different) + ", \"ratio\": " + fmt(r.ratio) +
+                    ", \"antialiased_ignored\": " + std::to_string(r.antialiased) +
+                    ", \"max_channel_diff\": " + std::to_string(r.max_channel_diff) + ", \"rmse\": " + fmt(r.rmse) +
+                    ", \"psnr\": " + (std::isinf(r.psnr) ? std::string("null") : fmt(r.psnr)) + "}";
+    return s;
+}
+
+}  // namespace splice::formats
