@@ -11,5 +11,8 @@ namespace splice::cmd {
 extern int g_status;
 
 void setup_convert(CLI::App& app);
+void setup_render(CLI::App& app);
+void setup_compare(CLI::App& app);
+void setup_golden(CLI::App& app);
 
 }  // namespace splice::cmd

@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.fallthrough(false);
     splice::cmd::setup_convert(app);
+    splice::cmd::setup_render(app);
+    splice::cmd::setup_compare(app);
+    splice::cmd::setup_golden(app);
     try {
         try {
             app.parse(argc, argv);

@@ -9,6 +9,8 @@ add_library(splice_formats STATIC
   src/image_diff.cpp
   src/scene.cpp
   src/errors.cpp
+  src/files.cpp
+  src/spawn.cpp
   src/input.cpp
   src/number.cpp
   src/output.cpp

@@ -408,7 +408,7 @@ void render_scene_impl(const sf::Scene& scene, const sf::RenderTarget& t, std::s
     Page page(t, out);
     Context ctx = context_for(page, t);
     cairo_t* cr = ctx.get();
-    const sf::Frame& f = scene.frame;
+    const splice::Frame& f = scene.frame;
     const double s = t.canvas.scale;
     // User units → px: scale, then move the frame's corner to the origin
     // (y-up: the frame's top edge, y flipped).

@@ -270,7 +270,8 @@ private:
             it.at = p[i];
             it.dx = 3 * u_;
             it.dy = -3 * u_;
-            it.text = (bezier ? "V" : "P") + std::to_string(i);
+            it.text.assign(1, bezier ? 'V' : 'P');
+            it.text += std::to_string(i);
             it.font_size = 9 * u_;
             it.color = kLabel;
             items_->push_back(std::move(it));

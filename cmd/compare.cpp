@@ -1,0 +1,104 @@
+// splice compare: two PNGs → one line (or JSON) and an exit status, for
+// golden-image tests in our CI and in users'.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
+#include <splice/formats/golden.hpp>
+#include <splice/formats/graphics.hpp>
+#include <splice/formats/image_diff.hpp>
+#include <splice/formats/output.hpp>
+
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct CompareOptions {
+    std::string actual, expected, diff;
+    double threshold = 0;
+    int channel_tolerance = 0;
+    std::optional<long long> max_diff_pixels;
+    std::optional<double> max_diff_ratio;
+    bool ignore_antialiasing = false;
+    std::vector<std::string> ignore;
+    bool update = false, json = false;
+    long long max_pixels = 100'000'000;
+};
+
+int run_compare(const CompareOptions& o) {
+    DiffOptions d;
+    d.threshold = o.threshold;
+    d.channel_tolerance = o.channel_tolerance;
+    d.ignore_antialiasing = o.ignore_antialiasing;
+    for (const auto& r : o.ignore) d.ignore.push_back(parse_ignore_rect(r, "--ignore"));
+    DiffLimits limits;
+    if (o.max_diff_pixels) limits.max_diff_pixels = *o.max_diff_pixels;
+    if (o.max_diff_ratio) limits.max_diff_ratio = *o.max_diff_ratio;
+
+    std::string actual_bytes = read_binary(o.actual);
+    Image actual = decode_png(actual_bytes, display_name(o.actual), o.max_pixels);
+    if (o.update && !file_exists(o.expected)) {
+        write_atomically(o.expected, actual_bytes, o.actual);
+        std::printf("created %s from %s\n", o.expected.c_str(), o.actual.c_str());
+        return kExitOk;
+    }
+    Image expected = decode_png(read_binary(o.expected), display_name(o.expected), o.max_pixels);
+    Image diff;
+    DiffResult r = diff_images(actual, expected, d, o.diff.empty() ? nullptr : &diff);
+    bool pass = within_limits(r, limits);
+    if (!o.diff.empty()) write_atomically(o.diff, encode_png(diff));
+    if (o.json) std::printf("%s\n", describe_json(r, pass, actual, expected).c_str());
+    else std::printf("%s\n", describe(r, pass, actual, expected).c_str());
+    if (!pass && o.update) {
+        write_atomically(o.expected, actual_bytes, o.actual);
+        if (!o.json) std::printf("updated %s from %s\n", o.expected.c_str(), o.actual.c_str());
+        return kExitOk;
+    }
+    return pass ? kExitOk : kExitDifferent;
+}
+
+}  // namespace
+
+void setup_compare(CLI::App& app) {
+    auto o = std::make_shared<CompareOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "compare",
+        "Compare two PNG images (golden-image testing).\n\n"
+        "Prints one line: equal/different, the number and ratio of differing pixels, the largest\n"
+        "channel difference, RMSE and PSNR. Exit status 0 equal within the limits, 1 different (sizes that\n"
+        "differ are always different), 65 invalid PNG, 66 missing file. By default any difference counts;\n"
+        "--channel-tolerance and --threshold (pixelmatch's YIQ distance, 0.1 is its usual value) make\n"
+        "small differences equal, --max-diff-pixels/--max-diff-ratio allow a few differing pixels.\n\n"
+        "Examples:\n"
+        "  splice compare out/figure.png golden/figure.png --diff out/figure.diff.png\n"
+        "  splice compare actual.png expected.png --threshold 0.1 --ignore-antialiasing --max-diff-ratio 0.001\n"
+        "  splice compare shot.png ref.png --ignore 0,0,200,20 --json\n"
+        "  splice compare new.png golden/new.png --update      # accept the new picture");
+    sub->add_option("actual", o->actual, "the image just made")->required();
+    sub->add_option("expected", o->expected, "the reference image")->required();
+    sub->add_option("--diff", o->diff, "write expected | differences (red over a faded copy) | actual");
+    sub->add_option("--threshold", o->threshold, "perceptual YIQ distance 0..1 under which pixels are equal (default 0)")
+        ->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--channel-tolerance", o->channel_tolerance, "largest channel difference 0..255 that is equal (default 0)")
+        ->check(CLI::Range(0, 255));
+    sub->add_option("--max-diff-pixels", o->max_diff_pixels, "pass with at most N differing pixels")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_option("--max-diff-ratio", o->max_diff_ratio, "pass with at most this fraction (0..1) of differing pixels")
+        ->check(CLI::Range(0.0, 1.0));
+    sub->add_flag("--ignore-antialiasing", o->ignore_antialiasing, "do not count anti-aliased edge pixels");
+    sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)");
+    sub->add_flag("--update", o->update, "write ACTUAL over EXPECTED (atomically) when they differ or EXPECTED is missing");
+    sub->add_flag("--json", o->json, "print the figures as one JSON object");
+    sub->add_option("--max-pixels", o->max_pixels, "refuse images with more pixels than this (default 100000000)")
+        ->check(CLI::PositiveNumber);
+    sub->callback([o] { g_status = run_compare(*o); });
+}
+
+}  // namespace splice::cmd

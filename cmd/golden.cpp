@@ -1,0 +1,94 @@
+// splice golden check|update MANIFEST: golden-image suites (ours and users').
+#include <unistd.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <splice/formats/errors.hpp>
+#include <splice/formats/golden.hpp>
+
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct GoldenCli {
+    std::string manifest;
+    std::string shard;
+    GoldenOptions options;
+};
+
+std::string self_exe() {
+    std::vector<char> buf(4096);
+    ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+    if (n <= 0) throw Error(kExitSoftware, "cannot find the splice binary (/proc/self/exe)");
+    return std::string(buf.data(), static_cast<std::size_t>(n));
+}
+
+int run(GoldenCli& g, bool update) {
+    GoldenOptions o = g.options;
+    o.update = update;
+    o.splice = self_exe();
+    if (!g.shard.empty()) {
+        auto slash = g.shard.find('/');
+        int k = 0, n = 0;
+        try {
+            if (slash == std::string::npos) throw 0;
+            std::size_t used = 0;
+            k = std::stoi(g.shard.substr(0, slash), &used);
+            if (used != slash) throw 0;
+            n = std::stoi(g.shard.substr(slash + 1), &used);
+            if (used != g.shard.size() - slash - 1) throw 0;
+        } catch (...) {
+            k = n = 0;
+        }
+        if (n < 1 || k < 1 || k > n) throw Error(kExitUsage, "--shard: expected K/N with 1 <= K <= N, found " + quote(g.shard));
+        o.shard_index = k;
+        o.shard_count = n;
+    }
+    Manifest m = read_manifest(g.manifest);
+    return run_golden(m, o);
+}
+
+void add_common(CLI::App* sub, GoldenCli& g) {
+    sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
+    sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
+    sub->add_option("--case", g.options.only, "run only this case (repeatable)");
+    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(CLI::Range(1, 256));
+    sub->add_option("--shard", g.shard, "K/N: run the K-th of N stable slices (for CI matrices)");
+}
+
+}  // namespace
+
+void setup_golden(CLI::App& app) {
+    auto g = std::make_shared<GoldenCli>();
+    CLI::App* golden = app.add_subcommand(
+        "golden",
+        "Golden-image suites: render every case of a manifest and compare it with its reference PNG.\n\n"
+        "A manifest line is NAME INPUT COMMAND ARGS… [| COMMAND ARGS…] [[threshold=T max-diff-pixels=N …]];\n"
+        "the reference is NAME.png beside the manifest (NAME.xfail.png: today's known-wrong picture).\n\n"
+        "Examples:\n"
+        "  splice golden check golden/MANIFEST --report out/report --junit out/golden.xml -j 2\n"
+        "  splice golden check golden/MANIFEST --case show-casteljau-0.5\n"
+        "  splice golden check golden/MANIFEST --shard 2/4      # CI matrix job 2 of 4\n"
+        "  splice golden update golden/MANIFEST                 # rewrite the references that changed");
+    golden->require_subcommand(1);
+    CLI::App* check = golden->add_subcommand(
+        "check", "Render every case and compare; one line per failure, a summary; exit 1 if any failed.\n\n"
+                 "Example:\n  splice golden check golden/MANIFEST --report out/report -j 2");
+    add_common(check, *g);
+    check->add_option("--report", g->options.report_dir, "write an HTML report (expected, actual, diff) into DIR");
+    check->add_option("--junit", g->options.junit, "write JUnit XML for CI dashboards");
+    check->callback([g] { g_status = run(*g, false); });
+    CLI::App* update = golden->add_subcommand(
+        "update", "Render every case and rewrite the references that changed (beyond the case's tolerances),\n"
+                  "listing them. Cases with expect= or an xfail image are only checked.\n\n"
+                  "Example:\n  splice golden update golden/MANIFEST");
+    add_common(update, *g);
+    update->callback([g] { g_status = run(*g, true); });
+}
+
+}  // namespace splice::cmd

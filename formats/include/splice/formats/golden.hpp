@@ -1,0 +1,77 @@
+// Golden-image suites: a manifest of cases, each rendered by splice and
+// compared with its reference PNG. `splice golden check|update` runs them;
+// ctest runs one case per test (`--case NAME`).
+//
+// Manifest (UTF-8 text, one case per line, `#` comments, blank lines ignored):
+//
+//   NAME  INPUT  COMMAND ARGS… [| COMMAND ARGS…]…  [[KEY=VALUE …]]
+//
+//   NAME     kebab-case ([a-z0-9._-]), unique; the reference is NAME.png beside
+//            the manifest, and NAME.xfail.png (optional) today's known-wrong picture.
+//   INPUT    a file relative to the manifest's directory.
+//   COMMAND  a splice subcommand (render, convert, …) with its arguments; the
+//            runner appends the stage's input and `-o FILE`. Stages joined by
+//            `|` feed each one's output to the next (`render --to pdf | render`
+//            rasterises a PDF; `convert | render` draws convert's SVG with
+//            librsvg). A stage's output type is its `--to`, else svg for
+//            convert and png for anything else; the last stage must give PNG.
+//   [..]     optional, last: threshold=T channel-tolerance=C max-diff-pixels=N
+//            max-diff-ratio=R ignore-antialiasing ignore=X,Y,W,H (repeatable)
+//            expect=OTHER (compare with OTHER's reference: a consistency check;
+//            such a case is never updated).
+// Arguments split on blanks; "double quotes" keep blanks. A line
+// `# made-with: …` records the library versions the references were made
+// with; check prints a note when this machine's differ.
+//
+// Outcomes: PASS, FAIL, XFAIL (matches NAME.xfail.png), XPASS (matches
+// NAME.png although an xfail image exists: a failure, delete the xfail image).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <splice/formats/image_diff.hpp>
+
+namespace splice::formats {
+
+struct GoldenCase {
+    std::string name, input;
+    std::vector<std::vector<std::string>> stages;
+    DiffOptions diff;
+    DiffLimits limits;
+    std::string expect;  // another case's name, or empty
+    long long line = 0;
+};
+
+struct Manifest {
+    std::string path, dir;
+    std::string made_with;
+    std::vector<GoldenCase> cases;
+};
+
+// Throws Error(65) "MANIFEST:LINE:COL: …" for a malformed line, 66 if missing.
+Manifest read_manifest(const std::string& path);
+
+struct GoldenOptions {
+    bool update = false;
+    std::string out_dir = "golden-out";  // actual images, diffs, logs
+    std::string report_dir;              // HTML report (empty: none)
+    std::string junit;                   // JUnit XML file (empty: none)
+    int jobs = 1;
+    int shard_index = 1, shard_count = 1;  // run the K-th of N stable slices
+    std::vector<std::string> only;         // case names (empty: all)
+    std::string splice;                    // the splice binary the stages run
+};
+
+// Runs the cases; prints one line per failure (and per update) and a summary.
+// Returns 0 when nothing failed, 1 otherwise.
+int run_golden(const Manifest& manifest, const GoldenOptions& options);
+
+// "X,Y,W,H" → rectangle; throws Error(64) naming `what`.
+IgnoreRect parse_ignore_rect(const std::string& text, const std::string& what);
+
+// Which shard (1..count) a case name belongs to: FNV-1a of the name, so a
+// case keeps its shard when others are added or removed.
+int shard_of(const std::string& name, int count);
+
+}  // namespace splice::formats
