@@ -4,6 +4,7 @@
 #   make test     install what is missing, build, run every test (ctest)
 #   make demo     install what is missing, build, convert examples/demo.pts to out/demo.svg
 #   make bench    benchmarks (speed targets live here, never in tests)
+#   make golden-update  re-render golden/MANIFEST and rewrite the references that changed
 #   make clean    remove build/ and out/
 
 BUILD     ?= build
@@ -12,9 +13,9 @@ CMAKE_FLAGS ?=
 
 # Debian 12 packages the build and the tests need.
 DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-dev doctest-dev \
-                libpugixml-dev fonts-dejavu-core librsvg2-bin
+                libpugixml-dev fonts-dejavu-core librsvg2-bin libpng-dev libfreetype-dev libpoppler-glib-dev
 
-.PHONY: all build test demo bench clean deps
+.PHONY: all build test demo bench clean deps golden-update
 
 all: build
 
@@ -39,6 +40,10 @@ demo: deps
 
 bench: build
 	@./bench/run $(BUILD)/splice
+
+golden-update: deps
+	@$(MAKE) --no-print-directory build
+	$(BUILD)/splice golden update golden/MANIFEST --out $(BUILD)/golden-out -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD) out

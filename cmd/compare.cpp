@@ -93,7 +93,7 @@ void setup_compare(CLI::App& app) {
     sub->add_option("--max-diff-ratio", o->max_diff_ratio, "pass with at most this fraction (0..1) of differing pixels")
         ->check(CLI::Range(0.0, 1.0));
     sub->add_flag("--ignore-antialiasing", o->ignore_antialiasing, "do not count anti-aliased edge pixels");
-    sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)");
+    sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)")->allow_extra_args(false);
     sub->add_flag("--update", o->update, "write ACTUAL over EXPECTED (atomically) when they differ or EXPECTED is missing");
     sub->add_flag("--json", o->json, "print the figures as one JSON object");
     sub->add_option("--max-pixels", o->max_pixels, "refuse images with more pixels than this (default 100000000)")

@@ -191,7 +191,8 @@ void setup_render(CLI::App& app) {
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
         ->check(CLI::NonNegativeNumber);
     sub->add_flag("--y-up", o->y_up, "y grows upwards (mathematical plots); labels stay upright");
-    sub->add_option("--show", o->show, "constructions to draw, comma-separated (repeatable): " + std::string(show_names()));
+    sub->add_option("--show", o->show, "constructions to draw, comma-separated (repeatable): " + std::string(show_names()))
+        ->allow_extra_args(false);
     sub->add_option("--stroke", o->stroke, "curve color (default black; a curve's `stroke` directive wins)");
     sub->add_option("--stroke-width", o->stroke_width, "curve width in input units (default as convert's SVG)")
         ->check(CLI::PositiveNumber);

@@ -19,3 +19,16 @@ add_splice_test(unit_writers unit/test_writers.cpp)
 add_splice_test(unit_layering unit/test_layering.cpp)
 add_splice_test(cli_convert cli/test_convert.cpp)
 add_dependencies(cli_convert splice)
+
+# Golden images: one ctest per case of golden/MANIFEST (ctest -R golden/NAME);
+# actual images and diffs go to build/golden-out/, never into golden/.
+set(SPLICE_GOLDEN_MANIFEST ${PROJECT_SOURCE_DIR}/golden/MANIFEST)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SPLICE_GOLDEN_MANIFEST})
+file(STRINGS ${SPLICE_GOLDEN_MANIFEST} splice_golden_lines)
+foreach(line IN LISTS splice_golden_lines)
+  if(line MATCHES "^[ \t]*([a-z0-9._-]+)[ \t]")
+    set(case ${CMAKE_MATCH_1})
+    add_test(NAME golden/${case}
+             COMMAND splice golden check ${SPLICE_GOLDEN_MANIFEST} --case ${case} --out ${PROJECT_BINARY_DIR}/golden-out)
+  endif()
+endforeach()

@@ -33,7 +33,8 @@ std::vector<Word> split_words(std::string_view line, const std::string& file, lo
     std::size_t i = 0;
     while (i < line.size()) {
         if (line[i] == ' ' || line[i] == '\t') { ++i; continue; }
-        if (line[i] == '#') break;
+        // A comment starts with '#' followed by a blank (or the end), so colors like #ffd700 are arguments.
+        if (line[i] == '#' && (i + 1 == line.size() || line[i + 1] == ' ' || line[i + 1] == '\t')) break;
         Word w;
         w.column = i + 1;
         while (i < line.size() && line[i] != ' ' && line[i] != '\t') {

@@ -22,6 +22,25 @@ bool iequals(std::string_view a, std::string_view b) {
     return true;
 }
 
+// Where a comment starts: the first '#', except the '#' that starts the
+// color of a `stroke` or `fill` directive (`stroke #1f77b4  # blue`).
+std::size_t comment_start(std::string_view line) {
+    std::size_t i = 0, n = line.size();
+    while (i < n && is_space(line[i])) ++i;
+    std::size_t w = i;
+    while (i < n && !is_space(line[i]) && line[i] != '#') ++i;
+    std::string_view word = line.substr(w, i - w);
+    if (iequals(word, "stroke") || iequals(word, "fill")) {
+        std::size_t j = i;
+        while (j < n && is_space(line[j])) ++j;
+        if (j > i && j < n && line[j] == '#') {
+            std::size_t after = line.find('#', j + 1);
+            return after;
+        }
+    }
+    return line.find('#');
+}
+
 struct Token {
     std::string_view text;
     std::size_t offset;  // byte offset in the line
@@ -91,7 +110,7 @@ private:
 
     void parse_line(std::string_view line) {
         line_ = line;
-        std::size_t hash = line.find('#');
+        std::size_t hash = comment_start(line);
         tokenize(hash == std::string_view::npos ? line : line.substr(0, hash));
         if (tokens_.empty()) return;
         const Token& first = tokens_[0];

@@ -24,6 +24,7 @@ const Color kWhite{1, 1, 1, 1};
 const Color kLevels[] = {{0.53, 0.53, 0.53, 1}, {0.12, 0.47, 0.71, 1}, {0.17, 0.63, 0.17, 1},
                          {0.58, 0.40, 0.74, 1}, {1.0, 0.50, 0.05, 1}, {0.55, 0.34, 0.29, 1}};
 
+constexpr double kLabelSize = 8;  // label font size in stroke widths
 constexpr double kKappa = 0.5522847498307936;  // 4/3·(√2 − 1): a quarter circle as one cubic
 
 Paint paint(Color c) { return Paint{false, c}; }
@@ -151,6 +152,7 @@ private:
             auto p = points_of(c);
             if (measure && (sh.points || sh.polygon || sh.hull || sh.labels))
                 for (Vec2 q : p) bounds.add(q);
+            if (measure && sh.labels) label_bounds(p, bounds);
             if (sh.comb) comb(c, bounds, measure);
             for (double u : sh.osculating) osculating(c, u, bounds, measure);
             if (sh.tangents) tangents(c, bounds, measure);
@@ -261,6 +263,19 @@ private:
         }
     }
 
+    // Room for the labels: DejaVu Sans digits and capitals are at most about
+    // 0.65 em wide and 0.75 em tall; the unit is the frame's stroke width,
+    // which depends on the bounds, so use the curves-only frame's (close to
+    // the final one; the margin absorbs the rest).
+    void label_bounds(const std::vector<Vec2>& p, Rect& bounds) const {
+        double u = frame_for(doc_.bounds(), o_.margin).stroke_width;
+        double up = o_.y_up ? 1 : -1;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            double chars = 1 + std::to_string(i).size();
+            bounds.add(p[i] + Vec2{3 * u + 0.65 * kLabelSize * u * chars, up * (3 * u + 0.75 * kLabelSize * u)});
+        }
+    }
+
     void labels(const CurveRecord& c, const std::vector<Vec2>& p) {
         // Bézier control points are V in the notes; points of other bases are P.
         bool bezier = c.info.basis && (c.info.basis->name == "bezier" || c.info.basis->name == "bezier-spline");
@@ -272,7 +287,7 @@ private:
             it.dy = -3 * u_;
             it.text.assign(1, bezier ? 'V' : 'P');
             it.text += std::to_string(i);
-            it.font_size = 9 * u_;
+            it.font_size = kLabelSize * u_;
             it.color = kLabel;
             items_->push_back(std::move(it));
         }
