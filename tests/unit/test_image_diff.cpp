@@ -1,0 +1,150 @@
+// image_diff: pixel comparison on buffers (no files, no graphics module).
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cmath>
+
+#include <splice/formats/image_diff.hpp>
+
+using namespace splice::formats;
+
+namespace {
+
+Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
+    Image im;
+    im.width = w;
+    im.height = h;
+    for (int i = 0; i < w * h; ++i) im.rgba.insert(im.rgba.end(), {r, g, b, a});
+    return im;
+}
+
+void set(Image& im, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
+    std::uint8_t* p = im.rgba.data() + (static_cast<std::size_t>(y) * im.width + x) * 4;
+    p[0] = r, p[1] = g, p[2] = b, p[3] = a;
+}
+
+}  // namespace
+
+TEST_CASE("identical images are equal, with infinite PSNR") {
+    Image a = solid(8, 5, 10, 20, 30);
+    DiffResult r = diff_images(a, a, {});
+    CHECK(r.same_size);
+    CHECK(r.different == 0);
+    CHECK(r.compared == 40);
+    CHECK(r.max_channel_diff == 0);
+    CHECK(r.rmse == 0);
+    CHECK(std::isinf(r.psnr));
+    CHECK(within_limits(r, {}));
+    CHECK(describe(r, true, a, a) == "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR inf dB");
+}
+
+TEST_CASE("one differing pixel: count, ratio, max channel difference, RMSE, PSNR") {
+    Image a = solid(10, 10, 0, 0, 0), e = a;
+    set(a, 3, 4, 255, 0, 0);
+    DiffResult r = diff_images(a, e, {});
+    CHECK(r.different == 1);
+    CHECK(r.ratio == doctest::Approx(0.01));
+    CHECK(r.max_channel_diff == 255);
+    // One channel of 400 differs by 255: RMSE = sqrt(255² / 400) = 12.75.
+    CHECK(r.rmse == doctest::Approx(12.75));
+    CHECK(r.psnr == doctest::Approx(20 * std::log10(255 / 12.75)));
+    CHECK_FALSE(within_limits(r, {}));
+    CHECK(within_limits(r, {1, -1}));
+    CHECK_FALSE(within_limits(r, {-1, 0.005}));
+    CHECK(within_limits(r, {-1, 0.01}));
+}
+
+TEST_CASE("channel tolerance and perceptual threshold make small differences equal") {
+    Image a = solid(4, 4, 100, 100, 100), e = solid(4, 4, 103, 100, 100);
+    CHECK(diff_images(a, e, {}).different == 16);
+    DiffOptions tol;
+    tol.channel_tolerance = 3;
+    CHECK(diff_images(a, e, tol).different == 0);
+    tol.channel_tolerance = 2;
+    CHECK(diff_images(a, e, tol).different == 16);
+    DiffOptions yiq;
+    yiq.threshold = 0.1;  // pixelmatch's default: a 3-level red change is far below it
+    CHECK(diff_images(a, e, yiq).different == 0);
+    Image black = solid(4, 4, 0, 0, 0), white = solid(4, 4, 255, 255, 255);
+    // Black vs white: Δ = 0.5053·255² = 32857, i.e. threshold √(32857/35215) = 0.966.
+    yiq.threshold = 0.96;
+    CHECK(diff_images(black, white, yiq).different == 16);
+    yiq.threshold = 0.97;
+    CHECK(diff_images(black, white, yiq).different == 0);
+}
+
+TEST_CASE("two fully transparent pixels are equal whatever their colour channels") {
+    Image a = solid(2, 2, 0, 0, 0, 0), e = solid(2, 2, 200, 10, 10, 0);
+    CHECK(diff_images(a, e, {}).different == 0);
+}
+
+TEST_CASE("images of different sizes are never equal") {
+    Image a = solid(4, 4, 0, 0, 0), e = solid(4, 5, 0, 0, 0);
+    Image diff;
+    DiffResult r = diff_images(a, e, {}, &diff);
+    CHECK_FALSE(r.same_size);
+    CHECK_FALSE(within_limits(r, {1000000, 1}));
+    CHECK(describe(r, false, a, e) == "different: sizes differ (actual 4x4, expected 4x5)");
+    CHECK(diff.width == 4 + 4 + 4 + 8);
+    CHECK(diff.height == 5);
+}
+
+TEST_CASE("ignored rectangles are not compared") {
+    Image a = solid(10, 10, 0, 0, 0), e = a;
+    set(a, 2, 2, 255, 255, 255);
+    set(a, 8, 8, 255, 255, 255);
+    DiffOptions o;
+    o.ignore.push_back({0, 0, 5, 5});
+    DiffResult r = diff_images(a, e, o);
+    CHECK(r.different == 1);
+    CHECK(r.compared == 75);
+}
+
+TEST_CASE("ignore_antialiasing skips an edge pixel between flat areas but not a lone dot") {
+    // Left half black, right half white, a grey column between: an anti-aliased edge.
+    Image e = solid(9, 9, 255, 255, 255);
+    for (int y = 0; y < 9; ++y)
+        for (int x = 0; x < 4; ++x) set(e, x, y, 0, 0, 0);
+    for (int y = 0; y < 9; ++y) set(e, 4, y, 128, 128, 128);
+    Image a = e;
+    set(a, 4, 4, 90, 90, 90);  // the edge pixel's coverage moved
+    DiffOptions o;
+    CHECK(diff_images(a, e, o).different == 1);
+    o.ignore_antialiasing = true;
+    DiffResult r = diff_images(a, e, o);
+    CHECK(r.different == 0);
+    CHECK(r.antialiased == 1);
+    // A dot in the middle of a flat area is a real difference.
+    Image b = e;
+    set(b, 7, 4, 0, 0, 0);
+    CHECK(diff_images(b, e, o).different == 1);
+}
+
+TEST_CASE("the diff picture is expected | differences | actual, differences in red") {
+    Image a = solid(3, 2, 0, 0, 255), e = solid(3, 2, 0, 0, 255);
+    set(a, 1, 1, 0, 255, 0);
+    Image d;
+    diff_images(a, e, {}, &d);
+    REQUIRE(d.width == 3 + 4 + 3 + 4 + 3);
+    auto px = [&](int x, int y) {
+        const std::uint8_t* p = d.rgba.data() + (static_cast<std::size_t>(y) * d.width + x) * 4;
+        return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+    };
+    CHECK(px(0, 0) == std::array<int, 4>{0, 0, 255, 255});      // expected, as is
+    CHECK(px(7 + 1, 1) == std::array<int, 4>{255, 0, 0, 255});  // the differing pixel, red
+    auto faded = px(7, 0);                                      // equal pixels: faded grey
+    CHECK(faded[0] == faded[1]);
+    CHECK(faded[0] > 200);
+    CHECK(px(14 + 1, 1) == std::array<int, 4>{0, 255, 0, 255});  // actual
+}
+
+TEST_CASE("JSON figures") {
+    Image a = solid(2, 1, 0, 0, 0), e = solid(2, 1, 0, 0, 0);
+    set(a, 0, 0, 10, 0, 0);
+    DiffResult r = diff_images(a, e, {});
+    std::string j = describe_json(r, false, a, e);
+    CHECK(j.find("\"equal\": false") != std::string::npos);
+    CHECK(j.find("\"different_pixels\": 1") != std::string::npos);
+    CHECK(j.find("\"ratio\": 0.5") != std::string::npos);
+    CHECK(j.find("\"max_channel_diff\": 10") != std::string::npos);
+}

@@ -1,0 +1,210 @@
+// The parts of render that need no graphics library: colors, --show lists,
+// canvas sizes and limits, scene framing and styles, overlay geometry, and
+// the .pts style directives.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "support.hpp"
+
+#include <splice/formats/color.hpp>
+#include <splice/formats/document.hpp>
+#include <splice/formats/errors.hpp>
+#include <splice/formats/scene.hpp>
+#include <splice/overlay.hpp>
+
+using namespace splice;
+using namespace splice::formats;
+
+namespace {
+
+Document doc_of(const std::string& text) {
+    test::TempDir dir;
+    return read_document(dir.write("t.pts", text), {});
+}
+
+int usage_status(auto&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.exit_code();
+    }
+    return 0;
+}
+
+}  // namespace
+
+TEST_CASE("colors: #rgb, #rgba, #rrggbb, #rrggbbaa, CSS names, none") {
+    CHECK(*parse_color("#f80") == Color{1, 136 / 255.0, 0, 1});
+    CHECK(*parse_color("#FF8800") == Color{1, 136 / 255.0, 0, 1});
+    CHECK(parse_color("#ff880080")->a == doctest::Approx(128 / 255.0));
+    CHECK(parse_color("#f808")->a == doctest::Approx(136 / 255.0));
+    CHECK(*parse_color("CornflowerBlue") == Color{100 / 255.0, 149 / 255.0, 237 / 255.0, 1});
+    CHECK(*parse_color("rebeccapurple") == Color{0x66 / 255.0, 0x33 / 255.0, 0x99 / 255.0, 1});
+    CHECK(*parse_color("aliceblue") == Color{240 / 255.0, 248 / 255.0, 1, 1});
+    CHECK(*parse_color("yellowgreen") == Color{154 / 255.0, 205 / 255.0, 50 / 255.0, 1});
+    CHECK(parse_color("transparent")->a == 0);
+    CHECK_FALSE(parse_color("#12345"));
+    CHECK_FALSE(parse_color("#ggg"));
+    CHECK_FALSE(parse_color("blu"));
+    CHECK_FALSE(parse_color(""));
+    CHECK(parse_paint("none")->none);
+    CHECK_FALSE(parse_paint("red")->none);
+    CHECK(to_hex(*parse_color("#1f77b433")) == "#1f77b433");
+    CHECK(to_hex(*parse_color("red")) == "#ff0000");
+}
+
+TEST_CASE("--show lists") {
+    ShowList s = parse_show("points, polygon,joints,hull,tangents,comb,labels,casteljau=0.25,casteljau=1,osculating=0");
+    CHECK((s.points && s.polygon && s.joints && s.hull && s.tangents && s.comb && s.labels));
+    CHECK(s.casteljau == std::vector<double>{0.25, 1});
+    CHECK(s.osculating == std::vector<double>{0});
+    CHECK(usage_status([] { parse_show("points,pionts"); }) == kExitUsage);
+    CHECK(usage_status([] { parse_show("casteljau"); }) == kExitUsage);
+    CHECK(usage_status([] { parse_show("casteljau=1.5"); }) == kExitUsage);
+    CHECK(usage_status([] { parse_show("points=1"); }) == kExitUsage);
+}
+
+TEST_CASE("dash patterns") {
+    CHECK(parse_dash("4,2", "--dash") == std::vector<double>{4, 2});
+    CHECK(parse_dash("4 2 1", "--dash") == std::vector<double>{4, 2, 1});
+    CHECK(parse_dash("none", "--dash").empty());
+    CHECK(usage_status([] { parse_dash("0,0", "--dash"); }) == kExitUsage);
+    CHECK(usage_status([] { parse_dash("-1", "--dash"); }) == kExitUsage);
+}
+
+TEST_CASE("canvas sizes follow rsvg-convert's rules") {
+    SizeOptions o;
+    Canvas c = plan_canvas(330.5, 170.25, o, "x");
+    CHECK(c.px_width == 331);  // natural size, rounded up
+    CHECK(c.px_height == 171);
+    o.width = 400;  // rsvg-convert -w 400 gives 400x207
+    c = plan_canvas(330.5, 170.25, o, "x");
+    CHECK(c.px_width == 400);
+    CHECK(c.px_height == 207);
+    CHECK(c.scale == doctest::Approx(400 / 330.5));
+    o.width.reset();
+    o.height = 100;  // -h 100: 195x100
+    c = plan_canvas(330.5, 170.25, o, "x");
+    CHECK(c.px_width == 195);
+    CHECK(c.px_height == 100);
+    o.width = 400;  // both: fit inside (rsvg-convert -a): 195x100
+    c = plan_canvas(330.5, 170.25, o, "x");
+    CHECK(c.px_width == 195);
+    CHECK(c.px_height == 100);
+    SizeOptions z;
+    z.zoom = 2;  // -z 2: 661x341
+    c = plan_canvas(330.5, 170.25, z, "x");
+    CHECK(c.px_width == 661);
+    CHECK(c.px_height == 341);
+}
+
+TEST_CASE("canvas limits are checked before anything is allocated") {
+    SizeOptions o;
+    o.width = 40000;
+    try {
+        plan_canvas(100, 10, o, "in.pts");
+        FAIL("no error");
+    } catch (const Error& e) {
+        CHECK(e.exit_code() == kExitData);
+        CHECK(std::string(e.what()).find("32767 px per side") != std::string::npos);
+    }
+    SizeOptions p;
+    p.width = 20000;  // 20000 x 20000 = 4e8 > 1e8
+    CHECK(usage_status([&] { plan_canvas(100, 100, p, "in.pts"); }) == kExitData);
+    p.raster = false;  // vector pages have no pixel count
+    CHECK(plan_canvas(100, 100, p, "in.pts").px_width == 20000);
+    p.raster = true;
+    p.max_pixels = 100;
+    p.width = 11;
+    CHECK(usage_status([&] { plan_canvas(10, 10, p, "in.pts"); }) == kExitData);
+    p.width = 10;
+    CHECK(plan_canvas(10, 10, p, "in.pts").px_width == 10);
+}
+
+TEST_CASE("a plain scene is framed exactly like convert's SVG (frame_for)") {
+    Document d = doc_of("0 0\n100 50\n200 0\n300 80\n");
+    Scene s = build_scene(d, {});
+    Frame f = frame_for(d.bounds());
+    CHECK(s.frame.x == f.x);
+    CHECK(s.frame.y == f.y);
+    CHECK(s.frame.width == f.width);
+    CHECK(s.frame.height == f.height);
+    REQUIRE(s.items.size() == 1);
+    CHECK(s.items[0].stroke_width == f.stroke_width);
+    CHECK(s.items[0].stroke.color == Color{0, 0, 0, 1});
+    CHECK(s.items[0].fill.none);
+    SceneOptions m;
+    m.margin = 0;
+    Scene s0 = build_scene(d, m);
+    CHECK(s0.frame.x == d.bounds().min.x);
+}
+
+TEST_CASE("--show widens the frame to keep control points in view") {
+    // A B-spline's de Boor points lie outside the curve.
+    Document d = doc_of("basis bspline\n0 0\n100 200\n200 -100\n300 0\n");
+    SceneOptions o;
+    Scene plain = build_scene(d, o);
+    o.show.points = true;
+    Scene shown = build_scene(d, o);
+    CHECK(shown.frame.y < plain.frame.y);
+    CHECK(shown.frame.y + shown.frame.height > plain.frame.y + plain.frame.height);
+    CHECK(shown.items.size() == 1 + 4);  // the curve and four dots
+}
+
+TEST_CASE("style: the file's directives win over the command line, which wins over the defaults") {
+    Document d = doc_of("curve a\nstroke #ff0000\nstroke-width 3\ndash 2 1\nfill none\n0 0\n1 1\n2 0\n"
+                        "curve b\n0 1\n1 2\n2 1\n");
+    SceneOptions o;
+    o.style.stroke = *parse_paint("blue");
+    o.style.stroke_width = 5;
+    o.style.fill = *parse_paint("#00ff0080");
+    Scene s = build_scene(d, o);
+    REQUIRE(s.items.size() == 2);
+    CHECK(s.items[0].stroke.color == Color{1, 0, 0, 1});
+    CHECK(s.items[0].stroke_width == 3);
+    CHECK(s.items[0].dash == std::vector<double>{2, 1});
+    CHECK(s.items[0].fill.none);
+    CHECK(s.items[1].stroke.color == Color{0, 0, 1, 1});
+    CHECK(s.items[1].stroke_width == 5);
+    CHECK(s.items[1].fill.color.g == 1);
+}
+
+TEST_CASE(".pts style directives: values, comments after colors, errors with positions") {
+    auto c = test::read_text("stroke #1f77b4  # blue\nfill red\nstroke-width 2.5\ndash 4,2\n0 0\n1 1\n2 0\n");
+    REQUIRE(c.size() == 1);
+    CHECK(c[0].info.style.stroke->color == *parse_color("#1f77b4"));
+    CHECK(c[0].info.style.fill->color == Color{1, 0, 0, 1});
+    CHECK(*c[0].info.style.stroke_width == 2.5);
+    CHECK(*c[0].info.style.dash == std::vector<double>{4, 2});
+    CHECK(test::read_text("dash none\n0 0\n1 1\n2 0\n")[0].info.style.dash->empty());
+    int st = 0;
+    CHECK(test::error_of("stroke blu\n0 0\n1 1\n", &st) ==
+          "t.pts:1:8: expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found \"blu\"");
+    CHECK(st == kExitData);
+    CHECK(test::error_of("stroke-width 0\n0 0\n1 1\n") == "t.pts:1:14: stroke-width must be positive, found \"0\"");
+    CHECK(test::error_of("dash 0 0\n0 0\n1 1\n") ==
+          "t.pts:1:6: dash lengths must not all be 0 (use `dash none` for a solid line)");
+    CHECK(test::error_of("dash 1 -2\n0 0\n1 1\n") == "t.pts:1:8: dash lengths must not be negative, found \"-2\"");
+    CHECK(test::error_of("fill\n0 0\n1 1\n") == "t.pts:1:5: directive \"fill\" needs a value");
+    CHECK(test::error_of("0 0\nstroke red\n1 1\n").find("must come before the curve's first point") != std::string::npos);
+}
+
+TEST_CASE("overlay geometry: hull, curvature, osculating circle, de Casteljau levels") {
+    auto h = convex_hull({{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 0}, {0, 0}});
+    CHECK(h.size() == 4);  // (1,1) inside, (1,0) collinear, (0,0) repeated
+    CHECK(convex_hull({{1, 1}, {1, 1}}).size() == 1);
+    // A quarter circle of radius 10 as a cubic: curvature ≈ 1/10 (within 1 %).
+    const double k = 0.5522847498307936;
+    CubicBezier q{{10, 0}, {10, 10 * k}, {10 * k, 10}, {0, 10}};
+    CHECK(curvature(q, 0.5) == doctest::Approx(0.1).epsilon(1e-2));
+    auto c = osculating_circle(q, 0.5, 1e9);
+    REQUIRE(c);
+    CHECK(c->radius == doctest::Approx(10).epsilon(1e-2));
+    CHECK(std::hypot(c->centre.x, c->centre.y) < 0.1);
+    CHECK_FALSE(osculating_circle(CubicBezier::line({0, 0}, {1, 0}), 0.5, 1e9));
+    auto lv = casteljau_levels({q.p0, q.p1, q.p2, q.p3}, 0.3);
+    REQUIRE(lv.size() == 4);
+    CHECK(lv[3].size() == 1);
+    CHECK(lv[3][0] == q.eval(0.3));
+}
