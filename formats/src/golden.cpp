@@ -288,18 +288,17 @@ private:
             out.message = "no reference image " + out.reference + " (run: splice golden update " + m_.path + ")";
             return out;
         }
-        if (has_xfail) {
-            if (compare(c, actual, xfail, "", line)) {
-                out.status = Status::xfail;
-                out.message = "matches the known-wrong " + xfail;
-                return out;
-            }
-            if (compare(c, actual, out.reference, diff_path, line)) {
+        if (compare(c, actual, out.reference, diff_path, line)) {
+            if (has_xfail) {
                 out.status = Status::xpass;
                 out.message = "passes although " + xfail + " exists: delete it";
-                return out;
             }
-        } else if (compare(c, actual, out.reference, diff_path, line)) {
+            return out;
+        }
+        std::string xfail_line;
+        if (has_xfail && compare(c, actual, xfail, "", xfail_line)) {
+            out.status = Status::xfail;
+            out.message = "matches the known-wrong " + xfail;
             return out;
         }
         out.status = Status::fail;
@@ -477,10 +476,11 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Outcome> outcomes(cases.size());
     std::atomic<std::size_t> next{0};
+    std::size_t end = 0;
     std::mutex print;
     Runner runner(m, o);
     auto worker = [&] {
-        for (std::size_t i; (i = next++) < cases.size();) {
+        for (std::size_t i; (i = next++) < end;) {
             outcomes[i] = runner.run(*cases[i]);
             const Outcome& r = outcomes[i];
             std::lock_guard<std::mutex> lock(print);
@@ -496,11 +496,20 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
             std::fflush(stdout);
         }
     };
-    int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(cases.size())));
-    std::vector<std::thread> pool;
-    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
+    // Two phases: cases with expect= compare with another case's reference,
+    // which `update` may be writing in the first phase.
+    std::stable_partition(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); });
+    std::size_t phase_one = static_cast<std::size_t>(
+        std::count_if(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); }));
+    for (std::size_t limit : {phase_one, cases.size()}) {
+        end = limit;
+        int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(limit - next.load())));
+        std::vector<std::thread> pool;
+        for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
+        worker();
+        for (auto& t : pool) t.join();
+        next = limit;
+    }
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     long long count[6] = {};

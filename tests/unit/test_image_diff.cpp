@@ -14,7 +14,8 @@ Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::u
     Image im;
     im.width = w;
     im.height = h;
-    for (int i = 0; i < w * h; ++i) im.rgba.insert(im.rgba.end(), {r, g, b, a});
+    im.rgba.resize(static_cast<std::size_t>(w) * h * 4);
+    for (std::size_t i = 0; i < im.rgba.size(); i += 4) im.rgba[i] = r, im.rgba[i + 1] = g, im.rgba[i + 2] = b, im.rgba[i + 3] = a;
     return im;
 }
 
