@@ -149,6 +149,7 @@ public:
             o.write(xml_escape(info.name));
             o.put('"');
         }
+        write_style(info.style);
         o.write(" d=\"");
         d_.begin(info.params.closed);
     }
@@ -180,6 +181,29 @@ public:
     }
 
 private:
+    // The .pts style directives as presentation attributes (what `render`
+    // draws), colors as #rrggbb plus an opacity for SVG 1.1 renderers.
+    void write_style(const CurveStyle& st) {
+        Output& o = n_.out();
+        auto paint = [&](const char* name, const std::optional<Paint>& p) {
+            if (!p) return;
+            std::string hex = p->none ? "none" : to_hex(Color{p->color.r, p->color.g, p->color.b, 1});
+            o.write(std::string(" ") + name + "=\"" + hex + "\"");
+            if (!p->none && p->color.a < 1) o.write(std::string(" ") + name + "-opacity=\"" + num(p->color.a) + "\"");
+        };
+        paint("stroke", st.stroke);
+        paint("fill", st.fill);
+        if (st.stroke_width) o.write(" stroke-width=\"" + num(*st.stroke_width) + "\"");
+        if (st.dash) {
+            std::string d;
+            for (double v : *st.dash) {
+                if (!d.empty()) d += ' ';
+                d += num(v);
+            }
+            o.write(" stroke-dasharray=\"" + (d.empty() ? std::string("none") : d) + "\"");
+        }
+    }
+
     static std::string num(double v) {
         char buf[kMaxNumberChars];
         return std::string(buf, format_number(buf, v, 0));
