@@ -24,7 +24,10 @@ constexpr const char* kDescription =
     "Examples:\n"
     "  splice convert curve.pts -o curve.svg        # SVG document\n"
     "  splice convert --to path < curve.pts          # bare path data on stdout\n"
-    "  printf '0 0\\n1 2\\n3 1\\n4 3\\n' | splice convert --to bezier\n\n"
+    "  printf '0 0\\n1 2\\n3 1\\n4 3\\n' | splice convert --to bezier\n"
+    "  splice render curve.pts -o curve.png --width 400 --show points,polygon\n"
+    "  splice compare out.png golden.png --diff diff.png  # golden-image checks\n"
+    "  splice golden check golden/MANIFEST                 # a whole suite\n\n"
     "Exit status: 0 success, 64 usage, 65 bad input data, 66 input missing, 70 internal\n"
     "error, 73 output cannot be created, 74 I/O error.";
 
