@@ -488,7 +488,8 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
             if (r.status == Status::fail || r.status == Status::xpass) {
                 std::printf("%s %s: %s\n", status_name(r.status), c.name.c_str(), r.message.c_str());
                 if (!r.diff.empty())
-                    std::printf("  diff image: %s\n  compare:    %s\n", r.diff.c_str(), compare_command(c, r).c_str());
+                    std::printf("  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(),
+                                r.diff.c_str(), compare_command(c, r).c_str());
             } else if (r.status == Status::created || r.status == Status::updated) {
                 std::printf("%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
                             r.message.empty() ? "" : (r.message + ")").c_str());
