@@ -29,6 +29,34 @@ Size png_size(const std::string& path) {
 
 int sh(const std::string& cmd) { return std::system(cmd.c_str()); }
 
+// A minimal PNG encoder (stored deflate blocks), so the decoder's colour
+// conversions are checked against bytes splice did not write.
+std::uint32_t crc32(const std::string& s) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : s) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+std::string be32(std::uint32_t v) {
+    return {char(v >> 24), char((v >> 16) & 0xff), char((v >> 8) & 0xff), char(v & 0xff)};
+}
+std::string chunk(const std::string& type, const std::string& data) {
+    return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+// `raw`: the filtered scanlines (each starting with filter byte 0).
+std::string make_png(unsigned w, unsigned h, int depth, int color, const std::string& raw, bool interlace = false,
+                     const std::string& extra = "") {
+    std::uint32_t a = 1, b = 0;
+    for (unsigned char ch : raw) a = (a + ch) % 65521, b = (b + a) % 65521;
+    std::string z = "\x78\x01\x01";
+    z += char(raw.size() & 0xff), z += char(raw.size() >> 8), z += char(~raw.size() & 0xff), z += char((~raw.size() >> 8) & 0xff);
+    z += raw + be32((b << 16) | a);
+    std::string ihdr = be32(w) + be32(h) + char(depth) + char(color) + '\0' + '\0' + char(interlace ? 1 : 0);
+    return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + extra + chunk("IDAT", z) + chunk("IEND", "");
+}
+
 }  // namespace
 
 TEST_CASE("render: size rules, and the same pixels as rsvg-convert on convert's SVG") {
@@ -254,4 +282,33 @@ TEST_CASE("golden: check, failure lines, report, JUnit, xfail, shards, update") 
     auto bm = test::run({"golden", "check", dir.file("BAD")});
     CHECK(bm.status == 65);
     CHECK(bm.err.find("BAD:1:19: threshold needs a number") != std::string::npos);
+}
+
+TEST_CASE("compare: PNG colour types and interlacing decode to the same straight RGBA") {
+    using namespace std::string_literals;
+    test::TempDir dir;
+    // Reference: RGBA 8-bit, two pixels: opaque grey 0x80, and transparent-ish red.
+    auto ref = dir.write("ref.png", make_png(2, 1, 8, 6, "\0\x80\x80\x80\xff\xff\0\0\x40"s));
+    auto same = [&](const std::string& name, const std::string& png) {
+        auto r = test::run({"compare", dir.write(name, png), ref});
+        CHECK_MESSAGE(r.status == 0, name << ": " << r.out << r.err);
+    };
+    // Palette with tRNS.
+    same("pal.png", make_png(2, 1, 8, 3, "\0\0\x01"s, false,
+                             chunk("PLTE", "\x80\x80\x80\xff\0\0"s) + chunk("tRNS", "\xff\x40"s)));
+    // 16-bit RGBA (high bytes carry the value).
+    same("rgba16.png", make_png(2, 1, 16, 6, "\0\x80\x00\x80\x00\x80\x00\xff\xff\xff\xff\0\0\0\0\x40\x00"s));
+    // Grey + alpha, for a grey-only reference.
+    auto grey = dir.write("grey-ref.png", make_png(1, 1, 8, 6, "\0\x80\x80\x80\xff"s));
+    auto g = test::run({"compare", dir.write("ga.png", make_png(1, 1, 8, 4, "\0\x80\xff"s)), grey});
+    CHECK(g.status == 0);
+    auto g16 = test::run({"compare", dir.write("g16.png", make_png(1, 1, 16, 0, "\0\x80\x00"s)), grey});
+    CHECK(g16.status == 0);
+    // Adam7 interlaced 1x1: only the first pass holds the pixel.
+    auto i = test::run({"compare", dir.write("inter.png", make_png(1, 1, 8, 0, "\0\x80"s, true)), grey});
+    CHECK(i.status == 0);
+    // A different pixel is seen as different.
+    auto d = test::run({"compare", dir.write("dark.png", make_png(1, 1, 8, 0, "\0\x7f"s)), grey});
+    CHECK(d.status == 1);
+    CHECK(d.out.find("max channel diff 1") != std::string::npos);
 }
