@@ -8,7 +8,9 @@
 // plain render and any SVG renderer on convert's output agree. Elements of
 // --show that reach outside the curves (control points of a B-spline, the
 // comb, osculating circles no larger than the picture) widen the bounds the
-// frame is made from, so what is drawn stays in view.
+// frame is made from, so what is drawn stays in view. Osculating circles
+// larger than four times the picture (nearly straight places) are not drawn;
+// the comb's longest tooth is 15 % of the picture's larger side.
 //
 // Canvas size (the rules of rsvg-convert, so SVG input and .pts input agree):
 // the natural size is the frame's width × height at 1 unit = 1 px; --width
