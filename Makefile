@@ -6,6 +6,7 @@
 #   make bench    benchmarks (speed targets live here, never in tests)
 #   make test-sanitize   the whole suite under AddressSanitizer + UBSan (build-sanitize/)
 #   make fuzz     each libFuzzer target for FUZZ_SECONDS (default 60) with clang (build-fuzz/)
+#   make golden-update  re-render golden/MANIFEST and rewrite the references that changed
 #   make clean    remove build/ and out/
 
 BUILD     ?= build
@@ -14,12 +15,12 @@ CMAKE_FLAGS ?=
 
 # Debian 12 packages the build and the tests need.
 DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-dev doctest-dev \
-                libpugixml-dev fonts-dejavu-core librsvg2-bin
+                libpugixml-dev fonts-dejavu-core librsvg2-bin libpng-dev libfreetype-dev libpoppler-glib-dev
 
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= pts
 
-.PHONY: all build test test-sanitize fuzz demo bench clean deps
+.PHONY: all build test test-sanitize fuzz demo bench clean deps golden-update
 
 all: build
 
@@ -63,6 +64,10 @@ bench: deps
 	@./scripts/install-deps hyperfine time
 	@$(MAKE) --no-print-directory build
 	@./bench/run $(BUILD)/splice
+
+golden-update: deps
+	@$(MAKE) --no-print-directory build
+	$(BUILD)/splice golden update golden/MANIFEST --out $(BUILD)/golden-out -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD) build-sanitize build-fuzz out

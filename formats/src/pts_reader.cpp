@@ -23,6 +23,25 @@ bool iequals(std::string_view a, std::string_view b) {
     return true;
 }
 
+// Where a comment starts: the first '#', except the '#' that starts the
+// color of a `stroke` or `fill` directive (`stroke #1f77b4  # blue`).
+std::size_t comment_start(std::string_view line) {
+    std::size_t i = 0, n = line.size();
+    while (i < n && is_space(line[i])) ++i;
+    std::size_t w = i;
+    while (i < n && !is_space(line[i]) && line[i] != '#') ++i;
+    std::string_view word = line.substr(w, i - w);
+    if (iequals(word, "stroke") || iequals(word, "fill")) {
+        std::size_t j = i;
+        while (j < n && is_space(line[j])) ++j;
+        if (j > i && j < n && line[j] == '#') {
+            std::size_t after = line.find('#', j + 1);
+            return after;
+        }
+    }
+    return line.find('#');
+}
+
 struct Token {
     std::string_view text;
     std::size_t offset;  // byte offset in the line
@@ -45,6 +64,7 @@ struct Settings {
     std::string basis = "catmull-rom";
     BasisParams params;
     Pos basis_pos, tension_pos, degree_pos, closed_pos, ends_pos;
+    CurveStyle style;
 };
 
 class Reader {
@@ -91,7 +111,7 @@ private:
 
     void parse_line(std::string_view line) {
         line_ = line;
-        std::size_t hash = line.find('#');
+        std::size_t hash = comment_start(line);
         tokenize(hash == std::string_view::npos ? line : line.substr(0, hash));
         if (tokens_.empty()) return;
         const Token& first = tokens_[0];
@@ -196,6 +216,36 @@ private:
             else if (iequals(a, "free")) s.params.ends = Ends::free;
             else fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
             s.ends_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "stroke") || iequals(name, "fill")) {
+            expect_args(1);
+            Settings& s = target(d);
+            auto p = parse_paint(tokens_[1].text);
+            if (!p) fail(pos_of(tokens_[1]), "expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found " +
+                                                 quote(tokens_[1].text));
+            (iequals(name, "stroke") ? s.style.stroke : s.style.fill) = *p;
+        } else if (iequals(name, "stroke-width")) {
+            expect_args(1);
+            Settings& s = target(d);
+            double w = number(tokens_[1]);
+            if (!(w > 0)) fail(pos_of(tokens_[1]), "stroke-width must be positive, found " + quote(tokens_[1].text));
+            s.style.stroke_width = w;
+        } else if (iequals(name, "dash")) {
+            if (tokens_.size() < 2) expect_args(1);
+            Settings& s = target(d);
+            std::vector<double> dash;
+            if (tokens_.size() == 2 && iequals(tokens_[1].text, "none")) {
+                s.style.dash = dash;
+                return;
+            }
+            double sum = 0;
+            for (std::size_t i = 1; i < tokens_.size(); ++i) {
+                double v = number(tokens_[i]);
+                if (v < 0) fail(pos_of(tokens_[i]), "dash lengths must not be negative, found " + quote(tokens_[i].text));
+                dash.push_back(v);
+                sum += v;
+            }
+            if (sum <= 0) fail(pos_of(tokens_[1]), "dash lengths must not all be 0 (use `dash none` for a solid line)");
+            s.style.dash = dash;
         } else {
             fail(pos_of(d), "unknown directive " + quote(name));
         }
@@ -217,6 +267,7 @@ private:
         info_.basis = spec;
         info_.params = s.params;
         info_.index = curves_;
+        info_.style = s.style;
         settings_ = s;
         handler_.begin_curve(info_);
         converter_ = make_converter(*spec, s.params, handler_);
