@@ -20,11 +20,12 @@ if(SPLICE_WERROR)
   target_compile_options(splice_warnings INTERFACE -Werror)
 endif()
 
-# Debian packages: libcairo2-dev librsvg2-dev libcli11-dev doctest-dev (see the Makefile).
+# Debian packages: libcairo2-dev librsvg2-dev libcli11-dev doctest-dev libpugixml-dev (see the Makefile).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(pugixml REQUIRED)  # libpugixml-dev: SVG input
 
 add_subdirectory(lib)
 add_subdirectory(formats)

@@ -8,6 +8,7 @@
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
+#include <splice/formats/svg_reader.hpp>
 #include <splice/formats/writers.hpp>
 
 #include "commands.hpp"
@@ -28,6 +29,9 @@ struct ConvertOptions {
     std::string ends;
     int precision = 0;
     std::optional<double> margin;
+    bool strict = false;
+    bool keep_transforms = false;
+    double tolerance = 0;
 };
 
 OutputFormat choose_format(const ConvertOptions& o) {
@@ -48,6 +52,30 @@ int run_convert(const ConvertOptions& o) {
 
     OutputFormat format = choose_format(o);
     LineReader in(o.input);
+    if (is_svg_input(o.input, in)) {
+        SvgOptions so;
+        so.strict = o.strict;
+        so.keep_transforms = o.keep_transforms;
+        so.tolerance = o.tolerance;
+        so.precision = o.precision;
+        so.overrides = ov;
+        if (format == OutputFormat::svg) {
+            // The document itself, structure kept, streamed.
+            Output out(o.output, true, o.input);
+            convert_svg(in, so, out);
+            out.commit();
+            return kExitOk;
+        }
+        Output out(o.output, is_streamable(format), o.input);
+        WriterOptions wo;
+        wo.precision = o.precision;
+        wo.margin = o.margin;
+        auto writer = make_writer(format, out, wo);
+        read_svg(in, so, *writer);
+        writer->finish();
+        out.commit();
+        return kExitOk;
+    }
     Output out(o.output, is_streamable(format), o.input);
     WriterOptions wo;
     wo.precision = o.precision;
@@ -66,12 +94,18 @@ void setup_convert(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "convert",
         "Convert control points to cubic Bézier segments.\n\n"
-        "Reads a .pts control-point file (or stdin) and writes SVG, path data, Bézier text or JSON.\n"
+        "Reads a .pts control-point file or an SVG document (by the .svg extension, or input whose\n"
+        "first non-blank character is '<'; stdin too) and writes SVG, path data, Bézier text or JSON.\n"
+        "SVG in, SVG out keeps the document (groups, ids, styles) and rewrites every shape as a\n"
+        "<path> of absolute M/L/C/Z with transforms applied; --to path|bezier|json writes the\n"
+        "geometry only. --basis on SVG input turns polyline/polygon points into that spline.\n"
         "Bases: " + basis_names() + ".\n\n"
         "Examples:\n"
         "  splice convert examples/demo.pts -o demo.svg\n"
         "  splice convert --basis bspline --closed --to path loop.pts\n"
-        "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier");
+        "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier\n"
+        "  splice convert drawing.svg -o flat.svg          # shapes → M/L/C/Z paths\n"
+        "  splice convert --basis catmull-rom --to path sketch.svg");
     sub->add_option("input", opts->input, "control-point file, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
@@ -89,6 +123,14 @@ void setup_convert(CLI::App& app) {
                     "significant digits (1-17); default: shortest form that reads back exactly")
         ->check(CLI::Range(1, 17));
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
+        ->check(CLI::NonNegativeNumber);
+    sub->add_flag("--strict", opts->strict,
+                  "SVG input: treat recoverable problems (bad path data, negative radii, ...) as errors (exit 65)");
+    sub->add_flag("--keep-transforms", opts->keep_transforms,
+                  "SVG output from SVG input: keep transform attributes instead of applying them to coordinates");
+    sub->add_option("--tolerance", opts->tolerance,
+                    "SVG input: maximum distance of an arc's cubics from the true arc, in output units\n"
+                    "(default 0: pieces of at most 90 degrees, error 2.7e-4 x radius)")
         ->check(CLI::NonNegativeNumber);
     sub->callback([opts] { g_status = run_convert(*opts); });
 }

@@ -7,9 +7,11 @@ add_library(splice_formats STATIC
   src/input.cpp
   src/number.cpp
   src/output.cpp
+  src/path_data.cpp
   src/pts_reader.cpp
+  src/svg_reader.cpp
   src/writers.cpp
 )
 add_library(splice::formats ALIAS splice_formats)
 target_include_directories(splice_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(splice_formats PUBLIC splice::curves PRIVATE splice_warnings)
+target_link_libraries(splice_formats PUBLIC splice::curves PRIVATE pugixml::pugixml splice_warnings)

@@ -1,5 +1,6 @@
 # splice::curves — the curve mathematics. No I/O, no graphics libraries.
 add_library(splice_curves STATIC
+  src/arc.cpp
   src/basis.cpp
   src/bezier.cpp
   src/cubic_bezier.cpp

@@ -1,6 +1,7 @@
 #include <splice/formats/document.hpp>
 
 #include <splice/formats/input.hpp>
+#include <splice/formats/svg_reader.hpp>
 
 namespace splice::formats {
 
@@ -52,7 +53,13 @@ Document read_document(const std::string& path, const Overrides& overrides) {
     Document doc;
     LineReader in(path);
     DocumentBuilder b(doc);
-    read_pts(in, overrides, b);
+    if (is_svg_input(path, in)) {
+        SvgOptions o;
+        o.overrides = overrides;
+        read_svg(in, o, b);
+    } else {
+        read_pts(in, overrides, b);
+    }
     return doc;
 }
 

@@ -49,8 +49,9 @@ private:
 // Replays a document into a handler (e.g. a writer), in order.
 void replay(const Document& doc, CurveHandler& handler);
 
-// Reads any input splice understands into a Document. Today: .pts text.
-// Throws Error like read_pts.
+// Reads any input splice understands into a Document: SVG (by the .svg
+// extension or a first non-blank '<', see is_svg_input; warnings go to
+// stderr) or .pts text. Throws Error like read_pts / read_svg.
 Document read_document(const std::string& path, const Overrides& overrides);
 
 }  // namespace splice::formats

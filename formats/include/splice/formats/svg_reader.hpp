@@ -1,0 +1,59 @@
+// SVG input: shapes and paths of an SVG document as absolute M/L/C/Z.
+//
+// XML is parsed by pugixml with no DTD processing: the five predefined
+// entities and numeric character references are expanded, nothing else (no
+// internal or external entities, no external DTD, no XInclude, no file or
+// network access). Supported (see the README's "SVG input" section):
+//   path (the whole path grammar, see path_data.hpp), rect (rx/ry rounding
+//   with SVG 2's auto and clamping rules), circle, ellipse, line, polyline,
+//   polygon; transform lists (matrix, translate, scale, rotate with centre,
+//   skewX, skewY) composed through nested groups; lengths in px, in, cm, mm,
+//   Q, pt, pc, em, ex and % of the viewport.
+// Not (yet): <use> expansion, CSS selectors from <style> (copied unchanged),
+// the CSS `transform` property.
+//
+// Problems the SVG specification says to recover from (bad path data, a
+// negative radius, odd polygon coordinates, an invalid transform, a bad
+// length) are warnings "FILE:LINE:COL: warning: …" (LINE: the element's line;
+// COL: inside the attribute for path data and points, else the element's
+// column); with `strict` they are errors (65). XML that is not well formed
+// is always an error.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <splice/formats/input.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/pts_reader.hpp>
+
+namespace splice::formats {
+
+struct SvgOptions {
+    bool strict = false;           // warnings are errors
+    bool keep_transforms = false;  // SVG output: keep transform attributes, shapes in local coordinates
+    double tolerance = 0;          // arc pieces within this distance (output units); 0: ≤ 90° only
+    int precision = 0;             // significant digits for output numbers, 0: shortest
+    Overrides overrides;           // --basis etc.: polyline/polygon points through that basis
+    // Receives each warning, already located ("FILE:LINE:COL: warning: …").
+    // Default: "splice: " + warning on stderr.
+    std::function<void(const std::string&)> warn;
+};
+
+// Whether an input is SVG: the path ends in ".svg" (any case), or the first
+// byte that is not white space (after a UTF-8 BOM) is '<'.
+bool is_svg_input(const std::string& path, LineReader& in);
+
+// Geometry only: one curve per shape (name = id), in document order, with
+// every transform applied; multi-subpath paths use next_subpath(closed).
+void read_svg(LineReader& in, const SvgOptions& options, CurveHandler& handler);
+
+// The document, structure kept: every shape becomes a <path> of absolute
+// M/L/C/Z with its other attributes (ids, presentation attributes, style)
+// unchanged; transforms are applied to the coordinates (unless
+// keep_transforms). Elements that cannot be baked (text, image, use,
+// anything referencing a url(), nested svg) keep the accumulated transform
+// as an attribute.
+void convert_svg(LineReader& in, const SvgOptions& options, Output& out);
+
+}  // namespace splice::formats

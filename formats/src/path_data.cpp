@@ -1,0 +1,292 @@
+#include <splice/formats/path_data.hpp>
+
+#include <charconv>
+#include <cstdint>
+
+#include <splice/arc.hpp>
+#include <splice/formats/errors.hpp>
+
+namespace splice::formats {
+namespace {
+
+constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                             1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+constexpr bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+}  // namespace
+
+// Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22 are
+// both exact doubles, so one multiplication or division rounds correctly.
+bool PathCursor::number(double& out, bool* out_of_range) {
+    const char* p = p_;
+    const char* start = p;
+    bool neg = false;
+    if (p != end_ && (*p == '+' || *p == '-')) neg = *p++ == '-';
+    const char* digits_start = p;
+    std::uint64_t m = 0;
+    int ndigits = 0, exp10 = 0;
+    bool any = false, truncated = false;
+    while (p != end_ && is_digit(*p)) {
+        any = true;
+        unsigned d = static_cast<unsigned>(*p - '0');
+        if (m == 0 && d == 0) {
+        } else if (ndigits < 19) {
+            m = m * 10 + d;
+            ++ndigits;
+        } else {
+            ++exp10;
+            truncated = true;
+        }
+        ++p;
+    }
+    if (p != end_ && *p == '.') {
+        const char* q = p + 1;
+        bool frac = false;
+        while (q != end_ && is_digit(*q)) {
+            frac = true;
+            unsigned d = static_cast<unsigned>(*q - '0');
+            if (m == 0 && d == 0) --exp10;
+            else if (ndigits < 19) {
+                m = m * 10 + d;
+                ++ndigits;
+                --exp10;
+            } else {
+                truncated = true;
+            }
+            ++q;
+        }
+        if (!any && !frac) return false;  // a lone '.'
+        any = true;
+        p = q;
+    }
+    if (!any) return false;
+    if (p != end_ && (*p == 'e' || *p == 'E')) {
+        const char* q = p + 1;
+        bool eneg = false;
+        if (q != end_ && (*q == '+' || *q == '-')) eneg = *q++ == '-';
+        if (q != end_ && is_digit(*q)) {
+            int e = 0;
+            while (q != end_ && is_digit(*q)) {
+                if (e < 100000) e = e * 10 + (*q - '0');
+                ++q;
+            }
+            exp10 += eneg ? -e : e;
+            p = q;
+        }
+    }
+    double v;
+    if (m == 0) {
+        v = 0;
+    } else if (!truncated && m <= (std::uint64_t{1} << 53) && exp10 >= -22 && exp10 <= 22) {
+        v = exp10 < 0 ? static_cast<double>(m) / kPow10[-exp10] : static_cast<double>(m) * kPow10[exp10];
+    } else {
+        auto r = std::from_chars(digits_start, p, v);
+        if (r.ec == std::errc::result_out_of_range) {
+            if (out_of_range) *out_of_range = true;
+            return false;
+        }
+        if (r.ec != std::errc() || r.ptr != p) return false;
+        (void)start;
+        out = neg ? -v : v;
+        p_ = p;
+        return true;
+    }
+    out = neg ? -v : v;
+    p_ = p;
+    return true;
+}
+
+int path_arg_count(char c) {
+    switch (c | 0x20) {
+    case 'm': case 'l': case 't': return 2;
+    case 'h': case 'v': return 1;
+    case 'c': return 6;
+    case 's': case 'q': return 4;
+    case 'a': return 7;
+    case 'z': return 0;
+    default: return -1;
+    }
+}
+
+std::string PathParser::found() const {
+    if (cur_.at_end()) return "the end of the data";
+    std::size_t o = cur_.offset();
+    std::size_t n = 1;
+    // One whole UTF-8 character.
+    while (o + n < text_.size() && (static_cast<unsigned char>(text_[o + n]) & 0xC0) == 0x80) ++n;
+    return quote(text_.substr(o, n));
+}
+
+bool PathParser::fail(std::string message) {
+    error_ = PathError{cur_.offset(), std::move(message)};
+    done_ = true;
+    return false;
+}
+
+bool PathParser::next(PathCommand& cmd) {
+    if (done_) return false;
+    cur_.skip_wsp();
+    if (cur_.at_end()) {
+        done_ = true;
+        if (need_number_) return fail("expected a number after ',', found the end of the data");
+        return false;
+    }
+    cmd.offset = cur_.offset();
+    char c = cur_.peek();
+    int n = path_arg_count(c);
+    if (n >= 0 && !need_number_) {
+        if (last_ == 0 && (c | 0x20) != 'm')
+            return fail(std::string("path data must begin with a move-to (M or m), found ") + found());
+        cmd.letter = c;
+        cmd.implicit = false;
+        cur_.advance();
+    } else if (cur_.at_number_start() && last_ != 0) {
+        if ((last_ | 0x20) == 'z') return fail("a number cannot follow Z (close path takes no arguments)");
+        cmd.letter = last_ == 'M' ? 'L' : last_ == 'm' ? 'l' : last_;
+        cmd.implicit = true;
+        n = path_arg_count(cmd.letter);
+    } else if (need_number_) {
+        return fail("expected a number after ',', found " + found());
+    } else if (last_ == 0) {
+        return fail("path data must begin with a move-to (M or m), found " + found());
+    } else {
+        return fail("expected a path command or a number, found " + found());
+    }
+    need_number_ = false;
+    cmd.nargs = n;
+    bool arc = (cmd.letter | 0x20) == 'a';
+    for (int i = 0; i < n; ++i) {
+        if (i > 0) cur_.skip_comma_wsp();
+        else cur_.skip_wsp();
+        if (arc && (i == 3 || i == 4)) {
+            bool f;
+            if (!cur_.flag(f))
+                return fail(std::string(i == 3 ? "expected the large-arc flag (0 or 1), found "
+                                               : "expected the sweep flag (0 or 1), found ") + found());
+            cmd.args[i] = f ? 1 : 0;
+            continue;
+        }
+        bool range = false;
+        if (!cur_.number(cmd.args[i], &range)) {
+            if (range) return fail("number out of range");
+            return fail(std::string("expected a number (argument ") + std::to_string(i + 1) + " of " +
+                        std::to_string(n) + " of '" + cmd.letter + "'), found " + found());
+        }
+    }
+    // A comma may separate this command's arguments from the next repeat's.
+    if (n > 0) need_number_ = cur_.skip_comma_wsp();
+    // After M the implicit repeats are L (same relativity).
+    last_ = cmd.letter == 'M' ? 'L' : cmd.letter == 'm' ? 'l' : cmd.letter;
+    if (!cmd.implicit && (cmd.letter == 'M' || cmd.letter == 'm')) last_ = cmd.letter;
+    return true;
+}
+
+// ---- layer 3 ----
+
+namespace {
+
+class Simplifier {
+public:
+    Simplifier(PathSink& sink, const PathOptions& o) : sink_(sink), opt_(o) {}
+
+    void feed(const PathCommand& c) {
+        const double* a = c.args;
+        bool rel = c.relative();
+        Vec2 base = rel ? cur_ : Vec2{0, 0};
+        char k = c.upper();
+        switch (k) {
+        case 'M': {
+            // An implicit repeat of M is an L (the parser already says so).
+            cur_ = start_ = base + Vec2{a[0], a[1]};
+            sink_.move_to(cur_);
+            open_ = true;
+            prev_ = 'M';
+            return;
+        }
+        case 'Z':
+            if (open_) sink_.close();
+            open_ = false;
+            cur_ = start_;
+            prev_ = 'Z';
+            return;
+        default: break;
+        }
+        ensure_open();
+        switch (k) {
+        case 'L': line(base + Vec2{a[0], a[1]}); break;
+        case 'H': line({rel ? cur_.x + a[0] : a[0], cur_.y}); break;
+        case 'V': line({cur_.x, rel ? cur_.y + a[0] : a[0]}); break;
+        case 'C': cubic(base + Vec2{a[0], a[1]}, base + Vec2{a[2], a[3]}, base + Vec2{a[4], a[5]}); break;
+        case 'S': {
+            Vec2 c1 = (prev_ == 'C' || prev_ == 'S') ? 2.0 * cur_ - ctrl_ : cur_;
+            cubic(c1, base + Vec2{a[0], a[1]}, base + Vec2{a[2], a[3]});
+            break;
+        }
+        case 'Q': quad(base + Vec2{a[0], a[1]}, base + Vec2{a[2], a[3]}); break;
+        case 'T': {
+            Vec2 q = (prev_ == 'Q' || prev_ == 'T') ? 2.0 * cur_ - ctrl_ : cur_;
+            quad(q, base + Vec2{a[0], a[1]});
+            break;
+        }
+        case 'A': {
+            ArcParams arc{cur_, a[0], a[1], a[2], a[3] != 0, a[4] != 0, base + Vec2{a[5], a[6]}};
+            ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance,
+                                        [this](const CubicBezier& q) { sink_.cubic_to(q.p1, q.p2, q.p3); });
+            if (r.kind == ArcResult::line) sink_.line_to(arc.p1);
+            cur_ = arc.p1;
+            break;
+        }
+        default: break;
+        }
+        prev_ = k;
+    }
+
+private:
+    void ensure_open() {
+        if (!open_) {
+            sink_.move_to(cur_);
+            open_ = true;
+        }
+    }
+    void line(Vec2 p) {
+        sink_.line_to(p);
+        cur_ = p;
+    }
+    void cubic(Vec2 c1, Vec2 c2, Vec2 p) {
+        sink_.cubic_to(c1, c2, p);
+        ctrl_ = c2;
+        cur_ = p;
+    }
+    void quad(Vec2 q, Vec2 p) {
+        CubicBezier c = quadratic_to_cubic(cur_, q, p);
+        sink_.cubic_to(c.p1, c.p2, c.p3);
+        ctrl_ = q;
+        cur_ = p;
+    }
+
+    PathSink& sink_;
+    PathOptions opt_;
+    Vec2 cur_{}, start_{}, ctrl_{};
+    char prev_ = 0;
+    bool open_ = false;
+};
+
+}  // namespace
+
+std::optional<PathError> parse_path(std::string_view d, PathSink& sink, const PathOptions& options) {
+    PathParser parser(d);
+    Simplifier s(sink, options);
+    PathCommand c;
+    while (parser.next(c)) s.feed(c);
+    return parser.error();
+}
+
+long long column_of(std::string_view text, std::size_t offset) {
+    long long col = 1;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i)
+        if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++col;
+    return col;
+}
+
+}  // namespace splice::formats
