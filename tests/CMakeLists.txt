@@ -19,3 +19,15 @@ add_splice_test(unit_writers unit/test_writers.cpp)
 add_splice_test(unit_layering unit/test_layering.cpp)
 add_splice_test(cli_convert cli/test_convert.cpp)
 add_dependencies(cli_convert splice)
+
+# SVG input (issue 5).
+set(SPLICE_CONFORMANCE_DIR "${PROJECT_SOURCE_DIR}/../shared/conformance" CACHE PATH
+    "Folder holding resvg/ (the resvg shapes and transform tests); the test skips when absent")
+add_splice_test(unit_path_data unit/test_path_data.cpp)
+add_splice_test(unit_svg_reader unit/test_svg_reader.cpp)
+add_splice_test(cli_svg cli/test_svg.cpp)
+add_dependencies(cli_svg splice)
+add_splice_test(render_svg_conformance render/test_svg_conformance.cpp)
+target_link_libraries(render_svg_conformance PRIVATE PkgConfig::RSVG PkgConfig::CAIRO)
+target_compile_definitions(render_svg_conformance PRIVATE SPLICE_CONFORMANCE_DIR="${SPLICE_CONFORMANCE_DIR}")
+add_dependencies(render_svg_conformance splice)

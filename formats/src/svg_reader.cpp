@@ -58,7 +58,6 @@ std::optional<double> parse_length(std::string_view text, Axis axis, const Viewp
     else if (unit == "in") k = 96;
     else if (unit == "cm") k = 96 / 2.54;
     else if (unit == "mm") k = 96 / 25.4;
-    else if (unit == "Q" || unit == "q") k = 96 / 25.4 / 4;
     else if (unit == "pt") k = 96.0 / 72;
     else if (unit == "pc") k = 16;
     else if (unit == "em") k = font_size;
@@ -306,7 +305,22 @@ struct Context {
     Viewport vp;
     double font_size = 16;  // librsvg's and browsers' default, 12pt
     int depth = 0;
+    // Inherited stroke properties, to decide whether a transform can be baked
+    // without changing how the stroke looks.
+    bool stroked = false;
+    std::optional<double> stroke_width = 1.0;  // nullopt: not a plain length
+    bool dashed = false;
 };
+
+// A similarity (rotation, uniform scale, reflection, translation): its scale.
+std::optional<double> similarity_scale(const Affine& m) {
+    double s = std::hypot(m.a, m.b);
+    double eps = 1e-12 * std::max(1.0, s);
+    bool rot = std::fabs(m.a - m.d) <= eps && std::fabs(m.b + m.c) <= eps;
+    bool refl = std::fabs(m.a + m.d) <= eps && std::fabs(m.b - m.c) <= eps;
+    if (!(rot || refl)) return std::nullopt;
+    return s;
+}
 
 class Walker {
 public:
@@ -409,6 +423,21 @@ private:
         auto v = parse_length(s, Axis::other, vp, parent);
         return v && *v >= 0 ? *v : parent;
     }
+    void inherit_stroke(const pugi::xml_node& e, Context& cc) {
+        if (auto v = property(e, "stroke")) {
+            std::string_view t = trim(*v);
+            if (t != "inherit") cc.stroked = t != "none";
+        }
+        if (auto v = property(e, "stroke-width")) {
+            std::string_view t = trim(*v);
+            if (t != "inherit") cc.stroke_width = parse_length(t, Axis::other, cc.vp, cc.font_size);
+        }
+        if (auto v = property(e, "stroke-dasharray")) {
+            std::string_view t = trim(*v);
+            if (t != "inherit") cc.dashed = t != "none";
+        }
+    }
+
     // Own transform (identity when absent; warns and ignores when malformed).
     Affine own_transform(const pugi::xml_node& e) {
         auto a = e.attribute("transform");
@@ -506,7 +535,16 @@ private:
         } else {
             rx = length(e, "rx", Axis::x, ctx);
             ry = length(e, "ry", Axis::y, ctx);
-            if (!rx) rx = ry;  // SVG 2: auto takes the other radius
+            // SVG 2: a negative radius is an error, treated as auto; auto takes the other radius.
+            if (rx && *rx < 0 && !(ry && *ry < 0)) {
+                warn(e, "ellipse: negative rx treated as auto");
+                rx.reset();
+            }
+            if (ry && *ry < 0 && !(rx && *rx < 0)) {
+                warn(e, "ellipse: negative ry treated as auto");
+                ry.reset();
+            }
+            if (!rx) rx = ry;
             if (!ry) ry = rx;
         }
         if (!rx || !ry) return;
@@ -742,6 +780,18 @@ private:
         bool wrap = false;
         Context cc = ctx;
         cc.font_size = font_size_of(e, ctx.font_size, ctx.vp);
+        inherit_stroke(e, cc);
+        // A stroke is drawn in the shape's own coordinates: bake only transforms
+        // that keep its look (rigid motions; uniform scales also scale the width).
+        std::optional<double> new_stroke_width;
+        if (bake && k == Kind::shape && cc.stroked) {
+            auto s = similarity_scale(total);
+            if (!s) bake = false;
+            else if (std::fabs(*s - 1) > 1e-12) {
+                if (cc.dashed || !cc.stroke_width || style_property(e, "stroke-width")) bake = false;
+                else new_stroke_width = *cc.stroke_width * *s;
+            }
+        }
         if (bake) {
             cc.ctm = total;
         } else {
@@ -762,6 +812,7 @@ private:
         for (auto a : e.attributes()) {
             std::string_view an = a.name();
             if (k == Kind::shape && is_geometry_attribute(name, an)) continue;
+            if (new_stroke_width && an == "stroke-width") continue;
             if (an == "transform" && !keep && !root) {
                 continue;  // baked, or rewritten below as the total
             }
@@ -777,6 +828,12 @@ private:
             wrote_transform = true;
         }
         (void)wrote_transform;
+        if (new_stroke_width) {
+            out_->write(" stroke-width=\"");
+            char* p = out_->reserve(kMaxNumberChars);
+            out_->advance(format_number(p, *new_stroke_width, o_.precision));
+            out_->put('"');
+        }
         if (k == Kind::shape) {
             out_->write(" d=\"");
             PathDataWriter pw(*out_, o_.precision);

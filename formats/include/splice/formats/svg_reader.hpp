@@ -8,7 +8,8 @@
 //   with SVG 2's auto and clamping rules), circle, ellipse, line, polyline,
 //   polygon; transform lists (matrix, translate, scale, rotate with centre,
 //   skewX, skewY) composed through nested groups; lengths in px, in, cm, mm,
-//   Q, pt, pc, em, ex and % of the viewport.
+//   pt, pc, em, ex and % of the viewport (other CSS units, e.g. Q, vw, rem, are
+//   invalid there as in librsvg and resvg: a warning, the attribute ignored).
 // Not (yet): <use> expansion, CSS selectors from <style> (copied unchanged),
 // the CSS `transform` property.
 //
