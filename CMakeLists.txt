@@ -30,6 +30,7 @@ find_package(pugixml REQUIRED)  # libpugixml-dev: SVG input
 add_subdirectory(lib)
 add_subdirectory(formats)
 add_subdirectory(cmd)
+add_subdirectory(bench)
 
 if(SPLICE_BUILD_TESTS)
   find_package(doctest CONFIG REQUIRED)

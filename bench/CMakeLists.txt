@@ -1,0 +1,4 @@
+# Benchmarks: speed is measured here, never by tests. `make bench` runs them.
+add_executable(splice_bench_path path_data_bench.cpp)
+target_link_libraries(splice_bench_path PRIVATE splice::formats splice_warnings)
+set_target_properties(splice_bench_path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
