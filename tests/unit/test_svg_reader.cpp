@@ -1,1 +1,220 @@
+// SVG reader: shapes, lengths, transforms, warnings and errors, through the
+// real reader on small documents.
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <splice/formats/svg_reader.hpp>
+
+#include "support.hpp"
+
+using namespace splice;
+using namespace splice::formats;
+
+namespace {
+
+struct Result {
+    test::Collect c;
+    std::vector<int> subpath_breaks;  // per curve, how many next_subpath calls
+    std::vector<std::string> warnings;
+};
+
+struct Collect2 : test::Collect {
+    std::vector<std::vector<bool>> closed;  // per curve: closed flag of each subpath
+    void begin_curve(const CurveInfo& info) override {
+        test::Collect::begin_curve(info);
+        closed.push_back({info.params.closed});
+    }
+    void next_subpath(bool c) override { closed.back().push_back(c); }
+};
+
+std::string wrap(const std::string& body) {
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 100\">\n" + body + "\n</svg>\n";
+}
+
+struct Read {
+    Collect2 c;
+    std::vector<std::string> warnings;
+};
+
+Read read(const std::string& svg, SvgOptions o = {}) {
+    test::TempDir dir;
+    std::string path = dir.write("t.svg", svg);
+    Read r;
+    o.warn = [&](const std::string& w) {
+        std::string m = w;
+        if (m.rfind(path, 0) == 0) m = "t.svg" + m.substr(path.size());
+        r.warnings.push_back(m);
+    };
+    LineReader in(path);
+    read_svg(in, o, r.c);
+    return r;
+}
+
+std::string error_of(const std::string& svg, SvgOptions o = {}, int* status = nullptr) {
+    test::TempDir dir;
+    std::string path = dir.write("t.svg", svg);
+    try {
+        o.warn = [](const std::string&) {};
+        LineReader in(path);
+        Collect2 c;
+        read_svg(in, o, c);
+    } catch (const Error& e) {
+        if (status) *status = e.exit_code();
+        std::string m = e.what();
+        if (m.rfind(path, 0) == 0) m = "t.svg" + m.substr(path.size());
+        return m;
+    }
+    return "(no error)";
+}
+
+bool near(Vec2 a, Vec2 b, double tol = 1e-9) { return std::fabs(a.x - b.x) <= tol && std::fabs(a.y - b.y) <= tol; }
+
+}  // namespace
+
+TEST_CASE("rect: corners, rx/ry auto and clamping") {
+    auto r = read(wrap("<rect id='a' x='10' y='20' width='30' height='40'/>"));
+    REQUIRE(r.c.curves.size() == 1);
+    auto& cv = r.c.curves[0];
+    CHECK(cv.info.name == "a");
+    REQUIRE(cv.segments.size() == 4);
+    CHECK(cv.segments[0].p0 == Vec2{10, 20});
+    CHECK(cv.segments[1].p0 == Vec2{40, 20});
+    CHECK(cv.segments[2].p0 == Vec2{40, 60});
+    CHECK(cv.segments[3].p3 == Vec2{10, 20});
+    CHECK(r.c.closed[0] == std::vector<bool>{true});
+
+    // rx alone: ry = rx (50), then each is clamped on its own (SVG 2; librsvg agrees).
+    auto s = read(wrap("<rect width='20' height='100' rx='50'/>"));
+    auto& sv = s.c.curves[0];
+    REQUIRE(sv.segments.size() >= 8);
+    CHECK(sv.segments[0].p0 == Vec2{10, 0});   // rx clamped to 10
+    Vec2 end_first_corner = sv.segments[2].p0;  // after the top line (zero length) and the corner
+    CHECK(near(end_first_corner, {20, 50}));    // rx clamped to 10, ry = 50
+    // No width: not rendered, no warning; negative: warning.
+    CHECK(read(wrap("<rect height='10'/>")).c.curves.empty());
+    auto n = read(wrap("<rect width='-1' height='10'/>"));
+    CHECK(n.c.curves.empty());
+    REQUIRE(n.warnings.size() == 1);
+    CHECK(n.warnings[0] == "t.svg:2:1: warning: rect: negative width or height; not rendered");
+}
+
+TEST_CASE("circle, ellipse, line, polyline, polygon") {
+    auto r = read(wrap("<circle cx='50' cy='50' r='10'/><ellipse cx='0' cy='0' rx='4' ry='2'/>"
+                       "<line x1='1' y1='2' x2='3' y2='4'/><polyline points='0,0 1,1 2,0'/>"
+                       "<polygon points='0 0 10 0 10 10'/>"));
+    REQUIRE(r.c.curves.size() == 5);
+    auto& c = r.c.curves[0];
+    REQUIRE(c.segments.size() == 4);
+    CHECK(c.segments[0].p0 == Vec2{60, 50});
+    CHECK(c.segments[0].p3 == Vec2{50, 60});  // positive angle first (clockwise on screen)
+    for (auto& q : c.segments)
+        for (int k = 0; k <= 10; ++k) CHECK(std::fabs(distance(q.eval(k / 10.0), {50, 50}) - 10) < 10 * 2.8e-4);
+    CHECK(r.c.curves[1].segments[0].p0 == Vec2{4, 0});
+    CHECK(r.c.curves[1].segments[0].p3 == Vec2{0, 2});
+    CHECK(r.c.curves[2].segments.size() == 1);
+    CHECK(r.c.curves[2].is_line[0]);
+    CHECK(r.c.closed[3] == std::vector<bool>{false});
+    CHECK(r.c.curves[3].segments.size() == 2);
+    CHECK(r.c.closed[4] == std::vector<bool>{true});
+    REQUIRE(r.c.curves[4].segments.size() == 3);  // the closing line is a segment
+    CHECK(r.c.curves[4].segments[2].p3 == Vec2{0, 0});
+}
+
+TEST_CASE("lengths: units, percentages of the viewport, em") {
+    auto r = read(wrap("<g font-size='10'><rect x='1in' y='50%' width='2em' height='10%'/></g>"));
+    REQUIRE(r.c.curves.size() == 1);
+    auto& s = r.c.curves[0].segments;
+    CHECK(s[0].p0 == Vec2{96, 50});
+    CHECK(s[0].p3 == Vec2{116, 50});
+    CHECK(s[1].p3 == Vec2{116, 60});
+    auto bad = read(wrap("<rect x='3furlongs' width='1' height='1'/>"));
+    REQUIRE(bad.warnings.size() == 1);
+    CHECK(bad.warnings[0] == "t.svg:2:1: warning: invalid length \"3furlongs\" in 'x' ignored");
+    CHECK(bad.c.curves[0].segments[0].p0 == Vec2{0, 0});
+}
+
+TEST_CASE("transforms: every function, nested groups composed in order") {
+    auto r = read(wrap("<g transform='translate(10 20)'><g transform='scale(2)'>"
+                       "<line x1='1' y1='1' x2='2' y2='1' transform='rotate(90)'/></g></g>"));
+    auto& s = r.c.curves[0].segments[0];
+    CHECK(near(s.p0, {10 - 2, 20 + 2}));  // rotate first: (1,1) → (-1,1); scale → (-2,2); translate
+    CHECK(near(s.p3, {10 - 2, 20 + 4}));
+    auto m = read(wrap("<line x1='1' y1='0' x2='0' y2='0' transform='matrix(1 2 3 4 5 6)'/>"));
+    CHECK(m.c.curves[0].segments[0].p0 == Vec2{6, 8});
+    auto rc = read(wrap("<line x1='20' y1='10' x2='0' y2='0' transform='rotate(90, 10, 10)'/>"));
+    CHECK(near(rc.c.curves[0].segments[0].p0, {10, 20}));
+    auto sk = read(wrap("<line x1='0' y1='10' x2='0' y2='0' transform='skewX(45) skewY(0)'/>"));
+    CHECK(near(sk.c.curves[0].segments[0].p0, {10, 10}));
+    auto sc = read(wrap("<line x1='1' y1='1' x2='0' y2='0' transform=' scale( 2 , 3 ) translate(1)'/>"));
+    CHECK(sc.c.curves[0].segments[0].p0 == Vec2{4, 3});
+    auto bad = read(wrap("<line x1='1' y1='1' x2='0' y2='0' transform='rotate(1 2)'/>"));
+    CHECK(bad.c.curves[0].segments[0].p0 == Vec2{1, 1});
+    REQUIRE(bad.warnings.size() == 1);
+    CHECK(bad.warnings[0] == "t.svg:2:1: warning: invalid transform \"rotate(1 2)\" ignored");
+}
+
+TEST_CASE("paths: several subpaths, warnings with the element's line and the column inside d") {
+    auto r = read(wrap("<path id='p' d='M0 0 L1 0 L1 1 Z M5 5 L6 6'/>\n  <path d='M0 0 L10 10 L20'/>"));
+    REQUIRE(r.c.curves.size() == 2);
+    CHECK(r.c.closed[0] == std::vector<bool>{true, false});
+    CHECK(r.c.curves[0].segments.size() == 4);  // 3 + the explicit closing line... (L1 1 → 0 0)
+    CHECK(r.c.curves[1].segments.size() == 1);
+    REQUIRE(r.warnings.size() == 1);
+    CHECK(r.warnings[0] ==
+          "t.svg:3:16: warning: path data: expected a number (argument 2 of 2 of 'L'), found the end of the data; "
+          "the path is drawn up to there");
+    int status = 0;
+    SvgOptions strict;
+    strict.strict = true;
+    CHECK(error_of(wrap("<path d='M0 0 L10 10 L20'/>"), strict, &status) ==
+          "t.svg:2:16: path data: expected a number (argument 2 of 2 of 'L'), found the end of the data; "
+          "the path is drawn up to there");
+    CHECK(status == 65);
+}
+
+TEST_CASE("polyline/polygon through a basis (--basis)") {
+    SvgOptions o;
+    o.overrides.basis = "catmull-rom";
+    auto r = read(wrap("<polyline points='0 0 10 10 20 0 30 10'/><polygon points='0 0 10 0 10 10 0 10'/>"), o);
+    REQUIRE(r.c.curves.size() == 2);
+    auto& open = r.c.curves[0].segments;
+    REQUIRE(open.size() == 3);  // through every point
+    CHECK(open[0].p0 == Vec2{0, 0});
+    CHECK(open[1].p0 == Vec2{10, 10});
+    CHECK(open[2].p3 == Vec2{30, 10});
+    CHECK(!r.c.curves[0].is_line[0]);
+    auto& loop = r.c.curves[1].segments;
+    CHECK(loop.size() == 4);  // closed: as many segments as points
+    CHECK(r.c.closed[1] == std::vector<bool>{true});
+    CHECK(loop.back().p3 == loop.front().p0);
+}
+
+TEST_CASE("XML: errors located, no entity expansion, not SVG") {
+    int status = 0;
+    CHECK(error_of("<svg>\n  <rect></svg>", {}, &status).rfind("t.svg:2:", 0) == 0);
+    CHECK(status == 65);
+    CHECK(error_of("<html/>", {}, &status) == "t.svg: not an SVG document (the root element is <html>)");
+    // A DTD's entities are not expanded, external ones never fetched: the attribute keeps the reference.
+    std::string svg = "<?xml version='1.0'?>\n<!DOCTYPE svg [<!ENTITY e SYSTEM 'file:///etc/passwd'>"
+                      "<!ENTITY d 'M0 0 L5 5'>]>\n<svg xmlns='http://www.w3.org/2000/svg'><path d='&d;'/>"
+                      "<path d='M0 0&#x20;L1&#32;1'/></svg>";
+    auto r = read(svg);
+    REQUIRE(r.c.curves.size() == 1);  // &d; is not expanded: the first path is bad data
+    CHECK(r.c.curves[0].segments[0].p3 == Vec2{1, 1});  // numeric references are
+    REQUIRE(r.warnings.size() == 1);
+    CHECK(r.warnings[0].find("must begin with a move-to") != std::string::npos);
+}
+
+TEST_CASE("sniffing: by extension or a first non-blank '<'") {
+    test::TempDir dir;
+    auto yes = dir.write("a.txt", "\xEF\xBB\xBF  \n<svg/>");
+    auto no = dir.write("b.pts", "0 0\n1 1\n");
+    auto ext = dir.write("c.SVG", "");
+    LineReader a(yes), b(no), c(ext);
+    CHECK(is_svg_input(yes, a));
+    CHECK(!is_svg_input(no, b));
+    CHECK(is_svg_input(ext, c));
+}
