@@ -101,7 +101,12 @@ bool LineReader::next(std::string_view& line) {
 }
 
 std::string LineReader::read_all(std::size_t limit) {
-    std::string all(buf_.data() + begin_, end_ - begin_);
+    std::string all;
+    // A regular file's size is known: one allocation instead of doubling.
+    struct stat st {};
+    if (file_ && fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) <= limit)
+        all.reserve(static_cast<std::size_t>(st.st_size) + 1);
+    all.append(buf_.data() + begin_, end_ - begin_);
     begin_ = end_ = 0;
     while (!eof_) {
         if (all.size() > limit) break;

@@ -168,40 +168,61 @@ private:
     bool any_ = false;
 };
 
-// Collects one shape's subpaths for a CurveHandler: each subpath is held
-// until its end so that its closed flag is known before its segments.
+// Records, per subpath that has segments, whether it ends with Z: the
+// handler needs each subpath's flag before its segments, so path data is
+// parsed twice (a pre-pass into this, then for real) instead of being held.
+class ClosedScan final : public PathSink {
+public:
+    std::vector<bool> flags;
+    void move_to(Vec2) override { end(false); }
+    void line_to(Vec2) override { ++segs_; }
+    void cubic_to(Vec2, Vec2, Vec2) override { ++segs_; }
+    void close() override { end(true); }
+    void finish() { end(false); }
+
+private:
+    void end(bool closed) {
+        if (segs_ > 0) flags.push_back(closed);
+        segs_ = 0;
+    }
+    long long segs_ = 0;
+};
+
+// Streams one shape's subpaths into a CurveHandler, given their closed flags
+// (from ClosedScan, in order).
 class CurveSink final : public PathSink {
 public:
-    CurveSink(CurveHandler& h, CurveInfo info) : h_(h), info_(std::move(info)) {}
+    CurveSink(CurveHandler& h, CurveInfo info, std::vector<bool> flags)
+        : h_(h), info_(std::move(info)), flags_(std::move(flags)) {}
     void move_to(Vec2 p) override {
-        flush(false);
         start_ = cur_ = p;
+        in_subpath_ = false;
     }
     void line_to(Vec2 p) override {
-        segs_.push_back({CubicBezier::line(cur_, p), true});
+        begin_subpath();
+        h_.line(cur_, p);
         cur_ = p;
     }
     void cubic_to(Vec2 a, Vec2 b, Vec2 p) override {
-        segs_.push_back({CubicBezier{cur_, a, b, p}, false});
+        begin_subpath();
+        h_.segment(CubicBezier{cur_, a, b, p});
         cur_ = p;
     }
     void close() override {
-        if (!segs_.empty() && cur_ != start_) line_to(start_);
-        flush(true);
+        if (in_subpath_ && cur_ != start_) h_.line(cur_, start_);
         cur_ = start_;
+        in_subpath_ = false;
     }
     void finish() {
-        flush(false);
         if (begun_) h_.end_curve();
     }
 
 private:
-    struct Seg {
-        CubicBezier c;
-        bool line;
-    };
-    void flush(bool closed) {
-        if (segs_.empty()) return;
+    void begin_subpath() {
+        if (in_subpath_) return;
+        in_subpath_ = true;
+        bool closed = next_ < flags_.size() && flags_[next_];
+        ++next_;
         if (!begun_) {
             info_.params.closed = closed;
             h_.begin_curve(info_);
@@ -209,17 +230,13 @@ private:
         } else {
             h_.next_subpath(closed);
         }
-        for (const auto& s : segs_) {
-            if (s.line) h_.line(s.c.p0, s.c.p3);
-            else h_.segment(s.c);
-        }
-        segs_.clear();
     }
     CurveHandler& h_;
     CurveInfo info_;
-    std::vector<Seg> segs_;
+    std::vector<bool> flags_;
+    std::size_t next_ = 0;
     Vec2 start_{}, cur_{};
-    bool begun_ = false;
+    bool begun_ = false, in_subpath_ = false;
 };
 
 // Basis output (SegmentSink) into a PathSink.
@@ -383,6 +400,7 @@ private:
         return o > 0 ? static_cast<std::size_t>(o - 1) : 0;  // the '<'
     }
     void warn(const pugi::xml_node& e, std::string_view message, std::optional<long long> column = std::nullopt) {
+        if (quiet_) return;
         auto [line, col] = line_col(offset_of(e));
         std::string where = located(file_, line, column.value_or(col), "");
         if (o_.strict) throw Error(kExitData, where + std::string(message));
@@ -658,9 +676,18 @@ private:
                 info.name = c.attribute("id").value();
                 info.basis = find_basis("bezier");
                 info.index = curve_index_++;
-                CurveSink cs(*handler_, info);
-                TransformSink ts(cs, cc.ctm);
                 arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(cc.ctm.max_scale(), 1e-300) : 0;
+                ClosedScan scan;
+                {
+                    // The pre-pass must not repeat the warnings.
+                    auto quiet = quiet_;
+                    quiet_ = true;
+                    shape(c, cc, scan);
+                    quiet_ = quiet;
+                }
+                scan.finish();
+                CurveSink cs(*handler_, info, std::move(scan.flags));
+                TransformSink ts(cs, cc.ctm);
                 shape(c, cc, ts);
                 cs.finish();
                 continue;  // children of shapes are not rendered
@@ -880,6 +907,7 @@ private:
     Output* out_ = nullptr;
     long long curve_index_ = 0;
     double arc_tolerance_ = 0;
+    bool quiet_ = false;  // no warnings (pre-pass)
 };
 
 }  // namespace
