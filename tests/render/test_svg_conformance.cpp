@@ -149,3 +149,15 @@ TEST_CASE("own feature SVGs (golden/svg): librsvg renders the original and the o
         CHECK(o.equal);
     }
 }
+
+TEST_CASE("the comparison can fail: a shape moved by one pixel is seen") {
+    auto svg = [](int x) {
+        return "<svg xmlns='http://www.w3.org/2000/svg' viewBox='0 0 200 200'><rect x='" + std::to_string(x) +
+               "' y='20' width='50' height='50' fill='green'/></svg>";
+    };
+    auto a = test::render_svg(svg(20), kSize, kSize), b = test::render_svg(svg(21), kSize, kSize);
+    REQUIRE(a);
+    REQUIRE(b);
+    CHECK(test::diff_images(*a, *b, kThreshold).differing > kMaxDiffering);
+    CHECK(test::diff_images(*a, *a, 0).differing == 0);
+}
