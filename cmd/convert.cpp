@@ -106,7 +106,7 @@ void setup_convert(CLI::App& app) {
         "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier\n"
         "  splice convert drawing.svg -o flat.svg          # shapes → M/L/C/Z paths\n"
         "  splice convert --basis catmull-rom --to path sketch.svg");
-    sub->add_option("input", opts->input, "control-point file, - for stdin (default)");
+    sub->add_option("input", opts->input, "control-point file (.pts) or SVG document, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
         ->check(CLI::IsMember({"svg", "path", "bezier", "json"}));
