@@ -58,13 +58,16 @@ ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void
     // Unit-circle point (x, y) → ellipse.
     auto map = [&](double x, double y) { return Vec2{c.x + rx * cs * x - ry * sn * y, c.y + rx * sn * x + ry * cs * y}; };
     Vec2 start = arc.p0;
+    double ca = std::cos(theta1), sa = std::sin(theta1);  // each piece's end angle starts the next
     for (int i = 0; i < n; ++i) {
-        double a = theta1 + step * i, b = i + 1 == n ? theta1 + delta : theta1 + step * (i + 1);
-        double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b);
+        double b = i + 1 == n ? theta1 + delta : theta1 + step * (i + 1);
+        double cb = std::cos(b), sb = std::sin(b);
         Vec2 end = i + 1 == n ? arc.p1 : map(cb, sb);
         CubicBezier q{start, map(ca - k * sa, sa + k * ca), map(cb + k * sb, sb - k * cb), end};
         out(ctx, q);
         start = end;
+        ca = cb;
+        sa = sb;
     }
     r.kind = ArcResult::cubics;
     r.count = n;
