@@ -145,3 +145,16 @@ TEST_CASE("a 100 MB d attribute converts in bounded time and memory") {
     std::ifstream o(out, std::ios::binary | std::ios::ate);
     CHECK(o.tellg() > (100 << 20));
 }
+
+TEST_CASE("splice convert does not load librsvg or GLib") {
+    std::FILE* p = popen(("ldd '" + std::string(SPLICE_BINARY) + "' 2>&1").c_str(), "r");
+    REQUIRE(p);
+    std::string out;
+    char buf[4096];
+    while (std::fgets(buf, sizeof buf, p)) out += buf;
+    pclose(p);
+    CHECK(out.find("libpugixml") != std::string::npos);  // the check sees the real dependency list
+    CHECK(out.find("librsvg") == std::string::npos);
+    CHECK(out.find("libglib") == std::string::npos);
+    CHECK(out.find("libgobject") == std::string::npos);
+}
