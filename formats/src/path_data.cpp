@@ -18,82 +18,70 @@ constexpr bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // Clinger's fast path: a mantissa below 2^53 and a power of ten up to 1e22 are
 // both exact doubles, so one multiplication or division rounds correctly.
+// Up to 19 digits accumulate in a uint64 without overflow; longer mantissas
+// (and exponents beyond ±22) go to std::from_chars, which is exact too.
 bool PathCursor::number(double& out, bool* out_of_range) {
     const char* p = p_;
-    const char* start = p;
     bool neg = false;
     if (p != end_ && (*p == '+' || *p == '-')) neg = *p++ == '-';
     const char* digits_start = p;
     std::uint64_t m = 0;
-    int ndigits = 0, exp10 = 0;
-    bool any = false, truncated = false;
-    while (p != end_ && is_digit(*p)) {
-        any = true;
-        unsigned d = static_cast<unsigned>(*p - '0');
-        if (m == 0 && d == 0) {
-        } else if (ndigits < 19) {
+    const char* q = p;
+    unsigned d;
+    while (q != end_ && (d = static_cast<unsigned>(*q) - '0') < 10u) {
+        m = m * 10 + d;
+        ++q;
+    }
+    long ndigits = q - p;
+    long nfrac = 0;
+    if (q != end_ && *q == '.') {
+        const char* f = q + 1;
+        const char* r = f;
+        while (r != end_ && (d = static_cast<unsigned>(*r) - '0') < 10u) {
             m = m * 10 + d;
-            ++ndigits;
-        } else {
-            ++exp10;
-            truncated = true;
+            ++r;
         }
-        ++p;
+        nfrac = r - f;
+        if (ndigits == 0 && nfrac == 0) return false;  // a lone '.'
+        ndigits += nfrac;
+        q = r;
     }
-    if (p != end_ && *p == '.') {
-        const char* q = p + 1;
-        bool frac = false;
-        while (q != end_ && is_digit(*q)) {
-            frac = true;
-            unsigned d = static_cast<unsigned>(*q - '0');
-            if (m == 0 && d == 0) --exp10;
-            else if (ndigits < 19) {
-                m = m * 10 + d;
-                ++ndigits;
-                --exp10;
-            } else {
-                truncated = true;
-            }
-            ++q;
-        }
-        if (!any && !frac) return false;  // a lone '.'
-        any = true;
-        p = q;
-    }
-    if (!any) return false;
-    if (p != end_ && (*p == 'e' || *p == 'E')) {
-        const char* q = p + 1;
+    if (ndigits == 0) return false;
+    int exp10 = 0;
+    if (q != end_ && (*q == 'e' || *q == 'E')) {
+        const char* r = q + 1;
         bool eneg = false;
-        if (q != end_ && (*q == '+' || *q == '-')) eneg = *q++ == '-';
-        if (q != end_ && is_digit(*q)) {
+        if (r != end_ && (*r == '+' || *r == '-')) eneg = *r++ == '-';
+        if (r != end_ && static_cast<unsigned>(*r) - '0' < 10u) {
             int e = 0;
-            while (q != end_ && is_digit(*q)) {
-                if (e < 100000) e = e * 10 + (*q - '0');
-                ++q;
+            while (r != end_ && (d = static_cast<unsigned>(*r) - '0') < 10u) {
+                if (e < 100000) e = e * 10 + static_cast<int>(d);
+                ++r;
             }
-            exp10 += eneg ? -e : e;
-            p = q;
+            exp10 = eneg ? -e : e;
+            q = r;
         }
     }
+    long e10 = exp10 - nfrac;
     double v;
-    if (m == 0) {
-        v = 0;
-    } else if (!truncated && m <= (std::uint64_t{1} << 53) && exp10 >= -22 && exp10 <= 22) {
-        v = exp10 < 0 ? static_cast<double>(m) / kPow10[-exp10] : static_cast<double>(m) * kPow10[exp10];
+    if (ndigits <= 19 && m <= (std::uint64_t{1} << 53) && e10 >= -22 && e10 <= 22) {
+        v = e10 < 0 ? static_cast<double>(m) / kPow10[-e10] : static_cast<double>(m) * kPow10[e10];
     } else {
-        auto r = std::from_chars(digits_start, p, v);
+        auto r = std::from_chars(digits_start, q, v);
         if (r.ec == std::errc::result_out_of_range) {
-            if (out_of_range) *out_of_range = true;
+            // Underflow to zero is a value (0.0 to the precision SVG needs); overflow is not.
+            bool zeroish = exp10 < 0 || m == 0;
+            if (!zeroish) {
+                if (out_of_range) *out_of_range = true;
+                return false;
+            }
+            v = 0;
+        } else if (r.ec != std::errc() || r.ptr != q) {
             return false;
         }
-        if (r.ec != std::errc() || r.ptr != p) return false;
-        (void)start;
-        out = neg ? -v : v;
-        p_ = p;
-        return true;
     }
     out = neg ? -v : v;
-    p_ = p;
+    p_ = q;
     return true;
 }
 
