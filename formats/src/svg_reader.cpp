@@ -6,6 +6,8 @@
 #include <cstring>
 #include <memory>
 #include <string_view>
+#include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include <pugixml.hpp>
@@ -373,6 +375,7 @@ public:
 
     void document(Output& out) {
         out_ = &out;
+        if (!o_.keep_transforms) mark_use_ancestors();
         out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         for (auto n : doc_.children()) {
             if (n.type() == pugi::node_element) {
@@ -661,47 +664,117 @@ private:
         return !d || trim(*d) != "none";
     }
 
-    void walk_geometry(const pugi::xml_node& e, Context ctx) {
+    void walk_geometry(const pugi::xml_node& e, const Context& ctx) {
+        for (auto c : e.children())
+            if (c.type() == pugi::node_element) visit_geometry(c, ctx);
+    }
+
+    void visit_geometry(const pugi::xml_node& c, Context ctx) {
         if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 4096 levels");
-        for (auto c : e.children()) {
-            if (c.type() != pugi::node_element || !displayed(c)) continue;
-            std::string_view n = c.name();
-            Kind k = kind_of(n);
-            if (k == Kind::reference) continue;
-            Context cc = ctx;
-            cc.font_size = font_size_of(c, ctx.font_size, ctx.vp);
-            cc.ctm = ctx.ctm * own_transform(c);
-            if (k == Kind::shape) {
-                CurveInfo info;
-                info.name = c.attribute("id").value();
-                info.basis = find_basis("bezier");
-                info.index = curve_index_++;
-                arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(cc.ctm.max_scale(), 1e-300) : 0;
-                ClosedScan scan;
-                {
-                    // The pre-pass must not repeat the warnings.
-                    auto quiet = quiet_;
-                    quiet_ = true;
-                    shape(c, cc, scan);
-                    quiet_ = quiet;
-                }
-                scan.finish();
-                CurveSink cs(*handler_, info, std::move(scan.flags));
-                TransformSink ts(cs, cc.ctm);
-                shape(c, cc, ts);
-                cs.finish();
-                continue;  // children of shapes are not rendered
+        if (!displayed(c)) return;
+        std::string_view n = c.name();
+        Kind k = kind_of(n);
+        if (k == Kind::reference && !(n == "symbol" && in_use_)) return;
+        Context cc = ctx;
+        cc.font_size = font_size_of(c, ctx.font_size, ctx.vp);
+        cc.ctm = ctx.ctm * own_transform(c);
+        if (k == Kind::shape) {
+            CurveInfo info;
+            info.name = c.attribute("id").value();
+            info.basis = find_basis("bezier");
+            info.index = curve_index_++;
+            arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(cc.ctm.max_scale(), 1e-300) : 0;
+            ClosedScan scan;
+            {
+                // The pre-pass must not repeat the warnings.
+                bool quiet = quiet_;
+                quiet_ = true;
+                shape(c, cc, scan);
+                quiet_ = quiet;
             }
-            if (n == "use") {
-                warn(c, "<use> is not expanded (not supported yet); its reference is not converted");
+            scan.finish();
+            CurveSink cs(*handler_, info, std::move(scan.flags));
+            TransformSink ts(cs, cc.ctm);
+            shape(c, cc, ts);
+            cs.finish();
+            return;  // children of shapes are not rendered
+        }
+        if (n == "use") return use_geometry(c, ctx, cc);
+        if (n == "svg") {
+            cc.ctm = ctx.ctm * nested_viewport(c, ctx);
+            cc.vp = viewport_of(c, ctx);
+        }
+        walk_geometry(c, cc);
+    }
+
+    // <use href="#id" x y>: the referenced element drawn under
+    // ctm · transform · translate(x, y). Cycles are reported; the total
+    // number of expansions is bounded (nested uses can multiply).
+    void use_geometry(const pugi::xml_node& u, const Context& ctx, Context cc) {
+        std::string_view h = u.attribute("href").value();
+        if (h.empty()) h = u.attribute("xlink:href").value();
+        pugi::xml_node target;
+        if (!h.empty() && h.front() == '#') target = by_id(h.substr(1));
+        if (!target) {
+            warn(u, "<use> reference " + quote(h) + " not found; nothing drawn");
+            return;
+        }
+        for (const auto& a : active_uses_)
+            if (a == target) {
+                warn(u, "<use> reference " + quote(h) + " refers to itself; nothing drawn");
+                return;
+            }
+        if (++expansions_ > kMaxUseExpansions)
+            throw Error(kExitData, file_ + ": more than 1000000 <use> expansions");
+        double x = length(u, "x", Axis::x, ctx).value_or(0), y = length(u, "y", Axis::y, ctx).value_or(0);
+        cc.ctm = cc.ctm * Affine::translate(x, y);
+        active_uses_.push_back(target);
+        bool in_use = in_use_;
+        in_use_ = true;
+        visit_geometry(target, cc);
+        in_use_ = in_use;
+        active_uses_.pop_back();
+    }
+
+    pugi::xml_node by_id(std::string_view id) {
+        if (!ids_built_) {
+            ids_built_ = true;
+            for_each_element([&](const pugi::xml_node& e) {
+                const char* v = e.attribute("id").value();
+                if (*v) ids_.emplace(std::string_view(v), e);
+            });
+        }
+        auto it = ids_.find(id);
+        return it == ids_.end() ? pugi::xml_node() : it->second;
+    }
+
+    // Every element in document order, without recursion.
+    template <class F>
+    void for_each_element(F&& f) {
+        pugi::xml_node n = root_;
+        while (n) {
+            if (n.type() == pugi::node_element) f(n);
+            if (n.first_child()) {
+                n = n.first_child();
                 continue;
             }
-            if (n == "svg") {
-                cc.ctm = ctx.ctm * nested_viewport(c, ctx);
-                cc.vp = viewport_of(c, ctx);
-            }
-            walk_geometry(c, cc);
+            while (n && !n.next_sibling() && n != root_) n = n.parent();
+            if (!n || n == root_) break;
+            n = n.next_sibling();
         }
+    }
+
+    // Ancestors of elements a <use> refers to: their transforms must stay
+    // attributes, because the <use> draws its target without them.
+    void mark_use_ancestors() {
+        for_each_element([&](const pugi::xml_node& e) {
+            if (std::string_view(e.name()) != "use") return;
+            std::string_view h = e.attribute("href").value();
+            if (h.empty()) h = e.attribute("xlink:href").value();
+            if (h.empty() || h.front() != '#') return;
+            for (pugi::xml_node a = by_id(h.substr(1)).parent(); a && a != root_; a = a.parent())
+                no_bake_.insert(a.internal_object());
+        });
     }
 
     // x/y and viewBox of a nested <svg> (preserveAspectRatio xMidYMid meet).
@@ -803,7 +876,8 @@ private:
         Affine own = keep ? Affine{} : own_transform(e);
         Affine total = ctx.ctm * own;
         // Baked: the element's transform (and its ancestors') go into the coordinates.
-        bool bake = !keep && !root && (k == Kind::shape || k == Kind::container) && !has_url(e);
+        bool bake = !keep && !root && (k == Kind::shape || k == Kind::container) && !has_url(e) &&
+                    !no_bake_.count(e.internal_object());
         bool wrap = false;
         Context cc = ctx;
         cc.font_size = font_size_of(e, ctx.font_size, ctx.vp);
@@ -908,6 +982,14 @@ private:
     long long curve_index_ = 0;
     double arc_tolerance_ = 0;
     bool quiet_ = false;  // no warnings (pre-pass)
+    // <use> expansion (geometry) and its effect on baking (document).
+    static constexpr long long kMaxUseExpansions = 1000000;
+    std::unordered_map<std::string_view, pugi::xml_node> ids_;
+    bool ids_built_ = false;
+    std::vector<pugi::xml_node> active_uses_;
+    long long expansions_ = 0;
+    bool in_use_ = false;
+    std::unordered_set<const void*> no_bake_;
 };
 
 }  // namespace

@@ -218,3 +218,18 @@ TEST_CASE("sniffing: by extension or a first non-blank '<'") {
     CHECK(!is_svg_input(no, b));
     CHECK(is_svg_input(ext, c));
 }
+
+TEST_CASE("use: the target drawn under the use's transform and x/y; cycles and missing targets warned") {
+    auto r = read(wrap("<defs><line id='l' x1='0' y1='0' x2='1' y2='0'/></defs>"
+                       "<g transform='translate(100 0)'><line id='m' x1='0' y1='0' x2='2' y2='0'/></g>"
+                       "<use href='#l' x='5' y='6' transform='scale(2)'/><use xlink:href='#m' y='10'/>"
+                       "<g id='loop'><use href='#loop'/></g><use href='#nowhere'/>"));
+    REQUIRE(r.c.curves.size() == 3);  // l via use, m itself, m via use (defs content alone is not drawn)
+    CHECK(r.c.curves[0].segments[0].p0 == Vec2{100, 0});
+    CHECK(r.c.curves[1].segments[0].p0 == Vec2{10, 12});  // scale(2) · translate(5 6)
+    CHECK(r.c.curves[1].segments[0].p3 == Vec2{12, 12});
+    CHECK(r.c.curves[2].segments[0].p0 == Vec2{0, 10});  // without the group's translate
+    REQUIRE(r.warnings.size() == 2);
+    CHECK(r.warnings[0].find("<use> reference \"#loop\" refers to itself") != std::string::npos);
+    CHECK(r.warnings[1].find("<use> reference \"#nowhere\" not found") != std::string::npos);
+}
