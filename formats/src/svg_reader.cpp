@@ -329,6 +329,8 @@ struct Context {
     bool stroked = false;
     std::optional<double> stroke_width = 1.0;  // nullopt: not a plain length
     bool dashed = false;
+    // Inherited marker properties (start, mid, end) other than none.
+    bool markers[3] = {false, false, false};
 };
 
 // A similarity (rotation, uniform scale, reflection, translation): its scale.
@@ -457,6 +459,16 @@ private:
             std::string_view t = trim(*v);
             if (t != "inherit") cc.dashed = t != "none";
         }
+        if (auto v = style_property(e, "marker")) {  // the shorthand exists in CSS only
+            std::string_view t = trim(*v);
+            if (t != "inherit") cc.markers[0] = cc.markers[1] = cc.markers[2] = t != "none";
+        }
+        static const char* const kMarkers[3] = {"marker-start", "marker-mid", "marker-end"};
+        for (int i = 0; i < 3; ++i)
+            if (auto v = property(e, kMarkers[i])) {
+                std::string_view t = trim(*v);
+                if (t != "inherit") cc.markers[i] = t != "none";
+            }
     }
 
     // Own transform (identity when absent; warns and ignores when malformed).
@@ -907,13 +919,18 @@ private:
             write_matrix(ctx.ctm);
             out_->put('>');
         }
+        // rect, circle and ellipse take no markers, but a <path> does: block inherited ones.
+        bool unmark = k == Kind::shape && (name == "rect" || name == "circle" || name == "ellipse") &&
+                      (cc.markers[0] || cc.markers[1] || cc.markers[2]);
         out_->put('<');
         out_->write(k == Kind::shape ? "path" : name);
+        if (unmark) out_->write(" marker-start=\"none\" marker-mid=\"none\" marker-end=\"none\"");
         bool wrote_transform = false;
         for (auto a : e.attributes()) {
             std::string_view an = a.name();
             if (k == Kind::shape && is_geometry_attribute(name, an)) continue;
             if (new_stroke_width && an == "stroke-width") continue;
+            if (unmark && (an == "marker-start" || an == "marker-mid" || an == "marker-end")) continue;
             if (an == "transform" && !keep && !root) {
                 continue;  // baked, or rewritten below as the total
             }
