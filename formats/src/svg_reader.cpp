@@ -1,6 +1,7 @@
 #include <splice/formats/svg_reader.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -878,12 +879,39 @@ private:
         }
     }
 
+    // CSS in <style> is copied as it is; selectors by a shape's element name
+    // stop matching once the shape is a <path>. Say so (once per sheet).
+    void check_style_sheet(const pugi::xml_node& style) {
+        std::string css;
+        for (auto c : style.children())
+            if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) css += c.value();
+        int depth = 0;
+        for (std::size_t i = 0; i < css.size(); ++i) {
+            char ch = css[i];
+            if (ch == '{') ++depth;
+            else if (ch == '}') depth = std::max(0, depth - 1);
+            if (depth > 0 || !std::isalpha(static_cast<unsigned char>(ch))) continue;
+            std::size_t j = i;
+            while (j < css.size() && (std::isalnum(static_cast<unsigned char>(css[j])) || css[j] == '-' || css[j] == '_')) ++j;
+            std::string_view word(css.data() + i, j - i);
+            char before = i > 0 ? css[i - 1] : ' ';
+            bool type_selector = before != '.' && before != '#' && before != ':' && before != '-' && before != '[' &&
+                                 before != '@' && before != '_';
+            if (type_selector && kind_of(word) == Kind::shape && word != "path") {
+                warn(style, "CSS selector " + quote(word) + " in <style> no longer matches: the shapes are written as <path>");
+                return;
+            }
+            i = j - 1;
+        }
+    }
+
     // Writes an element and its subtree. `ctx.ctm` is what the element's
     // coordinates must still be mapped by (the transforms of baked ancestors).
     void write_element(const pugi::xml_node& e, Context ctx, bool root = false) {
         if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 4096 levels");
         std::string_view name = e.name();
         Kind k = root ? Kind::other : kind_of(name);
+        if (name == "style") check_style_sheet(e);
         bool keep = o_.keep_transforms;
         Affine own = keep ? Affine{} : own_transform(e);
         Affine total = ctx.ctm * own;

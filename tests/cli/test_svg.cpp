@@ -158,3 +158,16 @@ TEST_CASE("splice convert does not load librsvg or GLib") {
     CHECK(out.find("libglib") == std::string::npos);
     CHECK(out.find("libgobject") == std::string::npos);
 }
+
+TEST_CASE("a <style> sheet selecting shapes by element name is copied, with a warning") {
+    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg'>\n<style>.k, #circle, path { fill: red }\n"
+                      "rect { fill: blue }</style><rect width='1' height='1'/></svg>";
+    auto r = test::run({"convert"}, svg);
+    CHECK(r.status == 0);
+    CHECK(r.err == "splice: <stdin>:2:1: warning: CSS selector \"rect\" in <style> no longer matches: the shapes are "
+                   "written as <path>\n");
+    CHECK(r.out.find("rect { fill: blue }</style>") != std::string::npos);
+    auto quiet = test::run({"convert"}, "<svg xmlns='http://www.w3.org/2000/svg'><style>.rect, #circle, path "
+                                        "{ fill: red }</style></svg>");
+    CHECK(quiet.err.empty());
+}
