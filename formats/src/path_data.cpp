@@ -164,9 +164,7 @@ bool PathParser::next(PathCommand& cmd) {
     }
     // A comma may separate this command's arguments from the next repeat's.
     if (n > 0) need_number_ = cur_.skip_comma_wsp();
-    // After M the implicit repeats are L (same relativity).
-    last_ = cmd.letter == 'M' ? 'L' : cmd.letter == 'm' ? 'l' : cmd.letter;
-    if (!cmd.implicit && (cmd.letter == 'M' || cmd.letter == 'm')) last_ = cmd.letter;
+    last_ = cmd.letter;  // an implicit repeat of M/m is turned into L/l above
     return true;
 }
 

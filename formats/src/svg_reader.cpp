@@ -352,7 +352,6 @@ public:
         for (const char* p = text_.data(), *e = p + text_.size();
              (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))); ++p)
             newlines_.push_back(static_cast<std::size_t>(p - text_.data()));
-        base_ = text_.data();
         unsigned flags = pugi::parse_escapes | pugi::parse_eol | pugi::parse_wconv_attribute | pugi::parse_cdata |
                          pugi::parse_comments | pugi::parse_pi | pugi::parse_ws_pcdata;
         pugi::xml_parse_result r = doc_.load_buffer_inplace(text_.data(), text_.size(), flags, pugi::encoding_auto);
@@ -492,7 +491,7 @@ private:
     }
 
     // ---- shapes ----
-    // Emits the shape's geometry in its own coordinates. false: not a shape.
+    // Emits a shape's geometry in its own coordinates.
     void shape(const pugi::xml_node& e, const Context& ctx, PathSink& s) {
         std::string_view n = e.name();
         if (n == "path") return path(e, s);
@@ -953,7 +952,6 @@ private:
         out_->put('<');
         out_->write(k == Kind::shape ? "path" : name);
         if (unmark) out_->write(" marker-start=\"none\" marker-mid=\"none\" marker-end=\"none\"");
-        bool wrote_transform = false;
         for (auto a : e.attributes()) {
             std::string_view an = a.name();
             if (k == Kind::shape && is_geometry_attribute(name, an)) continue;
@@ -966,14 +964,11 @@ private:
         }
         if (!keep && !bake && !wrap && !root && !total.is_identity() && k != Kind::reference) {
             write_matrix(total);
-            wrote_transform = true;
         }
         if (!keep && !bake && !wrap && k == Kind::reference && e.attribute("transform")) {
             // Not in the rendered tree at this point: its own transform applies where it is used.
             write_attr("transform", e.attribute("transform").value());
-            wrote_transform = true;
         }
-        (void)wrote_transform;
         if (new_stroke_width) {
             out_->write(" stroke-width=\"");
             char* p = out_->reserve(kMaxNumberChars);
@@ -1019,7 +1014,6 @@ private:
     std::string file_;
     std::string text_;
     std::vector<std::size_t> newlines_;
-    const char* base_ = nullptr;
     pugi::xml_document doc_;
     pugi::xml_node root_;
     CurveHandler* handler_ = nullptr;

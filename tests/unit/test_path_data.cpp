@@ -88,6 +88,8 @@ TEST_CASE("numbers: every form of SVG's number grammar, exactly rounded") {
     CHECK(num("1e-300") == 1e-300);
     CHECK(num("3.14159265358979323846") == 3.14159265358979323846);
     CHECK(num("4.9e-324") == 4.9e-324);
+    CHECK(num("1e-400") == 0);  // underflow reads as zero; overflow is an error (below)
+    CHECK(num("0000000000000000000000012.5") == 12.5);  // > 19 digits with leading zeros
     // Random decimals agree with from_chars (the fast path rounds correctly).
     for (int i = 0; i < 2000; ++i) {
         std::ostringstream s;
