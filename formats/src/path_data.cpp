@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 
 #include <splice/arc.hpp>
 #include <splice/formats/errors.hpp>
@@ -12,7 +13,38 @@ namespace {
 constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                              1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
-constexpr bool is_digit(char c) { return c >= '0' && c <= '9'; }
+constexpr std::uint64_t kPow10Int[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000};
+
+// Appends the decimal digits at q to m (m = m·10ⁿ + digits), advancing q;
+// returns n. Eight bytes at a time where the input allows: a per-byte "not
+// a digit" mask finds the run's length without a branch per digit, and the
+// run is converted by three multiply-and-shift steps. m wraps (harmlessly:
+// callers use it only for n ≤ 19).
+inline long scan_digits(const char*& q, const char* end, std::uint64_t& m) {
+    const char* start = q;
+    while (end - q >= 8) {
+        std::uint64_t w;
+        std::memcpy(&w, q, 8);
+        std::uint64_t x = w ^ 0x3030303030303030ULL;  // digit bytes become 0..9
+        std::uint64_t bad = (((x & 0x7F7F7F7F7F7F7F7FULL) + 0x7676767676767676ULL) | x) & 0x8080808080808080ULL;
+        int n = bad ? __builtin_ctzll(bad) / 8 : 8;
+        if (n == 0) return q - start;
+        // Keep the n digit bytes, moved to the top (the low bytes become leading zeros).
+        std::uint64_t v = x << (8 * (8 - n));
+        v = (v * 10 + (v >> 8)) & 0x00FF00FF00FF00FFULL;
+        v = (v * 100 + (v >> 16)) & 0x0000FFFF0000FFFFULL;
+        v = (v * 10000 + (v >> 32)) & 0xFFFFFFFFULL;
+        m = m * kPow10Int[n] + v;
+        q += n;
+        if (n < 8) return q - start;
+    }
+    unsigned d;
+    while (q != end && (d = static_cast<unsigned>(*q) - '0') < 10u) {
+        m = m * 10 + d;
+        ++q;
+    }
+    return q - start;
+}
 
 }  // namespace
 
@@ -28,20 +60,11 @@ bool PathCursor::number(double& out, bool* out_of_range) {
     std::uint64_t m = 0;
     const char* q = p;
     unsigned d;
-    while (q != end_ && (d = static_cast<unsigned>(*q) - '0') < 10u) {
-        m = m * 10 + d;
-        ++q;
-    }
-    long ndigits = q - p;
+    long ndigits = scan_digits(q, end_, m);
     long nfrac = 0;
     if (q != end_ && *q == '.') {
-        const char* f = q + 1;
-        const char* r = f;
-        while (r != end_ && (d = static_cast<unsigned>(*r) - '0') < 10u) {
-            m = m * 10 + d;
-            ++r;
-        }
-        nfrac = r - f;
+        const char* r = q + 1;
+        nfrac = scan_digits(r, end_, m);
         if (ndigits == 0 && nfrac == 0) return false;  // a lone '.'
         ndigits += nfrac;
         q = r;
