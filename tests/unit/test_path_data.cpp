@@ -428,3 +428,24 @@ TEST_CASE("affine: composition order, rotate about a centre, skews") {
     CHECK((Affine::rotate(30) * Affine::scale(2, 5)).max_scale() == doctest::Approx(5));
     CHECK(Affine{}.is_identity());
 }
+
+TEST_CASE("robustness: random path text never crashes, and the output stays proportional to the input") {
+    const std::string alphabet = "MmLlHhVvCcSsQqTtAaZz0123456789.,+-eE \t\n";
+    struct Counter final : PathSink {
+        long long n = 0;
+        void move_to(Vec2) override { ++n; }
+        void line_to(Vec2) override { ++n; }
+        void cubic_to(Vec2, Vec2, Vec2) override { ++n; }
+        void close() override { ++n; }
+    };
+    for (int i = 0; i < 20000; ++i) {
+        std::string d = "M";
+        int len = static_cast<int>(test::uniform(0, 60));
+        for (int k = 0; k < len; ++k) d += alphabet[static_cast<std::size_t>(test::uniform(0, alphabet.size() - 0.5))];
+        Counter c;
+        auto e = parse_path(d, c);
+        // An arc yields at most 4 cubics for its ≥ 8 characters; everything else one event per command.
+        CHECK_MESSAGE(c.n <= static_cast<long long>(d.size()) + 1, d);
+        if (e) CHECK_MESSAGE(e->offset <= d.size(), d);
+    }
+}

@@ -233,3 +233,23 @@ TEST_CASE("use: the target drawn under the use's transform and x/y; cycles and m
     CHECK(r.warnings[0].find("<use> reference \"#loop\" refers to itself") != std::string::npos);
     CHECK(r.warnings[1].find("<use> reference \"#nowhere\" not found") != std::string::npos);
 }
+
+TEST_CASE("malformed shapes: each problem with its message") {
+    auto w = [](const std::string& body) { return read(wrap(body)).warnings; };
+    CHECK(w("<circle r='-5'/>") == std::vector<std::string>{"t.svg:2:1: warning: circle: negative r; not rendered"});
+    CHECK(w("<ellipse rx='-5' ry='-5'/>") ==
+          std::vector<std::string>{"t.svg:2:1: warning: ellipse: negative radius; not rendered"});
+    CHECK(w("<ellipse rx='-5' ry='3'/>") ==
+          std::vector<std::string>{"t.svg:2:1: warning: ellipse: negative rx treated as auto"});
+    CHECK(w("<rect width='5' height='5' ry='-1'/>") ==
+          std::vector<std::string>{"t.svg:2:1: warning: rect: negative ry treated as auto"});
+    CHECK(w("<polyline points='1 2 3 x 5'/>") ==
+          std::vector<std::string>{"t.svg:2:7: warning: polyline: invalid points data; drawn up to there"});  // column inside points
+    CHECK(w("<polygon points='1 2 3 4 5'/>") ==
+          std::vector<std::string>{"t.svg:2:1: warning: polygon: odd number of coordinates; the last one is ignored"});
+    CHECK(w("<path d='M 1 2 L 3'/>").size() == 1);
+    CHECK(w("<line x2='1e999' y2='1'/>") ==
+          std::vector<std::string>{"t.svg:2:1: warning: invalid length \"1e999\" in 'x2' ignored"});
+    // Not an error: missing attributes simply draw nothing.
+    CHECK(w("<circle/><rect/><polygon/><path/>").empty());
+}
