@@ -367,7 +367,36 @@ public:
         }
     }
 
+    // Entities a DTD would define stay unexpanded (by design: no DTD is read).
+    // Say so once, at the first element that uses one.
+    void check_entities() {
+        auto entity_in = [](std::string_view v) -> std::string_view {
+            for (std::size_t i = v.find('&'); i != std::string_view::npos; i = v.find('&', i + 1)) {
+                std::size_t j = i + 1;
+                while (j < v.size() && (std::isalnum(static_cast<unsigned char>(v[j])) || v[j] == '_' || v[j] == '-' ||
+                                        v[j] == '.' || v[j] == ':'))
+                    ++j;
+                if (j > i + 1 && j < v.size() && v[j] == ';') return v.substr(i, j - i + 1);
+            }
+            return {};
+        };
+        bool done = false;
+        for_each_element([&](const pugi::xml_node& e) {
+            if (done) return;
+            std::string_view found;
+            for (auto a : e.attributes())
+                if (found.empty()) found = entity_in(a.value());
+            for (auto c : e.children())
+                if (found.empty() && c.type() == pugi::node_pcdata) found = entity_in(c.value());
+            if (!found.empty()) {
+                done = true;
+                warn(e, "entity reference " + quote(found) + " is not expanded (splice reads no DTD)");
+            }
+        });
+    }
+
     void geometry(CurveHandler& h) {
+        check_entities();
         handler_ = &h;
         Context ctx;
         ctx.vp = viewport_of(root_, ctx);
@@ -377,6 +406,7 @@ public:
 
     void document(Output& out) {
         out_ = &out;
+        check_entities();
         if (!o_.keep_transforms) mark_use_ancestors();
         out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         for (auto n : doc_.children()) {

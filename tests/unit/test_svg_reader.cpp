@@ -204,8 +204,9 @@ TEST_CASE("XML: errors located, no entity expansion, not SVG") {
     auto r = read(svg);
     REQUIRE(r.c.curves.size() == 1);  // &d; is not expanded: the first path is bad data
     CHECK(r.c.curves[0].segments[0].p3 == Vec2{1, 1});  // numeric references are
-    REQUIRE(r.warnings.size() == 1);
-    CHECK(r.warnings[0].find("must begin with a move-to") != std::string::npos);
+    REQUIRE(r.warnings.size() == 2);
+    CHECK(r.warnings[0] == "t.svg:3:41: warning: entity reference \"&d;\" is not expanded (splice reads no DTD)");
+    CHECK(r.warnings[1].find("must begin with a move-to") != std::string::npos);
 }
 
 TEST_CASE("sniffing: by extension or a first non-blank '<'") {
