@@ -171,3 +171,19 @@ TEST_CASE("a <style> sheet selecting shapes by element name is copied, with a wa
                                         "{ fill: red }</style></svg>");
     CHECK(quiet.err.empty());
 }
+
+TEST_CASE("--tolerance splits arcs further; the default is 90° pieces") {
+    std::string svg = "<svg xmlns='http://www.w3.org/2000/svg'><path d='M0 0 A100 100 0 0 1 200 0'/></svg>";
+    auto count = [](const std::string& s) { return std::count(s.begin(), s.end(), 'C'); };
+    auto plain = test::run({"convert", "--to", "path"}, svg);
+    auto fine = test::run({"convert", "--to", "path", "--tolerance", "0.001"}, svg);
+    CHECK(plain.status == 0);
+    CHECK(fine.status == 0);
+    CHECK(count(plain.out) == 2);  // 180° in two quarter pieces: error 2.7e-4 · 100 = 0.027
+    CHECK(count(fine.out) == 4);   // 45° pieces: 0.027 / 64 ≈ 4.3e-4 ≤ 0.001
+    // In output units: under scale(10) the same tolerance needs finer pieces.
+    std::string scaled = "<svg xmlns='http://www.w3.org/2000/svg'><path transform='scale(10)' "
+                         "d='M0 0 A100 100 0 0 1 200 0'/></svg>";
+    auto s = test::run({"convert", "--to", "path", "--tolerance", "0.001"}, scaled);
+    CHECK(count(s.out) == 8);
+}
