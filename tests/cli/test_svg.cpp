@@ -126,24 +126,28 @@ TEST_CASE("a 100 MB d attribute converts in bounded time and memory") {
         }
         f << "\"/></svg>\n";
     }
-    std::string out = dir.file("out.path");
-    pid_t pid = fork();
-    if (pid == 0) {
-        if (std::FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 2);
-        execl(SPLICE_BINARY, SPLICE_BINARY, "convert", path.c_str(), "--to", "path", "-o", out.c_str(), (char*)nullptr);
-        _exit(127);
+    for (std::string to : {"path", "svg"}) {
+        std::string out = dir.file("out." + to);
+        pid_t pid = fork();
+        if (pid == 0) {
+            if (std::FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 2);
+            execl(SPLICE_BINARY, SPLICE_BINARY, "convert", path.c_str(), "--to", to.c_str(), "-o", out.c_str(),
+                  (char*)nullptr);
+            _exit(127);
+        }
+        int st = 0;
+        rusage ru{};
+        wait4(pid, &st, 0, &ru);
+        REQUIRE(WIFEXITED(st));
+        CHECK(WEXITSTATUS(st) == 0);
+        // Linear memory: the input once plus small buffers (no per-segment storage of the whole path).
+        long max_mib = ru.ru_maxrss / 1024;
+        MESSAGE("--to " << to << ": peak RSS " << max_mib << " MiB for a 100 MiB d attribute");
+        CHECK(max_mib < 200);
+        std::ifstream o(out, std::ios::binary | std::ios::ate);
+        CHECK(o.tellg() > (100 << 20));
+        std::remove(out.c_str());
     }
-    int st = 0;
-    rusage ru{};
-    wait4(pid, &st, 0, &ru);
-    REQUIRE(WIFEXITED(st));
-    CHECK(WEXITSTATUS(st) == 0);
-    // Linear memory: the input once plus small buffers (no per-segment storage of the whole path).
-    long max_mib = ru.ru_maxrss / 1024;
-    MESSAGE("peak RSS " << max_mib << " MiB for a 100 MiB d attribute");
-    CHECK(max_mib < 200);
-    std::ifstream o(out, std::ios::binary | std::ios::ate);
-    CHECK(o.tellg() > (100 << 20));
 }
 
 TEST_CASE("splice convert does not load librsvg or GLib") {
