@@ -61,7 +61,7 @@ demo: deps
 	@echo "demo: wrote $(CURDIR)/out/demo.svg (a Catmull-Rom curve through $$(grep -cE '^[-0-9.]' examples/demo.pts) points)"
 
 bench: deps
-	@./scripts/install-deps hyperfine time
+	@./scripts/install-deps hyperfine time python3-numpy
 	@$(MAKE) --no-print-directory build
 	@./bench/run $(BUILD)/splice
 

@@ -86,7 +86,16 @@ bool LineReader::fill() {
 }
 
 std::string_view LineReader::peek() {
-    while (end_ - begin_ < 512 && fill()) {}
+    // Enough to sniff a format: 8 bytes past a BOM and leading white space
+    // (or 512 bytes, or the whole input if shorter). Never waits for more
+    // than that, so a pipe that delivers a few lines is not stalled.
+    auto enough = [this] {
+        std::size_t i = begin_;
+        if (end_ - i >= 3 && std::memcmp(buf_.data() + i, "\xEF\xBB\xBF", 3) == 0) i += 3;
+        while (i < end_ && (buf_[i] == ' ' || buf_[i] == '\t' || buf_[i] == '\r' || buf_[i] == '\n')) ++i;
+        return end_ - i >= 8 || end_ - begin_ >= 512;
+    };
+    while (!enough() && fill()) {}
     return {buf_.data() + begin_, end_ - begin_};
 }
 
@@ -119,7 +128,12 @@ bool LineReader::next(std::string_view& line) {
 }
 
 std::string LineReader::read_all(std::size_t limit) {
-    std::string all(buf_.data() + begin_, end_ - begin_);
+    std::string all;
+    // A regular file's size is known: one allocation instead of doubling.
+    struct stat st {};
+    if (file_ && fstat(fd_, &st) == 0 && S_ISREG(st.st_mode) && static_cast<std::size_t>(st.st_size) <= limit)
+        all.reserve(static_cast<std::size_t>(st.st_size) + 1);
+    all.append(buf_.data() + begin_, end_ - begin_);
     begin_ = end_ = 0;
     while (!eof_) {
         if (all.size() > limit) break;

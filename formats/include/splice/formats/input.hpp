@@ -30,7 +30,9 @@ public:
     bool next(std::string_view& line);
     long long line_number() const { return line_no_; }
     const std::string& name() const { return name_; }
-    // The first bytes of the input (for format sniffing), without consuming them.
+    // The first bytes of the input (for format sniffing), without consuming
+    // them: at least 8 past a BOM and leading white space, unless the input
+    // ends sooner; reads no more than needed for that.
     std::string_view peek();
     // The whole remaining input (for formats that need it all, e.g. SVG).
     std::string read_all(std::size_t limit);
