@@ -18,7 +18,7 @@ DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-de
                 libpugixml-dev fonts-dejavu-core librsvg2-bin libpng-dev libfreetype-dev libpoppler-glib-dev
 
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= pts
+FUZZ_TARGETS ?= pts path_data svg png
 
 .PHONY: all build test test-sanitize fuzz demo bench clean deps golden-update
 
@@ -41,6 +41,7 @@ test-sanitize: deps
 	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSPLICE_SANITIZE=ON $(CMAKE_FLAGS)
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+	    LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	    ctest --output-on-failure -j $(JOBS)
 
 fuzz: deps

@@ -19,6 +19,7 @@ namespace {
 using namespace splice::formats;
 
 struct ConvertOptions {
+    std::size_t max_input_size = LineReader::kDefaultMaxInput;
     std::string input = "-";
     std::string output = "-";
     std::string to;
@@ -59,6 +60,7 @@ int run_convert(const ConvertOptions& o) {
         so.tolerance = o.tolerance;
         so.precision = o.precision;
         so.overrides = ov;
+        so.max_input_size = o.max_input_size;
         if (format == OutputFormat::svg) {
             // The document itself, structure kept, streamed.
             Output out(o.output, true, o.input);
@@ -131,6 +133,9 @@ void setup_convert(CLI::App& app) {
         ->check(CLI::Range(1, 17));
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(CLI::NonNegativeNumber);
+    sub->add_option("--max-input-size", opts->max_input_size,
+                    "refuse SVG input larger than this many bytes (default 67108864, 64 MiB)")
+        ->check(CLI::PositiveNumber);
     sub->add_flag("--strict", opts->strict,
                   "SVG input: treat recoverable problems (bad path data, negative radii, ...) as errors (exit 65)");
     sub->add_flag("--keep-transforms", opts->keep_transforms,

@@ -31,6 +31,7 @@ struct RenderOptions {
     bool y_up = false;
     std::vector<std::string> show;
     long long max_pixels = 100'000'000;
+    std::size_t max_input_size = LineReader::kDefaultMaxInput;
     std::string basis, ends;
     std::optional<double> tension;
     bool closed = false, open = false;
@@ -123,7 +124,7 @@ int run_render(const RenderOptions& o) {
             DocumentBuilder b(doc);
             read_pts(in, ov, b);
         } else {
-            doc = read_document(o.input, ov);
+            doc = read_document(o.input, ov, o.max_input_size);
         }
         Scene scene = build_scene(doc, so);
         t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
@@ -142,7 +143,7 @@ int run_render(const RenderOptions& o) {
     if (only_pts)
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
                                     (kind == InputKind::svg ? "SVG" : "PDF") + " (" + display_name(o.input) + ")");
-    std::string data = in.read_all(256u << 20);
+    std::string data = in.read_all(o.max_input_size);
     std::string name = display_name(o.input);
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, o.dpi) : pdf_size(data, name, o.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
@@ -198,6 +199,9 @@ void setup_render(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     sub->add_option("--fill", o->fill, "fill color (default none)");
     sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
+    sub->add_option("--max-input-size", o->max_input_size,
+                    "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
+        ->check(CLI::PositiveNumber);
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(CLI::PositiveNumber);
     std::vector<std::string> names;

@@ -138,6 +138,22 @@ void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
 void decode_png_impl(const std::string& data, const std::string& name, long long max_pixels, sf::Image& im) {
     if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8) != 0)
         fail(65, name + ": not a PNG file (bad signature)");
+    // The header's size first, in plain words, before libpng sees it.
+    if (data.size() >= 24 && data.compare(12, 4, "IHDR") == 0) {
+        auto be32 = [&](std::size_t at) {
+            const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
+            return (static_cast<unsigned long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
+        };
+        unsigned long long w = be32(16), h = be32(20);
+        std::string size = std::to_string(w) + "x" + std::to_string(h);
+        if (w == 0 || h == 0) fail(65, name + ": invalid PNG: the image is " + size + " pixels");
+        if (w > static_cast<unsigned long long>(sf::kMaxSide) || h > static_cast<unsigned long long>(sf::kMaxSide))
+            fail(65, name + ": the image is " + size + " pixels, more than " + std::to_string(sf::kMaxSide) +
+                         " per side; nothing was decoded");
+        if (w * h > static_cast<unsigned long long>(max_pixels))
+            fail(65, name + ": the image is " + size + " pixels, more than the limit of " + std::to_string(max_pixels) +
+                         " (--max-pixels); nothing was decoded");
+    }
     std::string err;
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
     if (!png) fail(70, "libpng: cannot create a reader");

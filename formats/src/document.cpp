@@ -49,13 +49,14 @@ void replay(const Document& doc, CurveHandler& h) {
     }
 }
 
-Document read_document(const std::string& path, const Overrides& overrides) {
+Document read_document(const std::string& path, const Overrides& overrides, std::size_t max_input_size) {
     Document doc;
     LineReader in(path);
     DocumentBuilder b(doc);
     if (is_svg_input(path, in)) {
         SvgOptions o;
         o.overrides = overrides;
+        o.max_input_size = max_input_size;
         read_svg(in, o, b);
     } else {
         read_pts(in, overrides, b);

@@ -23,7 +23,19 @@ std::string exe_dir() {
     return slash == std::string::npos ? "." : p.substr(0, slash);
 }
 
+// GLib's GIO would otherwise load GVfs modules and talk to D-Bus (and, for
+// URIs, the network) on behalf of librsvg and poppler. splice reads only the
+// bytes it was given: keep GIO local and quiet before any GLib code runs.
+void isolate_glib() {
+    setenv("GIO_USE_VFS", "local", 1);
+    setenv("GIO_USE_VOLUME_MONITOR", "unix", 1);
+    setenv("GSETTINGS_BACKEND", "memory", 1);
+    setenv("GIO_MODULE_DIR", "/nonexistent", 1);
+    unsetenv("DBUS_SESSION_BUS_ADDRESS");
+}
+
 const GraphicsApi* load() {
+    isolate_glib();
     std::vector<std::string> candidates;
     if (const char* env = std::getenv("SPLICE_GRAPHICS_MODULE"); env && *env) candidates.emplace_back(env);
     std::string dir = exe_dir();

@@ -201,8 +201,10 @@ std::string describe(const DiffResult& r, bool pass, const Image& a, const Image
     s += ": " + std::to_string(r.different) + " pixel" + (r.different == 1 ? "" : "s") + " differ (" +
          fmt(100 * r.ratio, 4) + "%)";
     if (r.antialiased > 0) s += ", " + std::to_string(r.antialiased) + " anti-aliased ignored";
+    // Identical pixels have no finite PSNR; say so in words (no output of
+    // splice ever contains "inf" or "nan").
     s += ", max channel diff " + std::to_string(r.max_channel_diff) + ", RMSE " + fmt(r.rmse, 4) + ", PSNR " +
-         (std::isinf(r.psnr) ? std::string("inf") : fmt(r.psnr, 4)) + " dB";
+         (std::isinf(r.psnr) ? std::string("unbounded (identical pixels)") : fmt(r.psnr, 4) + " dB");
     return s;
 }
 

@@ -142,7 +142,8 @@ std::string LineReader::read_all(std::size_t limit) {
         begin_ = end_ = 0;
     }
     if (all.size() > limit)
-        throw Error(kExitData, name_ + ": input larger than the limit of " + std::to_string(limit) + " bytes");
+        throw Error(kExitData, name_ + ": input larger than the limit of " + std::to_string(limit) +
+                                   " bytes (raise it with --max-input-size)");
     return all;
 }
 

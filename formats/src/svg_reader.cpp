@@ -23,8 +23,9 @@
 namespace splice::formats {
 namespace {
 
-constexpr std::size_t kMaxInput = std::size_t{4} << 30;
-constexpr int kMaxDepth = 4096;
+// Limits in line with librsvg's and usvg's: nesting depth, element count.
+constexpr int kMaxDepth = 1024;
+constexpr long long kMaxElements = 1000000;
 // 4/3·tan(π/8): the control distance of a 90° piece of the unit circle.
 constexpr double kKappa = 0.55228474983079339840;
 
@@ -346,8 +347,32 @@ std::optional<double> similarity_scale(const Affine& m) {
 
 class Walker {
 public:
+    // Depth and element count over the whole tree, iteratively (the walks
+    // below recurse, so the depth is bounded before they start).
+    void check_structure() const {
+        long long elements = 0;
+        int depth = 0;
+        pugi::xml_node n = doc_.first_child();
+        while (n) {
+            if (n.type() == pugi::node_element) {
+                if (++elements > kMaxElements)
+                    throw Error(kExitData, file_ + ": more than 1000000 elements (the limit librsvg and usvg also keep)");
+            }
+            if (pugi::xml_node c = n.first_child()) {
+                if (++depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 1024 levels");
+                n = c;
+                continue;
+            }
+            while (n && !n.next_sibling()) {
+                n = n.parent();
+                --depth;
+            }
+            if (n) n = n.next_sibling();
+        }
+    }
+
     Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
-        text_ = in.read_all(kMaxInput);
+        text_ = in.read_all(o.max_input_size);
         // Newline offsets, for lines in messages (pugixml parses in place).
         for (const char* p = text_.data(), *e = p + text_.size();
              (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))); ++p)
@@ -359,6 +384,7 @@ public:
             auto [line, col] = line_col(static_cast<std::size_t>(r.offset));
             throw Error(kExitData, located(file_, line, col, std::string("XML: ") + r.description()));
         }
+        check_structure();
         root_ = doc_.document_element();
         std::string_view rn = root_ ? root_.name() : "";
         if (rn != "svg") {
@@ -712,7 +738,7 @@ private:
     }
 
     void visit_geometry(const pugi::xml_node& c, Context ctx) {
-        if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 4096 levels");
+        if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 1024 levels");
         if (!displayed(c)) return;
         std::string_view n = c.name();
         Kind k = kind_of(n);
@@ -937,7 +963,7 @@ private:
     // Writes an element and its subtree. `ctx.ctm` is what the element's
     // coordinates must still be mapped by (the transforms of baked ancestors).
     void write_element(const pugi::xml_node& e, Context ctx, bool root = false) {
-        if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 4096 levels");
+        if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 1024 levels");
         std::string_view name = e.name();
         Kind k = root ? Kind::other : kind_of(name);
         if (name == "style") check_style_sheet(e);

@@ -36,7 +36,7 @@ TEST_CASE("identical images are equal, with infinite PSNR") {
     CHECK(r.rmse == 0);
     CHECK(std::isinf(r.psnr));
     CHECK(within_limits(r, {}));
-    CHECK(describe(r, true, a, a) == "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR inf dB");
+    CHECK(describe(r, true, a, a) == "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR unbounded (identical pixels)");
 }
 
 TEST_CASE("one differing pixel: count, ratio, max channel difference, RMSE, PSNR") {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include <splice/formats/input.hpp>
 #include <splice/formats/pts_reader.hpp>
 
 namespace splice::formats {
@@ -52,6 +53,7 @@ void replay(const Document& doc, CurveHandler& handler);
 // Reads any input splice understands into a Document: SVG (by the .svg
 // extension or a first non-blank '<', see is_svg_input; warnings go to
 // stderr) or .pts text. Throws Error like read_pts / read_svg.
-Document read_document(const std::string& path, const Overrides& overrides);
+Document read_document(const std::string& path, const Overrides& overrides,
+                       std::size_t max_input_size = LineReader::kDefaultMaxInput);
 
 }  // namespace splice::formats

@@ -18,6 +18,8 @@ namespace splice::formats {
 class LineReader {
 public:
     static constexpr std::size_t kMaxLine = 64u << 20;
+    // The default limit for inputs read whole (SVG, PDF): --max-input-size.
+    static constexpr std::size_t kDefaultMaxInput = 64u << 20;
 
     explicit LineReader(const std::string& path);
     // Reads from memory (tests, fuzzers); `name` is shown in messages.
@@ -35,6 +37,7 @@ public:
     // ends sooner; reads no more than needed for that.
     std::string_view peek();
     // The whole remaining input (for formats that need it all, e.g. SVG).
+    // More than `limit` bytes is Error 65, found before reading much past it.
     std::string read_all(std::size_t limit);
 
 private:

@@ -36,6 +36,8 @@ struct SvgOptions {
     double tolerance = 0;          // arc pieces within this distance (output units); 0: ≤ 90° only
     int precision = 0;             // significant digits for output numbers, 0: shortest
     Overrides overrides;           // --basis etc.: polyline/polygon points through that basis
+    // Inputs larger than this are refused before parsing (--max-input-size).
+    std::size_t max_input_size = LineReader::kDefaultMaxInput;
     // Receives each warning, already located ("FILE:LINE:COL: warning: …").
     // Default: "splice: " + warning on stderr.
     std::function<void(const std::string&)> warn;

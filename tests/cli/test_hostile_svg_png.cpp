@@ -1,0 +1,134 @@
+// Hostile SVG and PNG inputs through the real binary (issue 7): entity
+// bombs, external entities and references, XInclude, <use> cycles, deep
+// nesting, huge attribute counts, PNG bombs, bad CRCs and odd headers. For
+// each: no crash or hang, exit 0 / 1 / 65 as promised, one "splice: " line
+// per error, no file content from outside leaking into the output, memory
+// bounded.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+
+#include "support.hpp"
+
+namespace fs = std::filesystem;
+using test::run;
+
+namespace {
+
+fs::path hostile(const char* sub) { return fs::path(SPLICE_SOURCE_DIR) / "tests/hostile" / sub; }
+
+void check_error_shape(const test::Run& r) {
+    CHECK(!r.signaled);
+    CHECK(r.err.find("terminate called") == std::string::npos);
+    CHECK(r.err.find("AddressSanitizer") == std::string::npos);
+    if (r.status != 0 && r.status != 1) {
+        // Warnings may come first; the last line is the error.
+        CHECK(r.err.rfind("splice: ") != std::string::npos);
+        CHECK(!r.err.empty());
+        CHECK(r.err.back() == '\n');
+    }
+}
+
+}  // namespace
+
+TEST_CASE("every hostile SVG converts or fails cleanly, in every output format") {
+    int files = 0;
+    for (const auto& e : fs::directory_iterator(hostile("svg"))) {
+        ++files;
+        for (const char* to : {"svg", "path", "json"}) {
+            test::TempDir tmp;
+            std::string out = tmp.file("out");
+            auto r = run({"convert", e.path().string(), "--to", to, "-o", out}, "", "", 30);
+            CAPTURE(e.path().filename().string());
+            CAPTURE(to);
+            CAPTURE(r.err);
+            check_error_shape(r);
+            CHECK((r.status == 0 || r.status == 65));
+            if (r.status == 0) {
+                std::string s = test::slurp(out);
+                CHECK(s.find("root:") == std::string::npos);  // nothing of /etc/passwd
+                CHECK(s.size() < 4u << 20);                    // no entity expansion
+                CHECK(s.find("nan") == std::string::npos);
+            } else {
+                CHECK(tmp.list().empty());
+            }
+        }
+    }
+    CHECK(files >= 12);
+}
+
+TEST_CASE("hostile SVGs: the expected decisions") {
+    auto conv = [](const char* name) { return run({"convert", hostile("svg").append(name).string(), "--to", "path"}, "", "", 30); };
+    auto deep = conv("deep-nesting.svg");
+    CHECK(deep.status == 65);
+    CHECK(deep.err.find("nested deeper than 1024") != std::string::npos);
+    CHECK(conv("many-attributes.svg").status == 0);
+    CHECK(conv("external-dtd.svg").status == 0);  // the DTD is never fetched
+    CHECK(conv("script.svg").status == 0);        // <script> is not run, the circle converts
+    CHECK(conv("not-xml.svg").status == 65);
+    CHECK(conv("empty.svg").status == 65);
+    CHECK(conv("truncated.svg").status == 65);
+    auto laughs = conv("billion-laughs.svg");
+    CHECK(laughs.status == 0);
+    CHECK(laughs.out.size() < 1000);
+    auto cycle = conv("use-cycle.svg");
+    CHECK(cycle.status == 0);
+    CHECK(cycle.err.find("refers to itself") != std::string::npos);
+}
+
+TEST_CASE("SVG input over --max-input-size is refused before parsing") {
+    std::string big = "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M0 0";
+    while (big.size() < 3u << 20) big += " L1 1 2 2 3 3 4 4";
+    big += "\"/></svg>";
+    test::TempDir tmp;
+    std::string in = tmp.write("big.svg", big);
+    auto r = run({"convert", in, "--to", "path", "--max-input-size", "1000000"}, "", "", 30);
+    CHECK(r.status == 65);
+    CHECK(r.err.find("--max-input-size") != std::string::npos);
+    auto ok = run({"convert", in, "--to", "path", "-o", tmp.file("o.path")}, "", "", 30);
+    CHECK(ok.status == 0);
+    auto stdin_r = run({"convert", "--to", "path", "--max-input-size", "1000000"}, big, "", 30);
+    CHECK(stdin_r.status == 65);
+    CHECK(stdin_r.err.find("<stdin>") != std::string::npos);
+}
+
+TEST_CASE("more than a million elements are refused") {
+    std::string many = "<svg xmlns=\"http://www.w3.org/2000/svg\">";
+    many.reserve(12u << 20);
+    for (int i = 0; i < 1000001; ++i) many += "<g/>";
+    many += "</svg>";
+    auto r = run({"convert", "--to", "path"}, many, "", 60);
+    CHECK(r.status == 65);
+    CHECK(r.err.find("elements") != std::string::npos);
+}
+
+TEST_CASE("every hostile SVG renders through librsvg or fails cleanly") {
+    for (const auto& e : fs::directory_iterator(hostile("svg"))) {
+        test::TempDir tmp;
+        auto r = run({"render", e.path().string(), "--width", "64", "-o", tmp.file("o.png")}, "", "", 60);
+        CAPTURE(e.path().filename().string());
+        CAPTURE(r.err);
+        check_error_shape(r);
+        CHECK((r.status == 0 || r.status == 65));
+        if (r.status != 0) CHECK(tmp.list().empty());
+    }
+}
+
+TEST_CASE("hostile PNGs: compare fails cleanly and allocates nothing for huge headers") {
+    for (const auto& e : fs::directory_iterator(hostile("png"))) {
+        auto r = run({"compare", e.path().string(), e.path().string()}, "", "", 30);
+        std::string name = e.path().filename().string();
+        CAPTURE(name);
+        CAPTURE(r.err);
+        check_error_shape(r);
+        CHECK(r.max_rss_kib < 200 * 1024);
+        CHECK(r.out.find("inf") == std::string::npos);
+        if (name == "huge-dimensions.png" || name == "absurd-width.png")
+            CHECK(r.err.find("per side; nothing was decoded") != std::string::npos);
+        if (name == "one-pixel.png" || name == "palette.png") CHECK(r.status == 0);
+        else if (name == "too-much-data.png") CHECK((r.status == 0 || r.status == 65));
+        else CHECK(r.status == 65);
+    }
+    auto sizes = run({"compare", hostile("png").append("one-pixel.png").string(), hostile("png").append("palette.png").string()});
+    CHECK(sizes.status == 1);  // different sizes are a difference, not an error
+}
