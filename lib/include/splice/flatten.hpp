@@ -1,0 +1,90 @@
+// Flattening: a chain of cubics → a polyline within a distance tolerance.
+//
+// Every method returns a polyline whose Hausdorff distance to the chain is at
+// most `tolerance` (same units as the curve); they differ in how many
+// segments they spend. The chain must be continuous (one subpath).
+//
+// flatness   The notes' recursive test (de Casteljau at ½ until flat): a piece
+//            is flat when  |V0V1| + |V1V2| + |V2V3| < (1 + ε)|V0V3|.  With ε
+//            fixed the test is scale-free and proves nothing about distance,
+//            so ε is chosen per piece from the tolerance: all four control
+//            points then lie in the ellipse with foci V0, V3 and major axis
+//            (1 + ε)|V0V3|, hence so does the curve (convex hull), and every
+//            point of either is within the semi-minor axis
+//            b = ½|V0V3|·√((1 + ε)² − 1) of the other; b ≤ TOL gives the test
+//                  polygon length ≤ √(chord² + (2·TOL)²).
+//            FlattenOptions::epsilon forces the notes' fixed ε instead (no
+//            distance guarantee then; the count is what the ratio gives).
+// subdivide  Recursive halving with Willcocks' parametric bound: with
+//            u = 3V1 − 2V0 − V3, v = 3V2 − V0 − 2V3,
+//                  Q(t) − L(t) = t(1 − t)((1 − t)u + t v),   L(t) = (1 − t)V0 + tV3,
+//            and t(1 − t) ≤ ¼, so max(ux², vx²) + max(uy², vy²) ≤ 16·TOL² proves
+//            |Q(t) − L(t)| ≤ TOL for every t, hence the Hausdorff bound.
+// optimal    (default) Near the lower bound n ≈ ∫ √(κ / (8·TOL)) ds: a chord
+//            over a short arc deviates by ≈ κ·Δs²/8, so chords of equal
+//            "density" Δ(∫√κ ds) = √(8·TOL) are all about TOL off. Cut points
+//            are placed at equal steps of that integral along smooth runs of
+//            the whole chain (chords may span joints; a corner, where the
+//            tangent turns by more than 1e-6 rad, is always a vertex). Every
+//            chord is then checked exactly: with d the chord's direction, the
+//            perpendicular offset h(u) = d × (Q(u) − a)/|d| and the projection
+//            p(u) = d·(Q(u) − a)/|d| are cubics in Bernstein form, whose
+//            extrema come from quadratic roots; the piece is within
+//            √(h_max² + overshoot²) of the chord (overshoot: how far p leaves
+//            [0, |d|]), and a chord that fails is cut again (equal density, or
+//            halved in parameter where the density vanishes).
+//
+// Each vertex records the (segment, u) it came from, so callers can measure.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include <splice/analysis.hpp>
+
+namespace splice {
+
+enum class FlattenMethod { flatness, subdivide, optimal };
+
+// "flatness", "subdivide", "optimal" (nullopt otherwise) and back.
+std::optional<FlattenMethod> parse_flatten_method(std::string_view name);
+std::string_view flatten_method_name(FlattenMethod m);
+
+struct FlattenOptions {
+    FlattenMethod method = FlattenMethod::optimal;
+    double tolerance = 0.1;
+    std::optional<double> epsilon;  // flatness only: the notes' fixed ε (no distance guarantee)
+};
+
+struct Vertex {
+    Vec2 p;
+    ChainPosition pos;
+};
+
+// Vertices in order: the chain's start, then the end of every chord.
+// Precondition: tolerance > 0 and finite; the chain continuous.
+std::vector<Vertex> flatten(std::span<const CubicBezier> chain, const FlattenOptions& options);
+// Appends the chord ends only (no start vertex); for streaming callers.
+void flatten_append(std::span<const CubicBezier> chain, const FlattenOptions& options, std::vector<Vertex>& out);
+
+// The notes' test (ratio < 1 + epsilon) and the tolerance form used by `flatness`.
+bool flat_enough_ratio(const CubicBezier& c, double epsilon);
+bool flat_enough(const CubicBezier& c, double tolerance);
+// Willcocks' bound: max distance between Q(t) and the chord point L(t) is ≤ the returned value.
+double willcocks_bound(const CubicBezier& c);
+
+// ∫ √|κ| ds over the segment (numerically, 16 pieces × 8-point Gauss–Legendre).
+double density_integral(const CubicBezier& c);
+// The asymptotic lower bound Σ ∫√|κ| ds / √(8·TOL) over the chain (continuous, not rounded).
+double flatten_lower_bound(std::span<const CubicBezier> chain, double tolerance);
+
+// The Hausdorff distance between a chain and the polyline made from it,
+// measured by dense sampling (not from the flattening's own bound): for each
+// chord, 64 points of the curve piece against the chord, and 64 points of the
+// chord against the nearest point of the piece. An independent check.
+double measure_deviation(std::span<const CubicBezier> chain, std::span<const Vertex> polyline);
+
+}  // namespace splice

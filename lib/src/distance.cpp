@@ -1,0 +1,166 @@
+#include <splice/distance.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace splice {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Roots in [lo, hi] of the quintic with Bernstein coefficients b over that interval.
+void quintic_roots(const double (&b)[6], double lo, double hi, int depth, std::vector<double>& out) {
+    int changes = 0;
+    bool all_zero = true;
+    for (int i = 0; i < 6; ++i) {
+        if (b[i] != 0) all_zero = false;
+        if (i > 0 && (b[i - 1] < 0) != (b[i] < 0)) ++changes;
+    }
+    if (all_zero) { out.push_back(0.5 * (lo + hi)); return; }
+    if (changes == 0) return;
+    if (changes == 1) {
+        // Exactly one root (one sign change in Bernstein form): bisection on the polynomial.
+        auto eval = [&](double t) {
+            double c[6];
+            std::copy(b, b + 6, c);
+            for (int r = 1; r < 6; ++r)
+                for (int i = 0; i < 6 - r; ++i) c[i] = (1 - t) * c[i] + t * c[i + 1];
+            return c[0];
+        };
+        double a = 0, z = 1, fa = b[0];
+        for (int it = 0; it < 60 && z - a > 1e-16; ++it) {
+            double m = 0.5 * (a + z), fm = eval(m);
+            if ((fm < 0) == (fa < 0)) { a = m; fa = fm; } else z = m;
+        }
+        out.push_back(lo + (hi - lo) * 0.5 * (a + z));
+        return;
+    }
+    if (depth >= 40 || hi - lo < 1e-15) {
+        out.push_back(0.5 * (lo + hi));
+        return;
+    }
+    // de Casteljau at ½: coefficients of the two halves.
+    double left[6], right[6], c[6];
+    std::copy(b, b + 6, c);
+    left[0] = c[0];
+    right[5] = c[5];
+    for (int r = 1; r < 6; ++r) {
+        for (int i = 0; i < 6 - r; ++i) c[i] = 0.5 * (c[i] + c[i + 1]);
+        left[r] = c[0];
+        right[5 - r] = c[5 - r];
+    }
+    double m = 0.5 * (lo + hi);
+    quintic_roots(left, lo, m, depth + 1, out);
+    quintic_roots(right, m, hi, depth + 1, out);
+}
+
+double box_distance(const Rect& r, Vec2 p) {
+    double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+    double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+    return std::hypot(dx, dy);
+}
+
+// Nearest distance from p to any cubic of `set` (boxes precomputed); `hint` is tried first.
+struct Nearest {
+    double distance = kInf;
+    Vec2 point;
+    std::size_t index = 0;
+};
+Nearest nearest_in(std::span<const CubicBezier> set, const std::vector<Rect>& boxes, Vec2 p, std::size_t hint) {
+    Nearest best;
+    auto consider = [&](std::size_t k) {
+        if (box_distance(boxes[k], p) >= best.distance) return;
+        NearestPoint np = nearest_point(set[k], p);
+        if (np.distance < best.distance) best = {np.distance, set[k].eval(np.u), k};
+    };
+    if (hint < set.size()) consider(hint);
+    for (std::size_t k = 0; k < set.size(); ++k) consider(k);
+    return best;
+}
+
+}  // namespace
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+    Vec2 d = b - a;
+    double l2 = dot(d, d);
+    if (l2 == 0) return distance(p, a);
+    double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
+    return distance(p, lerp(a, b, t));
+}
+
+NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
+    // (Q - p)·Q' in Bernstein form of degree 5: a_i = V_i - p (cubic), e_j = 3(V_{j+1} - V_j) (quadratic);
+    // coefficient k = Σ_{i+j=k} C(3,i)C(2,j)/C(5,k) a_i·e_j.
+    const Vec2 a[4] = {c.p0 - p, c.p1 - p, c.p2 - p, c.p3 - p};
+    const Vec2 e[3] = {3.0 * (c.p1 - c.p0), 3.0 * (c.p2 - c.p1), 3.0 * (c.p3 - c.p2)};
+    static constexpr double C3[4] = {1, 3, 3, 1}, C2[3] = {1, 2, 1}, C5[6] = {1, 5, 10, 10, 5, 1};
+    double b[6] = {};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
+    for (int k = 0; k < 6; ++k) b[k] /= C5[k];
+    std::vector<double> roots;
+    roots.reserve(8);
+    quintic_roots(b, 0, 1, 0, roots);
+    NearestPoint best{0, length(a[0])};
+    double d1 = length(a[3]);
+    if (d1 < best.distance) best = {1, d1};
+    for (double u : roots) {
+        double d = distance(c.eval(u), p);
+        if (d < best.distance) best = {u, d};
+    }
+    return best;
+}
+
+DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+    DirectedDistance r;
+    if (a.empty()) return r;
+    if (b.empty()) { r.distance = kInf; return r; }
+    std::vector<Rect> boxes;
+    boxes.reserve(b.size());
+    for (const auto& c : b) boxes.push_back(control_bounds(c));
+    constexpr int kSamples = 32;
+    std::size_t hint = 0;
+    double best = -1;
+    for (const auto& c : a) {
+        double d[kSamples + 1];
+        double lip = 3 * std::max({length(c.p1 - c.p0), length(c.p2 - c.p1), length(c.p3 - c.p2)});
+        for (int i = 0; i <= kSamples; ++i) {
+            Vec2 p = c.eval(static_cast<double>(i) / kSamples);
+            Nearest n = nearest_in(b, boxes, p, hint);
+            hint = n.index;
+            d[i] = n.distance;
+            if (d[i] > best) { best = d[i]; r = {d[i], p, n.point}; }
+        }
+        const double h = 1.0 / kSamples;
+        for (int i = 0; i < kSamples; ++i) {
+            // Inside [u_i, u_i+1] the distance is at most min(d_i, d_i+1) + L·Δu/2 + …; refine when it could win.
+            if (std::max(d[i], d[i + 1]) + lip * h * 0.5 < best) continue;
+            double lo = i * h, hi = lo + h;
+            const double g = 0.5 * (std::sqrt(5.0) - 1);
+            auto f = [&](double u) {
+                Vec2 p = c.eval(u);
+                Nearest n = nearest_in(b, boxes, p, hint);
+                hint = n.index;
+                if (n.distance > best) { best = n.distance; r = {n.distance, p, n.point}; }
+                return n.distance;
+            };
+            double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+            double f1 = f(x1), f2 = f(x2);
+            for (int it = 0; it < 50 && hi - lo > 1e-14; ++it) {
+                if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1); }
+                else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2); }
+            }
+        }
+    }
+    return r;
+}
+
+HausdorffDistance hausdorff(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+    DirectedDistance ab = directed_distance(a, b), ba = directed_distance(b, a);
+    if (ab.distance >= ba.distance) return {ab.distance, ab.from, ab.to, true};
+    return {ba.distance, ba.from, ba.to, false};
+}
+
+}  // namespace splice
