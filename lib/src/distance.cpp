@@ -10,8 +10,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// At most a handful of candidate parameters (a quintic has ≤ 5 roots; the
+// depth fallback may add a few more, and any beyond the capacity are dropped).
+struct Roots {
+    double u[16];
+    int n = 0;
+    void push_back(double v) {
+        if (n < 16) u[n++] = v;
+    }
+};
+
 // Roots in [lo, hi] of the quintic with Bernstein coefficients b over that interval.
-void quintic_roots(const double (&b)[6], double lo, double hi, int depth, std::vector<double>& out) {
+void quintic_roots(const double (&b)[6], double lo, double hi, int depth, Roots& out) {
     int changes = 0;
     bool all_zero = true;
     for (int i = 0; i < 6; ++i) {
@@ -100,13 +110,13 @@ NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
     for (int k = 0; k < 6; ++k) b[k] /= C5[k];
-    std::vector<double> roots;
-    roots.reserve(8);
+    Roots roots;
     quintic_roots(b, 0, 1, 0, roots);
     NearestPoint best{0, length(a[0])};
     double d1 = length(a[3]);
     if (d1 < best.distance) best = {1, d1};
-    for (double u : roots) {
+    for (int i = 0; i < roots.n; ++i) {
+        double u = roots.u[i];
         double d = distance(c.eval(u), p);
         if (d < best.distance) best = {u, d};
     }
@@ -120,39 +130,70 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
     std::vector<Rect> boxes;
     boxes.reserve(b.size());
     for (const auto& c : b) boxes.push_back(control_bounds(c));
-    constexpr int kSamples = 32;
     std::size_t hint = 0;
+    auto d_at = [&](const CubicBezier& c, double u, Vec2* at = nullptr, Vec2* near = nullptr) {
+        Vec2 p = c.eval(u);
+        Nearest n = nearest_in(b, boxes, p, hint);
+        hint = n.index;
+        if (at) { *at = p; *near = n.point; }
+        return n.distance;
+    };
+    // Sample spacing δ along the arc: kTotalSamples over all of A, at least kMinSamples per cubic.
+    auto approx_length = [](const CubicBezier& c) {
+        double poly = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
+        return 0.5 * (poly + distance(c.p0, c.p3));  // within a few % of the arc length; only spacing uses it
+    };
+    double total = 0;
+    for (const auto& c : a) total += approx_length(c);
+    constexpr double kTotalSamples = 20000;
+    constexpr int kMinSamples = 8, kMaxSamples = 4096;
+    const double delta = total / kTotalSamples;
+    struct Candidate {
+        double d;
+        std::size_t cubic;
+        double u, h;  // sample parameter and spacing in u
+        bool operator<(const Candidate& o) const { return d > o.d; }  // min-heap on d: keeps the largest
+    };
+    std::vector<Candidate> top;  // the kPolish largest local maxima of the samples
+    constexpr std::size_t kPolish = 16;
     double best = -1;
-    for (const auto& c : a) {
-        double d[kSamples + 1];
-        double lip = 3 * std::max({length(c.p1 - c.p0), length(c.p2 - c.p1), length(c.p3 - c.p2)});
-        for (int i = 0; i <= kSamples; ++i) {
-            Vec2 p = c.eval(static_cast<double>(i) / kSamples);
-            Nearest n = nearest_in(b, boxes, p, hint);
-            hint = n.index;
-            d[i] = n.distance;
-            if (d[i] > best) { best = d[i]; r = {d[i], p, n.point}; }
+    std::vector<double> d;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        const CubicBezier& c = a[k];
+        int n = delta > 0 ? static_cast<int>(std::ceil(approx_length(c) / delta)) : kMinSamples;
+        n = std::clamp(n, kMinSamples, kMaxSamples);
+        d.resize(static_cast<std::size_t>(n) + 1);
+        for (int i = 0; i <= n; ++i) {
+            Vec2 at, near;
+            d[i] = d_at(c, static_cast<double>(i) / n, &at, &near);
+            if (d[i] > best) { best = d[i]; r = {d[i], at, near}; }
         }
-        const double h = 1.0 / kSamples;
-        for (int i = 0; i < kSamples; ++i) {
-            // Inside [u_i, u_i+1] the distance is at most min(d_i, d_i+1) + L·Δu/2 + …; refine when it could win.
-            if (std::max(d[i], d[i + 1]) + lip * h * 0.5 < best) continue;
-            double lo = i * h, hi = lo + h;
-            const double g = 0.5 * (std::sqrt(5.0) - 1);
-            auto f = [&](double u) {
-                Vec2 p = c.eval(u);
-                Nearest n = nearest_in(b, boxes, p, hint);
-                hint = n.index;
-                if (n.distance > best) { best = n.distance; r = {n.distance, p, n.point}; }
-                return n.distance;
-            };
-            double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-            double f1 = f(x1), f2 = f(x2);
-            for (int it = 0; it < 50 && hi - lo > 1e-14; ++it) {
-                if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1); }
-                else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2); }
+        for (int i = 0; i <= n; ++i) {
+            bool peak = (i == 0 || d[i] >= d[i - 1]) && (i == n || d[i] >= d[i + 1]);
+            if (!peak) continue;
+            Candidate cand{d[i], k, static_cast<double>(i) / n, 1.0 / n};
+            if (top.size() < kPolish) { top.push_back(cand); std::push_heap(top.begin(), top.end()); }
+            else if (cand.d > top.front().d) {
+                std::pop_heap(top.begin(), top.end());
+                top.back() = cand;
+                std::push_heap(top.begin(), top.end());
             }
         }
+    }
+    // Golden-section search for the local maximum around each of the best sampled peaks.
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    for (const Candidate& cand : top) {
+        const CubicBezier& c = a[cand.cubic];
+        double lo = std::max(0.0, cand.u - cand.h), hi = std::min(1.0, cand.u + cand.h);
+        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        double f1 = d_at(c, x1), f2 = d_at(c, x2);
+        for (int it = 0; it < 80 && hi - lo > 1e-15; ++it) {
+            if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = d_at(c, x1); }
+            else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = d_at(c, x2); }
+        }
+        Vec2 at, near;
+        double u = 0.5 * (lo + hi), v = d_at(c, u, &at, &near);
+        if (v > best) { best = v; r = {v, at, near}; }
     }
     return r;
 }

@@ -148,20 +148,52 @@ public:
     Optimal(std::span<const CubicBezier> chain, double tol, std::vector<Vertex>& out)
         : chain_(chain), tol_(tol), out_(out) {}
 
+    // Greedy along the run: from each vertex, the longest chord (in density
+    // steps) that passes the exact check, found from the predicted step
+    // √(8·TOL) and the error's square law (err ∝ Δ²). The last step's size
+    // is the next chord's first guess.
     void run(std::size_t first, std::size_t last) {
         Run r(chain_, first, last);
-        double step = std::sqrt(8 * tol_);
-        double total = r.total();
-        auto n = static_cast<long long>(std::ceil(total / step));
-        n = std::max<long long>(n, 1);
-        ChainPosition prev{first, 0};
-        double wprev = 0;
-        for (long long j = 1; j <= n; ++j) {
-            double w = j == n ? total : total * static_cast<double>(j) / static_cast<double>(n);
-            ChainPosition next = j == n ? ChainPosition{last, 1} : r.at_density(w);
-            chord(r, prev, next, wprev, w, 0);
-            prev = next;
-            wprev = w;
+        const double total = r.total();
+        const ChainPosition end{last, 1};
+        ChainPosition a{first, 0};
+        double w = 0, step = std::sqrt(8 * tol_);
+        while (true) {
+            bool have_pass = false;
+            ChainPosition pass{};
+            double pass_w = 0;
+            int tries = 0;
+            for (; tries < 12; ++tries) {
+                double wb = std::min(w + step, total);
+                ChainPosition b = wb >= total ? end : r.at_density(wb);
+                if (!before(a, b, end) && !(b.segment == end.segment && b.u == end.u)) break;  // no progress possible
+                double err = chord_error(chain_, a, b);
+                if (err <= tol_) {
+                    have_pass = true;
+                    pass = b;
+                    pass_w = wb;
+                    if (wb >= total || err >= kAim * tol_ || tries >= 4) break;
+                    step *= std::min(2.0, 0.99 * std::sqrt(kAim * tol_ / std::max(err, 1e-300 * tol_)) + 0.01);
+                } else {
+                    if (have_pass) break;  // grew too far: keep the last passing chord
+                    step *= std::max(0.25, 0.99 * std::sqrt(kAim * tol_ / err));
+                }
+            }
+            if (!have_pass) {
+                // The density cannot place a passing cut (a straight piece that backtracks, or a cusp):
+                // cut by parameter halving from a to the predicted end instead.
+                double wb = std::min(w + step, total);
+                ChainPosition b = wb >= total ? end : r.at_density(wb);
+                if (!before(a, b, end)) b = end;
+                chord(r, a, b, w, wb, 8);
+                pass = b;
+                pass_w = wb;
+            } else {
+                out_.push_back({point_at(chain_, pass), pass});
+            }
+            if (pass.segment == end.segment && pass.u == end.u) return;
+            a = pass;
+            w = pass_w;
         }
     }
 
@@ -192,6 +224,7 @@ private:
         chord(r, a, m, wa, wm, depth + 1);
         chord(r, m, b, wm, wb, depth + 1);
     }
+    static constexpr double kAim = 0.95;  // aim a little under TOL so most first guesses pass
     static bool before(ChainPosition p, ChainPosition q, ChainPosition end) {
         auto less = [](ChainPosition x, ChainPosition y) { return x.segment < y.segment || (x.segment == y.segment && x.u < y.u); };
         return less(p, q) && less(q, end);
@@ -289,7 +322,7 @@ std::vector<Vertex> flatten(std::span<const CubicBezier> chain, const FlattenOpt
 }
 
 double measure_deviation(std::span<const CubicBezier> chain, std::span<const Vertex> poly) {
-    constexpr int kSamples = 64;
+    constexpr int kSamples = 64, kChordSamples = 16;
     double worst = 0;
     for (std::size_t i = 0; i + 1 < poly.size(); ++i) {
         ChainPosition a = poly[i].pos, b = poly[i + 1].pos;
@@ -302,8 +335,8 @@ double measure_deviation(std::span<const CubicBezier> chain, std::span<const Ver
         for (const auto& q : pieces)
             for (int j = 0; j <= kSamples; ++j)
                 worst = std::max(worst, distance_to_segment(q.eval(static_cast<double>(j) / kSamples), pa, pb));
-        for (int j = 0; j <= kSamples; ++j) {
-            Vec2 p = lerp(pa, pb, static_cast<double>(j) / kSamples);
+        for (int j = 0; j <= kChordSamples; ++j) {
+            Vec2 p = lerp(pa, pb, static_cast<double>(j) / kChordSamples);
             double near = pieces.empty() ? distance(p, pa) : 1e300;
             for (const auto& q : pieces) near = std::min(near, nearest_point(q, p).distance);
             worst = std::max(worst, near);

@@ -8,12 +8,17 @@
 //                the coefficients: no root) and polished by bisection, and
 //                the end points are candidates too. Exact to rounding.
 // directed       h(A → B) = max over points a of A of min over B |a - b|.
-//                Each cubic of A is sampled at 32 parameters; the distance
-//                function d(u) is Lipschitz with constant max|Q'|, so every
-//                interval whose samples could hide a larger value (d_i + L·Δu
-//                above the best so far) is refined by golden-section search.
+//                The distance to B is 1-Lipschitz along the arc of A, so A is
+//                sampled at a spacing δ (20,000 samples over A, 8 to 4,096 per
+//                cubic): the true value is at most the sampled one + δ/2.
+//                The 16 largest sampled peaks are then polished by
+//                golden-section search, which makes the result exact to
+//                rounding wherever the maximum is a smooth peak. The result is
+//                attained at `from`, so it never exceeds the truth.
 //                Cubics of B are skipped when their control box is farther
-//                than the best candidate (the box contains the curve).
+//                than the best candidate (the box contains the curve); the
+//                scan over B is linear, so this suits golden checks (up to
+//                some 10⁴ cubics), not huge inputs.
 // hausdorff      max(h(A → B), h(B → A)), with the points where it is attained.
 #pragma once
 

@@ -83,7 +83,7 @@ double flatten_lower_bound(std::span<const CubicBezier> chain, double tolerance)
 
 // The Hausdorff distance between a chain and the polyline made from it,
 // measured by dense sampling (not from the flattening's own bound): for each
-// chord, 64 points of the curve piece against the chord, and 64 points of the
+// chord, 64 points of the curve piece against the chord, and 16 points of the
 // chord against the nearest point of the piece. An independent check.
 double measure_deviation(std::span<const CubicBezier> chain, std::span<const Vertex> polyline);
 

@@ -1,0 +1,256 @@
+// Arc length, sampling, curvature, continuity and θ(t) against closed forms.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <vector>
+
+#include <splice/analysis.hpp>
+#include <splice/bezier.hpp>
+
+#include "support.hpp"
+
+using namespace splice;
+
+namespace {
+
+// The parabola y = x² over [x0, x1] as a quadratic Bézier (exactly), elevated to a cubic.
+CubicBezier parabola(double x0, double x1) {
+    Vec2 a{x0, x0 * x0}, b{x1, x1 * x1};
+    Vec2 m{0.5 * (x0 + x1), x0 * x1};  // intersection of the end tangents
+    return Bezier{{a, m, b}}.to_cubic();
+}
+
+// ∫ √(1 + 4x²) dx = x/2 √(1+4x²) + asinh(2x)/4.
+double parabola_length(double x0, double x1) {
+    auto F = [](double x) { return 0.5 * x * std::sqrt(1 + 4 * x * x) + 0.25 * std::asinh(2 * x); };
+    return F(x1) - F(x0);
+}
+
+// A circle of radius r from n cubics with the standard k = 4/3 tan(θ/4) handles.
+std::vector<CubicBezier> circle(double r, int n, Vec2 c = {0, 0}) {
+    std::vector<CubicBezier> out;
+    double th = 2 * M_PI / n, k = 4.0 / 3.0 * std::tan(th / 4);
+    for (int i = 0; i < n; ++i) {
+        double a0 = i * th, a1 = (i + 1) * th;
+        Vec2 p0 = c + r * Vec2{std::cos(a0), std::sin(a0)}, p3 = c + r * Vec2{std::cos(a1), std::sin(a1)};
+        if (i == n - 1) p3 = out.front().p0;
+        Vec2 t0{-std::sin(a0), std::cos(a0)}, t1{-std::sin(a1), std::cos(a1)};
+        out.push_back({p0, p0 + r * k * t0, p3 - r * k * t1, p3});
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("arc length of straight lines as cubics is the distance") {
+    for (int i = 0; i < 50; ++i) {
+        Vec2 a{test::uniform(-100, 100), test::uniform(-100, 100)}, b{test::uniform(-100, 100), test::uniform(-100, 100)};
+        // Uniform speed (controls at 1/3, 2/3) and a non-uniform one (controls at 0.1, 0.95) trace the same segment.
+        CubicBezier even = CubicBezier::line(a, b);
+        CubicBezier uneven{a, lerp(a, b, 0.1), lerp(a, b, 0.95), b};
+        double d = distance(a, b);
+        CHECK(std::fabs(arc_length(even) - d) <= 1e-13 * d);
+        CHECK(std::fabs(arc_length(uneven) - d) <= 1e-12 * d);
+    }
+}
+
+TEST_CASE("arc length of parabola pieces matches the closed form to 1e-12") {
+    const double ranges[][2] = {{0, 1}, {-1, 1}, {0.25, 3}, {-2, 0.5}, {-10, 10}, {1e-3, 2e-3}};
+    for (auto& r : ranges) {
+        CubicBezier c = parabola(r[0], r[1]);
+        double exact = parabola_length(r[0], r[1]);
+        CAPTURE(r[0]);
+        CAPTURE(r[1]);
+        CHECK(std::fabs(arc_length(c) - exact) <= 1e-12 * exact);
+        // A sub-range [u0, u1] maps to x linearly on a quadratic: x = x0 + u (x1 - x0).
+        double xm = r[0] + 0.3 * (r[1] - r[0]), xn = r[0] + 0.8 * (r[1] - r[0]);
+        double part = parabola_length(xm, xn);
+        CHECK(std::fabs(arc_length(c, 0.3, 0.8) - part) <= 1e-12 * part);
+    }
+}
+
+TEST_CASE("the notes' C1 pieces ((1-u)², 0) and (0, u²) have length 1") {
+    // ((1-u)², 0): V0 = (1,0), V1 = (1/3,0)·… written as the exact quadratic (1,0),(0,0),(0,0) elevated.
+    CubicBezier v = Bezier{{{1, 0}, {0, 0}, {0, 0}}}.to_cubic();
+    CubicBezier w = Bezier{{{0, 0}, {0, 0}, {0, 1}}}.to_cubic();
+    CHECK(std::fabs(arc_length(v) - 1) <= 1e-12);  // speed vanishes at u = 1: the adaptive rule still converges
+    CHECK(std::fabs(arc_length(w) - 1) <= 1e-12);
+    Joint j = classify_joint(v, w);
+    CHECK(j.c0);
+    CHECK(j.c1);       // both derivatives are zero at the joint
+    CHECK_FALSE(j.g1); // but the direction of motion turns by 90°
+}
+
+TEST_CASE("a circle from many cubics: length 2πr within the construction's error") {
+    const double r = 10;
+    for (int n : {4, 8, 16, 64}) {
+        auto c = circle(r, n);
+        ArcLengthTable t(c);
+        // The standard construction's radial error is ≈ r·(θ/4)^6·(4/27)·…; its length error is of the same
+        // order: bound it by the measured maximum radial deviation (both signs) times 2π.
+        double dev = 0;
+        for (const auto& s : c)
+            for (int i = 0; i <= 100; ++i) dev = std::max(dev, std::fabs(length(s.eval(i / 100.0)) - r));
+        CAPTURE(n);
+        CHECK(std::fabs(t.total() - 2 * M_PI * r) <= 2 * M_PI * dev + 1e-12 * r);
+        if (n == 4) CHECK(dev / r < 3e-4);  // the notes: 4 cubics within 0.02 % of a circle (0.027 % here)
+    }
+}
+
+TEST_CASE("curvature of a circle approximation is 1/r") {
+    const double r = 25;
+    auto c = circle(r, 64, {3, -4});
+    double worst = 0;
+    for (const auto& s : c)
+        for (int i = 0; i <= 20; ++i) worst = std::max(worst, std::fabs(curvature(s, i / 20.0) * r - 1));
+    CHECK(worst < 1e-6);
+    // Counter-clockwise: positive (turning left). Reversed: negative.
+    CubicBezier rev{c[0].p3, c[0].p2, c[0].p1, c[0].p0};
+    CHECK(curvature(c[0], 0.5) > 0);
+    CHECK(curvature(rev, 0.5) < 0);
+    CurvatureExtreme m = max_curvature(c);
+    CHECK(std::fabs(std::fabs(m.kappa) * r - 1) < 1e-6);
+}
+
+TEST_CASE("inverse arc length and equal spacing to 1e-9 relative") {
+    auto c = circle(7, 5);
+    c.push_back({c.back().p3, {20, 5}, {-3, 40}, {30, 30}});
+    c.push_back(parabola(-2, 3));
+    c.back() = {c[c.size() - 2].p3, c.back().p1, c.back().p2, c.back().p3};
+    ArcLengthTable table(c);
+    SampleSpec spec;
+    spec.by = SampleBy::arclength;
+    spec.count = 101;
+    SampleValues v = sample_values(spec, table.total());
+    REQUIRE_FALSE(v.problem);
+    auto samples = sample_chain(c, spec, v.values, table);
+    REQUIRE(samples.size() == 101);
+    double step = table.total() / 100;
+    double worst = 0;
+    for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+        // Measure the spacing independently: arc length between the two positions, from scratch.
+        const Sample &a = samples[i], &b = samples[i + 1];
+        double len;
+        if (a.pos.segment == b.pos.segment) len = arc_length(c[a.pos.segment], a.pos.u, b.pos.u);
+        else {
+            len = arc_length(c[a.pos.segment], a.pos.u, 1) + arc_length(c[b.pos.segment], 0, b.pos.u);
+            for (std::size_t k = a.pos.segment + 1; k < b.pos.segment; ++k) len += arc_length(c[k]);
+        }
+        worst = std::max(worst, std::fabs(len - step) / step);
+    }
+    CHECK(worst <= 1e-9);
+    CHECK(samples.front().point == c.front().p0);
+    CHECK(samples.back().point == c.back().p3);
+}
+
+TEST_CASE("parameter sampling: segment k covers [k/S, (k+1)/S]") {
+    ChainPosition p = at_parameter(4, 0.375);
+    CHECK(p.segment == 1);
+    CHECK(p.u == doctest::Approx(0.5));
+    CHECK(at_parameter(4, 1).segment == 3);
+    CHECK(at_parameter(4, 1).u == 1);
+    SampleSpec spec;
+    spec.step = 0.25;
+    SampleValues v = sample_values(spec, 10);
+    CHECK(v.values == std::vector<double>{0, 0.25, 0.5, 0.75, 1});
+    spec = {};
+    spec.at = {0.5, 2};
+    v = sample_values(spec, 10);
+    REQUIRE(v.problem);
+    CHECK(v.problem->index == 1);
+    spec = {};
+    spec.count = 1;
+    CHECK(sample_values(spec, 1).problem);
+}
+
+TEST_CASE("continuity classes on constructed joints") {
+    CubicBezier a{{0, 0}, {1, 0}, {2, 1}, {3, 1}};
+    Vec2 d1 = a.derivative(1), d2 = a.second_derivative(1);
+    // b(0) = a(1); b'(0) = 3(W1 - W0); b''(0) = 6(W0 - 2W1 + W2).
+    auto make = [&](Vec2 db, Vec2 ddb, Vec2 end) {
+        Vec2 w0 = a.p3, w1 = w0 + db / 3.0;
+        Vec2 w2 = ddb / 6.0 - w0 + 2.0 * w1;
+        return CubicBezier{w0, w1, w2, end};
+    };
+    Vec2 end{6, -1};
+
+    SUBCASE("C0 only: a corner") {
+        Joint j = classify_joint(a, make({1, 2}, {0, 0}, end));
+        CHECK(j.label() == "C0");
+        CHECK(j.angle > 0.1);
+    }
+    SUBCASE("G1 but not C1: same direction, twice the speed") {
+        Joint j = classify_joint(a, make(2.0 * d1, d2, end));
+        CHECK(j.label() == "G1");
+        CHECK(j.g1);
+        CHECK_FALSE(j.c1);
+    }
+    SUBCASE("C1 but not G2") {
+        Joint j = classify_joint(a, make(d1, d2 + Vec2{0, 5}, end));
+        CHECK(j.label() == "C1");
+    }
+    SUBCASE("C2") {
+        Joint j = classify_joint(a, make(d1, d2, end));
+        CHECK(j.label() == "C2");
+        CHECK(j.g2);
+    }
+    SUBCASE("G2 but not C2: second derivative changed along the tangent") {
+        // κ = d1 × d2 / |d1|³ is unchanged when d2 gains a multiple of d1.
+        Joint j = classify_joint(a, make(d1, d2 + 0.7 * d1, end));
+        CHECK(j.label() == "C1 G2");
+        CHECK_FALSE(j.c2);
+        CHECK(j.g2);
+    }
+    SUBCASE("G2, neither C1 nor C2: speed doubled, curvature kept") {
+        // b' = 2 d1, b'' = 4 d2 keeps κ: (2d1 × 4d2)/(8|d1|³).
+        Joint j = classify_joint(a, make(2.0 * d1, 4.0 * d2, end));
+        CHECK(j.label() == "G2");
+        CHECK(std::fabs(j.kappa_a - j.kappa_b) < 1e-12);
+    }
+    SUBCASE("a gap is not a joint") {
+        CubicBezier b = make(d1, d2, end);
+        b.p0 = b.p0 + Vec2{0, 1e-3};
+        CHECK(classify_joint(a, b).label() == "none");
+    }
+}
+
+TEST_CASE("θ(t): values at known times") {
+    // θ = x² on a parabola piece: t = x, θ(t) = t².
+    std::vector<CubicBezier> c{parabola(0, 1), parabola(1, 2)};
+    FunctionCheck f = check_function_of_x(c);
+    REQUIRE(f.is_function);
+    CHECK(f.direction == 1);
+    std::vector<double> ts{0, 0.25, 0.5, 1, 1.5, 2};
+    ThetaValues v = solve_theta(c, f, ts);
+    REQUIRE_FALSE(v.problem);
+    for (std::size_t i = 0; i < ts.size(); ++i) CHECK(std::fabs(v.samples[i].theta - ts[i] * ts[i]) < 1e-12);
+    // Out of range names the value.
+    std::vector<double> bad{1, 2.5};
+    ThetaValues w = solve_theta(c, f, bad);
+    REQUIRE(w.problem);
+    CHECK(w.problem->index == 1);
+    // Decreasing x is a function too.
+    std::vector<CubicBezier> back{{{3, 0}, {2, 1}, {1, 1}, {0, 2}}};
+    FunctionCheck g = check_function_of_x(back);
+    CHECK(g.is_function);
+    CHECK(g.direction == -1);
+    std::vector<double> mid{1.5};
+    CHECK(solve_theta(back, g, mid).samples[0].theta == doctest::Approx(back[0].eval(0.5).y));
+}
+
+TEST_CASE("θ(t): a curve that turns back in x is not a function, named by its first such segment") {
+    std::vector<CubicBezier> c{
+        CubicBezier::line({0, 0}, {1, 1}),
+        {{1, 1}, {2, 2}, {3, 2}, {4, 1}},         // x increasing
+        {{4, 1}, {6, 0}, {3, -1}, {5, -2}},       // x goes 4 → 6-ish → back toward 3 → 5: turns back
+        {{5, -2}, {4, -3}, {3, -3}, {2, -4}},     // decreasing too, but later
+        CubicBezier::line({2, -4}, {9, 0}),
+    };
+    FunctionCheck f = check_function_of_x(c);
+    CHECK_FALSE(f.is_function);
+    CHECK(f.segment == 2);
+    CHECK(f.u > 0);
+    CHECK(f.u < 1);
+    CHECK(c[2].derivative(f.u + 1e-6).x < 0);  // dx/du has just turned negative
+    CHECK(f.reason.find("segment 3") != std::string::npos);
+}

@@ -1,0 +1,175 @@
+// Flattening: every method within TOL (measured by sampling, not by the
+// methods' own bounds); optimal's count near the integral lower bound.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <splice/distance.hpp>
+#include <splice/flatten.hpp>
+
+#include "support.hpp"
+
+using namespace splice;
+
+namespace {
+
+// A continuous chain of random cubics in a box of side `size`.
+std::vector<CubicBezier> random_chain(int n, double size) {
+    std::vector<CubicBezier> c;
+    Vec2 p{test::uniform(0, size), test::uniform(0, size)};
+    for (int i = 0; i < n; ++i) {
+        CubicBezier s{p,
+                      {test::uniform(0, size), test::uniform(0, size)},
+                      {test::uniform(0, size), test::uniform(0, size)},
+                      {test::uniform(0, size), test::uniform(0, size)}};
+        c.push_back(s);
+        p = s.p3;
+    }
+    return c;
+}
+
+// A smooth chain (C1 joints, like a Catmull-Rom output): a random walk of points.
+std::vector<CubicBezier> smooth_chain(int n, double size) {
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n + 3; ++i) pts.push_back({test::uniform(0, size), test::uniform(0, size)});
+    std::vector<CubicBezier> c;
+    for (int i = 1; i + 2 < static_cast<int>(pts.size()); ++i) {
+        Vec2 p0 = pts[i], p3 = pts[i + 1];
+        c.push_back({p0, p0 + (pts[i + 1] - pts[i - 1]) / 6.0, p3 - (pts[i + 2] - pts[i]) / 6.0, p3});
+    }
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("every method stays within TOL on random curves (measured)") {
+    for (FlattenMethod m : {FlattenMethod::flatness, FlattenMethod::subdivide, FlattenMethod::optimal}) {
+        for (double tol : {1.0, 0.1, 0.01, 1e-3}) {
+            for (int trial = 0; trial < 4; ++trial) {
+                auto chain = trial % 2 ? random_chain(5, 100) : smooth_chain(8, 100);
+                FlattenOptions o;
+                o.method = m;
+                o.tolerance = tol;
+                auto poly = flatten(chain, o);
+                REQUIRE(poly.size() >= chain.size() + 1);
+                CHECK(poly.front().p == chain.front().p0);
+                CHECK(poly.back().p == chain.back().p3);
+                double dev = measure_deviation(chain, poly);
+                CAPTURE(flatten_method_name(m));
+                CAPTURE(tol);
+                CAPTURE(trial);
+                CHECK(dev <= tol);
+                // The Hausdorff distance between the curve and the polyline (as cubics) agrees.
+                if (tol >= 1) {
+                    std::vector<CubicBezier> lines;
+                    for (std::size_t i = 0; i + 1 < poly.size(); ++i) lines.push_back(CubicBezier::line(poly[i].p, poly[i + 1].p));
+                    CHECK(hausdorff(chain, lines).distance <= tol * (1 + 1e-9));
+                }
+            }
+        }
+    }
+}
+
+TEST_CASE("the measurement catches a bad polyline") {
+    auto chain = smooth_chain(4, 100);
+    FlattenOptions o;
+    o.tolerance = 0.01;
+    auto poly = flatten(chain, o);
+    poly[poly.size() / 2].p = poly[poly.size() / 2].p + Vec2{0.05, 0};
+    CHECK(measure_deviation(chain, poly) > 0.01);
+}
+
+TEST_CASE("optimal: segment count within 1.15x of the integral lower bound, TOL 1 to 1e-4") {
+    // Large smooth curves, so that even TOL = 1 needs many chords (the bound is asymptotic).
+    for (int trial = 0; trial < 3; ++trial) {
+        auto chain = smooth_chain(12, 1000);
+        for (double tol : {1.0, 0.1, 0.01, 1e-3, 1e-4}) {
+            FlattenOptions o;
+            o.tolerance = tol;
+            auto poly = flatten(chain, o);
+            double n = static_cast<double>(poly.size() - 1);
+            double bound = flatten_lower_bound(chain, tol);
+            CAPTURE(trial);
+            CAPTURE(tol);
+            CAPTURE(n);
+            CAPTURE(bound);
+            CHECK(n <= 1.15 * bound);
+            CHECK(n >= 0.9 * bound);  // far below would mean the bound or the count is wrong
+            std::printf("optimal trial %d tol %-6g segments %8.0f bound %10.1f ratio %.4f\n", trial, tol, n, bound, n / bound);
+        }
+    }
+}
+
+TEST_CASE("optimal beats the halving methods on counts") {
+    auto chain = smooth_chain(12, 1000);
+    FlattenOptions o;
+    o.tolerance = 0.01;
+    std::size_t opt = flatten(chain, o).size();
+    o.method = FlattenMethod::subdivide;
+    std::size_t sub = flatten(chain, o).size();
+    o.method = FlattenMethod::flatness;
+    std::size_t flat = flatten(chain, o).size();
+    CHECK(opt < sub);
+    CHECK(opt < flat);
+}
+
+TEST_CASE("the notes' flatness ratio and the tolerance form") {
+    CubicBezier straight = CubicBezier::line({0, 0}, {10, 0});
+    CHECK(flat_enough_ratio(straight, 1e-9));
+    CubicBezier bent{{0, 0}, {3, 1}, {7, 1}, {10, 0}};
+    CHECK_FALSE(flat_enough_ratio(bent, 0.01));
+    // Polygon 2√10 + 4 against chord 10: passes when √(P² − 100)/2 ≤ TOL, i.e. TOL ≥ 1.2856
+    // (the ellipse bound; the true deviation is 0.75).
+    CHECK(flat_enough(bent, 1.29));
+    CHECK_FALSE(flat_enough(bent, 1.28));
+    // Fixed ε: scale-free, same decision at any size.
+    CubicBezier big{{0, 0}, {300, 100}, {700, 100}, {1000, 0}};
+    CHECK(flat_enough_ratio(bent, 0.05) == flat_enough_ratio(big, 0.05));
+    FlattenOptions o;
+    o.method = FlattenMethod::flatness;
+    o.epsilon = 0.001;
+    std::vector<CubicBezier> one{big};
+    auto a = flatten(one, o);
+    std::vector<CubicBezier> small{bent};
+    auto b = flatten(small, o);
+    CHECK(a.size() == b.size());
+}
+
+TEST_CASE("degenerate input: a point, a straight cubic that backtracks, a cusp") {
+    FlattenOptions o;
+    o.tolerance = 0.01;
+    std::vector<CubicBezier> point{{{1, 1}, {1, 1}, {1, 1}, {1, 1}}};
+    CHECK(flatten(point, o).size() == 2);
+    std::vector<CubicBezier> back{{{0, 0}, {10, 0}, {-5, 0}, {3, 0}}};
+    for (FlattenMethod m : {FlattenMethod::flatness, FlattenMethod::subdivide, FlattenMethod::optimal}) {
+        o.method = m;
+        auto poly = flatten(back, o);
+        CAPTURE(flatten_method_name(m));
+        CHECK(measure_deviation(back, poly) <= 0.01);
+    }
+    std::vector<CubicBezier> cusp{{{0, 0}, {10, 10}, {0, 10}, {10, 0}}};
+    for (FlattenMethod m : {FlattenMethod::flatness, FlattenMethod::subdivide, FlattenMethod::optimal}) {
+        o.method = m;
+        auto poly = flatten(cusp, o);
+        CHECK(measure_deviation(cusp, poly) <= 0.01);
+    }
+}
+
+TEST_CASE("nearest point and Hausdorff distance on known shapes") {
+    CubicBezier line = CubicBezier::line({0, 0}, {10, 0});
+    CHECK(nearest_point(line, {3, 4}).distance == doctest::Approx(4));
+    CHECK(nearest_point(line, {-3, 4}).distance == doctest::Approx(5));
+    // Two parallel lines 0.02 apart: exactly 0.02.
+    std::vector<CubicBezier> a{line}, b{CubicBezier::line({0, 0.02}, {10, 0.02})};
+    CHECK(std::fabs(hausdorff(a, b).distance - 0.02) < 1e-12);
+    // A line against a longer one: the extra end counts (direction B → A).
+    std::vector<CubicBezier> c{CubicBezier::line({0, 0}, {12, 0})};
+    HausdorffDistance h = hausdorff(a, c);
+    CHECK(std::fabs(h.distance - 2) < 1e-9);
+    CHECK_FALSE(h.from_a);
+    // Circle arcs: a cubic bump of height 1 vs the base line: its apex is 0.75 up.
+    std::vector<CubicBezier> bump{{{0, 0}, {0, 1}, {10, 1}, {10, 0}}};
+    CHECK(std::fabs(hausdorff(bump, a).distance - 0.75) < 1e-9);
+}
