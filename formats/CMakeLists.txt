@@ -13,3 +13,4 @@ add_library(splice_formats STATIC
 add_library(splice::formats ALIAS splice_formats)
 target_include_directories(splice_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(splice_formats PUBLIC splice::curves PRIVATE splice_warnings)
+target_sources(splice_formats PRIVATE src/bezier_reader.cpp src/reports.cpp)

@@ -1,5 +1,6 @@
 #include <splice/formats/document.hpp>
 
+#include <splice/formats/bezier_reader.hpp>
 #include <splice/formats/input.hpp>
 
 namespace splice::formats {
@@ -52,7 +53,8 @@ Document read_document(const std::string& path, const Overrides& overrides) {
     Document doc;
     LineReader in(path);
     DocumentBuilder b(doc);
-    read_pts(in, overrides, b);
+    if (looks_like_bezier(in.peek())) read_bezier(in, b);  // splice's own --to bezier text
+    else read_pts(in, overrides, b);
     return doc;
 }
 

@@ -145,7 +145,7 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
     };
     double total = 0;
     for (const auto& c : a) total += approx_length(c);
-    constexpr double kTotalSamples = 20000;
+    constexpr double kTotalSamples = 4096;
     constexpr int kMinSamples = 8, kMaxSamples = 4096;
     const double delta = total / kTotalSamples;
     struct Candidate {

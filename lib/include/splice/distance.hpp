@@ -9,7 +9,7 @@
 //                the end points are candidates too. Exact to rounding.
 // directed       h(A → B) = max over points a of A of min over B |a - b|.
 //                The distance to B is 1-Lipschitz along the arc of A, so A is
-//                sampled at a spacing δ (20,000 samples over A, 8 to 4,096 per
+//                sampled at a spacing δ (4,096 samples over A, 8 to 4,096 per
 //                cubic): the true value is at most the sampled one + δ/2.
 //                The 16 largest sampled peaks are then polished by
 //                golden-section search, which makes the result exact to

@@ -49,7 +49,9 @@ private:
 // Replays a document into a handler (e.g. a writer), in order.
 void replay(const Document& doc, CurveHandler& handler);
 
-// Reads any input splice understands into a Document. Today: .pts text.
+// Reads any input splice understands into a Document: .pts text, or the
+// Bézier text of `--to bezier` (detected by a first data line of exactly
+// eight numbers; .pts overrides do not apply to it).
 // Throws Error like read_pts.
 Document read_document(const std::string& path, const Overrides& overrides);
 
