@@ -11,5 +11,9 @@ namespace splice::cmd {
 extern int g_status;
 
 void setup_convert(CLI::App& app);
+void setup_sample(CLI::App& app);
+void setup_info(CLI::App& app);
+void setup_flatten(CLI::App& app);
+void setup_distance(CLI::App& app);
 
 }  // namespace splice::cmd

@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.fallthrough(false);
     splice::cmd::setup_convert(app);
+    splice::cmd::setup_sample(app);
+    splice::cmd::setup_info(app);
+    splice::cmd::setup_flatten(app);
+    splice::cmd::setup_distance(app);
     try {
         try {
             app.parse(argc, argv);

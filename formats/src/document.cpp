@@ -32,6 +32,20 @@ void DocumentBuilder::line(Vec2 a, Vec2 b) {
 
 void DocumentBuilder::next_subpath(bool closed) { doc_.curves.back().subpaths.push_back(Subpath{{}, closed}); }
 
+std::vector<CubicBezier> cubics_of(const Subpath& s) {
+    std::vector<CubicBezier> out;
+    out.reserve(s.segments.size());
+    for (const auto& seg : s.segments) out.push_back(seg.c);
+    return out;
+}
+
+std::vector<CubicBezier> cubics_of(const CurveRecord& c) {
+    std::vector<CubicBezier> out;
+    for (const auto& sp : c.subpaths)
+        for (const auto& seg : sp.segments) out.push_back(seg.c);
+    return out;
+}
+
 void replay(const Document& doc, CurveHandler& h) {
     for (const auto& c : doc.curves) {
         CurveInfo info = c.info;

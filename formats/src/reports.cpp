@@ -195,7 +195,7 @@ void info_text(Output& o, const CurveSummary& c, std::size_t index, const Contin
                   "kappa after", "gap");
     o.write(buf);
     for (const auto& j : c.joints) {
-        std::string seg = one_based(j.index) + "|" + one_based(j.index + 1);
+        std::string seg = one_based(j.index) + "|" + one_based(j.next);
         std::snprintf(buf, sizeof buf, "    %-9s %-6s %-14s %-14s %-14s %s\n", seg.c_str(), j.joint.label().c_str(),
                       fmt(j.joint.angle, 6).c_str(), fmt(j.joint.kappa_a, 6).c_str(), fmt(j.joint.kappa_b, 6).c_str(),
                       fmt(j.joint.gap, 6).c_str());
@@ -223,7 +223,7 @@ void info_json(Output& o, const CurveSummary& c, std::size_t index, int p) {
     for (std::size_t i = 0; i < c.joints.size(); ++i) {
         const Joint& j = c.joints[i].joint;
         o.write(i ? ",\n     {" : "\n     {");
-        o.write("\"after_segment\": " + std::to_string(c.joints[i].index) + ", \"class\": " + json_string(j.label()) +
+        o.write("\"segments\": [" + std::to_string(c.joints[i].index) + ", " + std::to_string(c.joints[i].next) + "], \"class\": " + json_string(j.label()) +
                 ", \"c0\": " + (j.c0 ? "true" : "false") + ", \"c1\": " + (j.c1 ? "true" : "false") +
                 ", \"c2\": " + (j.c2 ? "true" : "false") + ", \"g1\": " + (j.g1 ? "true" : "false") +
                 ", \"g2\": " + (j.g2 ? "true" : "false") + ", \"gap\": " + n(j.gap) + ", \"angle\": " + n(j.angle) +

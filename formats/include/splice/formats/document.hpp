@@ -46,6 +46,11 @@ private:
     Document& doc_;
 };
 
+// The segments of a subpath, or of a whole curve (its subpaths one after the
+// other), as cubics: the chains the analysis functions take.
+std::vector<CubicBezier> cubics_of(const Subpath& s);
+std::vector<CubicBezier> cubics_of(const CurveRecord& c);
+
 // Replays a document into a handler (e.g. a writer), in order.
 void replay(const Document& doc, CurveHandler& handler);
 

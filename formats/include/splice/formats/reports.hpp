@@ -47,7 +47,7 @@ private:
 // ---- splice info ----------------------------------------------------------
 
 struct JointReport {
-    std::size_t index = 0;  // joint between segment index and index + 1 (0-based)
+    std::size_t index = 0, next = 0;  // the joint from segment `index` to segment `next` (0-based; next = first when closing)
     Joint joint;
 };
 

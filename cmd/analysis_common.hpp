@@ -1,0 +1,29 @@
+// Shared option wiring for the analysis commands (sample, info, flatten,
+// distance): reading an input into a Document, and turning a lib Diagnostic
+// about an option's value into a usage error.
+#pragma once
+
+#include <string>
+
+#include <splice/diagnostic.hpp>
+#include <splice/formats/document.hpp>
+#include <splice/formats/errors.hpp>
+
+namespace splice::cmd {
+
+inline formats::Document load(const std::string& input, const std::string& basis) {
+    formats::Overrides ov;
+    if (!basis.empty()) ov.basis = basis;
+    return formats::read_document(input, ov);
+}
+
+// "curve 2 \"name\"" for messages (1-based, the name when there is one).
+inline std::string curve_label(const formats::CurveRecord& c, std::size_t index) {
+    std::string s = "curve " + std::to_string(index + 1);
+    if (!c.info.name.empty()) s += " \"" + c.info.name + "\"";
+    return s;
+}
+
+[[noreturn]] inline void usage_error(const std::string& message) { throw formats::Error(formats::kExitUsage, message); }
+
+}  // namespace splice::cmd

@@ -1,0 +1,147 @@
+// splice flatten: curves → polylines within a distance tolerance.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <splice/basis.hpp>
+#include <splice/flatten.hpp>
+#include <splice/formats/number.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/reports.hpp>
+
+#include "analysis_common.hpp"
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct FlattenCmdOptions {
+    std::string input = "-";
+    std::string output = "-";
+    double tolerance = 0;
+    std::string method = "optimal";
+    std::string to = "text";
+    std::optional<double> epsilon;
+    bool verbose = false;
+    std::string basis;
+    int precision = 0;
+};
+
+struct Stats {
+    std::size_t segments = 0;
+    double bound = 0, worst = 0;
+};
+
+std::string num(double v, int p = 6) {
+    char buf[kMaxNumberChars];
+    return std::string(buf, format_number(buf, v, p));
+}
+
+int run_flatten(const FlattenCmdOptions& o) {
+    if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) usage_error("--tolerance must be a positive number");
+    if (o.epsilon && o.method != "flatness") usage_error("--epsilon applies to --method flatness only");
+    if (o.epsilon && !(*o.epsilon > 0)) usage_error("--epsilon must be positive");
+    Document doc = load(o.input, o.basis);
+    Rect all = doc.bounds();
+    double extent = std::max(all.width(), all.height());
+    if (o.tolerance < 1e-12 * extent)
+        usage_error("--tolerance " + num(o.tolerance) + " is below 1e-12 of the curves' extent (" + num(extent) +
+                    "): too fine for double precision");
+
+    FlattenOptions fo;
+    fo.method = *parse_flatten_method(o.method);
+    fo.tolerance = o.tolerance;
+    fo.epsilon = o.epsilon;
+    bool report = o.to == "info";
+    std::vector<PolylineCurve> curves;
+    std::vector<Stats> stats;
+    for (const auto& rec : doc.curves) {
+        PolylineCurve pc;
+        pc.name = rec.info.name;
+        Stats st;
+        for (const auto& sp : rec.subpaths) {
+            auto chain = cubics_of(sp);
+            if (chain.empty()) continue;
+            auto poly = flatten(chain, fo);
+            st.segments += poly.size() - 1;
+            if (report || o.verbose) {
+                st.bound += flatten_lower_bound(chain, o.tolerance);
+                st.worst = std::max(st.worst, measure_deviation(chain, poly));
+            }
+            std::vector<Vec2> pts;
+            pts.reserve(poly.size());
+            for (const auto& v : poly) pts.push_back(v.p);
+            pc.polylines.push_back(std::move(pts));
+            pc.closed.push_back(sp.closed);
+        }
+        curves.push_back(std::move(pc));
+        stats.push_back(st);
+    }
+    Output out(o.output, true, o.input);
+    if (report) {
+        for (std::size_t i = 0; i < curves.size(); ++i)
+            out.write("curve " + std::to_string(i + 1) + (curves[i].name.empty() ? "" : " \"" + curves[i].name + "\"") +
+                      ": " + std::to_string(stats[i].segments) + " segments (lower bound " + num(stats[i].bound) +
+                      "), worst measured deviation " + num(stats[i].worst) + ", tolerance " + num(o.tolerance) +
+                      ", method " + o.method + "\n");
+    } else {
+        write_polylines(out, curves, *parse_polyline_format(o.to), o.precision);
+    }
+    out.commit();
+    if (o.verbose) {
+        Stats total;
+        for (const auto& s : stats) {
+            total.segments += s.segments;
+            total.bound += s.bound;
+            total.worst = std::max(total.worst, s.worst);
+        }
+        std::fprintf(stderr, "splice: flatten: %zu segments (lower bound %s), worst measured deviation %s, tolerance %s, method %s\n",
+                     total.segments, num(total.bound).c_str(), num(total.worst).c_str(), num(o.tolerance).c_str(),
+                     o.method.c_str());
+    }
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_flatten(CLI::App& app) {
+    auto opts = std::make_shared<FlattenCmdOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "flatten",
+        "Flatten curves into polylines: every point of the curve within TOL of the polyline and\n"
+        "every point of the polyline within TOL of the curve (Hausdorff distance <= TOL).\n\n"
+        "Methods:\n"
+        "  optimal    (default) chords of equal curvature density, checked exactly; close to the\n"
+        "             lower bound n = integral of sqrt(kappa / (8 TOL)) ds (about 2 % above it)\n"
+        "  subdivide  de Casteljau halving until Willcocks' proven bound <= TOL\n"
+        "  flatness   the notes' test: control polygon / chord < 1 + eps, eps chosen per piece so\n"
+        "             that the distance is proven <= TOL (or fixed with --epsilon: no guarantee)\n"
+        "Output: text (x y per vertex, blank line between polylines), svg, json; --to info prints\n"
+        "the segment count, the lower bound and the worst measured deviation instead.\n\n"
+        "Examples:\n"
+        "  splice flatten examples/demo.pts --tolerance 0.1\n"
+        "  splice flatten curve.pts --tolerance 0.05 --method subdivide --to svg -o curve-lines.svg\n"
+        "  splice flatten curve.pts --tolerance 0.01 --to info");
+    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("--tolerance", opts->tolerance, "maximum distance between curve and polyline (curve units)")->required();
+    sub->add_option("--method", opts->method, "optimal (default), subdivide or flatness")
+        ->check(CLI::IsMember({"optimal", "subdivide", "flatness"}));
+    sub->add_option("--to", opts->to, "text (default), svg, json or info")->check(CLI::IsMember({"text", "svg", "json", "info"}));
+    sub->add_option("--epsilon", opts->epsilon, "flatness only: the notes' fixed epsilon (scale-free, no distance guarantee)");
+    sub->add_flag("-v,--verbose", opts->verbose, "report count, lower bound and worst measured deviation on stderr");
+    std::vector<std::string> names;
+    for (const auto& b : bases()) names.emplace_back(b.name);
+    sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
+        ->check(CLI::IsMember(names, CLI::ignore_case));
+    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
+        ->check(CLI::Range(1, 17));
+    sub->callback([opts] { g_status = run_flatten(*opts); });
+}
+
+}  // namespace splice::cmd

@@ -1,0 +1,93 @@
+// splice info: per curve, what the analysis says (bounds, length, joints, curvature, θ(t) fitness).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <splice/analysis.hpp>
+#include <splice/basis.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/reports.hpp>
+
+#include "analysis_common.hpp"
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct InfoOptions {
+    std::string input = "-";
+    std::string output = "-";
+    bool json = false;
+    std::string basis;
+    int precision = 0;
+};
+
+CurveSummary summarise(const CurveRecord& rec, const ContinuityTolerance& tol) {
+    CurveSummary s;
+    s.name = rec.info.name;
+    s.basis = rec.info.basis ? std::string(rec.info.basis->name) : "";
+    s.points = rec.points.size();
+    s.subpaths = rec.subpaths.size();
+    s.closed = !rec.subpaths.empty();
+    std::size_t offset = 0;
+    for (const auto& sp : rec.subpaths) {
+        s.closed = s.closed && sp.closed;
+        const auto& seg = sp.segments;
+        for (std::size_t k = 0; k + 1 < seg.size(); ++k)
+            s.joints.push_back({offset + k, offset + k + 1, classify_joint(seg[k].c, seg[k + 1].c, tol)});
+        if (sp.closed && seg.size() > 1)
+            s.joints.push_back({offset + seg.size() - 1, offset, classify_joint(seg.back().c, seg.front().c, tol)});
+        offset += seg.size();
+    }
+    auto chain = cubics_of(rec);
+    s.segments = chain.size();
+    s.tight = tight_bounds(std::span<const CubicBezier>(chain));
+    s.control = control_bounds(std::span<const CubicBezier>(chain));
+    s.length = ArcLengthTable(chain).total();
+    s.max_kappa = max_curvature(chain);
+    s.max_kappa_t = parameter_of(chain.size(), s.max_kappa.pos);
+    s.function = check_function_of_x(chain);
+    return s;
+}
+
+int run_info(const InfoOptions& o) {
+    Document doc = load(o.input, o.basis);
+    ContinuityTolerance tol;
+    std::vector<CurveSummary> curves;
+    for (const auto& c : doc.curves) curves.push_back(summarise(c, tol));
+    Output out(o.output, true, o.input);
+    write_info(out, curves, tol, o.json, o.precision);
+    out.commit();
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_info(CLI::App& app) {
+    auto opts = std::make_shared<InfoOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "info",
+        "Describe each curve: basis, points, segments, tight and control-point bounding boxes,\n"
+        "arc length, every joint's continuity, maximum curvature, whether it is a function of x\n"
+        "(usable as an animation curve theta(t)) and whether it is closed.\n\n"
+        "Joint classes: C2, C1 (derivatives agree), G1/G2 where C fails but the tangent direction\n"
+        "(G1) and the curvature (G2) agree; C0 a corner; the tolerances used are printed.\n"
+        "Input: .pts, or the Bezier text of `convert --to bezier`.\n\n"
+        "Examples:\n"
+        "  splice info examples/demo.pts\n"
+        "  splice info --json curve.bezier | jq '.curves[0].arc_length'");
+    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default)");
+    sub->add_flag("--json", opts->json, "JSON for scripts instead of the table");
+    std::vector<std::string> names;
+    for (const auto& b : bases()) names.emplace_back(b.name);
+    sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
+        ->check(CLI::IsMember(names, CLI::ignore_case));
+    sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
+        ->check(CLI::Range(1, 17));
+    sub->callback([opts] { g_status = run_info(*opts); });
+}
+
+}  // namespace splice::cmd

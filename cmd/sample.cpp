@@ -1,0 +1,164 @@
+// splice sample: points along each curve, by parameter or by arc length, or θ(t) for animation curves.
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <splice/analysis.hpp>
+#include <splice/basis.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/reports.hpp>
+
+#include "analysis_common.hpp"
+#include "commands.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct SampleOptions {
+    std::string input = "-";
+    std::string output = "-";
+    std::optional<long long> count;
+    std::optional<double> step;
+    std::vector<double> at;
+    std::vector<double> function;
+    std::string by = "parameter";
+    std::string columns = "x,y";
+    std::string to = "text";
+    std::string basis;
+    int precision = 0;
+};
+
+const char* const kColumns[] = {"x", "y", "u", "s", "dx", "dy", "k"};
+
+std::vector<std::string> parse_columns(const std::string& list) {
+    std::vector<std::string> out;
+    std::stringstream ss(list);
+    std::string c;
+    while (std::getline(ss, c, ',')) {
+        bool known = false;
+        for (const char* k : kColumns) known = known || c == k;
+        if (!known) usage_error("--columns: unknown column \"" + c + "\" (expected x, y, u, s, dx, dy, k)");
+        out.push_back(c);
+    }
+    if (out.empty()) usage_error("--columns: no columns given");
+    return out;
+}
+
+double column_value(const std::string& c, const Sample& s) {
+    if (c == "x") return s.point.x;
+    if (c == "y") return s.point.y;
+    if (c == "u") return s.t;
+    if (c == "s") return s.s;
+    if (c == "dx") return s.d1.x;
+    if (c == "dy") return s.d1.y;
+    return s.kappa;  // "k"
+}
+
+std::string nth(std::ptrdiff_t i) { return std::to_string(i + 1); }
+
+int run_function(const SampleOptions& o, const Document& doc, Output& out) {
+    TableWriter w(out, *parse_table_format(o.to), {"t", "theta"}, o.precision);
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        auto chain = cubics_of(doc.curves[i]);
+        FunctionCheck f = check_function_of_x(chain);
+        if (!f.is_function)
+            throw Error(kExitData, display_name(o.input) + ": " + curve_label(doc.curves[i], i) +
+                                       " is not a function of x (theta(t) needs x to move one way): " + f.reason +
+                                       (f.reason.find("turns back") != std::string::npos
+                                            ? " at u " + std::to_string(f.u)
+                                            : ""));
+        ThetaValues v = solve_theta(chain, f, o.function);
+        if (v.problem) usage_error("--function value " + nth(v.problem->index) + ": " + v.problem->message);
+        w.begin_curve(doc.curves[i].info.name);
+        for (const auto& s : v.samples) {
+            double row[2] = {s.t, s.theta};
+            w.row(row);
+        }
+        w.end_curve();
+    }
+    w.finish();
+    return kExitOk;
+}
+
+int run_sample(const SampleOptions& o) {
+    int chosen = (o.count ? 1 : 0) + (o.step ? 1 : 0) + (o.at.empty() ? 0 : 1) + (o.function.empty() ? 0 : 1);
+    if (chosen > 1) usage_error("give only one of --count, --step, --at and --function");
+    std::vector<std::string> columns = parse_columns(o.columns);
+    SampleSpec spec;
+    spec.by = o.by == "arclength" ? SampleBy::arclength : SampleBy::parameter;
+    spec.count = o.count;
+    spec.step = o.step;
+    spec.at = o.at;
+    if (chosen == 0) spec.count = 11;
+
+    Document doc = load(o.input, o.basis);
+    Output out(o.output, true, o.input);
+    if (!o.function.empty()) {
+        run_function(o, doc, out);
+        out.commit();
+        return kExitOk;
+    }
+    TableWriter w(out, *parse_table_format(o.to), columns, o.precision);
+    std::vector<double> row(columns.size());
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        auto chain = cubics_of(doc.curves[i]);
+        ArcLengthTable table(chain);
+        SampleValues values = sample_values(spec, table.total());
+        if (values.problem) {
+            const Diagnostic& d = *values.problem;
+            std::string where = d.field == "at" ? "--at value " + nth(d.index) + ": " : "";
+            usage_error(where + d.message + (d.field == "at" ? " (" + curve_label(doc.curves[i], i) + ")" : ""));
+        }
+        w.begin_curve(doc.curves[i].info.name);
+        for (const Sample& s : sample_chain(chain, spec, values.values, table)) {
+            for (std::size_t c = 0; c < columns.size(); ++c) row[c] = column_value(columns[c], s);
+            w.row(row);
+        }
+        w.end_curve();
+    }
+    w.finish();
+    out.commit();
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_sample(CLI::App& app) {
+    auto opts = std::make_shared<SampleOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "sample",
+        "Sample points along each curve.\n\n"
+        "--by parameter (default) samples the curve parameter u in [0, 1] (segment k of S covers\n"
+        "[k/S, (k+1)/S]); --by arclength samples equal distances along the curve (arc length by\n"
+        "adaptive Gauss-Legendre quadrature, inverted by safeguarded Newton; spacing equal to 1e-9).\n"
+        "Columns: x y (position), u (parameter), s (arc length), dx dy (dQ/du), k (signed curvature).\n"
+        "--function T,... treats the curve as an animation curve theta(t): t = x(u), theta = y(u),\n"
+        "and prints t theta; a curve whose x turns back is not a function (error, naming the segment).\n"
+        "Input: .pts, or the Bezier text of `convert --to bezier`.\n\n"
+        "Examples:\n"
+        "  splice sample curve.pts --count 5\n"
+        "  splice sample curve.pts --by arclength --step 10 --columns x,y,s,k --to csv\n"
+        "  splice sample anim.pts --function 0,0.5,1");
+    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("--count", opts->count, "N samples, both ends included (default 11)");
+    sub->add_option("--step", opts->step, "a sample every S (parameter or length units), from the start");
+    sub->add_option("--at", opts->at, "samples at these values (comma-separated)")->delimiter(',');
+    sub->add_option("--function", opts->function, "theta at these times t (comma-separated)")->delimiter(',');
+    sub->add_option("--by", opts->by, "parameter (default) or arclength")->check(CLI::IsMember({"parameter", "arclength"}));
+    sub->add_option("--columns", opts->columns, "comma-separated from x,y,u,s,dx,dy,k (default x,y)");
+    sub->add_option("--to", opts->to, "text (default), csv or json")->check(CLI::IsMember({"text", "csv", "json"}));
+    std::vector<std::string> names;
+    for (const auto& b : bases()) names.emplace_back(b.name);
+    sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
+        ->check(CLI::IsMember(names, CLI::ignore_case));
+    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
+        ->check(CLI::Range(1, 17));
+    sub->callback([opts] { g_status = run_sample(*opts); });
+}
+
+}  // namespace splice::cmd
