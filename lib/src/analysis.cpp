@@ -49,7 +49,12 @@ double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)),
 
 }  // namespace
 
-double speed(const CubicBezier& c, double u) { return length(c.derivative(u)); }
+// √(x² + y²) rather than hypot: a few times faster and within an ulp for any
+// coordinates below 1e150; the quadrature calls this 32+ times per segment.
+double speed(const CubicBezier& c, double u) {
+    Vec2 d = c.derivative(u);
+    return std::sqrt(dot(d, d));
+}
 
 double curvature(const CubicBezier& c, double u) {
     Vec2 d1 = c.derivative(u), d2 = c.second_derivative(u);

@@ -28,16 +28,24 @@ void halve(const CubicBezier& c, std::size_t seg, double u0, double u1, int dept
     halve(right, seg, um, u1, depth + 1, flat, out);
 }
 
-double polygon_length(const CubicBezier& c) { return distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3); }
+double polygon_length(const CubicBezier& c) {
+    return std::sqrt(dot(c.p1 - c.p0, c.p1 - c.p0)) + std::sqrt(dot(c.p2 - c.p1, c.p2 - c.p1)) +
+           std::sqrt(dot(c.p3 - c.p2, c.p3 - c.p2));
+}
 
 // ---- optimal: density integral, equal-density cuts, exact chord check ------
 
-constexpr int kTablePieces = 16;
+constexpr int kTablePieces = 8;  // the density table: 8 pieces × 4-point Gauss–Legendre
+constexpr int kTableRule = 4;
+
+// √(x² + y²) without hypot's care for overflow (coordinates here are far
+// below 1e150) and at a fraction of its cost; hot loops only.
+double norm(Vec2 v) { return std::sqrt(dot(v, v)); }
 
 // g(u) = √|κ|·|Q'| = √(|Q' × Q''| / |Q'|): the density of chords per √(8 TOL).
 double density(const CubicBezier& c, double u) {
     Vec2 d1 = c.derivative(u), d2 = c.second_derivative(u);
-    double v = length(d1);
+    double v = norm(d1);
     return v > 0 ? std::sqrt(std::fabs(cross(d1, d2)) / v) : 0.0;
 }
 
@@ -46,13 +54,13 @@ struct DensityTable {
 };
 
 DensityTable density_table(const CubicBezier& c) {
-    const auto& g = detail::gauss_legendre<8>();
+    const auto& g = detail::gauss_legendre<kTableRule>();
     DensityTable t;
     t.cum[0] = 0;
     const double h = 1.0 / kTablePieces;
     for (int i = 0; i < kTablePieces; ++i) {
         double s = 0;
-        for (int j = 0; j < 8; ++j) s += g.w[j] * density(c, h * (i + g.x[j]));
+        for (int j = 0; j < kTableRule; ++j) s += g.w[j] * density(c, h * (i + g.x[j]));
         t.cum[i + 1] = t.cum[i] + s * h;
     }
     return t;
@@ -108,7 +116,7 @@ Vec2 point_at(std::span<const CubicBezier> chain, ChainPosition p) {
 double chord_error(std::span<const CubicBezier> chain, ChainPosition a, ChainPosition b) {
     Vec2 pa = point_at(chain, a), pb = point_at(chain, b);
     Vec2 d = pb - pa;
-    double len = length(d);
+    double len = norm(d);
     double h = 0, lo = 0, hi = 0, far = 0;
     for (std::size_t k = a.segment; k <= b.segment; ++k) {
         double u0 = k == a.segment ? a.u : 0, u1 = k == b.segment ? b.u : 1;
@@ -172,7 +180,7 @@ public:
                     have_pass = true;
                     pass = b;
                     pass_w = wb;
-                    if (wb >= total || err >= kAim * tol_ || tries >= 4) break;
+                    if (wb >= total || err >= kAccept * tol_ || tries >= 4) break;
                     step *= std::min(2.0, 0.99 * std::sqrt(kAim * tol_ / std::max(err, 1e-300 * tol_)) + 0.01);
                 } else {
                     if (have_pass) break;  // grew too far: keep the last passing chord
@@ -224,7 +232,8 @@ private:
         chord(r, a, m, wa, wm, depth + 1);
         chord(r, m, b, wm, wb, depth + 1);
     }
-    static constexpr double kAim = 0.95;  // aim a little under TOL so most first guesses pass
+    static constexpr double kAim = 0.95;     // aim a little under TOL so most first guesses pass
+    static constexpr double kAccept = 0.8;   // a passing chord this close to TOL is not grown further
     static bool before(ChainPosition p, ChainPosition q, ChainPosition end) {
         auto less = [](ChainPosition x, ChainPosition y) { return x.segment < y.segment || (x.segment == y.segment && x.u < y.u); };
         return less(p, q) && less(q, end);
@@ -261,12 +270,12 @@ std::string_view flatten_method_name(FlattenMethod m) {
 }
 
 bool flat_enough_ratio(const CubicBezier& c, double epsilon) {
-    return polygon_length(c) < (1 + epsilon) * distance(c.p0, c.p3);
+    return polygon_length(c) < (1 + epsilon) * std::sqrt(dot(c.p3 - c.p0, c.p3 - c.p0));
 }
 
 bool flat_enough(const CubicBezier& c, double tol) {
-    double chord = distance(c.p0, c.p3);
-    return polygon_length(c) <= std::sqrt(chord * chord + 4 * tol * tol);
+    double chord2 = dot(c.p3 - c.p0, c.p3 - c.p0);
+    return polygon_length(c) <= std::sqrt(chord2 + 4 * tol * tol);
 }
 
 double willcocks_bound(const CubicBezier& c) {

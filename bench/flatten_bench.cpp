@@ -1,0 +1,108 @@
+// Flattening throughput and segment counts against the integral lower bound.
+//
+// The corpus imitates ../shared/bench/gen_corpus.py's cubic_*.svg: a smooth
+// random walk (step ~6 units, heading turning slowly) folded into a
+// 1000 × 1000 box, turned into C1 cubics (Catmull-Rom), seeded, so runs are
+// comparable. Prints, per method and tolerance: segments, ratio to the
+// continuous bound Σ∫√κ ds/√(8·TOL) and to the per-cubic bound
+// Σ max(1, ⌈∫/√(8·TOL)⌉), best-of-5 time, ns per output segment, M segments/s.
+//
+// usage: flatten_bench [CUBICS] [--write FILE.bezier]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <splice/analysis.hpp>
+#include <splice/flatten.hpp>
+
+using namespace splice;
+
+namespace {
+
+std::vector<CubicBezier> corpus(std::size_t n) {
+    std::mt19937_64 rng(20240601);
+    std::normal_distribution<double> turn(0.0, 0.35);
+    std::uniform_real_distribution<double> step(3, 9);
+    std::vector<Vec2> pts;
+    Vec2 p{500, 500};
+    double heading = 0;
+    for (std::size_t i = 0; i < n + 3; ++i) {
+        pts.push_back(p);
+        heading += turn(rng);
+        p = p + step(rng) * Vec2{std::cos(heading), std::sin(heading)};
+        // Fold into the box: reflect the heading at the walls.
+        if (p.x < 0 || p.x > 1000) { heading = M_PI - heading; p.x = std::clamp(p.x, 0.0, 1000.0); }
+        if (p.y < 0 || p.y > 1000) { heading = -heading; p.y = std::clamp(p.y, 0.0, 1000.0); }
+    }
+    std::vector<CubicBezier> c;
+    c.reserve(n);
+    for (std::size_t i = 1; i + 2 < pts.size(); ++i)
+        c.push_back({pts[i], pts[i] + (pts[i + 1] - pts[i - 1]) / 6.0, pts[i + 1] - (pts[i + 2] - pts[i]) / 6.0, pts[i + 1]});
+    return c;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::size_t n = 100000;
+    const char* write = nullptr;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--write") == 0 && i + 1 < argc) write = argv[++i];
+        else n = std::strtoull(argv[i], nullptr, 10);
+    }
+    auto chain = corpus(n);
+    if (write) {
+        std::FILE* f = std::fopen(write, "w");
+        if (!f) { std::perror(write); return 1; }
+        for (const auto& c : chain)
+            std::fprintf(f, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", c.p0.x, c.p0.y, c.p1.x, c.p1.y, c.p2.x,
+                         c.p2.y, c.p3.x, c.p3.y);
+        std::fclose(f);
+        return 0;
+    }
+    auto t0 = std::chrono::steady_clock::now();
+    ArcLengthTable table(chain);
+    double arc_s = seconds_since(t0);
+    std::printf("corpus: %zu cubics, arc length %.1f (%.0f ns per cubic at rel. tol 1e-12)\n", chain.size(), table.total(),
+                arc_s / chain.size() * 1e9);
+    std::vector<double> dens(chain.size());
+    for (std::size_t i = 0; i < chain.size(); ++i) dens[i] = density_integral(chain[i]);
+    std::printf("%-10s %7s %10s %12s %12s %8s %8s %9s %8s %8s\n", "method", "tol", "segments", "bound", "bound/cubic",
+                "ratio", "ratio/c", "best s", "ns/seg", "Mseg/s");
+    for (double tol : {0.025, 0.1, 0.25}) {
+        double bound = 0, per_cubic = 0;
+        for (double d : dens) {
+            bound += d / std::sqrt(8 * tol);
+            per_cubic += std::max(1.0, std::ceil(d / std::sqrt(8 * tol)));
+        }
+        for (FlattenMethod m : {FlattenMethod::optimal, FlattenMethod::subdivide, FlattenMethod::flatness}) {
+            FlattenOptions o;
+            o.method = m;
+            o.tolerance = tol;
+            std::vector<Vertex> out;
+            out.reserve(chain.size() * 8);
+            double best = 1e9;
+            std::size_t segs = 0;
+            for (int rep = 0; rep < 5; ++rep) {
+                out.clear();
+                auto t = std::chrono::steady_clock::now();
+                flatten_append(chain, o, out);
+                best = std::min(best, seconds_since(t));
+                segs = out.size();
+            }
+            std::printf("%-10s %7g %10zu %12.0f %12.0f %8.4f %8.4f %9.4f %8.1f %8.1f\n",
+                        std::string(flatten_method_name(m)).c_str(), tol, segs, bound, per_cubic, segs / bound,
+                        segs / per_cubic, best, best / segs * 1e9, segs / best * 1e-6);
+        }
+    }
+    return 0;
+}
