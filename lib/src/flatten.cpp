@@ -78,10 +78,16 @@ public:
     }
     double total() const { return start_.back(); }
 
-    // Position where the cumulative density reaches w.
+    // Position where the cumulative density reaches w. Callers move forward,
+    // so the segment is found by scanning on from the last one (amortised O(1)).
     ChainPosition at_density(double w) const {
-        auto it = std::upper_bound(start_.begin() + 1, start_.end(), w);
-        std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(it - start_.begin()) - 1, tables_.size() - 1);
+        std::size_t k = std::min(hint_, tables_.size() - 1);
+        if (start_[k] > w) {
+            auto it = std::upper_bound(start_.begin() + 1, start_.end(), w);
+            k = std::min<std::size_t>(static_cast<std::size_t>(it - start_.begin()) - 1, tables_.size() - 1);
+        }
+        while (k + 1 < tables_.size() && start_[k + 1] <= w) ++k;
+        hint_ = k;
         const double* cum = tables_[k].cum;
         double local = w - start_[k];
         int i = static_cast<int>(std::upper_bound(cum + 1, cum + kTablePieces + 1, local) - cum) - 1;
@@ -103,6 +109,7 @@ private:
     std::size_t first_;
     std::vector<DensityTable> tables_;
     std::vector<double> start_;
+    mutable std::size_t hint_ = 0;
 };
 
 Vec2 point_at(std::span<const CubicBezier> chain, ChainPosition p) {
@@ -246,9 +253,15 @@ private:
 
 bool is_corner(const CubicBezier& a, const CubicBezier& b) {
     if (!(a.p3 == b.p0)) return true;
-    Vec2 ta = end_tangent(a, true), tb = end_tangent(b, false);
-    if (length(ta) == 0 || length(tb) == 0) return false;
-    return std::atan2(std::fabs(cross(ta, tb)), dot(ta, tb)) > kCornerAngle;
+    Vec2 ta = a.p3 - a.p2, tb = b.p1 - b.p0;  // the end tangents when the handles are not degenerate
+    if (ta == Vec2{} || tb == Vec2{}) {
+        ta = end_tangent(a, true);
+        tb = end_tangent(b, false);
+        if (ta == Vec2{} || tb == Vec2{}) return false;
+    }
+    // angle > kCornerAngle  ⟺  turned back, or |ta × tb| > sin(kCornerAngle)·|ta||tb|
+    double d = dot(ta, tb), x = cross(ta, tb);
+    return d <= 0 || x * x > kCornerAngle * kCornerAngle * dot(ta, ta) * dot(tb, tb);
 }
 
 }  // namespace
