@@ -10,28 +10,33 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// At most a handful of candidate parameters (a quintic has ≤ 5 roots; the
-// depth fallback may add a few more, and any beyond the capacity are dropped).
-struct Roots {
-    double u[16];
-    int n = 0;
-    void push_back(double v) {
-        if (n < 16) u[n++] = v;
-    }
-};
+double box_distance(const Rect& r, Vec2 p) {
+    double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+    double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+    return std::hypot(dx, dy);
+}
 
-// Roots in [lo, hi] of the quintic with Bernstein coefficients b over that interval.
-void quintic_roots(const double (&b)[6], double lo, double hi, int depth, Roots& out) {
+// Branch and bound over [lo, hi]: q is the cubic restricted to it and b the
+// quintic (Q - p)·Q' there (Bernstein coefficients). An interval whose
+// control box is no nearer than the best point so far is dropped; one with
+// no sign change holds no stationary point; one sign change means exactly
+// one root, found by the Illinois method; otherwise split at ½.
+void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, double hi, int depth, Vec2 p,
+                    const CubicBezier& whole, NearestPoint& best) {
+    if (box_distance(control_bounds(q), p) >= best.distance) return;
     int changes = 0;
     bool all_zero = true;
     for (int i = 0; i < 6; ++i) {
         if (b[i] != 0) all_zero = false;
         if (i > 0 && (b[i - 1] < 0) != (b[i] < 0)) ++changes;
     }
-    if (all_zero) { out.push_back(0.5 * (lo + hi)); return; }
+    auto consider = [&](double u) {
+        double d = distance(whole.eval(u), p);
+        if (d < best.distance) best = {u, d};
+    };
+    if (all_zero) { consider(0.5 * (lo + hi)); return; }
     if (changes == 0) return;
     if (changes == 1) {
-        // Exactly one root (one sign change in Bernstein form): bisection on the polynomial.
         auto eval = [&](double t) {
             double c[6];
             std::copy(b, b + 6, c);
@@ -39,19 +44,32 @@ void quintic_roots(const double (&b)[6], double lo, double hi, int depth, Roots&
                 for (int i = 0; i < 6 - r; ++i) c[i] = (1 - t) * c[i] + t * c[i + 1];
             return c[0];
         };
-        double a = 0, z = 1, fa = b[0];
-        for (int it = 0; it < 60 && z - a > 1e-16; ++it) {
-            double m = 0.5 * (a + z), fm = eval(m);
-            if ((fm < 0) == (fa < 0)) { a = m; fa = fm; } else z = m;
+        // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
+        // The distance is stationary at the root, so u to 1e-13 already gives it to rounding.
+        double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
+        int side = 0;
+        for (int it = 0; it < 100 && z - a > 1e-16; ++it) {
+            double m = (a * fz - z * fa) / (fz - fa);
+            if (!(m > a && m < z)) m = 0.5 * (a + z);
+            double fm = eval(m);
+            if (fm == 0 || std::fabs(m - prev) < 1e-13) { a = z = m; break; }
+            prev = m;
+            if ((fm < 0) == (fa < 0)) {
+                a = m;
+                fa = fm;
+                if (side == -1) fz *= 0.5;
+                side = -1;
+            } else {
+                z = m;
+                fz = fm;
+                if (side == 1) fa *= 0.5;
+                side = 1;
+            }
         }
-        out.push_back(lo + (hi - lo) * 0.5 * (a + z));
+        consider(lo + (hi - lo) * 0.5 * (a + z));
         return;
     }
-    if (depth >= 40 || hi - lo < 1e-15) {
-        out.push_back(0.5 * (lo + hi));
-        return;
-    }
-    // de Casteljau at ½: coefficients of the two halves.
+    if (depth >= 40 || hi - lo < 1e-15) { consider(0.5 * (lo + hi)); return; }
     double left[6], right[6], c[6];
     std::copy(b, b + 6, c);
     left[0] = c[0];
@@ -61,15 +79,16 @@ void quintic_roots(const double (&b)[6], double lo, double hi, int depth, Roots&
         left[r] = c[0];
         right[5 - r] = c[5 - r];
     }
+    auto [ql, qr] = q.split(0.5);
     double m = 0.5 * (lo + hi);
-    quintic_roots(left, lo, m, depth + 1, out);
-    quintic_roots(right, m, hi, depth + 1, out);
-}
-
-double box_distance(const Rect& r, Vec2 p) {
-    double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
-    double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
-    return std::hypot(dx, dy);
+    // The nearer half first, so that the other is more often pruned.
+    if (box_distance(control_bounds(ql), p) <= box_distance(control_bounds(qr), p)) {
+        nearest_search(ql, left, lo, m, depth + 1, p, whole, best);
+        nearest_search(qr, right, m, hi, depth + 1, p, whole, best);
+    } else {
+        nearest_search(qr, right, m, hi, depth + 1, p, whole, best);
+        nearest_search(ql, left, lo, m, depth + 1, p, whole, best);
+    }
 }
 
 // Nearest distance from p to any cubic of `set` (boxes precomputed); `hint` is tried first.
@@ -110,16 +129,10 @@ NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
     for (int k = 0; k < 6; ++k) b[k] /= C5[k];
-    Roots roots;
-    quintic_roots(b, 0, 1, 0, roots);
     NearestPoint best{0, length(a[0])};
     double d1 = length(a[3]);
     if (d1 < best.distance) best = {1, d1};
-    for (int i = 0; i < roots.n; ++i) {
-        double u = roots.u[i];
-        double d = distance(c.eval(u), p);
-        if (d < best.distance) best = {u, d};
-    }
+    nearest_search(c, b, 0, 1, 0, p, c, best);
     return best;
 }
 

@@ -5,8 +5,11 @@
 //                2 (Q(u) - p)·Q'(u) is a quintic, written in Bernstein form
 //                (product of the cubic Q - p and the quadratic Q'); its roots
 //                are isolated by de Casteljau subdivision (no sign change in
-//                the coefficients: no root) and polished by bisection, and
-//                the end points are candidates too. Exact to rounding.
+//                the coefficients: no root; one: one root) and polished by the
+//                Illinois variant of regula falsi (bracketed); the end points
+//                are candidates too. Sub-intervals whose control box is no
+//                nearer than the best point so far are pruned (branch and
+//                bound). Exact to rounding.
 // directed       h(A → B) = max over points a of A of min over B |a - b|.
 //                The distance to B is 1-Lipschitz along the arc of A, so A is
 //                sampled at a spacing δ (4,096 samples over A, 8 to 4,096 per
