@@ -95,7 +95,18 @@ private:
         h_.begin_curve(info);
         for (std::size_t i = 0; i < subpaths_.size(); ++i) {
             if (i > 0) h_.next_subpath(closed(subpaths_[i]));
-            for (const auto& c : subpaths_[i]) h_.segment(c);
+            // The control points as a bezier-spline would list them: joints once.
+            auto point = [&](Vec2 v) {
+                double r[2] = {v.x, v.y};
+                h_.control_point(r);
+            };
+            point(subpaths_[i].front().p0);
+            for (const auto& c : subpaths_[i]) {
+                point(c.p1);
+                point(c.p2);
+                point(c.p3);
+                h_.segment(c);
+            }
         }
         h_.end_curve();
         subpaths_.clear();

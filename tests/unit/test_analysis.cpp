@@ -69,6 +69,34 @@ TEST_CASE("arc length of parabola pieces matches the closed form to 1e-12") {
     }
 }
 
+TEST_CASE("arc length of random smooth cubics against a composite reference, 1e-12 relative") {
+    // Reference: 4000 pieces × 8-point Gauss–Legendre in long double, each piece tiny next to the
+    // scale of the speed's variation (no cusp: the control polygon is kept convex-ish and regular).
+    const long double x8[4] = {0.1834346424956498049394761423601839806668L, 0.5255324099163289858177390491892463490420L,
+                               0.7966664774136267395915539364758304368372L, 0.9602898564975362316835608685694729904282L};
+    const long double w8[4] = {0.3626837833783619829651504492771956121941L, 0.3137066458778872873379622019866013132603L,
+                               0.2223810344533744705443559944262408844301L, 0.1012285362903762591525313543099621901154L};
+    for (int trial = 0; trial < 20; ++trial) {
+        Vec2 p0{0, 0}, p1{test::uniform(1, 3), test::uniform(-1, 1)}, p2{test::uniform(4, 6), test::uniform(-2, 2)},
+            p3{test::uniform(7, 9), test::uniform(-1, 1)};
+        CubicBezier c{p0, p1, p2, p3};
+        long double ref = 0;
+        const int pieces = 4000;
+        for (int k = 0; k < pieces; ++k) {
+            long double a = static_cast<long double>(k) / pieces, h = 1.0L / pieces, m = a + h / 2;
+            for (int i = 0; i < 4; ++i)
+                for (int sgn : {-1, 1}) {
+                    long double u = m + sgn * x8[i] * h / 2, s = 1 - u;
+                    long double dx = 3 * (s * s * (p1.x - p0.x) + 2 * u * s * (p2.x - p1.x) + u * u * (p3.x - p2.x));
+                    long double dy = 3 * (s * s * (p1.y - p0.y) + 2 * u * s * (p2.y - p1.y) + u * u * (p3.y - p2.y));
+                    ref += w8[i] * h / 2 * std::sqrt(dx * dx + dy * dy);
+                }
+        }
+        CAPTURE(trial);
+        CHECK(std::fabs(static_cast<long double>(arc_length(c)) - ref) <= 1e-12L * ref);
+    }
+}
+
 TEST_CASE("the notes' C1 pieces ((1-u)², 0) and (0, u²) have length 1") {
     // ((1-u)², 0): V0 = (1,0), V1 = (1/3,0)·… written as the exact quadratic (1,0),(0,0),(0,0) elevated.
     CubicBezier v = Bezier{{{1, 0}, {0, 0}, {0, 0}}}.to_cubic();

@@ -33,4 +33,6 @@ TEST_CASE("read_document: subpaths, closed loops and curves from Bézier text") 
     CHECK(d.curves[1].subpaths[0].closed);       // ends where it starts
     CHECK(d.curves[1].info.basis->name == "bezier-spline");
     CHECK(d.curves[0].subpaths[0].segments[1].c.p1 == splice::Vec2{4, -1});
+    CHECK(d.curves[0].points.size() == 7 + 4);  // 3·2 + 1 for the first subpath, 3·1 + 1 for the second
+    CHECK(d.curves[0].points[3] == std::vector<double>{3, 0});
 }

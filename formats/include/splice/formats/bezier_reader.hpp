@@ -5,7 +5,8 @@
 // curves; `#` starts a comment. Within a curve, a segment that does not start
 // exactly where the previous one ended starts a new subpath; a subpath whose
 // last end is bit-identical to its first start is closed. Every curve gets
-// basis `bezier-spline`. Errors are Error(65) "FILE:LINE:COL: message".
+// basis `bezier-spline`, and its control points are reported as that basis
+// lists them (3k + 1 per subpath of k segments, joints once). Errors are Error(65) "FILE:LINE:COL: message".
 #pragma once
 
 #include <string_view>
