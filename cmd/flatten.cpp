@@ -117,7 +117,7 @@ void setup_flatten(CLI::App& app) {
         "every point of the polyline within TOL of the curve (Hausdorff distance <= TOL).\n\n"
         "Methods:\n"
         "  optimal    (default) chords of equal curvature density, checked exactly; close to the\n"
-        "             lower bound n = integral of sqrt(kappa / (8 TOL)) ds (about 2 % above it)\n"
+        "             lower bound n = integral of sqrt(kappa / (8 TOL)) ds (within a few %)\n"
         "  subdivide  de Casteljau halving until Willcocks' proven bound <= TOL\n"
         "  flatness   the notes' test: control polygon / chord < 1 + eps, eps chosen per piece so\n"
         "             that the distance is proven <= TOL (or fixed with --epsilon: no guarantee)\n"

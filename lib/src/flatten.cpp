@@ -240,7 +240,7 @@ private:
         chord(r, m, b, wm, wb, depth + 1);
     }
     static constexpr double kAim = 0.95;     // aim a little under TOL so most first guesses pass
-    static constexpr double kAccept = 0.8;   // a passing chord this close to TOL is not grown further
+    static constexpr double kAccept = 0.93;   // a passing chord this close to TOL is not grown further
     static bool before(ChainPosition p, ChainPosition q, ChainPosition end) {
         auto less = [](ChainPosition x, ChainPosition y) { return x.segment < y.segment || (x.segment == y.segment && x.u < y.u); };
         return less(p, q) && less(q, end);
