@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -91,23 +92,103 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
     }
 }
 
-// Nearest distance from p to any cubic of `set` (boxes precomputed); `hint` is tried first.
 struct Nearest {
     double distance = kInf;
     Vec2 point;
     std::size_t index = 0;
 };
-Nearest nearest_in(std::span<const CubicBezier> set, const std::vector<Rect>& boxes, Vec2 p, std::size_t hint) {
-    Nearest best;
-    auto consider = [&](std::size_t k) {
-        if (box_distance(boxes[k], p) >= best.distance) return;
-        NearestPoint np = nearest_point(set[k], p);
-        if (np.distance < best.distance) best = {np.distance, set[k].eval(np.u), k};
-    };
-    if (hint < set.size()) consider(hint);
-    for (std::size_t k = 0; k < set.size(); ++k) consider(k);
-    return best;
-}
+
+// The cubics of a set in a uniform grid of about as many cells as cubics, each
+// cubic listed in every cell its control box touches. A query visits rings of
+// cells around the query point's cell (clamped to the grid); a cell k rings
+// away is at least (k - 1)·cell from the point, so the search stops once that
+// reaches the best distance found. Each cubic is examined once per query.
+class NearestIndex {
+public:
+    explicit NearestIndex(std::span<const CubicBezier> set) : set_(set), seen_(set.size(), 0) {
+        boxes_.reserve(set.size());
+        for (const auto& c : set) {
+            boxes_.push_back(control_bounds(c));
+            all_.add(boxes_.back());
+        }
+        double side = std::max({all_.width(), all_.height(), 1e-300});
+        double n = std::max(1.0, std::sqrt(static_cast<double>(set.size())));
+        cell_ = side / n;
+        nx_ = std::clamp(static_cast<long>(all_.width() / cell_) + 1, 1L, 4096L);
+        ny_ = std::clamp(static_cast<long>(all_.height() / cell_) + 1, 1L, 4096L);
+        // Big overlapping boxes list a cubic in many cells: coarsen until the
+        // lists hold at most 32 entries per cubic on average.
+        for (;;) {
+            cell_ = std::max(all_.width() / static_cast<double>(nx_), all_.height() / static_cast<double>(ny_));
+            if (!(cell_ > 0)) cell_ = 1;
+            double entries = 0;
+            for (const Rect& r : boxes_)
+                entries += static_cast<double>(cx(r.max.x) - cx(r.min.x) + 1) * static_cast<double>(cy(r.max.y) - cy(r.min.y) + 1);
+            if (entries <= 32.0 * static_cast<double>(boxes_.size()) + 1024 || (nx_ == 1 && ny_ == 1)) break;
+            nx_ = std::max(1L, nx_ / 2);
+            ny_ = std::max(1L, ny_ / 2);
+        }
+        start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+        for (int pass = 0; pass < 2; ++pass) {  // count, then fill (compressed rows)
+            std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+            for (std::size_t k = 0; k < boxes_.size(); ++k) {
+                long x0 = cx(boxes_[k].min.x), x1 = cx(boxes_[k].max.x), y0 = cy(boxes_[k].min.y), y1 = cy(boxes_[k].max.y);
+                for (long y = y0; y <= y1; ++y)
+                    for (long x = x0; x <= x1; ++x) {
+                        std::size_t c = static_cast<std::size_t>(y * nx_ + x);
+                        if (pass == 0) ++start_[c + 1];
+                        else items_[fill[c]++] = static_cast<std::uint32_t>(k);
+                    }
+            }
+            if (pass == 0) {
+                for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+                items_.resize(start_.back());
+            }
+        }
+    }
+
+    Nearest query(Vec2 p) {
+        Nearest best;
+        ++stamp_;
+        long px = cx(p.x), py = cy(p.y);
+        for (long ring = 0; ring <= std::max(nx_, ny_); ++ring) {
+            if (static_cast<double>(ring - 1) * cell_ >= best.distance) break;
+            for (long y = py - ring; y <= py + ring; ++y) {
+                if (y < 0 || y >= ny_) continue;
+                bool edge = y == py - ring || y == py + ring;
+                for (long x = px - ring; x <= px + ring; x += edge ? 1 : 2 * ring) {
+                    if (x >= 0 && x < nx_) visit(static_cast<std::size_t>(y * nx_ + x), p, best);
+                    if (ring == 0) break;
+                }
+            }
+        }
+        return best;
+    }
+
+private:
+    long cx(double x) const { return std::clamp(static_cast<long>((x - all_.min.x) / cell_), 0L, nx_ - 1); }
+    long cy(double y) const { return std::clamp(static_cast<long>((y - all_.min.y) / cell_), 0L, ny_ - 1); }
+    void visit(std::size_t cell, Vec2 p, Nearest& best) {
+        for (std::size_t i = start_[cell]; i < start_[cell + 1]; ++i) {
+            std::uint32_t k = items_[i];
+            if (seen_[k] == stamp_) continue;
+            seen_[k] = stamp_;
+            if (box_distance(boxes_[k], p) >= best.distance) continue;
+            NearestPoint np = nearest_point(set_[k], p);
+            if (np.distance < best.distance) best = {np.distance, set_[k].eval(np.u), k};
+        }
+    }
+
+    std::span<const CubicBezier> set_;
+    std::vector<Rect> boxes_;
+    Rect all_;
+    double cell_ = 1;
+    long nx_ = 1, ny_ = 1;
+    std::vector<std::size_t> start_;
+    std::vector<std::uint32_t> items_;
+    std::vector<std::uint64_t> seen_;
+    std::uint64_t stamp_ = 0;
+};
 
 }  // namespace
 
@@ -140,14 +221,10 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
     DirectedDistance r;
     if (a.empty()) return r;
     if (b.empty()) { r.distance = kInf; return r; }
-    std::vector<Rect> boxes;
-    boxes.reserve(b.size());
-    for (const auto& c : b) boxes.push_back(control_bounds(c));
-    std::size_t hint = 0;
+    NearestIndex index(b);
     auto d_at = [&](const CubicBezier& c, double u, Vec2* at = nullptr, Vec2* near = nullptr) {
         Vec2 p = c.eval(u);
-        Nearest n = nearest_in(b, boxes, p, hint);
-        hint = n.index;
+        Nearest n = index.query(p);
         if (at) { *at = p; *near = n.point; }
         return n.distance;
     };

@@ -18,10 +18,11 @@
 //                golden-section search, which makes the result exact to
 //                rounding wherever the maximum is a smooth peak. The result is
 //                attained at `from`, so it never exceeds the truth.
-//                Cubics of B are skipped when their control box is farther
-//                than the best candidate (the box contains the curve); the
-//                scan over B is linear, so this suits golden checks (up to
-//                some 10⁴ cubics), not huge inputs.
+//                Nearest points on B come from a uniform grid over B's
+//                control boxes (about one cell per cubic), searched in rings
+//                outward until no unvisited cell can be nearer; a cubic whose
+//                control box is no nearer than the best so far is skipped
+//                (the box contains the curve).
 // hausdorff      max(h(A → B), h(B → A)), with the points where it is attained.
 #pragma once
 
