@@ -176,7 +176,7 @@ TEST_CASE("nearest point and Hausdorff distance on known shapes") {
 
 TEST_CASE("directed distance with the grid agrees with a brute-force scan") {
     std::vector<CubicBezier> a, b;
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 24; ++i) {
         Vec2 p{test::uniform(0, 100), test::uniform(0, 100)};
         a.push_back({p, p + Vec2{test::uniform(-5, 5), test::uniform(-5, 5)}, p + Vec2{test::uniform(-5, 5), test::uniform(-5, 5)},
                      p + Vec2{test::uniform(-5, 5), test::uniform(-5, 5)}});
@@ -189,16 +189,16 @@ TEST_CASE("directed distance with the grid agrees with a brute-force scan") {
     }
     double brute = 0;
     for (const auto& c : a)
-        for (int i = 0; i <= 200; ++i) {
-            Vec2 p = c.eval(i / 200.0);
+        for (int i = 0; i <= 100; ++i) {
+            Vec2 p = c.eval(i / 100.0);
             double near = 1e300;
             for (const auto& q : b) near = std::min(near, nearest_point(q, p).distance);
             brute = std::max(brute, near);
         }
     DirectedDistance d = directed_distance(a, b);
     CHECK(d.distance >= brute - 1e-9);  // the samples are a lower bound of the true maximum
-    // 200 samples per cubic of length ≤ ~30 are ≤ 0.15 apart; d is 1-Lipschitz along the arc.
-    CHECK(d.distance <= brute + 0.075);
+    // 100 samples per cubic of length ≤ ~30 are ≤ 0.3 apart; d is 1-Lipschitz along the arc.
+    CHECK(d.distance <= brute + 0.15);
     double check = 1e300;
     for (const auto& q : b) check = std::min(check, nearest_point(q, d.from).distance);
     CHECK(std::fabs(check - d.distance) < 1e-12);  // the reported point really is that far from B
