@@ -45,7 +45,8 @@ std::string num(double v, int p = 6) {
 int run_flatten(const FlattenCmdOptions& o) {
     if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) usage_error("--tolerance must be a positive number");
     if (o.epsilon && o.method != "flatness") usage_error("--epsilon applies to --method flatness only");
-    if (o.epsilon && !(*o.epsilon > 0)) usage_error("--epsilon must be positive");
+    if (o.epsilon && !(*o.epsilon >= 1e-12 && std::isfinite(*o.epsilon)))
+        usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
     Document doc = load(o.input, o.basis);
     Rect all = doc.bounds();
     double extent = std::max(all.width(), all.height());

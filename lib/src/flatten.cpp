@@ -12,6 +12,7 @@ namespace {
 
 constexpr int kMaxDepth = 60;           // recursion bound for the halving methods
 constexpr double kCornerAngle = 1e-6;   // radians: a sharper joint is always a vertex
+constexpr double kMinEpsilon = 1e-12;   // below this, rounding decides the ratio test, not the curve
 
 // ---- the halving methods ----------------------------------------------------
 
@@ -283,7 +284,9 @@ std::string_view flatten_method_name(FlattenMethod m) {
 }
 
 bool flat_enough_ratio(const CubicBezier& c, double epsilon) {
-    return polygon_length(c) < (1 + epsilon) * std::sqrt(dot(c.p3 - c.p0, c.p3 - c.p0));
+    double poly = polygon_length(c);
+    if (poly == 0) return true;  // a point: nothing to draw (and halving it would never end)
+    return poly < (1 + std::max(epsilon, kMinEpsilon)) * std::sqrt(dot(c.p3 - c.p0, c.p3 - c.p0));
 }
 
 bool flat_enough(const CubicBezier& c, double tol) {

@@ -142,6 +142,10 @@ TEST_CASE("degenerate input: a point, a straight cubic that backtracks, a cusp")
     o.tolerance = 0.01;
     std::vector<CubicBezier> point{{{1, 1}, {1, 1}, {1, 1}, {1, 1}}};
     CHECK(flatten(point, o).size() == 2);
+    o.method = FlattenMethod::flatness;
+    o.epsilon = 0.01;
+    CHECK(flatten(point, o).size() == 2);  // the ratio test on a point: flat, not halved forever
+    o.epsilon.reset();
     std::vector<CubicBezier> back{{{0, 0}, {10, 0}, {-5, 0}, {3, 0}}};
     for (FlattenMethod m : {FlattenMethod::flatness, FlattenMethod::subdivide, FlattenMethod::optimal}) {
         o.method = m;

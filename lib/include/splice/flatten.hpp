@@ -14,7 +14,8 @@
 //            b = ½|V0V3|·√((1 + ε)² − 1) of the other; b ≤ TOL gives the test
 //                  polygon length ≤ √(chord² + (2·TOL)²).
 //            FlattenOptions::epsilon forces the notes' fixed ε instead (no
-//            distance guarantee then; the count is what the ratio gives).
+//            distance guarantee then; the count is what the ratio gives;
+//            ε below 1e-12 is taken as 1e-12, where rounding would decide).
 // subdivide  Recursive halving with Willcocks' parametric bound: with
 //            u = 3V1 − 2V0 − V3, v = 3V2 − V0 − 2V3,
 //                  Q(t) − L(t) = t(1 − t)((1 − t)u + t v),   L(t) = (1 − t)V0 + tV3,
