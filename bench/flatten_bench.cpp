@@ -18,6 +18,7 @@
 #include <vector>
 
 #include <splice/analysis.hpp>
+#include <splice/bezier.hpp>
 #include <splice/flatten.hpp>
 
 using namespace splice;
@@ -46,6 +47,30 @@ std::vector<CubicBezier> corpus(std::size_t n) {
     return c;
 }
 
+// Arc length against closed forms: parabola pieces y = x² (exact quadratics,
+// elevated) and circles from n cubics (whose own error is the construction's).
+void arc_length_accuracy() {
+    auto F = [](double x) { return 0.5 * x * std::sqrt(1 + 4 * x * x) + 0.25 * std::asinh(2 * x); };
+    double worst = 0;
+    const double ranges[][2] = {{0, 1}, {-1, 1}, {0.25, 3}, {-2, 0.5}, {-10, 10}, {1e-3, 2e-3}};
+    for (const auto& r : ranges) {
+        Vec2 a{r[0], r[0] * r[0]}, b{r[1], r[1] * r[1]}, m{0.5 * (r[0] + r[1]), r[0] * r[1]};
+        double exact = F(r[1]) - F(r[0]);
+        worst = std::max(worst, std::fabs(arc_length(Bezier{{a, m, b}}.to_cubic()) - exact) / exact);
+    }
+    std::printf("arc length: parabola pieces, max relative error %.2g (target 1e-12)\n", worst);
+    for (int n : {4, 8, 64, 1024}) {
+        double r = 10, th = 2 * M_PI / n, k = 4.0 / 3 * std::tan(th / 4), len = 0;
+        for (int i = 0; i < n; ++i) {
+            double a0 = i * th, a1 = (i + 1) * th;
+            Vec2 p0 = r * Vec2{std::cos(a0), std::sin(a0)}, p3 = r * Vec2{std::cos(a1), std::sin(a1)};
+            Vec2 t0{-std::sin(a0), std::cos(a0)}, t1{-std::sin(a1), std::cos(a1)};
+            len += arc_length({p0, p0 + r * k * t0, p3 - r * k * t1, p3});
+        }
+        std::printf("arc length: circle from %4d cubics, length / 2πr - 1 = %.2g\n", n, len / (2 * M_PI * r) - 1);
+    }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -60,6 +85,7 @@ int main(int argc, char** argv) {
         else n = std::strtoull(argv[i], nullptr, 10);
     }
     auto chain = corpus(n);
+    if (!write) arc_length_accuracy();
     if (write) {
         std::FILE* f = std::fopen(write, "w");
         if (!f) { std::perror(write); return 1; }
