@@ -2,3 +2,6 @@
 add_executable(splice_bench_path path_data_bench.cpp)
 target_link_libraries(splice_bench_path PRIVATE splice::formats splice_warnings)
 set_target_properties(splice_bench_path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Benchmarks (run by `make bench` through bench/run); never part of the tests.
+add_executable(flatten_bench flatten_bench.cpp)
+target_link_libraries(flatten_bench PRIVATE splice::curves splice_warnings)

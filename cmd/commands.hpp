@@ -14,5 +14,9 @@ void setup_convert(CLI::App& app);
 void setup_render(CLI::App& app);
 void setup_compare(CLI::App& app);
 void setup_golden(CLI::App& app);
+void setup_sample(CLI::App& app);
+void setup_info(CLI::App& app);
+void setup_flatten(CLI::App& app);
+void setup_distance(CLI::App& app);
 
 }  // namespace splice::cmd

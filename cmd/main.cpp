@@ -43,6 +43,10 @@ int main(int argc, char** argv) {
     splice::cmd::setup_render(app);
     splice::cmd::setup_compare(app);
     splice::cmd::setup_golden(app);
+    splice::cmd::setup_sample(app);
+    splice::cmd::setup_info(app);
+    splice::cmd::setup_flatten(app);
+    splice::cmd::setup_distance(app);
     try {
         try {
             app.parse(argc, argv);

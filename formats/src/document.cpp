@@ -1,5 +1,6 @@
 #include <splice/formats/document.hpp>
 
+#include <splice/formats/bezier_reader.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/svg_reader.hpp>
 
@@ -32,6 +33,20 @@ void DocumentBuilder::line(Vec2 a, Vec2 b) {
 
 void DocumentBuilder::next_subpath(bool closed) { doc_.curves.back().subpaths.push_back(Subpath{{}, closed}); }
 
+std::vector<CubicBezier> cubics_of(const Subpath& s) {
+    std::vector<CubicBezier> out;
+    out.reserve(s.segments.size());
+    for (const auto& seg : s.segments) out.push_back(seg.c);
+    return out;
+}
+
+std::vector<CubicBezier> cubics_of(const CurveRecord& c) {
+    std::vector<CubicBezier> out;
+    for (const auto& sp : c.subpaths)
+        for (const auto& seg : sp.segments) out.push_back(seg.c);
+    return out;
+}
+
 void replay(const Document& doc, CurveHandler& h) {
     for (const auto& c : doc.curves) {
         CurveInfo info = c.info;
@@ -58,6 +73,8 @@ Document read_document(const std::string& path, const Overrides& overrides, std:
         o.overrides = overrides;
         o.max_input_size = max_input_size;
         read_svg(in, o, b);
+    } else if (looks_like_bezier(in.peek())) {
+        read_bezier(in, b);  // splice's own --to bezier text
     } else {
         read_pts(in, overrides, b);
     }

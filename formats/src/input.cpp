@@ -86,14 +86,22 @@ bool LineReader::fill() {
 }
 
 std::string_view LineReader::peek() {
-    // Enough to sniff a format: 8 bytes past a BOM and leading white space
-    // (or 512 bytes, or the whole input if shorter). Never waits for more
-    // than that, so a pipe that delivers a few lines is not stalled.
+    // Enough to sniff a format: the first line that is not blank or a
+    // comment, complete with its newline (at most 512 bytes are waited for,
+    // or the whole input if it is shorter). Never waits for more, so a pipe
+    // that delivers a few lines is not stalled.
     auto enough = [this] {
+        if (end_ - begin_ >= 512) return true;
         std::size_t i = begin_;
         if (end_ - i >= 3 && std::memcmp(buf_.data() + i, "\xEF\xBB\xBF", 3) == 0) i += 3;
-        while (i < end_ && (buf_[i] == ' ' || buf_[i] == '\t' || buf_[i] == '\r' || buf_[i] == '\n')) ++i;
-        return end_ - i >= 8 || end_ - begin_ >= 512;
+        for (;;) {
+            while (i < end_ && (buf_[i] == ' ' || buf_[i] == '\t' || buf_[i] == '\r')) ++i;
+            const void* nl = std::memchr(buf_.data() + i, '\n', end_ - i);
+            if (!nl) return false;
+            std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+            if (stop > i && buf_[i] != '#') return true;  // a data line, complete
+            i = stop + 1;
+        }
     };
     while (!enough() && fill()) {}
     return {buf_.data() + begin_, end_ - begin_};

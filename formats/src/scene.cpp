@@ -169,7 +169,7 @@ private:
         double kmax = 0;
         for (const auto& sp : c.subpaths)
             for (const auto& s : sp.segments)
-                for (int i = 0; i <= kSamples; ++i) kmax = std::max(kmax, std::fabs(curvature(s.c, i / double(kSamples))));
+                for (int i = 0; i <= kSamples; ++i) kmax = std::max(kmax, std::fabs(comb_curvature(s.c, i / double(kSamples))));
         if (kmax == 0) return;
         // Teeth point away from the centre of curvature; the longest is 15 % of the picture.
         double scale = 0.15 * side_ / kmax;
@@ -181,7 +181,7 @@ private:
                     double u = i / double(kSamples);
                     auto n = unit_normal(s.c, u);
                     if (!n) continue;
-                    Vec2 q = s.c.eval(u), tip = q - (curvature(s.c, u) * scale) * *n;
+                    Vec2 q = s.c.eval(u), tip = q - (comb_curvature(s.c, u) * scale) * *n;
                     if (measure) bounds.add(tip);
                     tips.push_back(tip);
                     teeth.push_back(polyline({q, tip}, false));

@@ -1,5 +1,7 @@
 #include <splice/overlay.hpp>
 
+#include <splice/analysis.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -25,11 +27,9 @@ std::vector<Vec2> convex_hull(std::vector<Vec2> p) {
     return h;
 }
 
-double curvature(const CubicBezier& c, double u) {
-    Vec2 d1 = c.derivative(u), d2 = c.second_derivative(u);
-    double speed = length(d1);
-    if (speed == 0) return 0;
-    return cross(d1, d2) / (speed * speed * speed);
+double comb_curvature(const CubicBezier& c, double u) {
+    double k = curvature(c, u);  // analysis.hpp: infinite at a cusp
+    return std::isfinite(k) ? k : 0;
 }
 
 std::optional<Vec2> unit_normal(const CubicBezier& c, double u) {
@@ -40,7 +40,7 @@ std::optional<Vec2> unit_normal(const CubicBezier& c, double u) {
 }
 
 std::optional<Circle> osculating_circle(const CubicBezier& c, double u, double max_radius) {
-    double k = curvature(c, u);
+    double k = comb_curvature(c, u);
     auto n = unit_normal(c, u);
     if (k == 0 || !n || !std::isfinite(k)) return std::nullopt;
     double r = 1 / std::fabs(k);

@@ -197,7 +197,7 @@ TEST_CASE("overlay geometry: hull, curvature, osculating circle, de Casteljau le
     // A quarter circle of radius 10 as a cubic: curvature ≈ 1/10 (within 1 %).
     const double k = 0.5522847498307936;
     CubicBezier q{{10, 0}, {10, 10 * k}, {10 * k, 10}, {0, 10}};
-    CHECK(curvature(q, 0.5) == doctest::Approx(0.1).epsilon(1e-2));
+    CHECK(comb_curvature(q, 0.5) == doctest::Approx(0.1).epsilon(1e-2));
     auto c = osculating_circle(q, 0.5, 1e9);
     REQUIRE(c);
     CHECK(c->radius == doctest::Approx(10).epsilon(1e-2));

@@ -21,8 +21,9 @@ namespace splice {
 // distinct ones (1 or 2). Andrew's monotone chain, O(n log n).
 std::vector<Vec2> convex_hull(std::vector<Vec2> points);
 
-// Signed curvature k(u); 0 where Q'(u) vanishes (no defined tangent).
-double curvature(const CubicBezier& c, double u);
+// Signed curvature κ(u) for drawing (analysis.hpp's curvature), with 0
+// where it is not finite (a cusp: no tooth is drawn there).
+double comb_curvature(const CubicBezier& c, double u);
 
 // Unit normal perp(Q'(u))/|Q'(u)|, or nullopt where Q'(u) = 0.
 std::optional<Vec2> unit_normal(const CubicBezier& c, double u);

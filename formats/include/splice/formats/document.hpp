@@ -47,12 +47,19 @@ private:
     Document& doc_;
 };
 
+// The segments of a subpath, or of a whole curve (its subpaths one after the
+// other), as cubics: the chains the analysis functions take.
+std::vector<CubicBezier> cubics_of(const Subpath& s);
+std::vector<CubicBezier> cubics_of(const CurveRecord& c);
+
 // Replays a document into a handler (e.g. a writer), in order.
 void replay(const Document& doc, CurveHandler& handler);
 
 // Reads any input splice understands into a Document: SVG (by the .svg
 // extension or a first non-blank '<', see is_svg_input; warnings go to
-// stderr) or .pts text. Throws Error like read_pts / read_svg.
+// stderr), the Bézier text of `--to bezier` (a first data line of exactly
+// eight numbers; .pts overrides do not apply to it), or .pts text.
+// Throws Error like read_pts / read_svg.
 Document read_document(const std::string& path, const Overrides& overrides,
                        std::size_t max_input_size = LineReader::kDefaultMaxInput);
 

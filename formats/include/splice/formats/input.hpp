@@ -33,8 +33,9 @@ public:
     long long line_number() const { return line_no_; }
     const std::string& name() const { return name_; }
     // The first bytes of the input (for format sniffing), without consuming
-    // them: at least 8 past a BOM and leading white space, unless the input
-    // ends sooner; reads no more than needed for that.
+    // them: up to and including the first line that is not blank or a
+    // comment (or 512 bytes, or the whole input if shorter); reads no more
+    // than needed for that.
     std::string_view peek();
     // The whole remaining input (for formats that need it all, e.g. SVG).
     // More than `limit` bytes is Error 65, found before reading much past it.

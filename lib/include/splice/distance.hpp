@@ -1,0 +1,57 @@
+// Distance: nearest points on cubics and the Hausdorff distance between two
+// sets of cubics, measured on the curves themselves (never on control points).
+//
+// nearest_point  minimises |Q(u) - p|² over [0, 1]: its derivative
+//                2 (Q(u) - p)·Q'(u) is a quintic, written in Bernstein form
+//                (product of the cubic Q - p and the quadratic Q'); its roots
+//                are isolated by de Casteljau subdivision (no sign change in
+//                the coefficients: no root; one: one root) and polished by the
+//                Illinois variant of regula falsi (bracketed); the end points
+//                are candidates too. Sub-intervals whose control box is no
+//                nearer than the best point so far are pruned (branch and
+//                bound). Exact to rounding.
+// directed       h(A → B) = max over points a of A of min over B |a - b|.
+//                The distance to B is 1-Lipschitz along the arc of A, so A is
+//                sampled at a spacing δ (4,096 samples over A, 8 to 4,096 per
+//                cubic): the true value is at most the sampled one + δ/2.
+//                The 16 largest sampled peaks are then polished by
+//                golden-section search, which makes the result exact to
+//                rounding wherever the maximum is a smooth peak. The result is
+//                attained at `from`, so it never exceeds the truth.
+//                Nearest points on B come from a uniform grid over B's
+//                control boxes (about one cell per cubic), searched in rings
+//                outward until no unvisited cell can be nearer; a cubic whose
+//                control box is no nearer than the best so far is skipped
+//                (the box contains the curve).
+// hausdorff      max(h(A → B), h(B → A)), with the points where it is attained.
+#pragma once
+
+#include <span>
+
+#include <splice/cubic_bezier.hpp>
+
+namespace splice {
+
+struct NearestPoint {
+    double u = 0;
+    double distance = 0;
+};
+NearestPoint nearest_point(const CubicBezier& c, Vec2 p);
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b);
+
+struct DirectedDistance {
+    double distance = 0;
+    Vec2 from, to;  // the point of A where the maximum is reached, and its nearest point on B
+};
+// Empty B: infinite distance; empty A: 0.
+DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b);
+
+struct HausdorffDistance {
+    double distance = 0;
+    Vec2 from, to;
+    bool from_a = true;  // `from` lies on A (else on B)
+};
+HausdorffDistance hausdorff(std::span<const CubicBezier> a, std::span<const CubicBezier> b);
+
+}  // namespace splice

@@ -1,0 +1,297 @@
+#include <splice/distance.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace splice {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double box_distance(const Rect& r, Vec2 p) {
+    double dx = std::max({r.min.x - p.x, 0.0, p.x - r.max.x});
+    double dy = std::max({r.min.y - p.y, 0.0, p.y - r.max.y});
+    return std::hypot(dx, dy);
+}
+
+// Branch and bound over [lo, hi]: q is the cubic restricted to it and b the
+// quintic (Q - p)·Q' there (Bernstein coefficients). An interval whose
+// control box is no nearer than the best point so far is dropped; one with
+// no sign change holds no stationary point; one sign change means exactly
+// one root, found by the Illinois method; otherwise split at ½.
+void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, double hi, int depth, Vec2 p,
+                    const CubicBezier& whole, NearestPoint& best) {
+    if (box_distance(control_bounds(q), p) >= best.distance) return;
+    int changes = 0;
+    bool all_zero = true;
+    for (int i = 0; i < 6; ++i) {
+        if (b[i] != 0) all_zero = false;
+        if (i > 0 && (b[i - 1] < 0) != (b[i] < 0)) ++changes;
+    }
+    auto consider = [&](double u) {
+        double d = distance(whole.eval(u), p);
+        if (d < best.distance) best = {u, d};
+    };
+    if (all_zero) { consider(0.5 * (lo + hi)); return; }
+    if (changes == 0) return;
+    if (changes == 1) {
+        auto eval = [&](double t) {
+            double c[6];
+            std::copy(b, b + 6, c);
+            for (int r = 1; r < 6; ++r)
+                for (int i = 0; i < 6 - r; ++i) c[i] = (1 - t) * c[i] + t * c[i + 1];
+            return c[0];
+        };
+        // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
+        // The distance is stationary at the root, so u to 1e-13 already gives it to rounding.
+        double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
+        int side = 0;
+        for (int it = 0; it < 100 && z - a > 1e-16; ++it) {
+            double m = (a * fz - z * fa) / (fz - fa);
+            if (!(m > a && m < z)) m = 0.5 * (a + z);
+            double fm = eval(m);
+            if (fm == 0 || std::fabs(m - prev) < 1e-13) { a = z = m; break; }
+            prev = m;
+            if ((fm < 0) == (fa < 0)) {
+                a = m;
+                fa = fm;
+                if (side == -1) fz *= 0.5;
+                side = -1;
+            } else {
+                z = m;
+                fz = fm;
+                if (side == 1) fa *= 0.5;
+                side = 1;
+            }
+        }
+        consider(lo + (hi - lo) * 0.5 * (a + z));
+        return;
+    }
+    if (depth >= 40 || hi - lo < 1e-15) { consider(0.5 * (lo + hi)); return; }
+    double left[6], right[6], c[6];
+    std::copy(b, b + 6, c);
+    left[0] = c[0];
+    right[5] = c[5];
+    for (int r = 1; r < 6; ++r) {
+        for (int i = 0; i < 6 - r; ++i) c[i] = 0.5 * (c[i] + c[i + 1]);
+        left[r] = c[0];
+        right[5 - r] = c[5 - r];
+    }
+    auto [ql, qr] = q.split(0.5);
+    double m = 0.5 * (lo + hi);
+    // The nearer half first, so that the other is more often pruned.
+    if (box_distance(control_bounds(ql), p) <= box_distance(control_bounds(qr), p)) {
+        nearest_search(ql, left, lo, m, depth + 1, p, whole, best);
+        nearest_search(qr, right, m, hi, depth + 1, p, whole, best);
+    } else {
+        nearest_search(qr, right, m, hi, depth + 1, p, whole, best);
+        nearest_search(ql, left, lo, m, depth + 1, p, whole, best);
+    }
+}
+
+struct Nearest {
+    double distance = kInf;
+    Vec2 point;
+    std::size_t index = 0;
+};
+
+// The cubics of a set in a uniform grid of about as many cells as cubics, each
+// cubic listed in every cell its control box touches. A query visits rings of
+// cells around the query point's cell (clamped to the grid); a cell k rings
+// away is at least (k - 1)·cell from the point, so the search stops once that
+// reaches the best distance found. Each cubic is examined once per query.
+class NearestIndex {
+public:
+    explicit NearestIndex(std::span<const CubicBezier> set) : set_(set), seen_(set.size(), 0) {
+        boxes_.reserve(set.size());
+        for (const auto& c : set) {
+            boxes_.push_back(control_bounds(c));
+            all_.add(boxes_.back());
+        }
+        double side = std::max({all_.width(), all_.height(), 1e-300});
+        double n = std::max(1.0, std::sqrt(static_cast<double>(set.size())));
+        cell_ = side / n;
+        nx_ = std::clamp(static_cast<long>(all_.width() / cell_) + 1, 1L, 4096L);
+        ny_ = std::clamp(static_cast<long>(all_.height() / cell_) + 1, 1L, 4096L);
+        // Big overlapping boxes list a cubic in many cells: coarsen until the
+        // lists hold at most 32 entries per cubic on average.
+        for (;;) {
+            cell_ = std::max(all_.width() / static_cast<double>(nx_), all_.height() / static_cast<double>(ny_));
+            if (!(cell_ > 0)) cell_ = 1;
+            double entries = 0;
+            for (const Rect& r : boxes_)
+                entries += static_cast<double>(cx(r.max.x) - cx(r.min.x) + 1) * static_cast<double>(cy(r.max.y) - cy(r.min.y) + 1);
+            if (entries <= 32.0 * static_cast<double>(boxes_.size()) + 1024 || (nx_ == 1 && ny_ == 1)) break;
+            nx_ = std::max(1L, nx_ / 2);
+            ny_ = std::max(1L, ny_ / 2);
+        }
+        start_.assign(static_cast<std::size_t>(nx_ * ny_) + 1, 0);
+        for (int pass = 0; pass < 2; ++pass) {  // count, then fill (compressed rows)
+            std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+            for (std::size_t k = 0; k < boxes_.size(); ++k) {
+                long x0 = cx(boxes_[k].min.x), x1 = cx(boxes_[k].max.x), y0 = cy(boxes_[k].min.y), y1 = cy(boxes_[k].max.y);
+                for (long y = y0; y <= y1; ++y)
+                    for (long x = x0; x <= x1; ++x) {
+                        std::size_t c = static_cast<std::size_t>(y * nx_ + x);
+                        if (pass == 0) ++start_[c + 1];
+                        else items_[fill[c]++] = static_cast<std::uint32_t>(k);
+                    }
+            }
+            if (pass == 0) {
+                for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
+                items_.resize(start_.back());
+            }
+        }
+    }
+
+    Nearest query(Vec2 p) {
+        Nearest best;
+        ++stamp_;
+        long px = cx(p.x), py = cy(p.y);
+        for (long ring = 0; ring <= std::max(nx_, ny_); ++ring) {
+            if (static_cast<double>(ring - 1) * cell_ >= best.distance) break;
+            for (long y = py - ring; y <= py + ring; ++y) {
+                if (y < 0 || y >= ny_) continue;
+                bool edge = y == py - ring || y == py + ring;
+                for (long x = px - ring; x <= px + ring; x += edge ? 1 : 2 * ring) {
+                    if (x >= 0 && x < nx_) visit(static_cast<std::size_t>(y * nx_ + x), p, best);
+                    if (ring == 0) break;
+                }
+            }
+        }
+        return best;
+    }
+
+private:
+    long cx(double x) const { return std::clamp(static_cast<long>((x - all_.min.x) / cell_), 0L, nx_ - 1); }
+    long cy(double y) const { return std::clamp(static_cast<long>((y - all_.min.y) / cell_), 0L, ny_ - 1); }
+    void visit(std::size_t cell, Vec2 p, Nearest& best) {
+        for (std::size_t i = start_[cell]; i < start_[cell + 1]; ++i) {
+            std::uint32_t k = items_[i];
+            if (seen_[k] == stamp_) continue;
+            seen_[k] = stamp_;
+            if (box_distance(boxes_[k], p) >= best.distance) continue;
+            NearestPoint np = nearest_point(set_[k], p);
+            if (np.distance < best.distance) best = {np.distance, set_[k].eval(np.u), k};
+        }
+    }
+
+    std::span<const CubicBezier> set_;
+    std::vector<Rect> boxes_;
+    Rect all_;
+    double cell_ = 1;
+    long nx_ = 1, ny_ = 1;
+    std::vector<std::size_t> start_;
+    std::vector<std::uint32_t> items_;
+    std::vector<std::uint64_t> seen_;
+    std::uint64_t stamp_ = 0;
+};
+
+}  // namespace
+
+double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+    Vec2 d = b - a;
+    double l2 = dot(d, d);
+    if (l2 == 0) return distance(p, a);
+    double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
+    return distance(p, lerp(a, b, t));
+}
+
+NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
+    // (Q - p)·Q' in Bernstein form of degree 5: a_i = V_i - p (cubic), e_j = 3(V_{j+1} - V_j) (quadratic);
+    // coefficient k = Σ_{i+j=k} C(3,i)C(2,j)/C(5,k) a_i·e_j.
+    const Vec2 a[4] = {c.p0 - p, c.p1 - p, c.p2 - p, c.p3 - p};
+    const Vec2 e[3] = {3.0 * (c.p1 - c.p0), 3.0 * (c.p2 - c.p1), 3.0 * (c.p3 - c.p2)};
+    static constexpr double C3[4] = {1, 3, 3, 1}, C2[3] = {1, 2, 1}, C5[6] = {1, 5, 10, 10, 5, 1};
+    double b[6] = {};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
+    for (int k = 0; k < 6; ++k) b[k] /= C5[k];
+    NearestPoint best{0, length(a[0])};
+    double d1 = length(a[3]);
+    if (d1 < best.distance) best = {1, d1};
+    nearest_search(c, b, 0, 1, 0, p, c, best);
+    return best;
+}
+
+DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+    DirectedDistance r;
+    if (a.empty()) return r;
+    if (b.empty()) { r.distance = kInf; return r; }
+    NearestIndex index(b);
+    auto d_at = [&](const CubicBezier& c, double u, Vec2* at = nullptr, Vec2* near = nullptr) {
+        Vec2 p = c.eval(u);
+        Nearest n = index.query(p);
+        if (at) { *at = p; *near = n.point; }
+        return n.distance;
+    };
+    // Sample spacing δ along the arc: kTotalSamples over all of A, at least kMinSamples per cubic.
+    auto approx_length = [](const CubicBezier& c) {
+        double poly = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
+        return 0.5 * (poly + distance(c.p0, c.p3));  // within a few % of the arc length; only spacing uses it
+    };
+    double total = 0;
+    for (const auto& c : a) total += approx_length(c);
+    constexpr double kTotalSamples = 4096;
+    constexpr int kMinSamples = 8, kMaxSamples = 4096;
+    const double delta = total / kTotalSamples;
+    struct Candidate {
+        double d;
+        std::size_t cubic;
+        double u, h;  // sample parameter and spacing in u
+        bool operator<(const Candidate& o) const { return d > o.d; }  // min-heap on d: keeps the largest
+    };
+    std::vector<Candidate> top;  // the kPolish largest local maxima of the samples
+    constexpr std::size_t kPolish = 16;
+    double best = -1;
+    std::vector<double> d;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        const CubicBezier& c = a[k];
+        int n = delta > 0 ? static_cast<int>(std::ceil(approx_length(c) / delta)) : kMinSamples;
+        n = std::clamp(n, kMinSamples, kMaxSamples);
+        d.resize(static_cast<std::size_t>(n) + 1);
+        for (int i = 0; i <= n; ++i) {
+            Vec2 at, near;
+            d[i] = d_at(c, static_cast<double>(i) / n, &at, &near);
+            if (d[i] > best) { best = d[i]; r = {d[i], at, near}; }
+        }
+        for (int i = 0; i <= n; ++i) {
+            bool peak = (i == 0 || d[i] >= d[i - 1]) && (i == n || d[i] >= d[i + 1]);
+            if (!peak) continue;
+            Candidate cand{d[i], k, static_cast<double>(i) / n, 1.0 / n};
+            if (top.size() < kPolish) { top.push_back(cand); std::push_heap(top.begin(), top.end()); }
+            else if (cand.d > top.front().d) {
+                std::pop_heap(top.begin(), top.end());
+                top.back() = cand;
+                std::push_heap(top.begin(), top.end());
+            }
+        }
+    }
+    // Golden-section search for the local maximum around each of the best sampled peaks.
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    for (const Candidate& cand : top) {
+        const CubicBezier& c = a[cand.cubic];
+        double lo = std::max(0.0, cand.u - cand.h), hi = std::min(1.0, cand.u + cand.h);
+        double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+        double f1 = d_at(c, x1), f2 = d_at(c, x2);
+        for (int it = 0; it < 80 && hi - lo > 1e-15; ++it) {
+            if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = d_at(c, x1); }
+            else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = d_at(c, x2); }
+        }
+        Vec2 at, near;
+        double u = 0.5 * (lo + hi), v = d_at(c, u, &at, &near);
+        if (v > best) { best = v; r = {v, at, near}; }
+    }
+    return r;
+}
+
+HausdorffDistance hausdorff(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+    DirectedDistance ab = directed_distance(a, b), ba = directed_distance(b, a);
+    if (ab.distance >= ba.distance) return {ab.distance, ab.from, ab.to, true};
+    return {ba.distance, ba.from, ba.to, false};
+}
+
+}  // namespace splice
