@@ -15,8 +15,9 @@ namespace splice::formats {
 namespace {
 
 std::string fmt(double v, int precision, bool json = false) {
-    if (std::isinf(v)) return json ? "null" : (v > 0 ? "inf" : "-inf");
-    if (std::isnan(v)) return json ? "null" : "nan";
+    // No output of splice contains "inf" or "nan": say it in words (JSON: null).
+    if (std::isinf(v)) return json ? "null" : "unbounded";
+    if (std::isnan(v)) return json ? "null" : "undefined";
     char buf[kMaxNumberChars];
     return std::string(buf, format_number(buf, v, precision));
 }
@@ -172,8 +173,9 @@ void info_text(Output& o, const CurveSummary& c, std::size_t index, const Contin
     line("bounds", rect_text(c.tight, p));
     line("control bounds", rect_text(c.control, p));
     line("arc length", fmt(c.length, p));
-    line("max curvature", fmt(std::fabs(c.max_kappa.kappa), p) + " (radius " +
-                              fmt(c.max_kappa.kappa == 0 ? INFINITY : 1 / std::fabs(c.max_kappa.kappa), p) + ") at segment " +
+    double k = std::fabs(c.max_kappa.kappa);
+    std::string radius = k == 0 ? "straight" : std::isinf(k) ? "a cusp" : "radius " + fmt(1 / k, p);
+    line("max curvature", fmt(k, p) + " (" + radius + ") at segment " +
                               one_based(c.max_kappa.pos.segment) + " u " + fmt(c.max_kappa.pos.u, p) + ", t " +
                               fmt(c.max_kappa_t, p) + ", point " + fmt(c.max_kappa.point.x, p) + " " +
                               fmt(c.max_kappa.point.y, p));
