@@ -1,6 +1,12 @@
 # splice::curves — the curve mathematics. No I/O, no graphics libraries.
 add_library(splice_curves STATIC
+  src/arc.cpp
   src/basis.cpp
+  src/converters.cpp
+  src/fit.cpp
+  src/interpolate.cpp
+  src/nurbs.cpp
+  src/rational.cpp
   src/bezier.cpp
   src/cubic_bezier.cpp
   src/frame.cpp

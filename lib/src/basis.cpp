@@ -1,5 +1,7 @@
 #include <splice/basis.hpp>
 
+#include "basis_internal.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -8,6 +10,8 @@
 
 namespace splice {
 namespace {
+
+using detail::JointKeeper;
 
 // ---- window matrices, in the notes' orientation (rows V, columns P) ----
 
@@ -61,42 +65,42 @@ WindowMatrix bspline_matrix(const BasisParams&) {
     return m;
 }
 
-MaybeDiagnostic overflow(std::ptrdiff_t index) {
-    return Diagnostic{"arithmetic overflow: the coordinates are too large to convert", "point", index};
+// Kochanek-Bartels (TCB) with the notes' tension τ, continuity c and bias b.
+// Outgoing tangent at P1 and incoming tangent at P2 (classic tension T = 1 − 2τ,
+// so 1 − T = 2τ and c = b = 0 is Catmull-Rom with tension τ):
+//   D1⁺ = τ[(1+b)(1+c)(P1 − P0) + (1−b)(1−c)(P2 − P1)]
+//   D2⁻ = τ[(1+b)(1−c)(P2 − P1) + (1−b)(1+c)(P3 − P2)]
+//   V1 = P1 + D1⁺/3, V2 = P2 − D2⁻/3; denominator 3.
+WindowMatrix kochanek_bartels_matrix(const BasisParams& p) {
+    const double t = p.tension, c = p.continuity, b = p.bias;
+    const double a1 = t * (1 + b) * (1 + c), b1 = t * (1 - b) * (1 - c);  // D1⁺ weights of (P1−P0), (P2−P1)
+    const double a2 = t * (1 + b) * (1 - c), b2 = t * (1 - b) * (1 + c);  // D2⁻ weights of (P2−P1), (P3−P2)
+    WindowMatrix m;
+    const double n[4][4] = {{0, 3, 0, 0}, {-a1, 3 + a1 - b1, b1, 0}, {0, a2, 3 - a2 + b2, -b2}, {0, 0, 3, 0}};
+    for (int r = 0; r < 4; ++r) for (int k = 0; k < 4; ++k) m.n[r][k] = n[r][k];
+    m.denominator = 3;
+    return m;
 }
 
-bool finite(const CubicBezier& c) {
-    return is_finite(c.p0) && is_finite(c.p1) && is_finite(c.p2) && is_finite(c.p3);
+// Catmull-Rom with knot spacing |Pᵢ₊₁ − Pᵢ|^α (Barry–Goldman; α = 0.5 is
+// centripetal, free of cusps and self-intersections within a segment). With
+// dᵢ = |Pᵢ₊₁ − Pᵢ|^α, the tangents of segment P1→P2 in its own parameter are
+//   m1 = d1 [(P1 − P0)/d0 − (P2 − P0)/(d0 + d1) + (P2 − P1)/d1]
+//   m2 = d1 [(P2 − P1)/d1 − (P3 − P1)/(d1 + d2) + (P3 − P2)/d2]
+// scaled by 2τ (τ = 0.5: the curve itself). A zero-length end chord (a
+// repeated end point) borrows the middle chord's length, which reproduces the
+// uniform spline's end; a zero middle chord is a point.
+CubicBezier alpha_window(const Vec2* P, double alpha, double tau) {
+    double d0 = std::pow(distance(P[0], P[1]), alpha), d1 = std::pow(distance(P[1], P[2]), alpha),
+           d2 = std::pow(distance(P[2], P[3]), alpha);
+    if (d1 == 0) return {P[1], P[1], P[2], P[2]};
+    if (d0 == 0) d0 = d1;
+    if (d2 == 0) d2 = d1;
+    Vec2 m1 = d1 * ((P[1] - P[0]) / d0 - (P[2] - P[0]) / (d0 + d1) + (P[2] - P[1]) / d1);
+    Vec2 m2 = d1 * ((P[2] - P[1]) / d1 - (P[3] - P[1]) / (d1 + d2) + (P[3] - P[2]) / d2);
+    double s = 2 * tau / 3;
+    return {P[1], P[1] + s * m1, P[2] - s * m2, P[2]};
 }
-
-// Emits segments with exactly shared joints, and checks for overflow.
-class JointKeeper {
-public:
-    explicit JointKeeper(SegmentSink& sink, bool lines) : sink_(sink), lines_(lines) {}
-
-    // `window_start` is the index of the first point of the window (for messages).
-    MaybeDiagnostic emit(CubicBezier c, std::ptrdiff_t window_start) {
-        if (count_ > 0) c.p0 = last_end_;
-        if (!finite(c)) return overflow(window_start);
-        if (count_ == 0) first_start_ = c.p0;
-        last_end_ = c.p3;
-        ++count_;
-        if (lines_) sink_.line(c.p0, c.p3);
-        else sink_.segment(c);
-        return std::nullopt;
-    }
-    // Closed curves: the last segment ends exactly where the first began.
-    MaybeDiagnostic emit_last(CubicBezier c, std::ptrdiff_t window_start) {
-        c.p3 = first_start_;
-        return emit(c, window_start);
-    }
-
-private:
-    SegmentSink& sink_;
-    bool lines_;
-    long long count_ = 0;
-    Vec2 first_start_{}, last_end_{};
-};
 
 std::string count_rule(const BasisSpec& spec, const WindowMatrix& m, bool closed) {
     int d = m.step;
@@ -112,8 +116,8 @@ std::string count_rule(const BasisSpec& spec, const WindowMatrix& m, bool closed
 // to the last point, which is known only at the end.
 class WindowConverter final : public Converter {
 public:
-    WindowConverter(const BasisSpec& spec, const BasisParams& p, SegmentSink& sink)
-        : spec_(spec), m_(spec.matrix(p)), closed_(p.closed),
+    WindowConverter(const BasisSpec& spec, const BasisParams& p, SegmentSink& sink, double alpha = 0)
+        : spec_(spec), m_(spec.matrix(p)), alpha_(alpha), tension_(p.tension), closed_(p.closed),
           repeats_(p.ends == Ends::interpolate && !p.closed ? spec.end_repeats : 0),
           emit_(sink, m_.size == 2 && m_.step == 1 && spec.end_repeats == 0) {}
 
@@ -160,7 +164,7 @@ private:
         Vec2 w[4];
         for (int j = 0; j < m_.size; ++j) w[j] = ring_[(seq_ - m_.size + j) % 4];
         std::ptrdiff_t first_point = std::max<long long>(0, seq_ - m_.size - repeats_);
-        return emit_.emit(apply_window(m_, w), first_point);
+        return emit_.emit(window(w), first_point);
     }
 
     MaybeDiagnostic finish_closed() {
@@ -176,7 +180,7 @@ private:
             Vec2 w[4];
             long long start = i * m_.step + spec_.closed_offset;
             for (int j = 0; j < m_.size; ++j) w[j] = points_[static_cast<size_t>(((start + j) % n + n) % n)];
-            CubicBezier c = apply_window(m_, w);
+            CubicBezier c = window(w);
             std::ptrdiff_t at = static_cast<std::ptrdiff_t>(((start % n) + n) % n);
             auto d = i + 1 == segments ? emit_.emit_last(c, at) : emit_.emit(c, at);
             if (d) return d;
@@ -184,8 +188,11 @@ private:
         return std::nullopt;
     }
 
+    CubicBezier window(const Vec2* w) const { return alpha_ == 0 ? apply_window(m_, w) : alpha_window(w, alpha_, tension_); }
+
     const BasisSpec& spec_;
     WindowMatrix m_;
+    double alpha_, tension_;
     bool closed_;
     int repeats_;
     JointKeeper emit_;
@@ -196,45 +203,46 @@ private:
     std::vector<Vec2> points_;  // closed only
 };
 
-// bezier: one Bézier curve through all points; degree = points − 1.
-// Degrees 1 to 3 are exact (elevation); higher degrees need a fit (not in this basis yet).
-class SingleBezierConverter final : public Converter {
-public:
-    explicit SingleBezierConverter(SegmentSink& sink) : sink_(sink) {}
-    MaybeDiagnostic push(std::span<const double> r) override {
-        if (points_.size() == 4)
-            return Diagnostic{"bezier: degree above 3 (more than 4 points) is not supported; "
-                              "use bezier-spline for a chain of cubics",
-                              "point", static_cast<std::ptrdiff_t>(points_.size())};
-        points_.push_back({r[0], r[1]});
-        return std::nullopt;
-    }
-    MaybeDiagnostic finish() override {
-        if (points_.size() < 2)
-            return Diagnostic{"bezier needs at least 2 points, got " + std::to_string(points_.size()), "", -1};
-        int degree = static_cast<int>(points_.size()) - 1;
-        WindowMatrix m = bezier_spline_matrix(BasisParams{.degree = degree});
-        JointKeeper emit(sink_, degree == 1);
-        return emit.emit(apply_window(m, points_.data()), 0);
-    }
-
-private:
-    SegmentSink& sink_;
-    std::vector<Vec2> points_;
-};
-
-std::unique_ptr<Converter> make_single_bezier(const BasisSpec&, const BasisParams&, SegmentSink& sink) {
-    return std::make_unique<SingleBezierConverter>(sink);
+std::unique_ptr<Converter> make_catmull_rom(const BasisSpec& spec, const BasisParams& p, SegmentSink& sink) {
+    return std::make_unique<WindowConverter>(spec, p, sink, p.alpha);
 }
 
+// bspline: the uniform cubic window rule unless a degree other than 3 or knots are given.
+std::unique_ptr<Converter> make_bspline(const BasisSpec& spec, const BasisParams& p, SegmentSink& sink) {
+    if (p.degree == 3 && p.knots.empty()) return std::make_unique<WindowConverter>(spec, p, sink);
+    return detail::make_nurbs(spec, p, sink);
+}
+
+MaybeDiagnostic check_catmull_rom(const BasisParams& p) {
+    if (!(p.alpha >= 0 && p.alpha <= 1))
+        return Diagnostic{"alpha must be between 0 (uniform) and 1 (chordal), 0.5 is centripetal", "alpha", -1};
+    return std::nullopt;
+}
+
+// The table. Columns: name, summary, continuity, interpolating, columns,
+// end_repeats, closed_offset, closable, matrix, make, weighted, check.
 const BasisSpec kBases[] = {
-    {"bezier", "one Bézier curve through de Casteljau, degree = points − 1 (1 to 3)", 0, false, 2, 0, 0, false,
-     nullptr, make_single_bezier},
+    {"bezier", "one Bézier curve, degree = points − 1 (1 to 64); above 3 fitted within --tolerance", 0, false, 2, 0,
+     0, false, nullptr, detail::make_bezier},
     {"bezier-spline", "C0 chain of Bézier pieces sharing joints: 3k+1 points (degree 3), 3k closed", 0, false, 2, 0, 0,
      true, bezier_spline_matrix, nullptr},
-    {"catmull-rom", "C1 interpolating spline with tension τ (`tension`, default 0.5)", 1, true, 2, 1, -1, true,
-     catmull_rom_matrix, nullptr},
-    {"bspline", "C2 uniform cubic B-spline from de Boor points", 2, false, 2, 2, -1, true, bspline_matrix, nullptr},
+    {"catmull-rom", "C1 interpolating spline with tension τ (`tension`, default 0.5) and knot spacing `alpha`", 1, true,
+     2, 1, -1, true, catmull_rom_matrix, make_catmull_rom, false, check_catmull_rom},
+    {"cardinal", "catmull-rom with any tension τ: tangents τ(Pᵢ₊₁ − Pᵢ₋₁); `alpha` as catmull-rom", 1, true, 2, 1, -1,
+     true, catmull_rom_matrix, make_catmull_rom, false, check_catmull_rom},
+    {"kochanek-bartels", "interpolating TCB spline: `tension` τ, `continuity` c, `bias` b (C1 when c = 0)", 0, true, 2,
+     1, -1, true, kochanek_bartels_matrix, nullptr},
+    {"bspline", "C2 uniform cubic B-spline from de Boor points; any `degree` and `knots` (non-uniform)", 2, false, 2,
+     2, -1, true, bspline_matrix, make_bspline, false, detail::check_nurbs_params},
+    {"interpolating", "C2 interpolating cubic spline through every point (global solve); `ends` natural, clamped, "
+                      "not-a-knot",
+     2, true, 2, 0, 0, true, nullptr, detail::make_interpolating, false, detail::check_interpolating},
+    {"hermite", "C1 points with tangents, `x y dx dy` per line (the Hermite-to-Bézier matrix)", 1, true, 4, 0, 0, true,
+     nullptr, detail::make_hermite},
+    {"nurbs", "non-uniform rational B-spline: `degree`, `knots`, weights as `x y w`; fitted within --tolerance", 0,
+     false, 3, 0, 0, true, nullptr, detail::make_nurbs, true, detail::check_nurbs_params},
+    {"rational-bezier", "one rational Bézier curve, `x y w` per line, degree = points − 1; fitted within --tolerance",
+     0, false, 3, 0, 0, false, nullptr, detail::make_rational_bezier, true},
 };
 
 }  // namespace
@@ -289,9 +297,19 @@ std::string basis_names() {
 
 MaybeDiagnostic validate(const BasisSpec& spec, const BasisParams& p) {
     if (!std::isfinite(p.tension)) return Diagnostic{"tension must be a finite number", "tension", -1};
+    if (!std::isfinite(p.continuity)) return Diagnostic{"continuity must be a finite number", "continuity", -1};
+    if (!std::isfinite(p.bias)) return Diagnostic{"bias must be a finite number", "bias", -1};
+    if (!(p.tolerance >= 0) || !std::isfinite(p.tolerance))
+        return Diagnostic{"tolerance must be a positive number", "tolerance", -1};
     if (spec.matrix == bezier_spline_matrix && (p.degree < 1 || p.degree > 3))
         return Diagnostic{"bezier-spline degree must be 1, 2 or 3, got " + std::to_string(p.degree), "degree", -1};
     if (p.closed && !spec.closable) return Diagnostic{std::string(spec.name) + " cannot be closed", "closed", -1};
+    if (spec.check != detail::check_interpolating &&
+        (p.ends == Ends::natural || p.ends == Ends::clamped || p.ends == Ends::not_a_knot))
+        return Diagnostic{"ends natural, clamped and not-a-knot are for the interpolating basis; " +
+                              std::string(spec.name) + " takes interpolate or free",
+                          "ends", -1};
+    if (spec.check) return spec.check(p);
     return std::nullopt;
 }
 

@@ -275,10 +275,11 @@ TEST_CASE("too few points, wrong counts and bad parameters are diagnostics") {
     REQUIRE(d);
     CHECK(d->message == "catmull-rom (closed) needs at least 3 points, got 2");
     d.reset();
-    convert("bezier", random_points(5), BasisParams{}, &d);
+    // Issue 3: bezier takes any degree up to 64; the 66th point is the first too many.
+    convert("bezier", random_points(66), BasisParams{}, &d);
     REQUIRE(d);
     CHECK(d->field == "point");
-    CHECK(d->index == 4);
+    CHECK(d->index == 65);
     d.reset();
     convert("bezier", random_points(3), closed, &d);
     REQUIRE(d);

@@ -25,22 +25,35 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include <splice/cubic_bezier.hpp>
 #include <splice/diagnostic.hpp>
+#include <splice/fit.hpp>
 
 namespace splice {
 
-enum class Ends { interpolate, free };
+// End handling. Window bases and B-splines: interpolate (repeat the end
+// points / clamp the knots) or free. The interpolating spline: natural (=
+// interpolate, the default), clamped (start-tangent / end-tangent) or not-a-knot.
+enum class Ends { interpolate, free, natural, clamped, not_a_knot };
 
 // Parameters a curve may set; each basis reads the ones it uses.
 struct BasisParams {
-    double tension = 0.5;  // Catmull-Rom's τ: V1 = P1 + τ/3 (P2 − P0)
-    int degree = 3;        // bezier-spline piece degree
+    double tension = 0.5;  // Catmull-Rom's τ: V1 = P1 + τ/3 (P2 − P0); every tangent-scaling basis
+    int degree = 3;        // bezier-spline piece degree; bspline / nurbs degree p
     bool closed = false;
     Ends ends = Ends::interpolate;
+    double continuity = 0;  // kochanek-bartels c
+    double bias = 0;        // kochanek-bartels b
+    double alpha = 0;       // catmull-rom / cardinal knot spacing |ΔP|^α: 0 uniform, 0.5 centripetal, 1 chordal
+    double tolerance = 0;   // absolute approximation tolerance; 0: kDefaultRelativeTolerance × bbox diagonal
+    std::vector<double> knots;            // bspline / nurbs; empty: uniform (clamped under ends interpolate)
+    std::optional<Vec2> start_tangent;    // interpolating: clamped start, dQ/du at P0
+    std::optional<Vec2> end_tangent;      // interpolating: clamped end
 };
 
 // V = N·P / denominator over a window of `size` points, stepping by `step`.
@@ -63,6 +76,11 @@ public:
     // A segment that is a straight line (a degree-1 piece); writers may emit
     // `L`. The default treats it as the cubic with controls at 1/3 and 2/3.
     virtual void line(Vec2 a, Vec2 b) { segment(CubicBezier::line(a, b)); }
+    // Called once, before the converter's finish() returns, by converters
+    // that approximate (bezier of degree > 3, rational-bezier, nurbs, bspline
+    // of degree > 3): the tolerance used and the worst error measured. Bases
+    // that are exact by construction never call it.
+    virtual void accuracy(const Accuracy& /*a*/) {}
 };
 
 // Converts one curve: push every record, then finish.
@@ -90,6 +108,10 @@ struct BasisSpec {
     bool closable;             // accepts `closed`
     WindowMatrix (*matrix)(const BasisParams&);  // window rule, or null
     MakeConverter make;        // converter for non-window bases, or null
+    // The record's last column is an optional weight (default 1, must be > 0).
+    bool weighted = false;
+    // Checks of the parameters this row reads (after the generic ones), or null.
+    MaybeDiagnostic (*check)(const BasisParams&) = nullptr;
 };
 
 // The table of bases, in --help order.

@@ -1,0 +1,50 @@
+#include <splice/arc.hpp>
+
+#include <cmath>
+
+namespace splice {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Unit-circle control points of `pieces` arcs of angle step from a0 (radians);
+// the last point is omitted when `closed` (it is the first).
+std::vector<Vec2> unit_arcs(double a0, double step, int pieces, bool closed) {
+    std::vector<Vec2> out;
+    double k = 4.0 / 3.0 * std::tan(step / 4);
+    auto at = [](double a) { return Vec2{std::cos(a), std::sin(a)}; };
+    for (int i = 0; i < pieces; ++i) {
+        double a = a0 + i * step, b = a0 + (i + 1) * step;
+        Vec2 p0 = at(a), p3 = at(b);
+        out.push_back(p0);
+        out.push_back(p0 + k * Vec2{-p0.y, p0.x});
+        out.push_back(p3 - k * Vec2{-p3.y, p3.x});
+    }
+    if (!closed) out.push_back(at(a0 + pieces * step));
+    return out;
+}
+
+// Exact axis points for quarter circles: cos(π/2) is 6e-17, not 0.
+std::vector<Vec2> quarters() {
+    const double k = 4.0 / 3.0 * (std::sqrt(2.0) - 1);
+    return {{1, 0}, {1, k}, {k, 1}, {0, 1}, {-k, 1}, {-1, k}, {-1, 0}, {-1, -k}, {-k, -1}, {0, -1}, {k, -1}, {1, -k}};
+}
+
+std::vector<Vec2> place(std::vector<Vec2> unit, Vec2 c, double rx, double ry) {
+    for (Vec2& p : unit) p = {c.x + rx * p.x, c.y + ry * p.y};
+    return unit;
+}
+
+}  // namespace
+
+std::vector<Vec2> circle_points(Vec2 center, double r) { return place(quarters(), center, r, r); }
+
+std::vector<Vec2> ellipse_points(Vec2 center, double rx, double ry) { return place(quarters(), center, rx, ry); }
+
+std::vector<Vec2> arc_points(Vec2 center, double r, double start_degrees, double end_degrees) {
+    double sweep = (end_degrees - start_degrees) * kPi / 180;
+    int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / (kPi / 2) - 1e-12)));
+    return place(unit_arcs(start_degrees * kPi / 180, sweep / pieces, pieces, false), center, r, r);
+}
+
+}  // namespace splice
