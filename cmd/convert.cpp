@@ -2,12 +2,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <splice/basis.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
+#include <splice/formats/report.hpp>
+#include <splice/formats/shapes.hpp>
 #include <splice/formats/writers.hpp>
 
 #include "commands.hpp"
@@ -28,6 +31,9 @@ struct ConvertOptions {
     std::string ends;
     int precision = 0;
     std::optional<double> margin;
+    std::optional<double> tolerance;
+    bool verbose = false;
+    std::vector<double> circle, ellipse, arc;
 };
 
 OutputFormat choose_format(const ConvertOptions& o) {
@@ -45,15 +51,30 @@ int run_convert(const ConvertOptions& o) {
     if (o.open) ov.closed = false;
     if (o.ends == "interpolate") ov.ends = Ends::interpolate;
     else if (o.ends == "free") ov.ends = Ends::free;
+    else if (o.ends == "natural") ov.ends = Ends::natural;
+    else if (o.ends == "clamped") ov.ends = Ends::clamped;
+    else if (o.ends == "not-a-knot") ov.ends = Ends::not_a_knot;
+    ov.tolerance = o.tolerance;
+
+    std::optional<Shape> shape;
+    std::string shape_option;
+    if (!o.circle.empty()) shape = Shape{Shape::circle, o.circle}, shape_option = "--circle";
+    if (!o.ellipse.empty()) shape = Shape{Shape::ellipse, o.ellipse}, shape_option = "--ellipse";
+    if (!o.arc.empty()) shape = Shape{Shape::arc, o.arc}, shape_option = "--arc";
+    if (shape && o.input != "-") throw Error(kExitUsage, shape_option + " generates the curve: give no input file");
 
     OutputFormat format = choose_format(o);
-    LineReader in(o.input);
+    std::optional<LineReader> in;
+    if (!shape) in.emplace(o.input);
     Output out(o.output, is_streamable(format), o.input);
     WriterOptions wo;
     wo.precision = o.precision;
     wo.margin = o.margin;
     auto writer = make_writer(format, out, wo);
-    read_pts(in, ov, *writer);
+    ReportingHandler report(*writer, stderr);
+    CurveHandler& handler = o.verbose ? static_cast<CurveHandler&>(report) : *writer;
+    if (shape) write_shape(*shape, shape_option, handler);
+    else read_pts(*in, ov, handler);
     writer->finish();
     out.commit();
     return kExitOk;
@@ -71,7 +92,9 @@ void setup_convert(CLI::App& app) {
         "Examples:\n"
         "  splice convert examples/demo.pts -o demo.svg\n"
         "  splice convert --basis bspline --closed --to path loop.pts\n"
-        "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier");
+        "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier\n"
+        "  splice convert --tolerance 1e-4 --verbose --to json nurbs.pts\n"
+        "  splice convert --circle 0,0,10 -o circle.svg");
     sub->add_option("input", opts->input, "control-point file, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
@@ -83,8 +106,31 @@ void setup_convert(CLI::App& app) {
     sub->add_option("--tension", opts->tension, "Catmull-Rom tension τ (default 0.5)");
     auto* closed = sub->add_flag("--closed", opts->closed, "make every curve a closed loop");
     sub->add_flag("--open", opts->open, "make every curve open (overrides `closed` in the file)")->excludes(closed);
-    sub->add_option("--ends", opts->ends, "end handling: interpolate (default) or free")
-        ->check(CLI::IsMember({"interpolate", "free"}));
+    sub->add_option("--ends", opts->ends,
+                    "end handling: interpolate (default) or free; interpolating: natural, clamped, not-a-knot")
+        ->check(CLI::IsMember({"interpolate", "free", "natural", "clamped", "not-a-knot"}));
+    sub->add_option("--tolerance", opts->tolerance,
+                    "largest distance allowed between an approximated cubic and the exact curve, in input units "
+                    "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "
+                    "rational-bezier, nurbs and bspline above degree 3")
+        ->check(CLI::PositiveNumber);
+    sub->add_flag("-v,--verbose", opts->verbose,
+                  "print one line per curve to stderr: segments, tolerance and the measured worst error");
+    auto* circle = sub->add_option("--circle", opts->circle,
+                                   "generate a circle instead of reading input: cx,cy,r (4 cubics, radial error "
+                                   "0.027 % of r)")
+                       ->delimiter(',')
+                       ->expected(3);
+    auto* ellipse = sub->add_option("--ellipse", opts->ellipse, "generate an axis-aligned ellipse: cx,cy,rx,ry")
+                        ->delimiter(',')
+                        ->expected(4)
+                        ->excludes(circle);
+    sub->add_option("--arc", opts->arc,
+                    "generate a circular arc: cx,cy,r,start,end in degrees (pieces of at most 90°)")
+        ->delimiter(',')
+        ->expected(5)
+        ->excludes(circle)
+        ->excludes(ellipse);
     sub->add_option("--precision", opts->precision,
                     "significant digits (1-17); default: shortest form that reads back exactly")
         ->check(CLI::Range(1, 17));

@@ -8,6 +8,8 @@ add_library(splice_formats STATIC
   src/number.cpp
   src/output.cpp
   src/pts_reader.cpp
+  src/report.cpp
+  src/shapes.cpp
   src/writers.cpp
 )
 add_library(splice::formats ALIAS splice_formats)

@@ -31,6 +31,8 @@ void DocumentBuilder::line(Vec2 a, Vec2 b) {
 
 void DocumentBuilder::next_subpath(bool closed) { doc_.curves.back().subpaths.push_back(Subpath{{}, closed}); }
 
+void DocumentBuilder::accuracy(const Accuracy& a) { doc_.curves.back().accuracy = a; }
+
 void replay(const Document& doc, CurveHandler& h) {
     for (const auto& c : doc.curves) {
         CurveInfo info = c.info;
@@ -44,6 +46,7 @@ void replay(const Document& doc, CurveHandler& h) {
                 else h.segment(s.c);
             }
         }
+        if (c.accuracy) h.accuracy(*c.accuracy);
         h.end_curve();
     }
 }

@@ -44,6 +44,8 @@ struct Settings {
     std::string basis = "catmull-rom";
     BasisParams params;
     Pos basis_pos, tension_pos, degree_pos, closed_pos, ends_pos;
+    Pos continuity_pos, bias_pos, alpha_pos, tolerance_pos, knots_pos, start_tangent_pos, end_tangent_pos;
+    std::vector<Pos> knot_pos;  // one per knot, for "knots must be non-decreasing" and the like
 };
 
 class Reader {
@@ -132,6 +134,16 @@ private:
                                                                                " after " + quote(name));
     }
 
+    // A directive with one or more values (knots).
+    void expect_some_args() {
+        if (tokens_.size() < 2) fail(end_pos(), "directive " + quote(tokens_[0].text) + " needs a value");
+    }
+
+    Vec2 vector_args() {
+        expect_args(2);
+        return {number(tokens_[1]), number(tokens_[2])};
+    }
+
     Settings& target(const Token& directive) {
         if (has_points_)
             fail(pos_of(directive), "directive " + quote(directive.text) +
@@ -193,8 +205,51 @@ private:
             std::string_view a = tokens_[1].text;
             if (iequals(a, "interpolate")) s.params.ends = Ends::interpolate;
             else if (iequals(a, "free")) s.params.ends = Ends::free;
-            else fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
+            else if (iequals(a, "natural")) s.params.ends = Ends::natural;
+            else if (iequals(a, "clamped")) s.params.ends = Ends::clamped;
+            else if (iequals(a, "not-a-knot")) s.params.ends = Ends::not_a_knot;
+            else fail(pos_of(tokens_[1]), "expected interpolate, free, natural, clamped or not-a-knot, found " + quote(a));
             s.ends_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "continuity")) {
+            expect_args(1);
+            Settings& s = target(d);
+            s.params.continuity = number(tokens_[1]);
+            s.continuity_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "bias")) {
+            expect_args(1);
+            Settings& s = target(d);
+            s.params.bias = number(tokens_[1]);
+            s.bias_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "alpha")) {
+            expect_args(1);
+            Settings& s = target(d);
+            s.params.alpha = number(tokens_[1]);
+            s.alpha_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "tolerance")) {
+            expect_args(1);
+            Settings& s = target(d);
+            double v = number(tokens_[1]);
+            if (!(v > 0)) fail(pos_of(tokens_[1]), "tolerance must be positive, found " + quote(tokens_[1].text));
+            s.params.tolerance = v;
+            s.tolerance_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "knots")) {
+            expect_some_args();
+            Settings& s = target(d);
+            s.params.knots.clear();
+            s.knot_pos.clear();
+            for (std::size_t i = 1; i < tokens_.size(); ++i) {
+                s.params.knots.push_back(number(tokens_[i]));
+                s.knot_pos.push_back(pos_of(tokens_[i]));
+            }
+            s.knots_pos = pos_of(d);
+        } else if (iequals(name, "start-tangent")) {
+            Settings& s = target(d);
+            s.params.start_tangent = vector_args();
+            s.start_tangent_pos = pos_of(tokens_[1]);
+        } else if (iequals(name, "end-tangent")) {
+            Settings& s = target(d);
+            s.params.end_tangent = vector_args();
+            s.end_tangent_pos = pos_of(tokens_[1]);
         } else {
             fail(pos_of(d), "unknown directive " + quote(name));
         }
@@ -209,6 +264,7 @@ private:
         if (overrides_.closed) s.params.closed = *overrides_.closed;
         if (overrides_.ends) s.params.ends = *overrides_.ends;
         if (overrides_.degree) s.params.degree = *overrides_.degree;
+        if (overrides_.tolerance) s.params.tolerance = *overrides_.tolerance;
         const BasisSpec* spec = find_basis(s.basis);
         if (!spec) throw Error(kExitUsage, "--basis: unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")");
         if (auto diag = validate(*spec, s.params)) report_setting(*diag, s);
@@ -233,7 +289,16 @@ private:
                                 {"degree", overrides_.degree.has_value(), s.degree_pos},
                                 {"closed", overrides_.closed.has_value(), s.closed_pos},
                                 {"ends", overrides_.ends.has_value(), s.ends_pos},
-                                {"basis", overrides_.basis.has_value(), s.basis_pos}};
+                                {"basis", overrides_.basis.has_value(), s.basis_pos},
+                                {"continuity", false, s.continuity_pos},
+                                {"bias", false, s.bias_pos},
+                                {"alpha", false, s.alpha_pos},
+                                {"tolerance", overrides_.tolerance.has_value(), s.tolerance_pos},
+                                {"knots", false, s.knots_pos},
+                                {"start-tangent", false, s.start_tangent_pos},
+                                {"end-tangent", false, s.end_tangent_pos}};
+        if (d.field == "knots" && d.index >= 0 && static_cast<std::size_t>(d.index) < s.knot_pos.size())
+            fail(s.knot_pos[static_cast<std::size_t>(d.index)], d.message);
         for (const Field& f : fields) {
             if (d.field != f.name) continue;
             if (f.overridden) throw Error(kExitUsage, "--" + d.field + ": " + d.message);
@@ -243,9 +308,12 @@ private:
     }
 
     [[noreturn]] void report_curve(const Diagnostic& d) {
-        if (d.field == "point" && d.index >= 0) {
-            if (points_in_curve_ - d.index <= static_cast<long long>(recent_.size()))
-                fail(recent_[static_cast<std::size_t>(d.index) % recent_.size()], d.message);
+        if ((d.field == "point" || d.field == "weight") && d.index >= 0) {
+            std::size_t column = d.field == "weight" ? 2 : 0;
+            if (points_in_curve_ - d.index <= static_cast<long long>(recent_.size())) {
+                const auto& cols = recent_[static_cast<std::size_t>(d.index) % recent_.size()];
+                fail(cols[column].line > 0 ? cols[column] : cols[0], d.message);
+            }
             fail(curve_pos_, d.message + " (point " + std::to_string(d.index + 1) + ")");
         }
         if (!d.field.empty()) report_setting(d, settings_);
@@ -256,18 +324,27 @@ private:
         Pos first = pos_of(tokens_[0]);
         if (!has_points_) start_curve(first);
         has_points_ = true;
-        const int columns = info_.basis->columns;
+        const BasisSpec& spec = *info_.basis;
+        const int columns = spec.columns;
+        // A weighted basis takes its weight column optionally (default 1).
+        const int least = spec.weighted ? columns - 1 : columns;
         if (tokens_.size() > static_cast<std::size_t>(columns)) {
             const Token& extra = tokens_[static_cast<std::size_t>(columns)];
-            fail(pos_of(extra), "expected " + std::to_string(columns) + " numbers per point, found " +
-                                    std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")");
+            std::string m = "found " + std::to_string(tokens_.size()) + " numbers where " + std::to_string(columns) +
+                            " are expected (" + quote(extra.text) + ")";
+            if (columns == 2 && tokens_.size() == 3) m += "; a weight column is only for " + weighted_bases();
+            fail(pos_of(extra), m);
         }
         std::array<double, 8> record{};
         for (std::size_t i = 0; i < tokens_.size(); ++i) record[i] = number(tokens_[i]);
-        if (tokens_.size() < static_cast<std::size_t>(columns))
-            fail(end_pos(), "expected " + std::to_string(columns) + " numbers per point, found " +
-                                std::to_string(tokens_.size()));
-        recent_[static_cast<std::size_t>(points_in_curve_ % recent_.size())] = first;
+        if (tokens_.size() < static_cast<std::size_t>(least))
+            fail(end_pos(), "found " + std::to_string(tokens_.size()) + " numbers where " + std::to_string(least) +
+                                (least != columns ? " or " + std::to_string(columns) : std::string()) +
+                                " are expected");
+        if (tokens_.size() < static_cast<std::size_t>(columns)) record[static_cast<std::size_t>(columns - 1)] = 1.0;
+        auto& cols = recent_[static_cast<std::size_t>(points_in_curve_ % recent_.size())];
+        cols = {};
+        for (std::size_t i = 0; i < tokens_.size() && i < cols.size(); ++i) cols[i] = pos_of(tokens_[i]);
         ++points_in_curve_;
         std::span<const double> r(record.data(), static_cast<std::size_t>(columns));
         handler_.control_point(r);
@@ -279,6 +356,13 @@ private:
         if (auto d = converter_->finish()) report_curve(*d);
         converter_.reset();
         handler_.end_curve();
+    }
+
+    static std::string weighted_bases() {
+        std::string s;
+        for (const BasisSpec& b : bases())
+            if (b.weighted) s += (s.empty() ? "" : " and ") + std::string(b.name);
+        return s;
     }
 
     LineReader& in_;
@@ -295,7 +379,7 @@ private:
     std::unique_ptr<Converter> converter_;
     long long curves_ = 0;
     long long points_in_curve_ = 0;
-    std::array<Pos, 16> recent_{};
+    std::array<std::array<Pos, 4>, 16> recent_{};  // token positions of the last points, by column
 };
 
 }  // namespace

@@ -238,12 +238,29 @@ public:
         n_.pair(c.p3, ',');
         o.put(']');
     }
-    void end_curve() override { n_.out().write(segments_ > 0 ? "\n  ]}" : "]}"); }
+    void accuracy(const Accuracy& a) override { accuracy_ = a; }
+    void end_curve() override {
+        Output& o = n_.out();
+        o.write(segments_ > 0 ? "\n  ]" : "]");
+        // The measured worst error of the cubics against the exact curve:
+        // 0 for bases that are exact by construction, which have no tolerance.
+        if (accuracy_) {
+            o.write(", \"tolerance\": ");
+            n_.num(accuracy_->tolerance);
+            o.write(", \"max_error\": ");
+            n_.num(accuracy_->max_error);
+        } else {
+            o.write(", \"max_error\": 0");
+        }
+        o.put('}');
+        accuracy_.reset();
+    }
     void finish() override { n_.out().write(curves_ > 0 ? "\n]}\n" : "]}\n"); }
 
 private:
     NumberOut n_;
     long long curves_ = 0, segments_ = 0;
+    std::optional<Accuracy> accuracy_;
 };
 
 }  // namespace

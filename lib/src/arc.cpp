@@ -1,5 +1,6 @@
 #include <splice/arc.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace splice {
@@ -45,6 +46,26 @@ std::vector<Vec2> arc_points(Vec2 center, double r, double start_degrees, double
     double sweep = (end_degrees - start_degrees) * kPi / 180;
     int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / (kPi / 2) - 1e-12)));
     return place(unit_arcs(start_degrees * kPi / 180, sweep / pieces, pieces, false), center, r, r);
+}
+
+double max_radial_deviation(std::span<const CubicBezier> cubics, Vec2 c, double rx, double ry) {
+    double worst = 0;
+    for (const CubicBezier& q : cubics) {
+        auto err = [&](double u) {
+            Vec2 p = q.eval(u);
+            return std::fabs(std::hypot((p.x - c.x) / rx, (p.y - c.y) / ry) - 1);
+        };
+        double best = 0, at = 0;
+        for (int k = 0; k <= 64; ++k)
+            if (double e = err(k / 64.0); e > best) { best = e; at = k / 64.0; }
+        double lo = std::max(0.0, at - 1 / 64.0), hi = std::min(1.0, at + 1 / 64.0);
+        for (int i = 0; i < 60; ++i) {
+            double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+            if (err(m1) > err(m2)) hi = m2; else lo = m1;
+        }
+        worst = std::max({worst, best, err(0.5 * (lo + hi))});
+    }
+    return worst * std::max(rx, ry);
 }
 
 }  // namespace splice

@@ -18,13 +18,16 @@
 // at the first point).
 #pragma once
 
+#include <span>
 #include <vector>
 
-#include <splice/vec2.hpp>
+#include <splice/cubic_bezier.hpp>
 
 namespace splice {
 
-inline constexpr double kQuarterCircleRadialError = 2.7253e-4;  // relative, rounded to 5 digits
+// The quarter circle's relative radial error, 2.72530007e-4, rounded up: the
+// bound every generated circle, ellipse and arc keeps (smaller arcs do better).
+inline constexpr double kQuarterCircleRadialError = 2.7254e-4;
 
 // 12 control points of a closed circle (4 cubics), starting at (cx + r, cy),
 // counter-clockwise in a y-up frame. Precondition: r > 0.
@@ -34,5 +37,10 @@ std::vector<Vec2> ellipse_points(Vec2 center, double rx, double ry);
 // An open circular arc from `start` to `end` degrees (counter-clockwise when
 // end > start; |end − start| ≤ 360), in pieces of at most 90°.
 std::vector<Vec2> arc_points(Vec2 center, double r, double start_degrees, double end_degrees);
+
+// The measured worst radial deviation of cubics from the ellipse (circle when
+// rx = ry): max | |((x − cx)/rx, (y − cy)/ry)| − 1 | × max(rx, ry), over 64
+// samples per cubic plus a golden-section refinement at the largest.
+double max_radial_deviation(std::span<const CubicBezier> cubics, Vec2 center, double rx, double ry);
 
 }  // namespace splice

@@ -3,6 +3,7 @@
 // instead and never builds one.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct CurveRecord {
     CurveInfo info;
     std::vector<std::vector<double>> points;  // the control-point records, as read
     std::vector<Subpath> subpaths;
+    std::optional<Accuracy> accuracy;  // set when the converter approximated
 };
 
 struct Document {
@@ -40,6 +42,7 @@ public:
     void segment(const CubicBezier& c) override;
     void line(Vec2 a, Vec2 b) override;
     void next_subpath(bool closed) override;
+    void accuracy(const Accuracy& a) override;
     void end_curve() override {}
 
 private:

@@ -11,6 +11,11 @@
 //   point     := number sep number [sep number …]    sep := spaces/tabs, or one comma
 //   directive := word [argument …]
 //   curve     := "curve" [name …]
+// Directives (each takes the values shown):
+//   basis NAME · tension τ · degree p · closed [true|false] · ends interpolate|free|natural|clamped|not-a-knot
+//   continuity c · bias b · alpha a · tolerance TOL · knots t0 t1 … · start-tangent dx dy · end-tangent dx dy
+// A basis with a weight column (nurbs, rational-bezier) takes `x y` or `x y w`
+// per line (w defaults to 1); hermite takes `x y dx dy`.
 // Directives before the first point are file defaults; after a `curve` line
 // they apply to that curve; a directive after a curve's first point is an
 // error. Errors are Error(65) with "FILE:LINE:COL: message".
@@ -33,6 +38,7 @@ struct Overrides {
     std::optional<bool> closed;
     std::optional<Ends> ends;
     std::optional<int> degree;
+    std::optional<double> tolerance;  // --tolerance: absolute, > 0
 };
 
 struct CurveInfo {

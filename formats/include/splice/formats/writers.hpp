@@ -10,7 +10,9 @@
 //   bezier  one cubic per line "x0 y0 x1 y1 x2 y2 x3 y3", a blank line
 //           between curves (lines are written as cubics with controls at
 //           1/3 and 2/3)
-//   json    {"curves":[{"name","basis","closed","segments":[[x0,y0,…,y3],…]}]}
+//   json    {"curves":[{"name","basis","closed","segments":[[x0,y0,…,y3],…],
+//            "tolerance","max_error"}]}; "tolerance" only for curves that were
+//            approximated (Accuracy), "max_error" always (0 when exact)
 #pragma once
 
 #include <memory>
