@@ -129,7 +129,9 @@ private:
 
     void expect_args(std::size_t count) {
         std::string_view name = tokens_[0].text;
-        if (tokens_.size() - 1 < count) fail(end_pos(), "directive " + quote(name) + " needs a value");
+        if (tokens_.size() - 1 < count)
+            fail(end_pos(), "directive " + quote(name) +
+                                (count == 1 ? std::string(" needs a value") : " needs " + std::to_string(count) + " values"));
         if (tokens_.size() - 1 > count) fail(pos_of(tokens_[count + 1]), "unexpected " + quote(tokens_[count + 1].text) +
                                                                                " after " + quote(name));
     }
