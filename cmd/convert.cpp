@@ -1,4 +1,5 @@
 // splice convert: control points → cubic Bézier segments → svg | path | bezier | json.
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -113,7 +114,17 @@ void setup_convert(CLI::App& app) {
                     "largest distance allowed between an approximated cubic and the exact curve, in input units "
                     "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "
                     "rational-bezier, nurbs and bspline above degree 3")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                double x = 0;
+                try {
+                    x = std::stod(v);
+                } catch (...) {
+                    return std::string("expected a positive number, found ") + v;
+                }
+                return x > 0 && std::isfinite(x) ? std::string() : "expected a positive number, found " + v;
+            },
+            "TOL"));
     sub->add_flag("-v,--verbose", opts->verbose,
                   "print one line per curve to stderr: segments, tolerance and the measured worst error");
     auto* circle = sub->add_option("--circle", opts->circle,

@@ -340,7 +340,8 @@ private:
         std::array<double, 8> record{};
         for (std::size_t i = 0; i < tokens_.size(); ++i) record[i] = number(tokens_[i]);
         if (tokens_.size() < static_cast<std::size_t>(least))
-            fail(end_pos(), "found " + std::to_string(tokens_.size()) + " numbers where " + std::to_string(least) +
+            fail(end_pos(), "found " + std::to_string(tokens_.size()) + (tokens_.size() == 1 ? " number" : " numbers") +
+                                " where " + std::to_string(least) +
                                 (least != columns ? " or " + std::to_string(columns) : std::string()) +
                                 " are expected");
         if (tokens_.size() < static_cast<std::size_t>(columns)) record[static_cast<std::size_t>(columns - 1)] = 1.0;

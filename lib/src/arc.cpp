@@ -10,10 +10,18 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Unit-circle control points of `pieces` arcs of angle step from a0 (radians);
 // the last point is omitted when `closed` (it is the first).
+// Angles in degrees, so that multiples of 90° give exact axis points.
 std::vector<Vec2> unit_arcs(double a0, double step, int pieces, bool closed) {
     std::vector<Vec2> out;
-    double k = 4.0 / 3.0 * std::tan(step / 4);
-    auto at = [](double a) { return Vec2{std::cos(a), std::sin(a)}; };
+    double k = 4.0 / 3.0 * std::tan(step * kPi / 180 / 4);
+    auto at = [](double deg) {
+        double q = deg / 90;
+        if (q == std::floor(q)) {
+            static const Vec2 axis[4] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+            return axis[((static_cast<long long>(q) % 4) + 4) % 4];
+        }
+        return Vec2{std::cos(deg * kPi / 180), std::sin(deg * kPi / 180)};
+    };
     for (int i = 0; i < pieces; ++i) {
         double a = a0 + i * step, b = a0 + (i + 1) * step;
         Vec2 p0 = at(a), p3 = at(b);
@@ -43,9 +51,9 @@ std::vector<Vec2> circle_points(Vec2 center, double r) { return place(quarters()
 std::vector<Vec2> ellipse_points(Vec2 center, double rx, double ry) { return place(quarters(), center, rx, ry); }
 
 std::vector<Vec2> arc_points(Vec2 center, double r, double start_degrees, double end_degrees) {
-    double sweep = (end_degrees - start_degrees) * kPi / 180;
-    int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / (kPi / 2) - 1e-12)));
-    return place(unit_arcs(start_degrees * kPi / 180, sweep / pieces, pieces, false), center, r, r);
+    double sweep = end_degrees - start_degrees;
+    int pieces = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / 90 - 1e-12)));
+    return place(unit_arcs(start_degrees, sweep / pieces, pieces, false), center, r, r);
 }
 
 double max_radial_deviation(std::span<const CubicBezier> cubics, Vec2 c, double rx, double ry) {

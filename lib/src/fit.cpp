@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace splice {
 
@@ -12,20 +13,43 @@ CubicBezier hermite_fit(const RationalBezier& f, double a, double b) {
     return {p0, p0 + h * d0, p3 - h * d3, p3};
 }
 
-double deviation(const CubicBezier& c, const RationalBezier& f, double a, double b) {
-    auto err = [&](double s) { return distance(c.eval(s), f.eval(a + s * (b - a))); };
+namespace {
+
+// The distance from q to the curve g over [lo, hi], found by Gauss–Newton
+// projection from the parameter guess t (a few steps, clamped). Any parameter
+// gives an upper bound of the true nearest distance, so a step that converges
+// to a local minimum only overstates the error: the measure stays on the
+// safe side.
+template <class Eval>
+double project(const Eval& g, Vec2 q, double t, double lo, double hi) {
+    double best = 1e308;
+    for (int i = 0; i < 6; ++i) {
+        auto [p, d] = g(t);
+        Vec2 r = p - q;
+        best = std::min(best, length(r));
+        double dd = dot(d, d);
+        if (!(dd > 0)) break;
+        double next = std::clamp(t - dot(d, r) / dd, lo, hi);
+        if (next == t) break;
+        t = next;
+    }
+    return best;
+}
+
+// max over samples of err(s), s in [0, 1], refined by golden section near the largest sample.
+template <class Err>
+double sampled_max(const Err& err) {
     double best = 0, best_s = 0;
     for (int k = 0; k <= kFitSamples; ++k) {
         double s = static_cast<double>(k) / kFitSamples;
         double e = err(s);
         if (e > best) { best = e; best_s = s; }
     }
-    // Golden-section search for the maximum between the neighbours of the best sample.
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     double lo = std::max(0.0, best_s - 1.0 / kFitSamples), hi = std::min(1.0, best_s + 1.0 / kFitSamples);
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     double e1 = err(x1), e2 = err(x2);
-    for (int i = 0; i < 24; ++i) {
+    for (int i = 0; i < 20; ++i) {
         if (e1 > e2) {
             hi = x2; x2 = x1; e2 = e1;
             x1 = hi - g * (hi - lo); e1 = err(x1);
@@ -35,6 +59,37 @@ double deviation(const CubicBezier& c, const RationalBezier& f, double a, double
         }
     }
     return std::max({best, e1, e2});
+}
+
+// The cubic with f's end points and end tangent directions whose middle
+// c(1/2) = (V0 + V3)/2 + 3/8 (α T0 − β T3) is f's parametric middle: a 2×2
+// solve for the handle lengths α, β. It reproduces the standard circle
+// construction on a symmetric arc. Empty when the solve is degenerate or
+// gives a handle pointing backwards.
+std::optional<CubicBezier> midpoint_fit(const RationalBezier& f, double a, double b) {
+    auto [p0, t0] = f.eval_with_derivative(a);
+    auto [p3, t3] = f.eval_with_derivative(b);
+    Vec2 pm = f.eval(0.5 * (a + b));
+    Vec2 rhs = (8.0 / 3.0) * (pm - 0.5 * (p0 + p3));
+    // α t0 − β t3 = rhs
+    double det = cross(t0, -1.0 * t3);
+    double scale = length(t0) * length(t3);
+    if (!(std::fabs(det) > 1e-9 * scale)) return std::nullopt;
+    double alpha = cross(rhs, -1.0 * t3) / det, beta = cross(t0, rhs) / det;
+    if (!(alpha > 0) || !(beta > 0)) return std::nullopt;
+    return CubicBezier{p0, p0 + alpha * t0, p3 - beta * t3, p3};
+}
+
+}  // namespace
+
+double deviation(const CubicBezier& c, const RationalBezier& f, double a, double b) {
+    auto on_f = [&](double t) { return f.eval_with_derivative(t); };
+    auto on_c = [&](double s) { return std::pair<Vec2, Vec2>{c.eval(s), c.derivative(s)}; };
+    // Cubic → curve: each cubic point's distance to f over [a, b].
+    double to_f = sampled_max([&](double s) { return project(on_f, c.eval(s), a + s * (b - a), a, b); });
+    // Curve → cubic: each curve point's distance to the cubic.
+    double to_c = sampled_max([&](double s) { return project(on_c, f.eval(a + s * (b - a)), s, 0.0, 1.0); });
+    return std::max(to_f, to_c);
 }
 
 FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<CubicBezier>& out) {
@@ -62,6 +117,10 @@ FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<Cubi
         stack.pop_back();
         CubicBezier c = hermite_fit(f, iv.a, iv.b);
         double e = deviation(c, f, iv.a, iv.b);
+        if (auto m = midpoint_fit(f, iv.a, iv.b)) {
+            double em = deviation(*m, f, iv.a, iv.b);
+            if (em < e) c = *m, e = em;
+        }
         if (e > tolerance && iv.depth < kMaxDepth) {
             double m = 0.5 * (iv.a + iv.b);
             stack.push_back({m, iv.b, iv.depth + 1});

@@ -82,7 +82,7 @@ TEST_CASE("every validation of the new bases is an error at its line and column"
         {"basis bspline\n0 0\n1 1 2\n", "t.pts:3:5: found 3 numbers where 2 are expected (\"2\"); a weight column is "
                                         "only for nurbs and rational-bezier"},
         {"basis rational-bezier\n0 0 1 4\n", "t.pts:2:7: found 4 numbers where 3 are expected (\"4\")"},
-        {"basis nurbs\n0\n", "t.pts:2:2: found 1 numbers where 2 or 3 are expected"},
+        {"basis nurbs\n0\n", "t.pts:2:2: found 1 number where 2 or 3 are expected"},
         {"basis hermite\n0 0 1\n", "t.pts:2:6: found 3 numbers where 4 are expected"},
         {"basis interpolating\nstart-tangent 1\n0 0\n1 1\n", "t.pts:2:16: directive \"start-tangent\" needs 2 values"},
         {"basis interpolating\nend-tangent 1 2 3\n0 0\n1 1\n", "t.pts:2:17: unexpected \"3\" after \"end-tangent\""},

@@ -3,22 +3,27 @@
 //
 // The exact curve is a RationalBezier f on [0, 1] (a high-degree Bézier, a
 // rational Bézier, or one NURBS piece). A piece [a, b] of it is replaced by
-// the cubic Hermite fit that matches f's end points and end derivatives:
+// the better (by measured error) of two cubics with f's end points and end
+// tangent directions:
 //
-//   V0 = f(a), V1 = f(a) + (b − a) f'(a) / 3, V2 = f(b) − (b − a) f'(b) / 3, V3 = f(b)
+//   Hermite   V1 = f(a) + (b − a) f'(a)/3, V2 = f(b) − (b − a) f'(b)/3
+//             (error shrinks as (b − a)⁴: segment count ∝ tolerance^(−1/4),
+//             ×10^(1/2) per two decades of tolerance, or better)
+//   midpoint  handle lengths chosen so that the cubic's middle is f's middle
+//             (on a circular arc this is the standard construction)
 //
-// whose error shrinks as (b − a)⁴, so the segment count grows as
-// tolerance^(−1/4): ×10^(1/2) per two decades of tolerance. Each fit is then
-// checked: the deviation max_s |c(s) − f(a + s(b − a))| is measured on
-// kFitSamples evenly spaced parameters plus a golden-section refinement
-// around the largest sample. That parametric deviation bounds the distance
-// between the two curves in both directions (every point of one has a point
-// of the other at most that far away). A piece that misses the tolerance is
-// split at its middle and both halves are fitted again.
+// Each fit is then checked: the error is the larger of two one-sided
+// distances, cubic → curve (each sampled cubic point projected onto f over
+// [a, b] by Gauss–Newton from its parametric guess) and curve → cubic (the
+// reverse), each measured on kFitSamples + 1 evenly spaced parameters plus a
+// golden-section refinement around the largest sample. A projection that
+// stops at a local minimum only overstates the distance, so the measure errs
+// on the safe side. A piece that misses the tolerance is split at its
+// parametric middle and both halves are fitted again.
 //
 // Joints: consecutive fitted cubics share their end point exactly (it is the
-// same computed f(m)), and their tangents agree up to rounding (C1 within a
-// piece of f).
+// same computed f(m)), and their tangent directions agree (G1; C1 when both
+// sides are Hermite fits).
 #pragma once
 
 #include <vector>
@@ -44,7 +49,7 @@ struct Accuracy {
 
 // The Hermite fit of f over [a, b], as above.
 CubicBezier hermite_fit(const RationalBezier& f, double a, double b);
-// The measured deviation max_s |c(s) − f(a + s(b − a))| (samples + refinement).
+// The measured two-sided distance between c and f over [a, b] (see above).
 double deviation(const CubicBezier& c, const RationalBezier& f, double a, double b);
 
 struct FitResult {
