@@ -1,20 +1,14 @@
 #include <splice/nurbs.hpp>
 
+#include "basis_internal.hpp"
+
 #include <cmath>
 #include <string>
 
 namespace splice {
 namespace {
 
-std::string num(double v) {
-    // Short, locale-free rendering for messages (lib has no I/O; to_string is %f).
-    std::string s = std::to_string(v);
-    if (s.find('.') != std::string::npos) {
-        while (!s.empty() && s.back() == '0') s.pop_back();
-        if (!s.empty() && s.back() == '.') s.pop_back();
-    }
-    return s;
-}
+std::string num(double v) { return detail::format_short(v); }
 
 }  // namespace
 
