@@ -44,10 +44,12 @@ MaybeDiagnostic emit_pieces(const std::vector<RationalBezier>& pieces, const Bas
     double mag = box.empty ? 0 : std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.max.x),
                                            std::fabs(box.max.y)});
     double tol = p.tolerance > 0 ? p.tolerance : kDefaultRelativeTolerance * (diag > 0 ? diag : 1.0);
-    if (!exact && tol < kMinRelativeTolerance * std::max(diag, mag))
+    // The smallest tolerance worth asking for: a fraction of the curve's size
+    // (the fit must converge) and of its coordinates (rounding noise).
+    const double floor = std::max(kMinRelativeTolerance * diag, kMinCoordinateTolerance * mag);
+    if (!exact && tol < floor)
         return Diagnostic{"tolerance " + format_short(tol) + " is below what double precision can measure on this curve (" +
-                              format_short(kMinRelativeTolerance) + " × its size, " +
-                              format_short(kMinRelativeTolerance * std::max(diag, mag)) + ")",
+                              format_short(floor) + ")",
                           "tolerance", -1};
     JointKeeper emit(sink, lines);
     Accuracy acc{tol, 0, 0};

@@ -101,8 +101,8 @@ TEST_CASE("every validation of the new bases is an error at its line and column"
          "t.pts:2:7: alpha must be between 0 (uniform) and 1 (chordal), 0.5 is centripetal"},
         {"tolerance -1\n0 0\n1 1\n", "t.pts:1:11: tolerance must be positive, found \"-1\""},
         {"basis bezier\ntolerance 1e-30\n0 0\n1 1\n2 0\n3 1\n4 5\n",
-         "t.pts:2:11: tolerance 1e-30 is below what double precision can measure on this curve (1e-10 × its size, "
-         "6.403124237432848e-10)"},
+         "t.pts:2:11: tolerance 1e-30 is below what double precision can measure on this curve "
+         "(6.403124237432848e-10)"},
         {"basis nurbs\nclosed\nknots 0 1 2 3 4 5 6 7 8\n0 0\n1 1\n2 0\n3 1\n4 0\n",
          "t.pts:2:1: nurbs: closed cannot be combined with knots (for a periodic curve with your own knots, repeat the "
          "first degree points and give all the knots)"},

@@ -34,9 +34,11 @@
 namespace splice {
 
 inline constexpr int kFitSamples = 24;
-// A tolerance below this fraction of a curve's size cannot be measured in
-// double precision (rounding noise in evaluating f is about 1e-15 of it).
+// The smallest tolerance a conversion accepts: this fraction of the curve's
+// bounding-box diagonal, and of its largest coordinate (rounding noise in
+// evaluating f is about 1e-15 of the coordinates; the margin covers high degrees).
 inline constexpr double kMinRelativeTolerance = 1e-10;
+inline constexpr double kMinCoordinateTolerance = 1e-12;
 // Default tolerance: this fraction of the curve's bounding-box diagonal.
 inline constexpr double kDefaultRelativeTolerance = 1e-3;
 
