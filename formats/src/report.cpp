@@ -23,14 +23,29 @@ void ReportingHandler::begin_curve(const CurveInfo& info) {
 }
 
 void ReportingHandler::end_curve() {
-    std::string line = "splice: curve " + std::to_string(info_.index + 1);
-    if (!info_.name.empty()) line += " " + quote(info_.name);
-    line += " (" + std::string(info_.basis->name) + "): " + std::to_string(segments_) + " segments, ";
-    if (accuracy_)
-        line += "tolerance " + num(accuracy_->tolerance) + ", worst error " + num(accuracy_->max_error) + " (" +
-                std::to_string(accuracy_->fitted) + " approximated)";
-    else
+    // Built by appends (one operator+ chain trips a false -Wrestrict in g++ 12).
+    std::string line = "splice: curve ";
+    line += std::to_string(info_.index + 1);
+    if (!info_.name.empty()) {
+        line += ' ';
+        line += quote(info_.name);
+    }
+    line += " (";
+    line += info_.basis->name;
+    line += "): ";
+    line += std::to_string(segments_);
+    line += " segments, ";
+    if (accuracy_) {
+        line += "tolerance ";
+        line += num(accuracy_->tolerance);
+        line += ", worst error ";
+        line += num(accuracy_->max_error);
+        line += " (";
+        line += std::to_string(accuracy_->fitted);
+        line += " approximated)";
+    } else {
         line += "exact";
+    }
     std::fprintf(stream_, "%s\n", line.c_str());
     inner_.end_curve();
 }
