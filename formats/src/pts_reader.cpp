@@ -1,5 +1,6 @@
 #include <splice/formats/pts_reader.hpp>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -210,7 +211,10 @@ private:
             else if (iequals(a, "natural")) s.params.ends = Ends::natural;
             else if (iequals(a, "clamped")) s.params.ends = Ends::clamped;
             else if (iequals(a, "not-a-knot")) s.params.ends = Ends::not_a_knot;
-            else fail(pos_of(tokens_[1]), "expected interpolate, free, natural, clamped or not-a-knot, found " + quote(a));
+            else if (iequals(s.basis, "interpolating"))
+                fail(pos_of(tokens_[1]), "expected natural, clamped or not-a-knot, found " + quote(a));
+            else
+                fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
             s.ends_pos = pos_of(tokens_[1]);
         } else if (iequals(name, "continuity")) {
             expect_args(1);
@@ -330,20 +334,20 @@ private:
         const int columns = spec.columns;
         // A weighted basis takes its weight column optionally (default 1).
         const int least = spec.weighted ? columns - 1 : columns;
-        if (tokens_.size() > static_cast<std::size_t>(columns)) {
-            const Token& extra = tokens_[static_cast<std::size_t>(columns)];
-            std::string m = "found " + std::to_string(tokens_.size()) + " numbers where " + std::to_string(columns) +
-                            " are expected (" + quote(extra.text) + ")";
-            if (columns == 2 && tokens_.size() == 3) m += "; a weight column is only for " + weighted_bases();
-            fail(pos_of(extra), m);
-        }
+        // Problems are reported left to right: a bad number before a surplus one.
         std::array<double, 8> record{};
-        for (std::size_t i = 0; i < tokens_.size(); ++i) record[i] = number(tokens_[i]);
+        const std::size_t used = std::min(tokens_.size(), static_cast<std::size_t>(columns));
+        for (std::size_t i = 0; i < used; ++i) record[i] = number(tokens_[i]);
+        if (tokens_.size() > static_cast<std::size_t>(columns)) {
+            // Also the error of a weight column on a basis without one: three numbers where two are expected.
+            const Token& extra = tokens_[static_cast<std::size_t>(columns)];
+            fail(pos_of(extra), "expected " + std::to_string(columns) + " numbers per point, found " +
+                                    std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")");
+        }
         if (tokens_.size() < static_cast<std::size_t>(least))
-            fail(end_pos(), "found " + std::to_string(tokens_.size()) + (tokens_.size() == 1 ? " number" : " numbers") +
-                                " where " + std::to_string(least) +
+            fail(end_pos(), "expected " + std::to_string(least) +
                                 (least != columns ? " or " + std::to_string(columns) : std::string()) +
-                                " are expected");
+                                " numbers per point, found " + std::to_string(tokens_.size()));
         if (tokens_.size() < static_cast<std::size_t>(columns)) record[static_cast<std::size_t>(columns - 1)] = 1.0;
         auto& cols = recent_[static_cast<std::size_t>(points_in_curve_ % recent_.size())];
         cols = {};
@@ -359,13 +363,6 @@ private:
         if (auto d = converter_->finish()) report_curve(*d);
         converter_.reset();
         handler_.end_curve();
-    }
-
-    static std::string weighted_bases() {
-        std::string s;
-        for (const BasisSpec& b : bases())
-            if (b.weighted) s += (s.empty() ? "" : " and ") + std::string(b.name);
-        return s;
     }
 
     LineReader& in_;

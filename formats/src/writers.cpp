@@ -242,15 +242,14 @@ public:
     void end_curve() override {
         Output& o = n_.out();
         o.write(segments_ > 0 ? "\n  ]" : "]");
-        // The measured worst error of the cubics against the exact curve:
-        // 0 for bases that are exact by construction, which have no tolerance.
+        // Approximated curves: the tolerance used and the measured worst
+        // error of the cubics against the exact curve. Curves of bases that
+        // are exact by construction carry neither.
         if (accuracy_) {
             o.write(", \"tolerance\": ");
             n_.num(accuracy_->tolerance);
             o.write(", \"max_error\": ");
             n_.num(accuracy_->max_error);
-        } else {
-            o.write(", \"max_error\": 0");
         }
         o.put('}');
         accuracy_.reset();

@@ -55,7 +55,10 @@ TEST_CASE("every basis example converts with every output format") {
             CHECK(r.err.empty());
             CHECK(!r.out.empty());
             if (std::string(to) == "svg") CHECK(r.out.find("<path d=\"M") != std::string::npos);
-            if (std::string(to) == "json") CHECK(r.out.find("\"max_error\": ") != std::string::npos);
+            // Approximated bases carry their measured error in JSON; exact ones do not.
+            bool approximated = std::string(f) == "bezier.pts" || std::string(f) == "nurbs-circle.pts" ||
+                                std::string(f) == "rational-bezier.pts";
+            if (std::string(to) == "json") CHECK((r.out.find("\"max_error\": ") != std::string::npos) == approximated);
         }
     }
 }
@@ -77,11 +80,11 @@ TEST_CASE("--verbose prints the tolerance and the measured worst error; json car
     CHECK(json_numbers(fine.out, "max_error")[0] <= 1e-5);
     CHECK(cubics(test::run({"convert", "--tolerance", "1e-5", "--to", "bezier", kExamples + "bezier.pts"}).out).size() >
           cubics(test::run({"convert", "--tolerance", "0.01", "--to", "bezier", kExamples + "bezier.pts"}).out).size());
-    // Exact bases: no tolerance, max_error 0, "exact" under --verbose.
+    // Exact bases: no tolerance and no error in JSON, "exact" under --verbose.
     auto e = test::run({"convert", "-v", "--to", "json", kExamples + "interpolating.pts"});
     REQUIRE(e.status == 0);
     CHECK(json_numbers(e.out, "tolerance").empty());
-    CHECK(json_numbers(e.out, "max_error") == std::vector<double>{0});
+    CHECK(json_numbers(e.out, "max_error").empty());
     CHECK(e.err == "splice: curve 1 (interpolating): 4 segments, exact\n");
 }
 
@@ -181,7 +184,6 @@ TEST_CASE("a weight column on a basis without one fails at its line, with nothin
     std::string in = dir.write("w.pts", "basis catmull-rom\n0 0\n1 1 0.5\n2 0\n");
     auto r = test::run({"convert", in, "-o", dir.file("w.svg")});
     CHECK(r.status == 65);
-    CHECK(r.err == "splice: " + in + ":3:5: found 3 numbers where 2 are expected (\"0.5\"); a weight column is only for "
-                                     "nurbs and rational-bezier\n");
+    CHECK(r.err == "splice: " + in + ":3:5: expected 2 numbers per point, found 3 (\"0.5\")\n");
     CHECK(dir.list() == std::vector<std::string>{"w.pts"});
 }

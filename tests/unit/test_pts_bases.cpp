@@ -77,13 +77,11 @@ TEST_CASE("every validation of the new bases is an error at its line and column"
         {"basis bspline\ndegree 3\nknots 0 0 0 0 1 1 1\n0 0\n1 1\n2 0\n",
          "t.pts:2:8: bspline of degree 3 needs at least 4 points (degree + 1), got 3"},
         {"basis catmull-rom\n0 0\n1 1 1\n2 0\n",
-         "t.pts:3:5: found 3 numbers where 2 are expected (\"1\"); a weight column is only for nurbs and "
-         "rational-bezier"},
-        {"basis bspline\n0 0\n1 1 2\n", "t.pts:3:5: found 3 numbers where 2 are expected (\"2\"); a weight column is "
-                                        "only for nurbs and rational-bezier"},
-        {"basis rational-bezier\n0 0 1 4\n", "t.pts:2:7: found 4 numbers where 3 are expected (\"4\")"},
-        {"basis nurbs\n0\n", "t.pts:2:2: found 1 number where 2 or 3 are expected"},
-        {"basis hermite\n0 0 1\n", "t.pts:2:6: found 3 numbers where 4 are expected"},
+         "t.pts:3:5: expected 2 numbers per point, found 3 (\"1\")"},
+        {"basis bspline\n0 0\n1 1 2\n", "t.pts:3:5: expected 2 numbers per point, found 3 (\"2\")"},
+        {"basis rational-bezier\n0 0 1 4\n", "t.pts:2:7: expected 3 numbers per point, found 4 (\"4\")"},
+        {"basis nurbs\n0\n", "t.pts:2:2: expected 2 or 3 numbers per point, found 1"},
+        {"basis hermite\n0 0 1\n", "t.pts:2:6: expected 4 numbers per point, found 3"},
         {"basis interpolating\nstart-tangent 1\n0 0\n1 1\n", "t.pts:2:16: directive \"start-tangent\" needs 2 values"},
         {"basis interpolating\nend-tangent 1 2 3\n0 0\n1 1\n", "t.pts:2:17: unexpected \"3\" after \"end-tangent\""},
         {"basis interpolating\nends clamped\nstart-tangent 1 0\n0 0\n1 1\n",
@@ -93,7 +91,8 @@ TEST_CASE("every validation of the new bases is an error at its line and column"
         {"basis interpolating\nends free\n0 0\n1 1\n",
          "t.pts:2:6: interpolating ends must be natural, clamped or not-a-knot"},
         {"basis interpolating\nends sideways\n0 0\n1 1\n",
-         "t.pts:2:6: expected interpolate, free, natural, clamped or not-a-knot, found \"sideways\""},
+         "t.pts:2:6: expected natural, clamped or not-a-knot, found \"sideways\""},
+        {"basis bspline\nends sideways\n0 0\n1 1\n", "t.pts:2:6: expected interpolate or free, found \"sideways\""},
         {"basis bspline\nends natural\n0 0\n1 1\n2 0\n3 1\n",
          "t.pts:2:6: ends natural, clamped and not-a-knot are for the interpolating basis; bspline takes interpolate "
          "or free"},

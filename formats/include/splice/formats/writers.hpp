@@ -11,8 +11,8 @@
 //           between curves (lines are written as cubics with controls at
 //           1/3 and 2/3)
 //   json    {"curves":[{"name","basis","closed","segments":[[x0,y0,…,y3],…],
-//            "tolerance","max_error"}]}; "tolerance" only for curves that were
-//            approximated (Accuracy), "max_error" always (0 when exact)
+//            "tolerance","max_error"}]}; the last two only for curves that were
+//            approximated (an Accuracy was reported): exact curves have no error
 #pragma once
 
 #include <memory>
