@@ -23,14 +23,15 @@ namespace {
 template <class Eval>
 double project(const Eval& g, Vec2 q, double t, double lo, double hi) {
     double best = 1e308;
+    const double settled = 1e-10 * (hi - lo);
     for (int i = 0; i < 6; ++i) {
         auto [p, d] = g(t);
         Vec2 r = p - q;
-        best = std::min(best, length(r));
+        best = std::min(best, std::sqrt(dot(r, r)));
         double dd = dot(d, d);
         if (!(dd > 0)) break;
         double next = std::clamp(t - dot(d, r) / dd, lo, hi);
-        if (next == t) break;
+        if (std::fabs(next - t) <= settled) break;  // converged: a further step moves < 1e-10 of the piece
         t = next;
     }
     return best;
@@ -49,7 +50,7 @@ double sampled_max(const Err& err) {
     double lo = std::max(0.0, best_s - 1.0 / kFitSamples), hi = std::min(1.0, best_s + 1.0 / kFitSamples);
     double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
     double e1 = err(x1), e2 = err(x2);
-    for (int i = 0; i < 20; ++i) {
+    for (int i = 0; i < 14; ++i) {
         if (e1 > e2) {
             hi = x2; x2 = x1; e2 = e1;
             x1 = hi - g * (hi - lo); e1 = err(x1);
@@ -115,11 +116,15 @@ FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<Cubi
     while (!stack.empty()) {
         Interval iv = stack.back();
         stack.pop_back();
-        CubicBezier c = hermite_fit(f, iv.a, iv.b);
-        double e = deviation(c, f, iv.a, iv.b);
-        if (auto m = midpoint_fit(f, iv.a, iv.b)) {
-            double em = deviation(*m, f, iv.a, iv.b);
-            if (em < e) c = *m, e = em;
+        // The midpoint fit first (usually the closer); the Hermite fit when it is
+        // unavailable or misses; the better of the two when both miss.
+        CubicBezier c{};
+        double e = 1e308;
+        if (auto m = midpoint_fit(f, iv.a, iv.b)) c = *m, e = deviation(c, f, iv.a, iv.b);
+        if (e > tolerance) {
+            CubicBezier h = hermite_fit(f, iv.a, iv.b);
+            double eh = deviation(h, f, iv.a, iv.b);
+            if (eh < e) c = h, e = eh;
         }
         if (e > tolerance && iv.depth < kMaxDepth) {
             double m = 0.5 * (iv.a + iv.b);

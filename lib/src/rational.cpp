@@ -26,7 +26,15 @@ bool RationalBezier::is_polynomial() const {
 
 std::pair<Vec2, Vec2> RationalBezier::eval_with_derivative(double u) const {
     const int n = degree();
-    std::vector<Vec3> v(points.size());
+    // On the stack for every degree splice accepts (≤ 64): evaluation is the inner loop of fitting.
+    constexpr std::size_t kStack = 65;
+    Vec3 stack[kStack];
+    std::vector<Vec3> heap;
+    Vec3* v = stack;
+    if (points.size() > kStack) {
+        heap.resize(points.size());
+        v = heap.data();
+    }
     for (std::size_t i = 0; i < points.size(); ++i) v[i] = lift(points[i], weights[i]);
     // de Casteljau down to two points L = v[0], R = v[1]: H = lerp(L, R, u), H' = n (R − L).
     for (int count = n + 1; count > 2; --count)

@@ -3,8 +3,9 @@
 //
 // The exact curve is a RationalBezier f on [0, 1] (a high-degree Bézier, a
 // rational Bézier, or one NURBS piece). A piece [a, b] of it is replaced by
-// the better (by measured error) of two cubics with f's end points and end
-// tangent directions:
+// one of two cubics with f's end points and end tangent directions (the
+// midpoint one when it meets the tolerance, else the Hermite one when it does,
+// else the better of the two is split):
 //
 //   Hermite   V1 = f(a) + (b − a) f'(a)/3, V2 = f(b) − (b − a) f'(b)/3
 //             (error shrinks as (b − a)⁴: segment count ∝ tolerance^(−1/4),
