@@ -43,6 +43,7 @@ MaybeDiagnostic emit_pieces(const std::vector<RationalBezier>& pieces, const Bas
     double diag = std::hypot(box.width(), box.height());
     double mag = box.empty ? 0 : std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.max.x),
                                            std::fabs(box.max.y)});
+    if (!std::isfinite(diag) || !std::isfinite(mag)) return overflow(0);
     double tol = p.tolerance > 0 ? p.tolerance : kDefaultRelativeTolerance * (diag > 0 ? diag : 1.0);
     // The smallest tolerance worth asking for: a fraction of the curve's size
     // (the fit must converge) and of its coordinates (rounding noise).
@@ -61,6 +62,9 @@ MaybeDiagnostic emit_pieces(const std::vector<RationalBezier>& pieces, const Bas
             out.push_back(CubicBezier::line(f.points.front(), f.points.back()));
         } else {
             FitResult r = fit_cubics(f, tol, out);
+            if (!r.met && !std::isfinite(r.max_error))
+                return Diagnostic{"arithmetic overflow: the coordinates or weights are too extreme to approximate",
+                                  "point", 0};
             if (!r.met)
                 return Diagnostic{"could not approximate the curve within tolerance " + format_short(tol) +
                                       " (worst measured error " + format_short(r.max_error) + ")",

@@ -27,10 +27,13 @@ double project(const Eval& g, Vec2 q, double t, double lo, double hi) {
     for (int i = 0; i < 6; ++i) {
         auto [p, d] = g(t);
         Vec2 r = p - q;
-        best = std::min(best, std::sqrt(dot(r, r)));
-        double dd = dot(d, d);
-        if (!(dd > 0)) break;
-        double next = std::clamp(t - dot(d, r) / dd, lo, hi);
+        double dist = std::sqrt(dot(r, r));
+        if (std::isinf(dist)) dist = std::hypot(r.x, r.y);  // huge but finite coordinates
+        if (!std::isfinite(dist)) return std::nan("");  // overflow, for the caller to report
+        best = std::min(best, dist);
+        double dd = dot(d, d), step = dot(d, r) / dd;
+        if (!(dd > 0) || !std::isfinite(step)) break;  // no direction, or one too large to square
+        double next = std::clamp(t - step, lo, hi);
         if (std::fabs(next - t) <= settled) break;  // converged: a further step moves < 1e-10 of the piece
         t = next;
     }
@@ -44,6 +47,7 @@ double sampled_max(const Err& err) {
     for (int k = 0; k <= kFitSamples; ++k) {
         double s = static_cast<double>(k) / kFitSamples;
         double e = err(s);
+        if (std::isnan(e)) return e;  // overflow: reported by the caller
         if (e > best) { best = e; best_s = s; }
     }
     const double g = 0.5 * (std::sqrt(5.0) - 1);
@@ -90,6 +94,7 @@ double deviation(const CubicBezier& c, const RationalBezier& f, double a, double
     double to_f = sampled_max([&](double s) { return project(on_f, c.eval(s), a + s * (b - a), a, b); });
     // Curve → cubic: each curve point's distance to the cubic.
     double to_c = sampled_max([&](double s) { return project(on_c, f.eval(a + s * (b - a)), s, 0.0, 1.0); });
+    if (std::isnan(to_f) || std::isnan(to_c)) return std::nan("");  // overflow, for the caller to report
     return std::max(to_f, to_c);
 }
 
@@ -119,20 +124,27 @@ FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<Cubi
         // The midpoint fit first (usually the closer); the Hermite fit when it is
         // unavailable or misses; the better of the two when both miss.
         CubicBezier c{};
-        double e = 1e308;
+        double e = HUGE_VAL;
         if (auto m = midpoint_fit(f, iv.a, iv.b)) c = *m, e = deviation(c, f, iv.a, iv.b);
-        if (e > tolerance) {
+        if (!(e <= tolerance)) {
             CubicBezier h = hermite_fit(f, iv.a, iv.b);
             double eh = deviation(h, f, iv.a, iv.b);
-            if (eh < e) c = h, e = eh;
+            if (!(eh >= e)) c = h, e = eh;  // also takes a NaN, so that overflow is seen
         }
-        if (e > tolerance && iv.depth < kMaxDepth) {
+        // Overflowing arithmetic (NaN or infinite error) cannot be cured by
+        // splitting; neither can a piece at the depth limit. Stop at once, so
+        // that the work stays bounded by depth × pieces.
+        if (!std::isfinite(e) || !is_finite(c.p1) || !is_finite(c.p2) || (e > tolerance && iv.depth >= kMaxDepth)) {
+            r.met = false;
+            r.max_error = std::isfinite(e) ? e : HUGE_VAL;
+            return r;
+        }
+        if (e > tolerance) {
             double m = 0.5 * (iv.a + iv.b);
             stack.push_back({m, iv.b, iv.depth + 1});
             stack.push_back({iv.a, m, iv.depth + 1});
             continue;
         }
-        if (e > tolerance) r.met = false;
         r.max_error = std::max(r.max_error, e);
         out.push_back(c);
         ++r.count;

@@ -126,3 +126,16 @@ TEST_CASE("a bad --tolerance override is a usage error naming the option") {
     CHECK(status == 64);
     CHECK(m.rfind("--tolerance: tolerance 1e-300 is below", 0) == 0);
 }
+
+TEST_CASE("extreme weights and coordinates: an overflow error, never a hang or a NaN") {
+    // Found by feeding hostile values: once, NaN errors made the fitter split 2^48 times.
+    CHECK(error_of("basis nurbs\n0 0 1e-300\n1 1 1e300\n2 0 1\n3 1 1e-300\n") ==
+          "t.pts:2:1: arithmetic overflow: the coordinates or weights are too extreme to approximate");
+    CHECK(error_of("basis bezier\n0 0\n1e308 1\n-1e308 0\n1e308 1\n0 0\n") ==
+          "t.pts:2:1: arithmetic overflow: the coordinates or weights are too extreme to approximate");
+    // Huge but representable: converted, scale-invariant segment count.
+    auto big = read_text("basis bezier\n0 0\n1e300 1e300\n2e300 -1e300\n3e300 1e300\n4e300 0\n");
+    auto small = read_text("basis bezier\n0 0\n1 1\n2 -1\n3 1\n4 0\n");
+    CHECK(big[0].segments.size() == small[0].segments.size());
+    for (const auto& c : big[0].segments) CHECK(splice::is_finite(c.p1));
+}
