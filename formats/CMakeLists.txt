@@ -17,6 +17,8 @@ add_library(splice_formats STATIC
   src/path_data.cpp
   src/pts_reader.cpp
   src/svg_reader.cpp
+  src/report.cpp
+  src/shapes.cpp
   src/writers.cpp
 )
 add_library(splice::formats ALIAS splice_formats)

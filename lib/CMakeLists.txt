@@ -2,6 +2,12 @@
 add_library(splice_curves STATIC
   src/arc.cpp
   src/basis.cpp
+  src/circle.cpp
+  src/converters.cpp
+  src/fit.cpp
+  src/interpolate.cpp
+  src/nurbs.cpp
+  src/rational.cpp
   src/bezier.cpp
   src/cubic_bezier.cpp
   src/frame.cpp

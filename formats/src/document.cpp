@@ -46,6 +46,7 @@ std::vector<CubicBezier> cubics_of(const CurveRecord& c) {
         for (const auto& seg : sp.segments) out.push_back(seg.c);
     return out;
 }
+void DocumentBuilder::accuracy(const Accuracy& a) { doc_.curves.back().accuracy = a; }
 
 void replay(const Document& doc, CurveHandler& h) {
     for (const auto& c : doc.curves) {
@@ -60,6 +61,7 @@ void replay(const Document& doc, CurveHandler& h) {
                 else h.segment(s.c);
             }
         }
+        if (c.accuracy) h.accuracy(*c.accuracy);
         h.end_curve();
     }
 }

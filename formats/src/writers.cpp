@@ -262,12 +262,28 @@ public:
         n_.pair(c.p3, ',');
         o.put(']');
     }
-    void end_curve() override { n_.out().write(segments_ > 0 ? "\n  ]}" : "]}"); }
+    void accuracy(const Accuracy& a) override { accuracy_ = a; }
+    void end_curve() override {
+        Output& o = n_.out();
+        o.write(segments_ > 0 ? "\n  ]" : "]");
+        // Approximated curves: the tolerance used and the measured worst
+        // error of the cubics against the exact curve. Curves of bases that
+        // are exact by construction carry neither.
+        if (accuracy_) {
+            o.write(", \"tolerance\": ");
+            n_.num(accuracy_->tolerance);
+            o.write(", \"max_error\": ");
+            n_.num(accuracy_->max_error);
+        }
+        o.put('}');
+        accuracy_.reset();
+    }
     void finish() override { n_.out().write(curves_ > 0 ? "\n]}\n" : "]}\n"); }
 
 private:
     NumberOut n_;
     long long curves_ = 0, segments_ = 0;
+    std::optional<Accuracy> accuracy_;
 };
 
 }  // namespace

@@ -141,8 +141,11 @@ TEST_CASE("errors: too few points and wrong counts point at the curve") {
 TEST_CASE("errors: parameters point at their directive") {
     CHECK(error_of("basis bezier\nclosed\n0 0\n1 1\n") == "t.pts:2:1: bezier cannot be closed");
     CHECK(error_of("basis bezier-spline\ndegree 5\n0 0\n1 1\n") == "t.pts:2:8: bezier-spline degree must be 1, 2 or 3, got 5");
-    CHECK(error_of("basis bezier\n0 0\n1 1\n2 2\n3 3\n4 4\n") ==
-          "t.pts:6:1: bezier: degree above 3 (more than 4 points) is not supported; use bezier-spline for a chain of cubics");
+    std::string many = "basis bezier\n";
+    for (int i = 0; i < 66; ++i) many += std::to_string(i) + " " + std::to_string(i % 3) + "\n";
+    CHECK(error_of(many) ==
+          "t.pts:67:1: bezier: degree above 64 (more than 65 points) is not supported; use bezier-spline or bspline for "
+          "long point lists");
     CHECK(error_of("basis bspline\n0 0\n1.7e308 0\n-1.7e308 0\n1.7e308 1\n0 0\n").find("overflow") != std::string::npos);
 }
 
