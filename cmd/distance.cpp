@@ -60,7 +60,7 @@ void setup_distance(CLI::App& app) {
         "the other, and where it is attained. When A and B have the same number of curves (more\n"
         "than one), each pair is measured too. Exit status 1 when it exceeds --tolerance, so a test\n"
         "can say \"this curve moved at most 0.02 units\" without anti-aliasing noise.\n"
-        "Inputs: .pts or the Bezier text of `convert --to bezier`, in any mix.\n\n"
+        "Inputs: .pts, SVG, or the Bézier text of `convert --to bezier`, in any mix.\n\n"
         "Examples:\n"
         "  splice distance expected.bezier actual.pts --tolerance 0.02\n"
         "  splice convert --to bezier curve.pts > curve.bezier && splice distance curve.pts curve.bezier");

@@ -74,7 +74,7 @@ void setup_info(CLI::App& app) {
         "(usable as an animation curve theta(t)) and whether it is closed.\n\n"
         "Joint classes: C2, C1 (derivatives agree), G1/G2 where C fails but the tangent direction\n"
         "(G1) and the curvature (G2) agree; C0 a corner; the tolerances used are printed.\n"
-        "Input: .pts, or the Bezier text of `convert --to bezier`.\n\n"
+        "Input: .pts, SVG, or the Bézier text of `convert --to bezier`.\n\n"
         "Examples:\n"
         "  splice info examples/demo.pts\n"
         "  splice info --json curve.bezier | jq '.curves[0].arc_length'");

@@ -2,6 +2,7 @@
 // subcommand runs, and every failure becomes one line on stderr and a
 // sysexits(3) status: splice::formats::Error carries its own status, CLI11's
 // parse errors are usage errors (64), anything else is internal (70).
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -47,6 +48,25 @@ int main(int argc, char** argv) {
     splice::cmd::setup_info(app);
     splice::cmd::setup_flatten(app);
     splice::cmd::setup_distance(app);
+    // The top-level list shows each subcommand's first sentence; the rest of
+    // its description (formats, examples) is the footer of its own --help.
+    for (CLI::App* sub : app.get_subcommands({})) {
+        std::string d = sub->get_description();
+        std::size_t para = std::min(d.find("\n\n"), d.size());
+        std::size_t cut = para, skip = 0;
+        bool colon = false;
+        for (const char* stop : {". ", ".\n", ": ", ":\n"})
+            if (auto at = d.find(stop); at < cut) cut = at, skip = 2, colon = stop[0] == ':';
+        std::string first = d.substr(0, cut);
+        for (char& c : first)
+            if (c == '\n') c = ' ';
+        if (first.empty() || first.back() != '.') first += '.';
+        // After a colon the sentence goes on: the footer repeats it whole.
+        std::string rest = colon ? d : cut + skip < d.size() ? d.substr(cut + skip) : "";
+        while (!rest.empty() && (rest.front() == '\n' || rest.front() == ' ')) rest.erase(0, 1);
+        sub->description(first);
+        if (!rest.empty()) sub->footer(rest);
+    }
     try {
         try {
             app.parse(argc, argv);

@@ -138,7 +138,7 @@ void setup_sample(CLI::App& app) {
         "Columns: x y (position), u (parameter), s (arc length), dx dy (dQ/du), k (signed curvature).\n"
         "--function T,... treats the curve as an animation curve theta(t): t = x(u), theta = y(u),\n"
         "and prints t theta; a curve whose x turns back is not a function (error, naming the segment).\n"
-        "Input: .pts, or the Bezier text of `convert --to bezier`.\n\n"
+        "Input: .pts, SVG, or the Bézier text of `convert --to bezier`.\n\n"
         "Examples:\n"
         "  splice sample curve.pts --count 5\n"
         "  splice sample curve.pts --by arclength --step 10 --columns x,y,s,k --to csv\n"
