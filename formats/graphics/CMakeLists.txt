@@ -14,4 +14,9 @@ set_target_properties(splice_graphics PROPERTIES
 target_include_directories(splice_graphics PRIVATE
   ${PROJECT_SOURCE_DIR}/formats/include ${PROJECT_SOURCE_DIR}/lib/include)
 target_link_libraries(splice_graphics PRIVATE PkgConfig::GRAPHICS_DEPS splice_warnings)
-target_link_options(splice_graphics PRIVATE -Wl,--no-undefined -Wl,--as-needed)
+target_link_options(splice_graphics PRIVATE -Wl,--as-needed)
+if(NOT SPLICE_FUZZ)
+  # clang's sanitizer runtimes live in the executable, so a fuzz build's module
+  # has undefined sanitizer symbols by design; everywhere else none are allowed.
+  target_link_options(splice_graphics PRIVATE -Wl,--no-undefined)
+endif()

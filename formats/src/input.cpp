@@ -96,6 +96,7 @@ std::string_view LineReader::peek() {
         if (end_ - i >= 3 && std::memcmp(buf_.data() + i, "\xEF\xBB\xBF", 3) == 0) i += 3;
         for (;;) {
             while (i < end_ && (buf_[i] == ' ' || buf_[i] == '\t' || buf_[i] == '\r')) ++i;
+            if (i >= end_) return false;
             const void* nl = std::memchr(buf_.data() + i, '\n', end_ - i);
             if (!nl) return false;
             std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
@@ -112,7 +113,9 @@ bool LineReader::next(std::string_view& line) {
     for (;;) {
         const char* base = buf_.data() + begin_;
         std::size_t avail = end_ - begin_;
-        const char* nl = static_cast<const char*>(std::memchr(base + searched, '\n', avail - searched));
+        const char* nl = avail > searched
+                             ? static_cast<const char*>(std::memchr(base + searched, '\n', avail - searched))
+                             : nullptr;  // (an empty in-memory input has no buffer at all)
         std::size_t len;
         if (nl) {
             len = static_cast<std::size_t>(nl - base);

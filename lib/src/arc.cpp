@@ -44,6 +44,14 @@ ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void
     if (!arc.sweep && delta > 0) delta -= 2 * kPi;
     if (arc.sweep && delta < 0) delta += 2 * kPi;
 
+    // Coordinates near the double range overflow above (found by fuzzing:
+    // NaN angles). Every piece lies within |c| + 2·(rx + ry) of the origin;
+    // when that is not finite, draw the straight line, as for zero radii.
+    if (!std::isfinite(theta1) || !std::isfinite(delta) ||
+        !std::isfinite(std::fabs(c.x) + std::fabs(c.y) + 2 * (rx + ry))) {
+        r.kind = ArcResult::line;
+        return r;
+    }
     int n = static_cast<int>(std::ceil(std::fabs(delta) / (kPi / 2) - 1e-12));
     if (n < 1) n = 1;
     if (tolerance > 0) {
