@@ -52,7 +52,7 @@ mode_t current_umask() {
 }  // namespace
 
 Output::Output(const std::string& path, bool streamable, const std::string& input)
-    : path_(path), display_(display_name(path)), to_stdout_(path == "-"), streamable_(streamable) {
+    : path_(path), display_(path == "-" ? "<stdout>" : path), to_stdout_(path == "-"), streamable_(streamable) {
     buf_.resize(1u << 20);
     if (to_stdout_) {
         fd_ = STDOUT_FILENO;

@@ -22,8 +22,8 @@ std::string fmt(double v, int precision, bool json = false) {
     return std::string(buf, format_number(buf, v, precision));
 }
 
-std::string json_string(std::string_view s) {
-    std::string r = "\"";
+std::string json_string(std::string_view text) {
+    std::string r = "\"", s = valid_utf8(text);
     for (char c : s) {
         unsigned char u = static_cast<unsigned char>(c);
         if (c == '"' || c == '\\') {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <string_view>
 #include <unordered_map>
@@ -126,6 +127,26 @@ public:
 private:
     PathSink& next_;
     Affine m_;
+};
+
+// Passes coordinates on only while they are finite: relative path data and
+// transforms can overflow the double range with finite input
+// (`M1e308 0 l1e308 0`, `scale(1e300)`); `overflow` then raises the error.
+class FiniteSink final : public PathSink {
+public:
+    FiniteSink(PathSink& next, std::function<void()> overflow) : next_(next), overflow_(std::move(overflow)) {}
+    void move_to(Vec2 p) override { next_.move_to(check(p)); }
+    void line_to(Vec2 p) override { next_.line_to(check(p)); }
+    void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { next_.cubic_to(check(a), check(b), check(p)); }
+    void close() override { next_.close(); }
+
+private:
+    Vec2 check(Vec2 p) {
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) overflow_();
+        return p;
+    }
+    PathSink& next_;
+    std::function<void()> overflow_;
 };
 
 // Writes path data "M x y L x y C … Z" into an Output.
@@ -460,6 +481,13 @@ private:
         std::ptrdiff_t o = e.offset_debug();
         return o > 0 ? static_cast<std::size_t>(o - 1) : 0;  // the '<'
     }
+    [[noreturn]] void overflow(const pugi::xml_node& e) const {
+        auto [line, col] = line_col(offset_of(e));
+        throw Error(kExitData, located(file_, line, col,
+                                       "arithmetic overflow: <" + std::string(e.name()) +
+                                           "> has coordinates beyond the double range (after its transforms)"));
+    }
+
     void warn(const pugi::xml_node& e, std::string_view message, std::optional<long long> column = std::nullopt) {
         if (quiet_) return;
         auto [line, col] = line_col(offset_of(e));
@@ -762,7 +790,8 @@ private:
             }
             scan.finish();
             CurveSink cs(*handler_, info, std::move(scan.flags));
-            TransformSink ts(cs, cc.ctm);
+            FiniteSink fs(cs, [&] { overflow(c); });
+            TransformSink ts(fs, cc.ctm);
             shape(c, cc, ts);
             cs.finish();
             return;  // children of shapes are not rendered
@@ -1026,6 +1055,7 @@ private:
             write_attr("transform", e.attribute("transform").value());
         }
         if (new_stroke_width) {
+            if (!std::isfinite(*new_stroke_width)) overflow(e);
             out_->write(" stroke-width=\"");
             char* p = out_->reserve(kMaxNumberChars);
             out_->advance(format_number(p, *new_stroke_width, o_.precision));
@@ -1034,12 +1064,13 @@ private:
         if (k == Kind::shape) {
             out_->write(" d=\"");
             PathDataWriter pw(*out_, o_.precision);
+            FiniteSink fs(pw, [&] { overflow(e); });
             Affine m = bake ? cc.ctm : Affine{};
             arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
             if (m.is_identity()) {
-                shape(e, cc, pw);
+                shape(e, cc, fs);
             } else {
-                TransformSink ts(pw, m);
+                TransformSink ts(fs, m);
                 shape(e, cc, ts);
             }
             out_->put('"');

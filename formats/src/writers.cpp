@@ -34,8 +34,8 @@ private:
     int precision_;
 };
 
-std::string xml_escape(std::string_view s) {
-    std::string r;
+std::string xml_escape(std::string_view text) {
+    std::string r, s = valid_utf8(text);
     for (char c : s) {
         switch (c) {
         case '&': r += "&amp;"; break;
@@ -50,8 +50,8 @@ std::string xml_escape(std::string_view s) {
     return r;
 }
 
-std::string json_escape(std::string_view s) {
-    std::string r = "\"";
+std::string json_escape(std::string_view text) {
+    std::string r = "\"", s = valid_utf8(text);
     for (char c : s) {
         unsigned char u = static_cast<unsigned char>(c);
         if (c == '"' || c == '\\') {
@@ -171,6 +171,9 @@ public:
         Output& o = n_.out();
         o.write("</g>\n</svg>\n");
         Frame f = frame_for(bounds_, margin_);
+        if (!f.is_finite())
+            throw Error(kExitData, o.name() + ": arithmetic overflow: the curves span more than the double range, "
+                                             "so no SVG frame (viewBox) can hold them");
         std::string h = "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(f.width) +
                         "\" height=\"" + num(f.height) + "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' +
                         num(f.width) + ' ' + num(f.height) + "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +

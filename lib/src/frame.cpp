@@ -17,6 +17,11 @@ double round_to_3_digits(double v) {
 
 }  // namespace
 
+bool Frame::is_finite() const {
+    return std::isfinite(x) && std::isfinite(y) && std::isfinite(width) && std::isfinite(height) &&
+           std::isfinite(stroke_width);
+}
+
 Frame frame_for(const Rect& bounds, std::optional<double> margin) {
     double w = bounds.width(), h = bounds.height();
     double side = std::max(w, h);

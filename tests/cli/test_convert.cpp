@@ -213,3 +213,25 @@ TEST_CASE("-o through a symbolic link replaces the file it names, keeps the link
     CHECK(S_ISLNK(st.st_mode));
     CHECK(test::slurp(real).rfind("<?xml", 0) == 0);
 }
+
+TEST_CASE("curve names that are not valid UTF-8 still give valid SVG and JSON") {
+    auto svg = run({"convert"}, "curve caf\xe9 \xed\xa0\x80 \xc0\xaf\n0 0\n1 1\n");
+    CHECK(svg.status == 0);
+    CHECK(svg.out.find("id=\"caf\xEF\xBF\xBD \xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD \xEF\xBF\xBD\xEF\xBF\xBD\"") !=
+          std::string::npos);
+    auto json = run({"convert", "--to", "json"}, "curve caf\xe9\n0 0\n1 1\n");
+    CHECK(json.out.find("\"name\": \"caf\xEF\xBF\xBD\"") != std::string::npos);
+    auto ok = run({"convert", "--to", "json"}, "curve café ünï 日本\n0 0\n1 1\n");
+    CHECK(ok.out.find("\"name\": \"café ünï 日本\"") != std::string::npos);
+}
+
+TEST_CASE("curves spanning more than the double range are an overflow error, never inf in a frame") {
+    auto r = run({"convert", "--circle", "0,0,1e308"});
+    CHECK(r.status == 65);
+    CHECK(r.out.empty());
+    CHECK(r.err == "splice: <stdout>: arithmetic overflow: the curves span more than the double range, so no SVG "
+                   "frame (viewBox) can hold them\n");
+    auto path = run({"convert", "--circle", "0,0,1e308", "--to", "path"});
+    CHECK(path.status == 0);  // path data has no frame: the coordinates themselves are finite
+    CHECK(path.out.find("inf") == std::string::npos);
+}

@@ -71,6 +71,14 @@ TEST_CASE("hostile SVGs: the expected decisions") {
     auto laughs = conv("billion-laughs.svg");
     CHECK(laughs.status == 0);
     CHECK(laughs.out.size() < 1000);
+    for (const char* name : {"transform-overflow.svg", "relative-overflow.svg"}) {
+        auto o = conv(name);
+        CAPTURE(name);
+        CHECK(o.status == 65);
+        CHECK(o.err.find(":1:") != std::string::npos);
+        CHECK(o.err.find("arithmetic overflow: <path> has coordinates beyond the double range") != std::string::npos);
+        CHECK(o.out.empty());
+    }
     auto cycle = conv("use-cycle.svg");
     CHECK(cycle.status == 0);
     CHECK(cycle.err.find("refers to itself") != std::string::npos);

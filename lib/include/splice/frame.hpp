@@ -17,6 +17,9 @@ namespace splice {
 struct Frame {
     double x = 0, y = 0, width = 0, height = 0;
     double stroke_width = 1;
+    // False when the curves span more than the double range (a circle of
+    // radius 1e308): such a frame cannot be written or drawn.
+    bool is_finite() const;
 };
 
 Frame frame_for(const Rect& bounds, std::optional<double> margin = std::nullopt);
