@@ -14,6 +14,7 @@
 #include <splice/formats/output.hpp>
 
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -42,6 +43,10 @@ int run_compare(const CompareOptions& o) {
     if (o.max_diff_pixels) limits.max_diff_pixels = *o.max_diff_pixels;
     if (o.max_diff_ratio) limits.max_diff_ratio = *o.max_diff_ratio;
 
+    // The diff goes beside the inputs: never over one of them (an input
+    // named twice, ACTUAL as EXPECTED, is harmless only without --update).
+    refuse_overwriting(o.diff, {o.actual, o.expected});
+    if (o.update) refuse_overwriting(o.expected, {o.actual});
     std::string actual_bytes = read_binary(o.actual);
     Image actual = decode_png(actual_bytes, display_name(o.actual), o.max_pixels);
     if (o.update && !file_exists(o.expected)) {
@@ -85,19 +90,19 @@ void setup_compare(CLI::App& app) {
     sub->add_option("expected", o->expected, "the reference image")->required();
     sub->add_option("--diff", o->diff, "write expected | differences (red over a faded copy) | actual");
     sub->add_option("--threshold", o->threshold, "perceptual YIQ distance 0..1 under which pixels are equal (default 0)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(number_between(0, 1));
     sub->add_option("--channel-tolerance", o->channel_tolerance, "largest channel difference 0..255 that is equal (default 0)")
-        ->check(CLI::Range(0, 255));
+        ->check(whole_number_between(0, 255));
     sub->add_option("--max-diff-pixels", o->max_diff_pixels, "pass with at most N differing pixels")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_whole_number<long long>());
     sub->add_option("--max-diff-ratio", o->max_diff_ratio, "pass with at most this fraction (0..1) of differing pixels")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(number_between(0, 1));
     sub->add_flag("--ignore-antialiasing", o->ignore_antialiasing, "do not count anti-aliased edge pixels");
     sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)")->allow_extra_args(false);
     sub->add_flag("--update", o->update, "write ACTUAL over EXPECTED (atomically) when they differ or EXPECTED is missing");
     sub->add_flag("--json", o->json, "print the figures as one JSON object");
     sub->add_option("--max-pixels", o->max_pixels, "refuse images with more pixels than this (default 100000000)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_whole_number<long long>());
     sub->callback([o] { g_status = run_compare(*o); });
 }
 

@@ -8,6 +8,7 @@
 #include <splice/basis.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
+#include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
 #include <splice/formats/report.hpp>
@@ -16,6 +17,7 @@
 #include <splice/formats/writers.hpp>
 
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -39,6 +41,50 @@ struct ConvertOptions {
     std::vector<double> circle, ellipse, arc;
     bool strict = false;
     bool keep_transforms = false;
+};
+
+std::string shortest(double v) {
+    char buf[kMaxNumberChars];
+    return std::string(buf, format_number(buf, v, 0));
+}
+
+// Passes every call on to the writer and keeps the curves' bounds, so that a
+// --margin that is finite but makes the SVG frame overflow (--margin 1e308)
+// is refused (65) before the header would say width="inf".
+class MarginCheck final : public CurveHandler {
+public:
+    MarginCheck(CurveHandler& inner, double margin) : inner_(inner), margin_(margin) {}
+    void begin_curve(const CurveInfo& info) override { inner_.begin_curve(info); }
+    void control_point(std::span<const double> record) override { inner_.control_point(record); }
+    void segment(const CubicBezier& c) override {
+        bounds_.add(tight_bounds(c));
+        inner_.segment(c);
+    }
+    void line(Vec2 a, Vec2 b) override {
+        bounds_.add(a);
+        bounds_.add(b);
+        inner_.line(a, b);
+    }
+    void next_subpath(bool closed) override { inner_.next_subpath(closed); }
+    void accuracy(const Accuracy& a) override { inner_.accuracy(a); }
+    void end_curve() override { inner_.end_curve(); }
+
+    void check() const {
+        const Rect& b = bounds_;
+        double m = margin_;
+        bool fits = std::isfinite(b.min.x - m) && std::isfinite(b.min.y - m) && std::isfinite(b.width() + 2 * m) &&
+                    std::isfinite(b.height() + 2 * m);
+        bool curves_fit = std::isfinite(b.width()) && std::isfinite(b.height());
+        if (!fits && curves_fit)
+            throw Error(kExitData, "--margin " + shortest(m) +
+                                       ": the SVG frame would be larger than the largest double (1.8e308); "
+                                       "choose a smaller margin");
+    }
+
+private:
+    CurveHandler& inner_;
+    double margin_;
+    Rect bounds_;
 };
 
 OutputFormat choose_format(const ConvertOptions& o) {
@@ -102,9 +148,12 @@ int run_convert(const ConvertOptions& o) {
     wo.margin = o.margin;
     auto writer = make_writer(format, out, wo);
     ReportingHandler report(*writer, stderr);
-    CurveHandler& handler = o.verbose ? static_cast<CurveHandler&>(report) : *writer;
+    CurveHandler& inner = o.verbose ? static_cast<CurveHandler&>(report) : *writer;
+    MarginCheck margin_check(inner, o.margin.value_or(0));
+    CurveHandler& handler = o.margin && format == OutputFormat::svg ? margin_check : inner;
     if (shape) write_shape(*shape, shape_option, handler);
     else read_pts(*in, ov, handler);
+    if (o.margin && format == OutputFormat::svg) margin_check.check();
     writer->finish();
     out.commit();
     return kExitOk;
@@ -146,7 +195,7 @@ void setup_convert(CLI::App& app) {
     for (const auto& b : bases()) names.emplace_back(b.name);
     sub->add_option("--basis", opts->basis, "spline basis for every curve (overrides the file)")
         ->check(CLI::IsMember(names, CLI::ignore_case));
-    sub->add_option("--tension", opts->tension, "Catmull-Rom tension τ (default 0.5)");
+    sub->add_option("--tension", opts->tension, "Catmull-Rom tension τ (default 0.5)")->check(finite_number());
     auto* closed = sub->add_flag("--closed", opts->closed, "make every curve a closed loop");
     sub->add_flag("--open", opts->open, "make every curve open (overrides `closed` in the file)")->excludes(closed);
     sub->add_option("--ends", opts->ends,
@@ -157,42 +206,35 @@ void setup_convert(CLI::App& app) {
                     "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "
                     "rational-bezier, nurbs and bspline above degree 3, and for SVG arcs (default there: pieces "
                     "of at most 90°, error 2.7e-4 × radius)")
-        ->check(CLI::Validator(
-            [](std::string& v) {
-                double x = 0;
-                try {
-                    x = std::stod(v);
-                } catch (...) {
-                    return std::string("expected a positive number, found ") + v;
-                }
-                return x > 0 && std::isfinite(x) ? std::string() : "expected a positive number, found " + v;
-            },
-            "TOL"));
+        ->check(positive_number());
     sub->add_flag("-v,--verbose", opts->verbose,
                   "print one line per curve to stderr: segments, tolerance and the measured worst error");
     auto* circle = sub->add_option("--circle", opts->circle,
                                    "generate a circle instead of reading input: cx,cy,r (4 cubics, radial error "
                                    "0.027 % of r)")
                        ->delimiter(',')
-                       ->expected(3);
+                       ->expected(3)
+                       ->check(finite_number());
     auto* ellipse = sub->add_option("--ellipse", opts->ellipse, "generate an axis-aligned ellipse: cx,cy,rx,ry")
                         ->delimiter(',')
                         ->expected(4)
+                        ->check(finite_number())
                         ->excludes(circle);
     sub->add_option("--arc", opts->arc,
                     "generate a circular arc: cx,cy,r,start,end in degrees (pieces of at most 90°)")
         ->delimiter(',')
         ->expected(5)
+        ->check(finite_number())
         ->excludes(circle)
         ->excludes(ellipse);
     sub->add_option("--precision", opts->precision,
                     "significant digits (1-17); default: shortest form that reads back exactly")
-        ->check(CLI::Range(1, 17));
+        ->check(whole_number_between(1, 17));
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     sub->add_option("--max-input-size", opts->max_input_size,
                     "refuse SVG input larger than this many bytes (default 67108864, 64 MiB)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_whole_number<std::size_t>());
     sub->add_flag("--strict", opts->strict,
                   "SVG input: treat recoverable problems (bad path data, negative radii, ...) as errors (exit 65)");
     sub->add_flag("--keep-transforms", opts->keep_transforms,

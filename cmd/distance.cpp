@@ -11,6 +11,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -66,10 +67,11 @@ void setup_distance(CLI::App& app) {
         "  splice convert --to bezier curve.pts > curve.bezier && splice distance curve.pts curve.bezier");
     sub->add_option("A", opts->a, "first input (- for stdin)")->required();
     sub->add_option("B", opts->b, "second input (- for stdin)")->required();
-    sub->add_option("--tolerance", opts->tolerance, "exit 1 when the distance is above this");
+    sub->add_option("--tolerance", opts->tolerance, "exit 1 when the distance is above this")
+        ->check(non_negative_number());
     sub->add_flag("--json", opts->json, "JSON instead of text");
     sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
-        ->check(CLI::Range(1, 17));
+        ->check(whole_number_between(1, 17));
     sub->callback([opts] { g_status = run_distance(*opts); });
 }
 

@@ -14,6 +14,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -130,18 +131,21 @@ void setup_flatten(CLI::App& app) {
         "  splice flatten curve.pts --tolerance 0.01 --to info");
     sub->add_option("input", opts->input, "input file, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
-    sub->add_option("--tolerance", opts->tolerance, "maximum distance between curve and polyline (curve units)")->required();
+    sub->add_option("--tolerance", opts->tolerance, "maximum distance between curve and polyline (curve units)")
+        ->required()
+        ->check(positive_number());
     sub->add_option("--method", opts->method, "optimal (default), subdivide or flatness")
         ->check(CLI::IsMember({"optimal", "subdivide", "flatness"}));
     sub->add_option("--to", opts->to, "text (default), svg, json or info")->check(CLI::IsMember({"text", "svg", "json", "info"}));
-    sub->add_option("--epsilon", opts->epsilon, "flatness only: the notes' fixed epsilon (scale-free, no distance guarantee)");
+    sub->add_option("--epsilon", opts->epsilon, "flatness only: the notes' fixed epsilon (scale-free, no distance guarantee)")
+        ->check(positive_number());
     sub->add_flag("-v,--verbose", opts->verbose, "report count, lower bound and worst measured deviation on stderr");
     std::vector<std::string> names;
     for (const auto& b : bases()) names.emplace_back(b.name);
     sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(CLI::Range(1, 17));
+        ->check(whole_number_between(1, 17));
     sub->callback([opts] { g_status = run_flatten(*opts); });
 }
 

@@ -9,6 +9,7 @@
 #include <splice/formats/golden.hpp>
 
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -57,7 +58,7 @@ void add_common(CLI::App* sub, GoldenCli& g) {
     sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
     sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
     sub->add_option("--case", g.options.only, "run only this case (repeatable)")->allow_extra_args(false);
-    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(CLI::Range(1, 256));
+    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(whole_number_between(1, 256));
     sub->add_option("--shard", g.shard, "K/N: run the K-th of N stable slices (for CI matrices)");
 }
 

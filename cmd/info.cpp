@@ -10,6 +10,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -86,7 +87,7 @@ void setup_info(CLI::App& app) {
     sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
-        ->check(CLI::Range(1, 17));
+        ->check(whole_number_between(1, 17));
     sub->callback([opts] { g_status = run_info(*opts); });
 }
 

@@ -15,6 +15,7 @@
 #include <splice/formats/scene.hpp>
 
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -128,6 +129,7 @@ int run_render(const RenderOptions& o) {
         }
         Scene scene = build_scene(doc, so);
         t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
+        check_drawable(t, scene.frame, display_name(o.input));
         Output out(o.output, false, o.input);  // refuses to overwrite the input before any work
         bytes = render_scene(scene, t);
         out.write(bytes);
@@ -147,6 +149,7 @@ int run_render(const RenderOptions& o) {
     std::string name = display_name(o.input);
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, o.dpi) : pdf_size(data, name, o.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
+    check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
     Output out(o.output, false, o.input);
     bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
     out.write(bytes);
@@ -178,37 +181,37 @@ void setup_render(CLI::App& app) {
     sub->add_option("--to", o->to, "output format (default: from the output's extension, else png)")
         ->check(CLI::IsMember({"png", "pdf", "ps", "eps", "svg"}));
     auto* w = sub->add_option("--width", o->width, "width in px; alone it keeps the aspect ratio")
-                  ->check(CLI::PositiveNumber);
+                  ->check(positive_number());
     auto* h = sub->add_option("--height", o->height, "height in px; alone it keeps the aspect ratio; with --width the "
                                                      "picture fits inside both")
-                  ->check(CLI::PositiveNumber);
+                  ->check(positive_number());
     sub->add_option("--zoom", o->zoom, "scale factor over the natural size (1 unit = 1 px)")
-        ->check(CLI::PositiveNumber)
+        ->check(positive_number())
         ->excludes(w)
         ->excludes(h);
     sub->add_option("--dpi", o->dpi, "resolution: PNG metadata, vector page size (px·72/dpi pt), SVG/PDF units (default 96)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     sub->add_option("--background", o->background, "background color (default transparent)");
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(non_negative_number());
     sub->add_flag("--y-up", o->y_up, "y grows upwards (mathematical plots); labels stay upright");
     sub->add_option("--show", o->show, "constructions to draw, comma-separated (repeatable): " + std::string(show_names()))
         ->allow_extra_args(false);
     sub->add_option("--stroke", o->stroke, "curve color (default black; a curve's `stroke` directive wins)");
     sub->add_option("--stroke-width", o->stroke_width, "curve width in input units (default as convert's SVG)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_number());
     sub->add_option("--fill", o->fill, "fill color (default none)");
     sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
     sub->add_option("--max-input-size", o->max_input_size,
                     "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_whole_number<std::size_t>());
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_whole_number<long long>());
     std::vector<std::string> names;
     for (const auto& b : bases()) names.emplace_back(b.name);
     sub->add_option("--basis", o->basis, "spline basis for every curve (overrides the file)")
         ->check(CLI::IsMember(names, CLI::ignore_case));
-    sub->add_option("--tension", o->tension, "Catmull-Rom tension τ (default 0.5)");
+    sub->add_option("--tension", o->tension, "Catmull-Rom tension τ (default 0.5)")->check(finite_number());
     auto* closed = sub->add_flag("--closed", o->closed, "make every curve a closed loop");
     sub->add_flag("--open", o->open, "make every curve open")->excludes(closed);
     sub->add_option("--ends", o->ends, "end handling: interpolate (default) or free")

@@ -12,6 +12,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -146,9 +147,14 @@ void setup_sample(CLI::App& app) {
     sub->add_option("input", opts->input, "input file, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--count", opts->count, "N samples, both ends included (default 11)");
-    sub->add_option("--step", opts->step, "a sample every S (parameter or length units), from the start");
-    sub->add_option("--at", opts->at, "samples at these values (comma-separated)")->delimiter(',');
-    sub->add_option("--function", opts->function, "theta at these times t (comma-separated)")->delimiter(',');
+    sub->add_option("--step", opts->step, "a sample every S (parameter or length units), from the start")
+        ->check(finite_number());
+    sub->add_option("--at", opts->at, "samples at these values (comma-separated)")
+        ->delimiter(',')
+        ->check(finite_number());
+    sub->add_option("--function", opts->function, "theta at these times t (comma-separated)")
+        ->delimiter(',')
+        ->check(finite_number());
     sub->add_option("--by", opts->by, "parameter (default) or arclength")->check(CLI::IsMember({"parameter", "arclength"}));
     sub->add_option("--columns", opts->columns, "comma-separated from x,y,u,s,dx,dy,k (default x,y)");
     sub->add_option("--to", opts->to, "text (default), csv or json")->check(CLI::IsMember({"text", "csv", "json"}));
@@ -157,7 +163,7 @@ void setup_sample(CLI::App& app) {
     sub->add_option("--basis", opts->basis, "spline basis for every .pts curve (overrides the file)")
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(CLI::Range(1, 17));
+        ->check(whole_number_between(1, 17));
     sub->callback([opts] { g_status = run_sample(*opts); });
 }
 

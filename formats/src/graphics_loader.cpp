@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <mutex>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/graphics.hpp>
+#include <splice/formats/number.hpp>
 
 namespace splice::formats {
 namespace {
@@ -65,6 +67,31 @@ void check(const GraphicsStatus& s) {
 }
 
 }  // namespace
+
+void check_drawable(const RenderTarget& t, const Frame& view, const std::string& name) {
+    auto shortest = [](double v) {
+        char buf[kMaxNumberChars];
+        return std::string(buf, format_number(buf, v, 0));
+    };
+    auto cannot = [&](const std::string& why) { throw Error(kExitData, name + ": cannot draw: " + why); };
+    // Cairo inverts every transformation it is given: a scale k is usable
+    // when k is finite and k² neither underflows to 0 nor overflows.
+    auto usable = [](double k) { return std::isfinite(k) && k > 0 && std::isfinite(k * k) && k * k > 0; };
+    bool page = t.format == RenderFormat::pdf || t.format == RenderFormat::ps || t.format == RenderFormat::eps;
+    double unit = page ? 72.0 / t.dpi : 1.0;
+    if (!usable(unit))
+        cannot("--dpi " + shortest(t.dpi) + " makes a pixel " + shortest(unit) +
+               " pt on the page, beyond what Cairo can scale (try a dpi near 96)");
+    double k = t.canvas.scale * unit;
+    if (!usable(t.canvas.scale) || !usable(k))
+        cannot("the picture would be scaled by " + shortest(t.canvas.scale) + " px per unit" +
+               (page ? " (" + shortest(k) + " pt per unit at --dpi " + shortest(t.dpi) + ")" : std::string()) +
+               ", beyond what Cairo can invert (choose another --width, --height or --zoom)");
+    for (double corner : {view.x, view.y, view.y + view.height})
+        if (!std::isfinite(corner * k))
+            cannot("the frame's corner " + shortest(corner) + " lands at an infinite device offset at scale " +
+                   shortest(k));
+}
 
 const GraphicsApi& graphics() {
     static std::once_flag once;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/number.hpp>
 #include <splice/formats/pts_reader.hpp>
 #include <splice/overlay.hpp>
 
@@ -369,6 +370,15 @@ std::vector<double> parse_dash(const std::string& text, const std::string& optio
 
 Scene build_scene(const Document& doc, const SceneOptions& options) { return Builder(doc, options).build(); }
 
+namespace {
+// A size as a whole number ("440000"), or with 3 digits when it is too
+// large to be one ("4.4e+300").
+std::string size_text(double v) {
+    char buf[kMaxNumberChars];
+    return std::string(buf, format_number(buf, v, std::fabs(v) < 1e15 ? 0 : 3));
+}
+}  // namespace
+
 Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string& name) {
     Canvas c;
     double s = 1;
@@ -385,15 +395,18 @@ Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string
     double ph = o.height && (!o.width || *o.height / nh <= *o.width / nw) ? *o.height : whole(c.height);
     pw = std::max(pw, 1.0);
     ph = std::max(ph, 1.0);
+    if (!std::isfinite(nw) || !std::isfinite(nh))
+        throw Error(kExitData, name + ": cannot draw: the frame around the curves is larger than the largest double "
+                                      "(1.8e308); choose a smaller --margin");
+    if (!std::isfinite(c.scale) || !std::isfinite(pw) || !std::isfinite(ph))
+        throw Error(kExitData, name + ": cannot draw: the picture's size overflows at " + size_text(s) +
+                                   " px per unit (choose another --width, --height or --zoom)");
     if (!(pw <= kMaxSide && ph <= kMaxSide))
-        throw Error(kExitData, name + ": the picture would be " + std::to_string(static_cast<long long>(std::min(pw, 1e15))) +
-                                   "x" + std::to_string(static_cast<long long>(std::min(ph, 1e15))) +
+        throw Error(kExitData, name + ": the picture would be " + size_text(pw) + "x" + size_text(ph) +
                                    " px, more than Cairo's limit of 32767 px per side (use --width, --height or --zoom)");
     if (o.raster && pw * ph > static_cast<double>(o.max_pixels))
-        throw Error(kExitData, name + ": the picture would be " + std::to_string(static_cast<long long>(pw)) + "x" +
-                                   std::to_string(static_cast<long long>(ph)) + " = " +
-                                   std::to_string(static_cast<long long>(pw * ph)) + " px, more than --max-pixels " +
-                                   std::to_string(o.max_pixels));
+        throw Error(kExitData, name + ": the picture would be " + size_text(pw) + "x" + size_text(ph) + " = " +
+                                   size_text(pw * ph) + " px, more than --max-pixels " + std::to_string(o.max_pixels));
     c.px_width = static_cast<int>(pw);
     c.px_height = static_cast<int>(ph);
     return c;

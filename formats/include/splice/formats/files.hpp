@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace splice::formats {
 
@@ -11,5 +12,9 @@ bool file_exists(const std::string& path);
 // Through Output: a temporary beside the target, renamed into place.
 // `input` (may be empty) is refused as the target.
 void write_atomically(const std::string& path, const std::string& bytes, const std::string& input = {});
+// Throws Error(73) "TARGET: refusing to overwrite the input file" when the
+// existing file `target` is one of `inputs` (same file, through links too).
+// For commands that write beside several inputs (compare --diff, golden --junit).
+void refuse_overwriting(const std::string& target, const std::vector<std::string>& inputs);
 
 }  // namespace splice::formats

@@ -65,6 +65,15 @@ struct GraphicsApi {
 
 constexpr int kGraphicsApiVersion = 1;
 
+// Refuses, with Error(65) "NAME: cannot draw: …", a target whose
+// user-to-device transform Cairo cannot use: a scale (px per user unit,
+// times 72/dpi pt per px on PDF/PS pages) that is not finite or whose square
+// is 0 or infinite (not invertible), or a frame corner that lands at an
+// infinite offset. `view` is the region drawn, in user units (the scene's
+// frame; {0, 0, w, h} for SVG and PDF input). Call it before drawing, so
+// that 70 is left to real internal errors.
+void check_drawable(const RenderTarget& target, const Frame& view, const std::string& name);
+
 // Loads the module once (thread-safe); throws Error(70) when it cannot.
 const GraphicsApi& graphics();
 
