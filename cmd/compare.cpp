@@ -46,7 +46,6 @@ int run_compare(const CompareOptions& o) {
     // The diff goes beside the inputs: never over one of them (an input
     // named twice, ACTUAL as EXPECTED, is harmless only without --update).
     refuse_overwriting(o.diff, {o.actual, o.expected});
-    if (o.update) refuse_overwriting(o.expected, {o.actual});
     std::string actual_bytes = read_binary(o.actual);
     Image actual = decode_png(actual_bytes, display_name(o.actual), o.max_pixels);
     if (o.update && !file_exists(o.expected)) {

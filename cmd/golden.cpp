@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/golden.hpp>
 
 #include "commands.hpp"
@@ -27,6 +28,24 @@ std::string self_exe() {
     ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
     if (n <= 0) throw Error(kExitSoftware, "cannot find the splice binary (/proc/self/exe)");
     return std::string(buf.data(), static_cast<std::size_t>(n));
+}
+
+// --junit and the --report files must not land on the manifest, a
+// reference image or a case's input (exit 73, before any case runs).
+void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
+    std::vector<std::string> inputs{m.path};
+    for (const auto& c : m.cases) {
+        inputs.push_back(m.dir + "/" + c.name + ".png");
+        inputs.push_back(m.dir + "/" + c.name + ".xfail.png");
+        inputs.push_back(c.input);
+        inputs.push_back(m.dir + "/" + c.input);
+    }
+    if (!o.junit.empty()) refuse_overwriting(o.junit, inputs);
+    if (o.report_dir.empty()) return;
+    refuse_overwriting(o.report_dir + "/index.html", inputs);
+    for (const auto& c : m.cases)
+        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"})
+            refuse_overwriting(o.report_dir + "/" + c.name + kind, inputs);
 }
 
 int run(GoldenCli& g, bool update) {
@@ -51,6 +70,7 @@ int run(GoldenCli& g, bool update) {
         o.shard_count = n;
     }
     Manifest m = read_manifest(g.manifest);
+    refuse_overwriting_inputs(m, o);
     return run_golden(m, o);
 }
 

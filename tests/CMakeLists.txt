@@ -76,3 +76,6 @@ add_splice_test(unit_bases_more unit/test_bases_more.cpp)
 add_splice_test(unit_pts_bases unit/test_pts_bases.cpp)
 add_splice_test(cli_convert_bases cli/test_convert_bases.cpp)
 add_dependencies(cli_convert_bases splice)
+# Option checks, drawing limits, inputs never overwritten, one-line errors (review fix-b).
+add_splice_test(cli_option_checks cli/test_option_checks.cpp)
+add_dependencies(cli_option_checks splice splice_graphics)

@@ -1,0 +1,277 @@
+// Option values, drawing limits, inputs that must not be overwritten and the
+// one-line error promise, through the real binary (review findings 6, 7, 9,
+// 10, 11 and 13's --max-diff-ratio nan).
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "support.hpp"
+
+namespace {
+
+const char* const kCurve = "0 0\n10 20\n30 10\n40 30\n";
+const char* const kHuge1e154 = "1e154 1e154\n-1e154 2e154\n1e154 -1e154\n3e154 1e154\n";
+const char* const kTiny = "1e-160 1e-160\n-1e-160 2e-160\n1e-160 -1e-160\n3e-160 1e-160\n";
+const char* const kHuge1e300 = "1e300 1e300\n-1e300 2e300\n1e300 -1e300\n3e300 1e300\n";
+
+std::size_t lines(const std::string& s) {
+    std::size_t n = 0;
+    for (char c : s) n += c == '\n';
+    return n;
+}
+
+bool has_nan_or_inf(const std::string& s) {
+    return s.find("nan") != std::string::npos || s.find("inf") != std::string::npos;
+}
+
+}  // namespace
+
+TEST_CASE("NaN, infinity and out-of-double values of every floating-point option exit 64 in one line") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    std::string png = dir.file("a.png");
+    REQUIRE(test::run({"render", c, "-o", png}).status == 0);
+    std::string png2 = dir.file("b.png");
+    REQUIRE(test::run({"render", c, "-o", png2}).status == 0);
+    // Every add_option of a double, optional<double> or vector<double>, with the
+    // arguments it needs to reach it.
+    struct Case {
+        std::vector<std::string> args;
+        std::string option;
+    };
+    const std::vector<Case> cases = {
+        {{"convert", c, "--margin"}, "--margin"},
+        {{"convert", c, "--tolerance"}, "--tolerance"},
+        {{"convert", c, "--tension"}, "--tension"},
+        {{"render", c, "-o", dir.file("o.png"), "--width"}, "--width"},
+        {{"render", c, "-o", dir.file("o.png"), "--height"}, "--height"},
+        {{"render", c, "-o", dir.file("o.png"), "--zoom"}, "--zoom"},
+        {{"render", c, "-o", dir.file("o.pdf"), "--dpi"}, "--dpi"},
+        {{"render", c, "-o", dir.file("o.png"), "--margin"}, "--margin"},
+        {{"render", c, "-o", dir.file("o.png"), "--stroke-width"}, "--stroke-width"},
+        {{"render", c, "-o", dir.file("o.png"), "--tension"}, "--tension"},
+        {{"compare", png, png2, "--threshold"}, "--threshold"},
+        {{"compare", png, png2, "--max-diff-ratio"}, "--max-diff-ratio"},
+        {{"sample", c, "--step"}, "--step"},
+        {{"sample", c, "--at"}, "--at"},
+        {{"sample", c, "--function"}, "--function"},
+        {{"flatten", c, "--tolerance"}, "--tolerance"},
+        {{"flatten", c, "--tolerance", "0.1", "--method", "flatness", "--epsilon"}, "--epsilon"},
+        {{"distance", c, c, "--tolerance"}, "--tolerance"},
+    };
+    for (const Case& k : cases)
+        for (const char* bad : {"nan", "-nan", "inf", "-inf", "1e400", "0x10", "abc"}) {
+            std::vector<std::string> args = k.args;
+            args.push_back(bad);
+            CAPTURE(args[0]);
+            CAPTURE(k.option);
+            CAPTURE(bad);
+            auto r = test::run(args);
+            CHECK(r.status == 64);
+            CHECK(r.out.empty());
+            CHECK(lines(r.err) == 1);
+            CHECK(r.err.rfind("splice: " + k.option + ": ", 0) == 0);
+        }
+    // Shapes: each number of the list.
+    for (const char* shape : {"--circle=0,nan,1", "--ellipse=0,0,1,inf", "--arc=0,0,1,0,nan"}) {
+        CAPTURE(shape);
+        auto r = test::run({"convert", shape});
+        CHECK(r.status == 64);
+        CHECK(r.out.empty());
+        CHECK(r.err.find(": expected a finite number, found ") != std::string::npos);
+    }
+    CHECK(dir.list().size() == 3);  // c.pts, a.png, b.png: nothing written
+}
+
+TEST_CASE("the exact words of the number checks") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    struct Case {
+        std::vector<std::string> args;
+        const char* message;
+    };
+    const Case cases[] = {
+        {{"convert", c, "--margin", "nan"}, "splice: --margin: expected a finite number ≥ 0, found nan\n"},
+        {{"convert", c, "--margin", "-5"}, "splice: --margin: expected a finite number ≥ 0, found -5\n"},
+        {{"convert", c, "--margin", "1e400"}, "splice: --margin: 1e400 is too large for a double (at most 1.8e308)\n"},
+        {{"render", c, "--width", "0"}, "splice: --width: expected a positive number, found 0\n"},
+        {{"render", c, "--dpi", "nan", "-o", dir.file("r.pdf")}, "splice: --dpi: expected a positive number, found nan\n"},
+        {{"render", c, "--stroke-width", "nan"}, "splice: --stroke-width: expected a positive number, found nan\n"},
+        {{"render", c, "--max-pixels", "0"}, "splice: --max-pixels: expected a whole number ≥ 1, found 0\n"},
+        {{"render", c, "--max-pixels", "1e3"}, "splice: --max-pixels: expected a whole number ≥ 1, found 1e3\n"},
+        {{"render", c, "--max-pixels", "99999999999999999999"},
+         "splice: --max-pixels: 99999999999999999999 is too large (at most 9223372036854775807)\n"},
+        {{"render", c, "--max-input-size", "-1"}, "splice: --max-input-size: expected a whole number ≥ 1, found -1\n"},
+        {{"compare", c, c, "--max-diff-pixels", "-1"},
+         "splice: --max-diff-pixels: expected a whole number ≥ 0, found -1\n"},
+        {{"compare", c, c, "--max-diff-ratio", "nan"}, "splice: --max-diff-ratio: expected a number from 0 to 1, found nan\n"},
+        {{"compare", c, c, "--threshold", "1.5"}, "splice: --threshold: expected a number from 0 to 1, found 1.5\n"},
+        {{"compare", c, c, "--channel-tolerance", "256"},
+         "splice: --channel-tolerance: expected a whole number from 0 to 255, found 256\n"},
+        {{"convert", c, "--precision", "0"}, "splice: --precision: expected a whole number from 1 to 17, found 0\n"},
+        {{"golden", "check", c, "-j", "0"}, "splice: --jobs: expected a whole number from 1 to 256, found 0\n"},
+        {{"distance", c, c, "--tolerance", "-1"}, "splice: --tolerance: expected a finite number ≥ 0, found -1\n"},
+    };
+    for (const Case& k : cases) {
+        CAPTURE(k.message);
+        auto r = test::run(k.args);
+        CHECK(r.status == 64);
+        CHECK(r.err == k.message);
+        CHECK(r.out.empty());
+    }
+}
+
+TEST_CASE("finite values that overflow the output end in 65 with a message, never inf or nan") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    auto svg = test::run({"convert", c, "--margin", "1e308"});
+    CHECK(svg.status == 65);
+    CHECK(svg.out.empty());
+    CHECK(svg.err == "splice: --margin 1e+308: the SVG frame would be larger than the largest double (1.8e308); "
+                     "choose a smaller margin\n");
+    auto fine = test::run({"convert", c, "--margin", "1e307"});
+    CHECK(fine.status == 0);
+    CHECK(!has_nan_or_inf(fine.out));
+    for (const char* width : {"", "100"}) {
+        CAPTURE(width);
+        std::vector<std::string> args{"render", c, "--margin", "1e308", "-o", dir.file("m.png")};
+        if (*width) args.insert(args.end(), {"--width", width});
+        auto r = test::run(args);
+        CHECK(r.status == 65);
+        CHECK(r.err == "splice: " + c + ": cannot draw: the frame around the curves is larger than the largest double "
+                                        "(1.8e308); choose a smaller --margin\n");
+    }
+    CHECK(dir.list().size() == 1);
+}
+
+TEST_CASE("render: transforms Cairo cannot invert are refused with 65 before drawing, not 70") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    std::string tiny = dir.write("tiny.pts", kTiny);
+    struct Case {
+        std::vector<std::string> args;
+        std::string message;
+    };
+    const std::string png = dir.file("x.png"), pdf = dir.file("x.pdf");
+    const Case cases[] = {
+        {{"render", tiny, "--width", "100", "-o", png},
+         tiny + ": cannot draw: the picture would be scaled by 2.272727272727273e+161 px per unit"},
+        {{"render", c, "--zoom", "1e-300", "-o", png}, c + ": cannot draw: the picture would be scaled by 1e-300 px per unit"},
+        {{"render", c, "--width", "1e-300", "-o", png}, c + ": cannot draw: the picture would be scaled by "},
+        {{"render", c, "--zoom", "1e-300", "-o", pdf}, c + ": cannot draw: the picture would be scaled by 1e-300 px per unit"},
+        {{"render", c, "--dpi", "1e-300", "-o", pdf}, c + ": cannot draw: --dpi 1e-300 makes a pixel 7.2e+301 pt on the page"},
+        {{"render", c, "--dpi", "1e300", "-o", pdf}, c + ": cannot draw: --dpi 1e+300 makes a pixel 7.2e-299 pt on the page"},
+        {{"render", c, "--dpi", "1e300", "-o", dir.file("x.ps")}, c + ": cannot draw: --dpi 1e+300"},
+    };
+    for (const Case& k : cases) {
+        CAPTURE(k.message);
+        auto r = test::run(k.args);
+        CHECK(r.status == 65);
+        CHECK(r.err.rfind("splice: " + k.message, 0) == 0);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.find("Cairo failed") == std::string::npos);
+    }
+    // Coordinates near 1e154 at --width 100 are still drawable: scale 2.3e-153.
+    std::string h = dir.write("h.pts", kHuge1e154);
+    auto ok = test::run({"render", h, "--width", "100", "-o", png});
+    CHECK(ok.status == 0);
+    CHECK(ok.err.empty());
+    CHECK(test::slurp(png).rfind("\x89PNG", 0) == 0);
+    CHECK(test::run({"render", c, "--zoom", "1e-161", "-o", png}).status == 0);  // Cairo's edge, still invertible
+}
+
+TEST_CASE("render: the too-large message gives the real size, not a clamped one") {
+    test::TempDir dir;
+    std::string huge = dir.write("huge.pts", kHuge1e300);
+    auto r = test::run({"render", huge, "-o", dir.file("x.png")});
+    CHECK(r.status == 65);
+    CHECK(r.err == "splice: " + huge +
+                       ": the picture would be 4.4e+300x3.4e+300 px, more than Cairo's limit of 32767 px per side "
+                       "(use --width, --height or --zoom)\n");
+    std::string c = dir.write("c.pts", kCurve);
+    auto z = test::run({"render", c, "--zoom", "1e4", "-o", dir.file("x.png")});
+    CHECK(z.status == 65);
+    CHECK(z.err.find("the picture would be 440000x340000 px") != std::string::npos);
+}
+
+TEST_CASE("compare --diff and golden --junit/--report never overwrite an input") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    std::string a = dir.file("a.png"), b = dir.file("b.png");
+    REQUIRE(test::run({"render", c, "-o", a}).status == 0);
+    REQUIRE(test::run({"render", c, "-o", b, "--stroke", "red"}).status == 0);
+    const std::string a_bytes = test::slurp(a), b_bytes = test::slurp(b);
+    REQUIRE(symlink(a.c_str(), dir.file("link.png").c_str()) == 0);
+    for (const std::string& target : {a, b, dir.file("link.png")}) {
+        CAPTURE(target);
+        auto r = test::run({"compare", a, b, "--diff", target});
+        CHECK(r.status == 73);
+        CHECK(r.err == "splice: " + target + ": refusing to overwrite the input file\n");
+        CHECK(r.out.empty());
+        r = test::run({"compare", a, b, "--diff", target, "--update"});
+        CHECK(r.status == 73);
+    }
+    CHECK(test::slurp(a) == a_bytes);
+    CHECK(test::slurp(b) == b_bytes);
+    auto diff = test::run({"compare", a, b, "--diff", dir.file("d.png")});
+    CHECK(diff.status == 1);
+    CHECK(test::slurp(dir.file("d.png")).rfind("\x89PNG", 0) == 0);
+
+    // golden: the manifest, a reference or a case input as --junit or in --report.
+    std::string gdir = dir.path() + "/g";
+    REQUIRE(mkdir(gdir.c_str(), 0755) == 0);
+    std::string in = gdir + "/c.pts";
+    std::ofstream(in) << kCurve;
+    std::string manifest = gdir + "/MANIFEST";
+    std::ofstream(manifest) << "curve c.pts render --width 20\n";
+    REQUIRE(test::run({"render", in, "--width", "20", "-o", gdir + "/curve.png"}).status == 0);
+    const std::string manifest_text = test::slurp(manifest);
+    for (const std::string& target : {manifest, in, gdir + "/curve.png"}) {
+        CAPTURE(target);
+        auto r = test::run({"golden", "check", manifest, "--out", dir.file("out"), "--junit", target});
+        CHECK(r.status == 73);
+        CHECK(r.err == "splice: " + target + ": refusing to overwrite the input file\n");
+    }
+    CHECK(test::slurp(manifest) == manifest_text);
+    CHECK(test::slurp(in) == kCurve);
+    // A report whose copy of the reference would land on the reference itself.
+    std::ofstream(gdir + "/curve.expected.png") << "";
+    std::string odd = gdir + "/odd";
+    std::ofstream(gdir + "/MANIFEST2") << "curve c.pts render --width 20\ncurve.expected curve.expected.png render\n";
+    auto rep = test::run({"golden", "check", gdir + "/MANIFEST2", "--out", dir.file("out"), "--report", gdir});
+    CHECK(rep.status == 73);
+    CHECK(rep.err.find("refusing to overwrite the input file") != std::string::npos);
+    auto ok = test::run({"golden", "check", manifest, "--out", dir.file("out"), "--junit", dir.file("j.xml")});
+    CHECK(ok.status == 0);
+}
+
+TEST_CASE("every error is one line: usage hints, unknown commands, library messages") {
+    auto unknown = test::run({"bogus"});
+    CHECK(unknown.status == 64);
+    CHECK(unknown.err == "splice: unknown command \"bogus\" (splice commands: convert, render, compare, golden, sample, "
+                         "info, flatten, distance; see splice --help)\n");
+    auto golden = test::run({"golden", "bogus"});
+    CHECK(golden.status == 64);
+    CHECK(golden.err == "splice: unknown command \"bogus\" (splice golden commands: check, update; see splice golden --help)\n");
+    auto extra = test::run({"render", "--frob"});
+    CHECK(extra.status == 64);
+    CHECK(extra.err == "splice: The following argument was not expected: --frob (see splice render --help)\n");
+    auto none = test::run({});
+    CHECK(none.status == 64);
+    CHECK(lines(none.err) == 1);
+    CHECK(none.err.find("see splice --help") != std::string::npos);
+    CHECK(test::run({"convert", "--help"}).status == 0);  // subcommands still found
+    CHECK(test::run({"golden", "check", "--help"}).status == 0);
+
+    // librsvg/libxml messages hold newlines; they reach the terminal as one line.
+    test::TempDir dir;
+    for (const char* svg : {"<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M0 0\n",
+                            "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"10\" height=\"10\">\n<foo:bar/></svg>"}) {
+        CAPTURE(svg);
+        auto r = test::run({"render", dir.write("bad.svg", svg), "-o", dir.file("x.png")});
+        CHECK(r.status == 65);
+        CHECK(lines(r.err) == 1);
+        CHECK(r.err.rfind("splice: " + dir.file("bad.svg") + ": invalid SVG: ", 0) == 0);
+    }
+}
