@@ -1,4 +1,5 @@
 // splice sample: points along each curve, by parameter or by arc length, or θ(t) for animation curves.
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -146,7 +147,9 @@ void setup_sample(CLI::App& app) {
         "  splice sample anim.pts --function 0,0.5,1");
     sub->add_option("input", opts->input, "input file, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
-    sub->add_option("--count", opts->count, "N samples, both ends included (default 11)");
+    sub->add_option("--count", opts->count, "N samples, both ends included (default 11)")
+        ->check(whole_number<long long>(std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max(),
+                                        "a whole number", "N"));
     sub->add_option("--step", opts->step, "a sample every S (parameter or length units), from the start")
         ->check(finite_number());
     sub->add_option("--at", opts->at, "samples at these values (comma-separated)")

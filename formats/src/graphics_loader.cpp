@@ -82,6 +82,9 @@ void check_drawable(const RenderTarget& t, const Frame& view, const std::string&
     if (!usable(unit))
         cannot("--dpi " + shortest(t.dpi) + " makes a pixel " + shortest(unit) +
                " pt on the page, beyond what Cairo can scale (try a dpi near 96)");
+    // A PNG records the resolution as whole pixels per metre in 32 bits.
+    if (t.format == RenderFormat::png && !(t.dpi / 0.0254 < 4294967295.0))
+        cannot("--dpi " + shortest(t.dpi) + " is more than a PNG can record (at most 109 million dpi)");
     double k = t.canvas.scale * unit;
     if (!usable(t.canvas.scale) || !usable(k))
         cannot("the picture would be scaled by " + shortest(t.canvas.scale) + " px per unit" +

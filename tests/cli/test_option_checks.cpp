@@ -112,6 +112,7 @@ TEST_CASE("the exact words of the number checks") {
         {{"convert", c, "--precision", "0"}, "splice: --precision: expected a whole number from 1 to 17, found 0\n"},
         {{"golden", "check", c, "-j", "0"}, "splice: --jobs: expected a whole number from 1 to 256, found 0\n"},
         {{"distance", c, c, "--tolerance", "-1"}, "splice: --tolerance: expected a finite number ≥ 0, found -1\n"},
+        {{"sample", c, "--count", "nan"}, "splice: --count: expected a whole number, found nan\n"},
     };
     for (const Case& k : cases) {
         CAPTURE(k.message);
@@ -163,6 +164,8 @@ TEST_CASE("render: transforms Cairo cannot invert are refused with 65 before dra
         {{"render", c, "--dpi", "1e-300", "-o", pdf}, c + ": cannot draw: --dpi 1e-300 makes a pixel 7.2e+301 pt on the page"},
         {{"render", c, "--dpi", "1e300", "-o", pdf}, c + ": cannot draw: --dpi 1e+300 makes a pixel 7.2e-299 pt on the page"},
         {{"render", c, "--dpi", "1e300", "-o", dir.file("x.ps")}, c + ": cannot draw: --dpi 1e+300"},
+        {{"render", c, "--dpi", "1e300", "-o", png},
+         c + ": cannot draw: --dpi 1e+300 is more than a PNG can record (at most 109 million dpi)"},
     };
     for (const Case& k : cases) {
         CAPTURE(k.message);
