@@ -15,6 +15,7 @@
 #include <splice/formats/files.hpp>
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/input.hpp>
+#include <splice/formats/number.hpp>
 #include <splice/formats/pts_reader.hpp>
 
 #include "spawn.hpp"
@@ -92,7 +93,11 @@ void apply_option(GoldenCase& c, const Word& w, const std::string& file, long lo
     }
     auto number = [&](double lo, double hi) {
         auto v = parse_number(value);
-        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], found " + quote(value));
+        auto text = [](double b) {
+            char buf[kMaxNumberChars];
+            return std::string(buf, format_number(buf, b, 0));
+        };
+        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + text(lo) + ", " + text(hi) + "], found " + quote(value));
         return *v;
     };
     if (key == "threshold") c.diff.threshold = number(0, 1);

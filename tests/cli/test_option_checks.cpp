@@ -123,6 +123,20 @@ TEST_CASE("the exact words of the number checks") {
     }
 }
 
+TEST_CASE("golden manifest options: ranges in short numbers, NaN refused") {
+    test::TempDir dir;
+    dir.write("c.pts", kCurve);
+    for (const char* opt : {"threshold=2", "threshold=nan", "max-diff-ratio=inf"}) {
+        CAPTURE(opt);
+        std::string m = dir.write("MANIFEST", std::string("curve c.pts render [") + opt + "]\n");
+        auto r = test::run({"golden", "check", m, "--out", dir.file("out")});
+        CHECK(r.status == 65);
+        CHECK(lines(r.err) == 1);
+        std::string key = std::string(opt).substr(0, std::string(opt).find('='));
+        CHECK(r.err.find(": " + key + " needs a number in [0, 1], found \"") != std::string::npos);
+    }
+}
+
 TEST_CASE("finite values that overflow the output end in 65 with a message, never inf or nan") {
     test::TempDir dir;
     std::string c = dir.write("c.pts", kCurve);
