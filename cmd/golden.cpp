@@ -6,9 +6,11 @@
 #include <vector>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/golden.hpp>
 
 #include "commands.hpp"
+#include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
@@ -26,6 +28,24 @@ std::string self_exe() {
     ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
     if (n <= 0) throw Error(kExitSoftware, "cannot find the splice binary (/proc/self/exe)");
     return std::string(buf.data(), static_cast<std::size_t>(n));
+}
+
+// --junit and the --report files must not land on the manifest, a
+// reference image or a case's input (exit 73, before any case runs).
+void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
+    std::vector<std::string> inputs{m.path};
+    for (const auto& c : m.cases) {
+        inputs.push_back(m.dir + "/" + c.name + ".png");
+        inputs.push_back(m.dir + "/" + c.name + ".xfail.png");
+        inputs.push_back(c.input);
+        inputs.push_back(m.dir + "/" + c.input);
+    }
+    if (!o.junit.empty()) refuse_overwriting(o.junit, inputs);
+    if (o.report_dir.empty()) return;
+    refuse_overwriting(o.report_dir + "/index.html", inputs);
+    for (const auto& c : m.cases)
+        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"})
+            refuse_overwriting(o.report_dir + "/" + c.name + kind, inputs);
 }
 
 int run(GoldenCli& g, bool update) {
@@ -50,6 +70,7 @@ int run(GoldenCli& g, bool update) {
         o.shard_count = n;
     }
     Manifest m = read_manifest(g.manifest);
+    refuse_overwriting_inputs(m, o);
     return run_golden(m, o);
 }
 
@@ -57,7 +78,7 @@ void add_common(CLI::App* sub, GoldenCli& g) {
     sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
     sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
     sub->add_option("--case", g.options.only, "run only this case (repeatable)")->allow_extra_args(false);
-    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(CLI::Range(1, 256));
+    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(whole_number_between(1, 256));
     sub->add_option("--shard", g.shard, "K/N: run the K-th of N stable slices (for CI matrices)");
 }
 
