@@ -6,29 +6,83 @@
 #include <limits>
 
 #include "poly.hpp"
+#include "scale.hpp"
 
 namespace splice {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// √(x² + y²) rather than hypot: a few times faster, and exact enough on the
+// unit-size copies (detail::scaled) that every kernel below works on.
+double speed_unit(const CubicBezier& c, double u) {
+    Vec2 d = c.derivative(u);
+    return std::sqrt(dot(d, d));
+}
+
 // 16-point Gauss–Legendre of |Q'| over [a, b].
 double gl_speed(const CubicBezier& c, double a, double b) {
     const auto& g = detail::gauss_legendre<16>();
     double h = b - a, sum = 0;
-    for (int i = 0; i < 16; ++i) sum += g.w[i] * speed(c, a + h * g.x[i]);
+    for (int i = 0; i < 16; ++i) sum += g.w[i] * speed_unit(c, a + h * g.x[i]);
     return sum * h;
 }
 
 // Adaptive: accept `whole` when the two halves agree with it to `tol`
 // (absolute), else recurse with half the tolerance on each half. The halves'
-// sum is returned (the better estimate). Depth 50 bounds the work at cusps.
+// sum is returned (the better estimate). Depth 50 bounds the work at cusps
+// (one path of halvings, not a tree); a non-finite estimate stops at once,
+// since no halving can make it finite (it used to recurse ~2^50 times).
 double adaptive(const CubicBezier& c, double a, double b, double whole, double tol, int depth) {
     double m = 0.5 * (a + b);
     double left = gl_speed(c, a, m), right = gl_speed(c, m, b);
     double both = left + right;
+    if (!std::isfinite(both) || !(tol > 0)) return both;
     if (std::fabs(both - whole) <= tol || depth >= 50 || m <= a || m >= b) return both;
     return adaptive(c, a, m, left, 0.5 * tol, depth + 1) + adaptive(c, m, b, right, 0.5 * tol, depth + 1);
+}
+
+// The kernels on a copy of unit size (see scale.hpp); callers scale back.
+double arc_length_unit(const CubicBezier& c, double u0, double u1, double rel_tol) {
+    if (!(u1 > u0)) return 0;
+    double whole = gl_speed(c, u0, u1);
+    // The control polygon bounds the length from above: a floor for the
+    // absolute tolerance when the first estimate is tiny (nearly a point).
+    double poly = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
+    double tol = rel_tol * std::max(whole, 1e-300 * poly);
+    return adaptive(c, u0, u1, whole, tol, 0);
+}
+
+double curvature_unit(const CubicBezier& c, double u) {
+    Vec2 d1 = c.derivative(u), d2 = c.second_derivative(u);
+    double v = length(d1);
+    if (v == 0) {
+        Vec2 d3 = c.third_derivative();
+        if (length(d2) == 0 && length(d3) == 0) return 0;
+        return kInf;
+    }
+    return cross(d1, d2) / (v * v * v);
+}
+
+double inverse_arc_length_unit(const CubicBezier& c, double s, double len, double rel_tol) {
+    if (!(s > 0) || !(len > 0)) return 0;
+    if (s >= len) return 1;
+    double lo = 0, hi = 1;
+    double u = s / len, su = arc_length_unit(c, 0, u, rel_tol);  // s(u), updated incrementally
+    double tol = 0.1 * rel_tol * len;
+    for (int it = 0; it < 100; ++it) {
+        double f = su - s;
+        if (std::fabs(f) <= tol) break;
+        if (f > 0) hi = u; else lo = u;
+        double v = speed_unit(c, u);
+        double next = v > 0 ? u - f / v : -1;
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (next == u) break;
+        su += next > u ? arc_length_unit(c, u, next, rel_tol) : -arc_length_unit(c, next, u, rel_tol);
+        u = next;
+        if (hi - lo <= 4 * std::numeric_limits<double>::epsilon()) break;
+    }
+    return u;
 }
 
 double scale_of(const CubicBezier& a, const CubicBezier& b) {
@@ -49,53 +103,27 @@ double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)),
 
 }  // namespace
 
-// √(x² + y²) rather than hypot: a few times faster and within an ulp for any
-// coordinates below 1e150; the quadrature calls this 32+ times per segment.
+// Each public kernel runs on the copy scaled by 2^-k to unit size and scales
+// its result back: length is homogeneous of degree 1, curvature of degree −1.
+// A result beyond the double range comes back infinite (never after hanging).
 double speed(const CubicBezier& c, double u) {
-    Vec2 d = c.derivative(u);
-    return std::sqrt(dot(d, d));
+    int k = detail::exponent_of(c);
+    return std::ldexp(speed_unit(detail::scaled(c, -k), u), k);
 }
 
 double curvature(const CubicBezier& c, double u) {
-    Vec2 d1 = c.derivative(u), d2 = c.second_derivative(u);
-    double v = length(d1);
-    if (v == 0) {
-        Vec2 d3 = c.third_derivative();
-        if (length(d2) == 0 && length(d3) == 0) return 0;
-        return kInf;
-    }
-    return cross(d1, d2) / (v * v * v);
+    int k = detail::exponent_of(c);
+    return std::ldexp(curvature_unit(detail::scaled(c, -k), u), -k);
 }
 
 double arc_length(const CubicBezier& c, double u0, double u1, double rel_tol) {
-    if (!(u1 > u0)) return 0;
-    double whole = gl_speed(c, u0, u1);
-    // The control polygon bounds the length from above: a floor for the
-    // absolute tolerance when the first estimate is tiny (nearly a point).
-    double poly = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
-    double tol = rel_tol * std::max(whole, 1e-300 * poly);
-    return adaptive(c, u0, u1, whole, tol, 0);
+    int k = detail::exponent_of(c);
+    return std::ldexp(arc_length_unit(detail::scaled(c, -k), u0, u1, rel_tol), k);
 }
 
 double inverse_arc_length(const CubicBezier& c, double s, double len, double rel_tol) {
-    if (s <= 0 || len <= 0) return 0;
-    if (s >= len) return 1;
-    double lo = 0, hi = 1;
-    double u = s / len, su = arc_length(c, 0, u, rel_tol);  // s(u), updated incrementally
-    double tol = 0.1 * rel_tol * len;
-    for (int it = 0; it < 100; ++it) {
-        double f = su - s;
-        if (std::fabs(f) <= tol) break;
-        if (f > 0) hi = u; else lo = u;
-        double v = speed(c, u);
-        double next = v > 0 ? u - f / v : -1;
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (next == u) break;
-        su += next > u ? arc_length(c, u, next, rel_tol) : -arc_length(c, next, u, rel_tol);
-        u = next;
-        if (hi - lo <= 4 * std::numeric_limits<double>::epsilon()) break;
-    }
-    return u;
+    int k = detail::exponent_of(c);
+    return inverse_arc_length_unit(detail::scaled(c, -k), std::ldexp(s, -k), std::ldexp(len, -k), rel_tol);
 }
 
 ChainPosition at_parameter(std::size_t n, double t) {
@@ -259,11 +287,12 @@ CurvatureExtreme max_curvature(std::span<const CubicBezier> chain) {
     double best_abs = -1;
     constexpr int kSamples = 64;
     for (std::size_t k = 0; k < chain.size(); ++k) {
-        const CubicBezier& c = chain[k];
+        const int e = detail::exponent_of(chain[k]);
+        const CubicBezier c = detail::scaled(chain[k], -e);  // |κ| of the unit copy; scaled back below
         double vals[kSamples + 1];
         int arg = 0;
         for (int i = 0; i <= kSamples; ++i) {
-            vals[i] = std::fabs(curvature(c, static_cast<double>(i) / kSamples));
+            vals[i] = std::fabs(curvature_unit(c, static_cast<double>(i) / kSamples));
             if (vals[i] > vals[arg]) arg = i;
         }
         double u = static_cast<double>(arg) / kSamples, value = vals[arg];
@@ -272,19 +301,20 @@ CurvatureExtreme max_curvature(std::span<const CubicBezier> chain) {
             double lo = std::max(0.0, u - 1.0 / kSamples), hi = std::min(1.0, u + 1.0 / kSamples);
             const double g = 0.5 * (std::sqrt(5.0) - 1);
             double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-            double f1 = std::fabs(curvature(c, x1)), f2 = std::fabs(curvature(c, x2));
+            double f1 = std::fabs(curvature_unit(c, x1)), f2 = std::fabs(curvature_unit(c, x2));
             for (int it = 0; it < 80 && hi - lo > 1e-15; ++it) {
-                if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = std::fabs(curvature(c, x1)); }
-                else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = std::fabs(curvature(c, x2)); }
+                if (f1 > f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = std::fabs(curvature_unit(c, x1)); }
+                else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = std::fabs(curvature_unit(c, x2)); }
             }
-            double um = 0.5 * (lo + hi), fm = std::fabs(curvature(c, um));
+            double um = 0.5 * (lo + hi), fm = std::fabs(curvature_unit(c, um));
             if (fm > value) { u = um; value = fm; }
         }
+        value = std::ldexp(value, -e);  // in the chain's units, to compare segments
         if (value > best_abs) {
             best_abs = value;
             best.pos = {k, u};
-            best.point = c.eval(u);
-            best.kappa = curvature(c, u);
+            best.point = chain[k].eval(u);
+            best.kappa = curvature(chain[k], u);
         }
     }
     return best;

@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "scale.hpp"
+
 namespace splice {
 namespace {
 
@@ -46,15 +48,21 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
             return c[0];
         };
         // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
-        // The distance is stationary at the root, so u to 1e-13 already gives it to rounding.
-        double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
+        // It stops on the bracket's width only: an end value near 0 (the root of Q' at a cusp
+        // sits on a subdivision point) makes the estimates creep from that end by less than
+        // 1e-13 a step, which the old stopping rule (estimates 1e-13 apart) took for
+        // convergence, answering the end instead of the root. A step that fails to halve
+        // the bracket of two steps before is replaced by bisection, so 200 steps always suffice.
+        double a = 0, z = 1, fa = b[0], fz = b[5];
+        double width[2] = {1, 1};  // the bracket one and two steps ago
         int side = 0;
-        for (int it = 0; it < 100 && z - a > 1e-16; ++it) {
+        for (int it = 0; it < 200 && z - a > 1e-16; ++it) {
             double m = (a * fz - z * fa) / (fz - fa);
-            if (!(m > a && m < z)) m = 0.5 * (a + z);
+            if (!(m > a && m < z) || z - a > 0.5 * width[1]) m = 0.5 * (a + z);
+            width[1] = width[0];
+            width[0] = z - a;
             double fm = eval(m);
-            if (fm == 0 || std::fabs(m - prev) < 1e-13) { a = z = m; break; }
-            prev = m;
+            if (fm == 0) { a = z = m; break; }
             if ((fm < 0) == (fa < 0)) {
                 a = m;
                 fa = fm;
@@ -192,15 +200,30 @@ private:
 
 }  // namespace
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+// Both kernels below run on copies scaled by an exact power of two to unit
+// size (scale.hpp), so that the squares and the quintic's products neither
+// overflow (coordinates from ~1e154) nor underflow (below ~1e-160); the
+// distance, homogeneous of degree 1, is scaled back.
+double distance_to_segment(Vec2 p0, Vec2 a0, Vec2 b0) {
+    detail::Extent ext(a0);
+    ext.add(b0);
+    ext.add(p0);
+    const int k = ext.exponent();
+    Vec2 p = detail::scaled(p0, -k), a = detail::scaled(a0, -k), b = detail::scaled(b0, -k);
     Vec2 d = b - a;
     double l2 = dot(d, d);
-    if (l2 == 0) return distance(p, a);
+    if (l2 == 0) return std::ldexp(distance(p, a), k);
     double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
-    return distance(p, lerp(a, b, t));
+    return std::ldexp(distance(p, lerp(a, b, t)), k);
 }
 
-NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
+NearestPoint nearest_point(const CubicBezier& c0, Vec2 p0) {
+    detail::Extent ext(c0.p0);
+    ext.add(c0);
+    ext.add(p0);
+    const int k = ext.exponent();
+    const CubicBezier c = detail::scaled(c0, -k);
+    const Vec2 p = detail::scaled(p0, -k);
     // (Q - p)·Q' in Bernstein form of degree 5: a_i = V_i - p (cubic), e_j = 3(V_{j+1} - V_j) (quadratic);
     // coefficient k = Σ_{i+j=k} C(3,i)C(2,j)/C(5,k) a_i·e_j.
     const Vec2 a[4] = {c.p0 - p, c.p1 - p, c.p2 - p, c.p3 - p};
@@ -209,11 +232,12 @@ NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
     double b[6] = {};
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
-    for (int k = 0; k < 6; ++k) b[k] /= C5[k];
+    for (int i = 0; i < 6; ++i) b[i] /= C5[i];
     NearestPoint best{0, length(a[0])};
     double d1 = length(a[3]);
     if (d1 < best.distance) best = {1, d1};
     nearest_search(c, b, 0, 1, 0, p, c, best);
+    best.distance = std::ldexp(best.distance, k);
     return best;
 }
 

@@ -6,6 +6,7 @@
 #include <splice/distance.hpp>
 
 #include "poly.hpp"
+#include "scale.hpp"
 
 namespace splice {
 namespace {
@@ -32,6 +33,18 @@ void halve(const CubicBezier& c, std::size_t seg, double u0, double u1, int dept
 double polygon_length(const CubicBezier& c) {
     return std::sqrt(dot(c.p1 - c.p0, c.p1 - c.p0)) + std::sqrt(dot(c.p2 - c.p1, c.p2 - c.p1)) +
            std::sqrt(dot(c.p3 - c.p2, c.p3 - c.p2));
+}
+
+// The tests on a unit-size copy (see scale.hpp): their squares would
+// overflow from ~1e154 and underflow below ~1e-160.
+bool flat_enough_unit(const CubicBezier& c, double tol) {
+    double chord2 = dot(c.p3 - c.p0, c.p3 - c.p0);
+    return polygon_length(c) <= std::sqrt(chord2 + 4 * tol * tol);
+}
+
+double willcocks_unit(const CubicBezier& c) {
+    Vec2 u = 3.0 * c.p1 - 2.0 * c.p0 - c.p3, v = 3.0 * c.p2 - c.p0 - 2.0 * c.p3;
+    return 0.25 * std::sqrt(std::max(u.x * u.x, v.x * v.x) + std::max(u.y * u.y, v.y * v.y));
 }
 
 // ---- optimal: density integral, equal-density cuts, exact chord check ------
@@ -267,6 +280,8 @@ bool is_corner(const CubicBezier& a, const CubicBezier& b) {
 
 }  // namespace
 
+static void flatten_unit(std::span<const CubicBezier> chain, const FlattenOptions& o, double tol, std::vector<Vertex>& out);
+
 std::optional<FlattenMethod> parse_flatten_method(std::string_view name) {
     if (name == "flatness") return FlattenMethod::flatness;
     if (name == "subdivide") return FlattenMethod::subdivide;
@@ -284,31 +299,57 @@ std::string_view flatten_method_name(FlattenMethod m) {
 }
 
 bool flat_enough_ratio(const CubicBezier& c, double epsilon) {
-    double poly = polygon_length(c);
+    const CubicBezier n = detail::scaled(c, -detail::exponent_of(c));  // the ratio is scale-free
+    double poly = polygon_length(n);
     if (poly == 0) return true;  // a point: nothing to draw (and halving it would never end)
-    return poly < (1 + std::max(epsilon, kMinEpsilon)) * std::sqrt(dot(c.p3 - c.p0, c.p3 - c.p0));
+    return poly < (1 + std::max(epsilon, kMinEpsilon)) * std::sqrt(dot(n.p3 - n.p0, n.p3 - n.p0));
 }
 
 bool flat_enough(const CubicBezier& c, double tol) {
-    double chord2 = dot(c.p3 - c.p0, c.p3 - c.p0);
-    return polygon_length(c) <= std::sqrt(chord2 + 4 * tol * tol);
+    const int k = detail::exponent_of(c);
+    return flat_enough_unit(detail::scaled(c, -k), std::ldexp(tol, -k));
 }
 
 double willcocks_bound(const CubicBezier& c) {
-    Vec2 u = 3.0 * c.p1 - 2.0 * c.p0 - c.p3, v = 3.0 * c.p2 - c.p0 - 2.0 * c.p3;
-    return 0.25 * std::sqrt(std::max(u.x * u.x, v.x * v.x) + std::max(u.y * u.y, v.y * v.y));
+    const int k = detail::exponent_of(c);
+    return std::ldexp(willcocks_unit(detail::scaled(c, -k)), k);
 }
 
-double density_integral(const CubicBezier& c) { return density_table(c).cum[kTablePieces]; }
+double density_integral(const CubicBezier& c) {
+    const int k = detail::exponent_of(c);  // ∫√κ ds is homogeneous of degree ½
+    return density_table(detail::scaled(c, -k)).cum[kTablePieces] * detail::sqrt_pow2(k);
+}
 
 double flatten_lower_bound(std::span<const CubicBezier> chain, double tol) {
+    // Σ∫√κ ds / √(8·TOL) is scale-free: evaluate it on the unit-size copy.
+    if (chain.empty()) return 0;
+    detail::Extent ext(chain.front().p0);
+    for (const auto& c : chain) ext.add(c);
+    const int k = ext.exponent();
     double sum = 0;
-    for (const auto& c : chain) sum += density_integral(c);
-    return sum / std::sqrt(8 * tol);
+    for (const auto& c : chain) sum += density_table(detail::scaled(c, -k)).cum[kTablePieces];
+    return sum / std::sqrt(8 * std::ldexp(tol, -k));
 }
 
-void flatten_append(std::span<const CubicBezier> chain, const FlattenOptions& o, std::vector<Vertex>& out) {
-    const double tol = o.tolerance;
+// Every method runs on the chain scaled by 2^-k to unit size, with the
+// tolerance scaled alike, and its vertices are scaled back: exactly the
+// polyline it gives at ordinary scales, and the same guarantee at any scale
+// (at 1e-160 the squares underflowed: 24 chords instead of ≥ 54, 168·TOL off).
+void flatten_append(std::span<const CubicBezier> original, const FlattenOptions& o, std::vector<Vertex>& out) {
+    if (original.empty()) return;
+    detail::Extent ext(original.front().p0);
+    for (const auto& c : original) ext.add(c);
+    const int scale = ext.exponent();
+    std::vector<CubicBezier> unit;
+    unit.reserve(original.size());
+    for (const auto& c : original) unit.push_back(detail::scaled(c, -scale));
+    const std::span<const CubicBezier> chain(unit);
+    const std::size_t first_new = out.size();
+    flatten_unit(chain, o, std::ldexp(o.tolerance, -scale), out);
+    for (std::size_t i = first_new; i < out.size(); ++i) out[i].p = detail::scaled(out[i].p, scale);
+}
+
+static void flatten_unit(std::span<const CubicBezier> chain, const FlattenOptions& o, double tol, std::vector<Vertex>& out) {
     switch (o.method) {
     case FlattenMethod::flatness:
         for (std::size_t k = 0; k < chain.size(); ++k) {
@@ -316,13 +357,13 @@ void flatten_append(std::span<const CubicBezier> chain, const FlattenOptions& o,
                 double eps = *o.epsilon;
                 halve(chain[k], k, 0, 1, 0, [eps](const CubicBezier& c) { return flat_enough_ratio(c, eps); }, out);
             } else {
-                halve(chain[k], k, 0, 1, 0, [tol](const CubicBezier& c) { return flat_enough(c, tol); }, out);
+                halve(chain[k], k, 0, 1, 0, [tol](const CubicBezier& c) { return flat_enough_unit(c, tol); }, out);
             }
         }
         return;
     case FlattenMethod::subdivide:
         for (std::size_t k = 0; k < chain.size(); ++k)
-            halve(chain[k], k, 0, 1, 0, [tol](const CubicBezier& c) { return willcocks_bound(c) <= tol; }, out);
+            halve(chain[k], k, 0, 1, 0, [tol](const CubicBezier& c) { return willcocks_unit(c) <= tol; }, out);
         return;
     case FlattenMethod::optimal: {
         Optimal opt(chain, tol, out);
