@@ -54,6 +54,14 @@ std::string xml_escape(std::string_view s) {
     return r;
 }
 
+// A measure whose value left the double range (an arc length or a derivative of
+// curves near ±1e308): bad data (65), never "unbounded" in the output. The
+// analysis kernels are scale-robust, so this happens only when the true value
+// is beyond about 1.8e308.
+[[noreturn]] void overflow(const std::string& what) {
+    throw Error(kExitData, what + " is beyond the double range (about 1.8e308): the coordinates are too large to measure");
+}
+
 // Segment and curve numbers are shown 1-based, as in error messages.
 std::string one_based(std::size_t i) { return std::to_string(i + 1); }
 
@@ -105,6 +113,10 @@ void TableWriter::begin_curve(const std::string& name) {
 }
 
 void TableWriter::row(std::span<const double> v) {
+    // Only the curvature may be infinite (at a cusp); any other value that is not finite overflowed.
+    for (std::size_t i = 0; i < v.size() && i < columns_.size(); ++i)
+        if (!std::isfinite(v[i]) && columns_[i] != "k")
+            overflow("curve " + std::to_string(curves_) + ": column " + columns_[i] + " of sample " + std::to_string(rows_ + 1));
     switch (format_) {
     case TableFormat::text:
         for (std::size_t i = 0; i < v.size(); ++i) {
@@ -237,6 +249,8 @@ void info_json(Output& o, const CurveSummary& c, std::size_t index, int p) {
 }  // namespace
 
 void write_info(Output& o, const std::vector<CurveSummary>& curves, const ContinuityTolerance& tol, bool json, int p) {
+    for (std::size_t i = 0; i < curves.size(); ++i)
+        if (!std::isfinite(curves[i].length)) overflow("curve " + one_based(i) + ": the arc length");
     if (!json) {
         for (std::size_t i = 0; i < curves.size(); ++i) info_text(o, curves[i], i, tol, p > 0 ? p : 8);
         return;
@@ -333,6 +347,7 @@ void write_polylines(Output& o, const std::vector<PolylineCurve>& curves, Polyli
 // ---- distance --------------------------------------------------------------------
 
 void write_distance(Output& o, const DistanceReport& r, bool json, int p) {
+    if (!std::isfinite(r.overall.distance)) overflow("the distance");
     bool within = !r.tolerance || r.overall.distance <= *r.tolerance;
     if (json) {
         auto n = [p](double v) { return fmt(v, p, true); };

@@ -147,7 +147,7 @@ ArcLengthTable::ArcLengthTable(std::span<const CubicBezier> chain, double rel_to
     for (std::size_t k = 0; k < chain.size(); ++k) {
         double y = arc_length(chain[k], 0, 1, rel_tol) - carry;
         double t = sum + y;
-        carry = (t - sum) - y;
+        carry = std::isfinite(t) ? (t - sum) - y : 0;  // an overflowed total stays +inf (inf - inf is NaN)
         sum = t;
         cumulative_[k + 1] = sum;
     }
@@ -173,6 +173,11 @@ ChainPosition ArcLengthTable::locate(double s) const {
 SampleValues sample_values(const SampleSpec& spec, double total) {
     SampleValues r;
     double end = spec.by == SampleBy::parameter ? 1.0 : total;
+    if (!std::isfinite(end)) {
+        r.problem = Diagnostic{"the arc length is beyond the double range (about 1.8e308): the coordinates are too large to sample by arc length",
+                               "length", -1};
+        return r;
+    }
     const char* unit = spec.by == SampleBy::parameter ? "parameter" : "arc length";
     if (spec.count) {
         if (*spec.count < 2) {

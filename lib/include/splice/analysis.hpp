@@ -7,6 +7,12 @@
 // own parameter t ∈ [0, 1] gives segment k the range [k/S, (k+1)/S] (S
 // segments), the convention of `splice sample --by parameter`.
 //
+// Scale      Every kernel runs on a copy scaled by an exact power of two to unit
+//            size and scales its result back (length ×2^k, curvature ×2^-k): the
+//            same bits as at ordinary scales, at any finite coordinates (their
+//            squares used to overflow from ~1e154 and underflow below ~1e-160,
+//            and the quadrature then recursed ~2^50 times). A result beyond the
+//            double range (a length above ~1.8e308) is +infinity, promptly.
 // Arc length  s(u) = ∫₀ᵘ |Q'(v)| dv by adaptive Gauss–Legendre quadrature
 //             (16-point rule, interval halved until the two halves agree with
 //             the whole to rel_tol; relative error ≤ 1e-12 on smooth segments).
@@ -93,7 +99,9 @@ struct Sample {
 };
 
 // Diagnostic (field "at", index = the value's position) for a value outside
-// the range, a count below 2 or a step that is not positive; the values otherwise.
+// the range, a count below 2 or a step that is not positive; field "length"
+// when sampling by arc length and the total overflowed (is infinite); the
+// values otherwise.
 struct SampleValues {
     std::vector<double> values;
     MaybeDiagnostic problem;

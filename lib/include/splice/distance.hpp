@@ -9,7 +9,16 @@
 //                Illinois variant of regula falsi (bracketed); the end points
 //                are candidates too. Sub-intervals whose control box is no
 //                nearer than the best point so far are pruned (branch and
-//                bound). Exact to rounding.
+//                bound). Exact to rounding. The Illinois iteration stops on
+//                its bracket's width (with a bisection step whenever a step
+//                fails to halve it), never on two estimates being close: at a
+//                cusp the quintic's root sits on the split point u = ½, and
+//                creeping estimates from that end used to be taken for the
+//                root (a cusp curve was 1.64 from itself).
+//                Computed on copies scaled by an exact power of two to unit
+//                size (curve and point), so any finite coordinates work: the
+//                products used to overflow from ~1e154 and underflow below
+//                ~1e-160. A distance beyond ~1.8e308 is +infinity.
 // directed       h(A → B) = max over points a of A of min over B |a - b|.
 //                The distance to B is 1-Lipschitz along the arc of A, so A is
 //                sampled at a spacing δ (4,096 samples over A, 8 to 4,096 per

@@ -35,6 +35,12 @@
 //            [0, |d|]), and a chord that fails is cut again (equal density, or
 //            halved in parameter where the density vanishes).
 //
+// Scale: every method runs on the chain scaled by an exact power of two to
+// unit size, with the tolerance scaled alike, and scales the vertices back:
+// the same polyline as at ordinary scales, and the same guarantee at any finite
+// coordinates (the squares used to underflow below ~1e-160 and overflow from
+// ~1e154, breaking the bound). The lower bound and the measurement likewise.
+//
 // Each vertex records the (segment, u) it came from, so callers can measure.
 #pragma once
 
