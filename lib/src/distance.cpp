@@ -100,6 +100,27 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
     }
 }
 
+// Near a cusp (Q' ≈ 0) the quintic (Q - p)·Q' is a product of two small
+// factors, so rounding moves its root by up to ~1e-5 in u (the cube root of
+// the rounding), and the distance found by ~1e-10 of the curve's size. There
+// the distance itself is minimised by golden-section search around the root:
+// every point tried is on the curve, so taking the least never overshoots.
+void polish_near_cusp(const CubicBezier& c, Vec2 p, NearestPoint& best) {
+    if (!(best.u > 0 && best.u < 1)) return;
+    double size = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
+    if (!(length(c.derivative(best.u)) < 1e-3 * size)) return;
+    auto f = [&](double u) { return distance(c.eval(u), p); };
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = std::max(0.0, best.u - 1e-4), hi = std::min(1.0, best.u + 1e-4);
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+    for (int it = 0; it < 80 && hi - lo > 1e-17; ++it) {
+        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1); }
+        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2); }
+    }
+    double u = 0.5 * (lo + hi), d = f(u);
+    if (d < best.distance) best = {u, d};
+}
+
 struct Nearest {
     double distance = kInf;
     Vec2 point;
@@ -237,6 +258,7 @@ NearestPoint nearest_point(const CubicBezier& c0, Vec2 p0) {
     double d1 = length(a[3]);
     if (d1 < best.distance) best = {1, d1};
     nearest_search(c, b, 0, 1, 0, p, c, best);
+    polish_near_cusp(c, p, best);
     best.distance = std::ldexp(best.distance, k);
     return best;
 }

@@ -282,3 +282,67 @@ TEST_CASE("θ(t): a curve that turns back in x is not a function, named by its f
     CHECK(c[2].derivative(f.u + 1e-6).x < 0);  // dx/du has just turned negative
     CHECK(f.reason.find("segment 3") != std::string::npos);
 }
+
+namespace {
+
+CubicBezier times(const CubicBezier& c, double s) { return {s * c.p0, s * c.p1, s * c.p2, s * c.p3}; }
+CubicBezier times_pow2(const CubicBezier& c, int k) {
+    auto f = [k](Vec2 p) { return Vec2{std::ldexp(p.x, k), std::ldexp(p.y, k)}; };
+    return {f(c.p0), f(c.p1), f(c.p2), f(c.p3)};
+}
+
+}  // namespace
+
+// Regression, review 2026-12-12 finding 1: `splice info` on the points
+// "1e154 1e154 / -1e154 2e154 / 1e154 -1e154 / 3e154 1e154" never finished:
+// |Q'|² overflowed, the quadrature got NaN and recursed ~2^50 times. At 1e-160
+// the squares underflowed (wrong lengths, or the same hang with tolerance 0).
+TEST_CASE("arc length, its inverse, speed and curvature are homogeneous at every scale") {
+    const CubicBezier unit{{1, 1}, {-1, 2}, {1, -1}, {3, 1}};
+    const double len = arc_length(unit), u_third = inverse_arc_length(unit, len / 3, len);
+    const double kappa = curvature(unit, 0.3), v = speed(unit, 0.3);
+    const CurvatureExtreme kmax = max_curvature(std::vector<CubicBezier>{unit});
+    for (double s : {1e-300, 1e-200, 1e-170, 1e-160, 1e-100, 1e100, 1e154, 1e160, 1e200, 1e300}) {
+        CAPTURE(s);
+        const CubicBezier c = times(unit, s);
+        double l = arc_length(c);
+        CHECK(std::fabs(l / (s * len) - 1) < 1e-11);
+        CHECK(std::fabs(arc_length(c, 0.25, 0.75) / (s * arc_length(unit, 0.25, 0.75)) - 1) < 1e-11);
+        CHECK(std::fabs(inverse_arc_length(c, l / 3, l) - u_third) < 1e-9);
+        CHECK(std::fabs(speed(c, 0.3) / (s * v) - 1) < 1e-12);
+        CHECK(std::fabs(curvature(c, 0.3) * s / kappa - 1) < 1e-12);
+        std::vector<CubicBezier> chain{c, times(CubicBezier{{3, 1}, {4, 2}, {5, 0}, {6, 1}}, s)};
+        ArcLengthTable table(chain);
+        CHECK(std::isfinite(table.total()));
+        CHECK(std::fabs(table.at(table.locate(0.5 * table.total())) / (0.5 * table.total()) - 1) < 1e-9);
+        CurvatureExtreme m = max_curvature(std::vector<CubicBezier>{c});
+        CHECK(std::fabs(m.kappa * s / kmax.kappa - 1) < 1e-9);
+        CHECK(std::fabs(m.pos.u - kmax.pos.u) < 1e-6);
+    }
+    // A power-of-two scale changes no rounding: the same bits, scaled.
+    for (int k : {-1000, -560, -530, 520, 600, 1000}) {
+        CAPTURE(k);
+        const CubicBezier c = times_pow2(unit, k);
+        CHECK(arc_length(c) == std::ldexp(len, k));
+        CHECK(curvature(c, 0.3) == std::ldexp(kappa, -k));
+        CHECK(inverse_arc_length(c, std::ldexp(len / 3, k), std::ldexp(len, k)) == u_third);
+    }
+}
+
+TEST_CASE("a length beyond the double range is +infinity, at once, and sampling by it is refused") {
+    const CubicBezier big{{-1.7e308, 0}, {-0.6e308, 0}, {0.6e308, 0}, {1.7e308, 0}};  // finite control points
+    CHECK(std::isinf(arc_length(big)));
+    std::vector<CubicBezier> chain{big, {{1.7e308, 0}, {1e308, 0}, {0.5e308, 0}, {0, 0}}};
+    ArcLengthTable table(chain);
+    CHECK(std::isinf(table.total()));  // +inf, not NaN (the compensated sum used to make inf - inf)
+    CHECK(table.total() > 0);
+    SampleSpec spec;
+    spec.by = SampleBy::arclength;
+    spec.count = 3;
+    SampleValues v = sample_values(spec, table.total());
+    REQUIRE(v.problem);
+    CHECK(v.problem->field == "length");
+    // By parameter the positions are still fine.
+    spec.by = SampleBy::parameter;
+    CHECK_FALSE(sample_values(spec, table.total()).problem);
+}

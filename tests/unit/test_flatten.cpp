@@ -207,3 +207,92 @@ TEST_CASE("directed distance with the grid agrees with a brute-force scan") {
     for (const auto& q : b) check = std::min(check, nearest_point(q, d.from).distance);
     CHECK(std::fabs(check - d.distance) < 1e-12);  // the reported point really is that far from B
 }
+
+namespace {
+
+std::vector<CubicBezier> scaled_chain(const std::vector<CubicBezier>& chain, double s, int k = 0) {
+    auto f = [&](Vec2 p) { return Vec2{std::ldexp(s * p.x, k), std::ldexp(s * p.y, k)}; };
+    std::vector<CubicBezier> out;
+    for (const auto& c : chain) out.push_back({f(c.p0), f(c.p1), f(c.p2), f(c.p3)});
+    return out;
+}
+
+// The review's h.pts (Catmull-Rom through 1 1 / -1 2 / 1 -1 / 3 1, ends interpolated) as Bézier pieces.
+std::vector<CubicBezier> review_h() {
+    Vec2 p[6] = {{1, 1}, {1, 1}, {-1, 2}, {1, -1}, {3, 1}, {3, 1}};
+    std::vector<CubicBezier> c;
+    for (int i = 1; i + 2 < 6; ++i)
+        c.push_back({p[i], p[i] + (p[i + 1] - p[i - 1]) / 6.0, p[i + 1] - (p[i + 2] - p[i]) / 6.0, p[i + 1]});
+    return c;
+}
+
+}  // namespace
+
+// Regression, review 2026-12-12 finding 3: h.pts scaled to 1e-160 with
+// --tolerance 1e-163 gave 24 segments, below the lower bound 53.4, measured
+// 1.68e-161 off (168 × TOL), exit 0: the squares in the tests underflowed.
+TEST_CASE("every method keeps its guarantee at every scale, with the same polyline") {
+    const auto unit = review_h();
+    for (FlattenMethod m : {FlattenMethod::flatness, FlattenMethod::subdivide, FlattenMethod::optimal}) {
+        FlattenOptions o;
+        o.method = m;
+        o.tolerance = 1e-3;
+        const auto ref = flatten(unit, o);
+        const double bound = flatten_lower_bound(unit, o.tolerance);
+        CAPTURE(flatten_method_name(m));
+        for (double s : {1e-300, 1e-160, 1e-100, 1e100, 1e154, 1e300}) {
+            CAPTURE(s);
+            const auto chain = scaled_chain(unit, s);
+            FlattenOptions so = o;
+            so.tolerance = o.tolerance * s;
+            const auto poly = flatten(chain, so);
+            CHECK(measure_deviation(chain, poly) <= so.tolerance);
+            CHECK(static_cast<double>(poly.size() - 1) >= std::floor(bound));
+            CHECK(std::fabs(flatten_lower_bound(chain, so.tolerance) / bound - 1) < 1e-9);
+            CHECK(std::fabs(static_cast<double>(poly.size()) - static_cast<double>(ref.size())) <= 2);
+        }
+        // Powers of two change no rounding: the very same vertices, scaled.
+        for (int k : {-1000, -530, 512, 1000}) {
+            CAPTURE(k);
+            const auto chain = scaled_chain(unit, 1, k);
+            FlattenOptions so = o;
+            so.tolerance = std::ldexp(o.tolerance, k);
+            const auto poly = flatten(chain, so);
+            REQUIRE(poly.size() == ref.size());
+            for (std::size_t i = 0; i < poly.size(); ++i) {
+                CHECK(poly[i].p.x == std::ldexp(ref[i].p.x, k));
+                CHECK(poly[i].p.y == std::ldexp(ref[i].p.y, k));
+            }
+            CHECK(measure_deviation(chain, poly) <= so.tolerance);
+        }
+    }
+    CHECK(willcocks_bound(scaled_chain(unit, 1e-160)[0]) == doctest::Approx(1e-160 * willcocks_bound(unit[0])));
+    CHECK(willcocks_bound(scaled_chain(unit, 1e154)[0]) == doctest::Approx(1e154 * willcocks_bound(unit[0])));
+}
+
+// Regression, review 2026-12-12 finding 2: the cusp curve 0 0 / 10 10 / 0 10 / 10 0
+// was 1.64 from itself; nudging its end by 1e-6 gave 3.93. nearest_point answered
+// u = 0 for points near the start: the Illinois iteration crept from the end value
+// ≈ 0 at the split point u = ½ (Q' = 0 there) and stopped on close estimates.
+TEST_CASE("distance at a cusp: a curve is 0 from itself, and a nudge moves it by the nudge") {
+    const CubicBezier cusp{{0, 0}, {10, 10}, {0, 10}, {10, 0}};
+    for (int i = 0; i <= 1000; ++i) {
+        double u = i / 1000.0;
+        CAPTURE(u);
+        CHECK(nearest_point(cusp, cusp.eval(u)).distance < 1e-9);
+    }
+    std::vector<CubicBezier> a{cusp};
+    CHECK(hausdorff(a, a).distance < 1e-9);
+    std::vector<CubicBezier> b{{cusp.p0, cusp.p1, cusp.p2, {10.000001, 0}}};
+    CHECK(std::fabs(hausdorff(a, b).distance - 1e-6) < 1e-8);
+    // The same at 1e160 and 1e-160 (the products overflowed / underflowed): ≈ 0 relative to the size.
+    for (double s : {1e-160, 1e160, 1e300}) {
+        CAPTURE(s);
+        std::vector<CubicBezier> c = scaled_chain(a, s);
+        CHECK(hausdorff(c, c).distance < 1e-12 * s);
+        std::vector<CubicBezier> d = scaled_chain(b, s);
+        CHECK(std::fabs(hausdorff(c, d).distance / (1e-6 * s) - 1) < 1e-2);
+        CHECK(nearest_point(c[0], {3 * s, 4 * s}).distance == doctest::Approx(s * nearest_point(cusp, {3, 4}).distance));
+        CHECK(distance_to_segment({3 * s, 4 * s}, {0, 0}, {10 * s, 0}) == doctest::Approx(4 * s));
+    }
+}
