@@ -195,3 +195,99 @@ TEST_CASE("every analysis command's --help has an example") {
         CHECK(h.out.find(std::string("splice ") + c) != std::string::npos);
     }
 }
+
+namespace {
+
+// "label VALUE" → VALUE, from the line of `text` that starts with the label (after spaces).
+double value_after(const std::string& text, const std::string& label) {
+    auto at = text.find(label);
+    if (at == std::string::npos) return std::nan("");
+    return std::stod(text.substr(at + label.size()));
+}
+
+std::string scaled_points(const char* exponent) {
+    std::string e = exponent;
+    return "1" + e + " 1" + e + "\n-1" + e + " 2" + e + "\n1" + e + " -1" + e + "\n3" + e + " 1" + e + "\n";
+}
+
+}  // namespace
+
+// Regression, review 2026-12-12 finding 1: info and sample never finished on
+// coordinates around 1e154 (or 1e-160); a measure that truly overflows is exit 65.
+TEST_CASE("info and sample finish at every scale, with the unit results scaled") {
+    test::TempDir dir;
+    auto unit = test::run({"info", dir.write("u.pts", scaled_points(""))}, "", "", 20);
+    REQUIRE(unit.status == 0);
+    const double len = value_after(unit.out, "arc length");
+    auto unit_rows = rows(test::run({"sample", dir.file("u.pts"), "--by", "arclength", "--count", "5", "--columns", "x,y,s,k"}).out);
+    REQUIRE(unit_rows.size() == 5);
+    for (const char* e : {"e154", "e200", "e-160", "e-300"}) {
+        CAPTURE(e);
+        const double s = std::stod(std::string("1") + e);
+        std::string in = dir.write("h.pts", scaled_points(e));
+        auto info = test::run({"info", in}, "", "", 20);
+        REQUIRE(info.status == 0);
+        CHECK(std::fabs(value_after(info.out, "arc length") / (s * len) - 1) < 1e-7);
+        CHECK(info.out.find("unbounded") == std::string::npos);
+        auto smp = test::run({"sample", in, "--by", "arclength", "--count", "5", "--columns", "x,y,s,k"}, "", "", 20);
+        REQUIRE(smp.status == 0);
+        auto r = rows(smp.out);
+        REQUIRE(r.size() == 5);
+        for (std::size_t i = 1; i < 5; ++i) {
+            CHECK(std::fabs(r[i][2] / (s * unit_rows[i][2]) - 1) < 1e-12);  // s
+            CHECK(std::fabs(r[i][0] - s * unit_rows[i][0]) < 1e-9 * s);      // x
+            CHECK(std::fabs(r[i][3] * s / unit_rows[i][3] - 1) < 1e-9);      // curvature, degree -1
+        }
+    }
+    // Finite control points whose arc length is above the double range: a clear error, no output.
+    std::string huge = dir.write("huge.pts", "basis bezier-spline\n-1.7e308 0\n-0.6e308 0\n0.6e308 0\n1.7e308 0\n");
+    auto over = test::run({"info", huge}, "", "", 20);
+    CHECK(over.status == 65);
+    CHECK(one_line_error(over));
+    CHECK(over.err.find("arc length is beyond the double range") != std::string::npos);
+    auto col = test::run({"sample", huge, "--columns", "x,y,s"}, "", "", 20);
+    CHECK(col.status == 65);
+    CHECK(one_line_error(col));
+}
+
+// Regression, review 2026-12-12 finding 3: at 1e-160 flatten gave 24 segments
+// (lower bound 53.4) measured 1.68e-161 off with --tolerance 1e-163, and exit 0.
+TEST_CASE("flatten keeps its guarantee on tiny and huge coordinates") {
+    test::TempDir dir;
+    for (auto [e, tol] : {std::pair{"e-160", "1e-163"}, std::pair{"e154", "1e151"}, std::pair{"", "1e-3"}}) {
+        CAPTURE(e);
+        std::string in = dir.write("h.pts", scaled_points(e));
+        for (const char* m : {"optimal", "subdivide", "flatness"}) {
+            CAPTURE(m);
+            auto i = test::run({"flatten", in, "--tolerance", tol, "--method", m, "--to", "info"}, "", "", 20);
+            REQUIRE(i.status == 0);
+            // "curve 1: N segments (lower bound B), worst measured deviation D, tolerance T"
+            double n = value_after(i.out, "curve 1: "), bound = value_after(i.out, "lower bound ");
+            CHECK(value_after(i.out, "deviation ") <= std::stod(tol));
+            CHECK(n >= std::floor(bound));
+            CHECK(bound == doctest::Approx(53.3732).epsilon(1e-5));
+        }
+    }
+}
+
+// Regression, review 2026-12-12 finding 2: the cusp curve was 1.64 from itself.
+TEST_CASE("distance: a cusp curve against itself and against a nudged copy") {
+    test::TempDir dir;
+    std::string cusp = dir.write("cusp.pts", "basis bezier\n0 0\n10 10\n0 10\n10 0\n");
+    std::string nudged = dir.write("nudged.pts", "basis bezier\n0 0\n10 10\n0 10\n10.000001 0\n");
+    auto self = test::run({"distance", cusp, cusp, "--tolerance", "1e-9"});
+    CHECK(self.status == 0);
+    CHECK(value_after(self.out, "distance ") < 1e-9);
+    auto moved = test::run({"distance", cusp, nudged, "--json"});
+    REQUIRE(moved.status == 0);
+    CHECK(std::fabs(value_after(moved.out, "\"distance\": ") - 1e-6) < 1e-8);
+    std::string big = dir.write("big.pts", "basis bezier\n0 0\n10e160 10e160\n0 10e160\n10e160 0\n");
+    auto bself = test::run({"distance", big, big, "--json"});
+    REQUIRE(bself.status == 0);
+    CHECK(value_after(bself.out, "\"distance\": ") < 1e-12 * 1e161);
+    std::string a = dir.write("a.pts", "basis bezier\n-1e308 -1e308\n-1e308 -1e308\n");
+    std::string b = dir.write("b.pts", "basis bezier\n1e308 1e308\n1e308 1e308\n");
+    auto over = test::run({"distance", a, b});
+    CHECK(over.status == 65);
+    CHECK(one_line_error(over));
+}
