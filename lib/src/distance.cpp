@@ -48,19 +48,19 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
             return c[0];
         };
         // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
-        // It stops on the bracket's width only: an end value near 0 (the root of Q' at a cusp
-        // sits on a subdivision point) makes the estimates creep from that end by less than
-        // 1e-13 a step, which the old stopping rule (estimates 1e-13 apart) took for
-        // convergence, answering the end instead of the root. A step that fails to halve
-        // the bracket of two steps before is replaced by bisection, so 200 steps always suffice.
-        double a = 0, z = 1, fa = b[0], fz = b[5];
-        double width[2] = {1, 1};  // the bracket one and two steps ago
+        // Estimates 1e-15 apart are taken for convergence only once the bracket confirms it
+        // (the sign changes within 1e-15 on the open side): an end value near 0 (the root of
+        // Q' at a cusp sits on the split point u = ½) makes the estimates creep from that end
+        // by tiny steps, which the old unconfirmed rule (1e-13) took for the root, answering
+        // the end instead (a cusp curve was 1.64 from itself). Unconfirmed, the next step bisects.
+        constexpr double kConverged = 1e-15;  // in u of this piece: the distance to ~1e-15 of the size
+        double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
         int side = 0;
+        bool bisect = false;
         for (int it = 0; it < 200 && z - a > 1e-16; ++it) {
             double m = (a * fz - z * fa) / (fz - fa);
-            if (!(m > a && m < z) || z - a > 0.5 * width[1]) m = 0.5 * (a + z);
-            width[1] = width[0];
-            width[0] = z - a;
+            if (bisect || !(m > a && m < z)) m = 0.5 * (a + z);
+            bisect = false;
             double fm = eval(m);
             if (fm == 0) { a = z = m; break; }
             if ((fm < 0) == (fa < 0)) {
@@ -74,6 +74,16 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
                 if (side == 1) fa *= 0.5;
                 side = 1;
             }
+            if (std::fabs(m - prev) < kConverged) {
+                if (z - a <= 2 * kConverged) break;
+                double t = m == a ? std::min(z, m + kConverged) : std::max(a, m - kConverged), ft = eval(t);
+                bool t_like_a = (ft < 0) == (fa < 0) && ft != 0;
+                // Confirmed: m itself (the secant's estimate, far nearer than 1e-13 as a rule).
+                if (m == a) { if (t_like_a) a = t, fa = ft; else { z = a; break; } }
+                else { if (t_like_a) { a = z; break; } z = t, fz = ft; }
+                bisect = true;
+            }
+            prev = m;
         }
         consider(lo + (hi - lo) * 0.5 * (a + z));
         return;
@@ -107,8 +117,10 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
 // every point tried is on the curve, so taking the least never overshoots.
 void polish_near_cusp(const CubicBezier& c, Vec2 p, NearestPoint& best) {
     if (!(best.u > 0 && best.u < 1)) return;
-    double size = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
-    if (!(length(c.derivative(best.u)) < 1e-3 * size)) return;
+    auto l1 = [](Vec2 v) { return std::fabs(v.x) + std::fabs(v.y); };  // cheap: this runs on every query
+    double size = l1(c.p1 - c.p0) + l1(c.p2 - c.p1) + l1(c.p3 - c.p2);
+    Vec2 v = c.derivative(best.u);
+    if (!(dot(v, v) < 1e-6 * size * size)) return;
     auto f = [&](double u) { return distance(c.eval(u), p); };
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     double lo = std::max(0.0, best.u - 1e-4), hi = std::min(1.0, best.u + 1e-4);

@@ -40,8 +40,22 @@ private:
     double h_ = 0;
 };
 
-inline Vec2 scaled(Vec2 p, int k) { return {std::ldexp(p.x, k), std::ldexp(p.y, k)}; }
+// p·2^k. A product with 2^k is as exact as ldexp (both round only into
+// subnormals) and much cheaper; ldexp where 2^k itself is not a normal double.
+inline Vec2 scaled(Vec2 p, int k) {
+    if (k == 0) return p;
+    if (k >= -1022 && k <= 1023) {
+        const double f = std::ldexp(1.0, k);
+        return {p.x * f, p.y * f};
+    }
+    return {std::ldexp(p.x, k), std::ldexp(p.y, k)};
+}
 inline CubicBezier scaled(const CubicBezier& c, int k) {
+    if (k == 0) return c;
+    if (k >= -1022 && k <= 1023) {
+        const double f = std::ldexp(1.0, k);
+        return {c.p0 * f, c.p1 * f, c.p2 * f, c.p3 * f};
+    }
     return {scaled(c.p0, k), scaled(c.p1, k), scaled(c.p2, k), scaled(c.p3, k)};
 }
 
