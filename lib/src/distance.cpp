@@ -6,6 +6,8 @@
 #include <limits>
 #include <vector>
 
+#include "scale.hpp"
+
 namespace splice {
 namespace {
 
@@ -46,15 +48,21 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
             return c[0];
         };
         // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
-        // The distance is stationary at the root, so u to 1e-13 already gives it to rounding.
+        // Estimates 1e-15 apart are taken for convergence only once the bracket confirms it
+        // (the sign changes within 1e-15 on the open side): an end value near 0 (the root of
+        // Q' at a cusp sits on the split point u = ½) makes the estimates creep from that end
+        // by tiny steps, which the old unconfirmed rule (1e-13) took for the root, answering
+        // the end instead (a cusp curve was 1.64 from itself). Unconfirmed, the next step bisects.
+        constexpr double kConverged = 1e-15;  // in u of this piece: the distance to ~1e-15 of the size
         double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
         int side = 0;
-        for (int it = 0; it < 100 && z - a > 1e-16; ++it) {
+        bool bisect = false;
+        for (int it = 0; it < 200 && z - a > 1e-16; ++it) {
             double m = (a * fz - z * fa) / (fz - fa);
-            if (!(m > a && m < z)) m = 0.5 * (a + z);
+            if (bisect || !(m > a && m < z)) m = 0.5 * (a + z);
+            bisect = false;
             double fm = eval(m);
-            if (fm == 0 || std::fabs(m - prev) < 1e-13) { a = z = m; break; }
-            prev = m;
+            if (fm == 0) { a = z = m; break; }
             if ((fm < 0) == (fa < 0)) {
                 a = m;
                 fa = fm;
@@ -66,6 +74,16 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
                 if (side == 1) fa *= 0.5;
                 side = 1;
             }
+            if (std::fabs(m - prev) < kConverged) {
+                if (z - a <= 2 * kConverged) break;
+                double t = m == a ? std::min(z, m + kConverged) : std::max(a, m - kConverged), ft = eval(t);
+                bool t_like_a = (ft < 0) == (fa < 0) && ft != 0;
+                // Confirmed: m itself (the secant's estimate, far nearer than 1e-13 as a rule).
+                if (m == a) { if (t_like_a) a = t, fa = ft; else { z = a; break; } }
+                else { if (t_like_a) { a = z; break; } z = t, fz = ft; }
+                bisect = true;
+            }
+            prev = m;
         }
         consider(lo + (hi - lo) * 0.5 * (a + z));
         return;
@@ -90,6 +108,29 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
         nearest_search(qr, right, m, hi, depth + 1, p, whole, best);
         nearest_search(ql, left, lo, m, depth + 1, p, whole, best);
     }
+}
+
+// Near a cusp (Q' ≈ 0) the quintic (Q - p)·Q' is a product of two small
+// factors, so rounding moves its root by up to ~1e-5 in u (the cube root of
+// the rounding), and the distance found by ~1e-10 of the curve's size. There
+// the distance itself is minimised by golden-section search around the root:
+// every point tried is on the curve, so taking the least never overshoots.
+void polish_near_cusp(const CubicBezier& c, Vec2 p, NearestPoint& best) {
+    if (!(best.u > 0 && best.u < 1)) return;
+    auto l1 = [](Vec2 v) { return std::fabs(v.x) + std::fabs(v.y); };  // cheap: this runs on every query
+    double size = l1(c.p1 - c.p0) + l1(c.p2 - c.p1) + l1(c.p3 - c.p2);
+    Vec2 v = c.derivative(best.u);
+    if (!(dot(v, v) < 1e-6 * size * size)) return;
+    auto f = [&](double u) { return distance(c.eval(u), p); };
+    const double g = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = std::max(0.0, best.u - 1e-4), hi = std::min(1.0, best.u + 1e-4);
+    double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = f(x1), f2 = f(x2);
+    for (int it = 0; it < 80 && hi - lo > 1e-17; ++it) {
+        if (f1 < f2) { hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1); }
+        else { lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2); }
+    }
+    double u = 0.5 * (lo + hi), d = f(u);
+    if (d < best.distance) best = {u, d};
 }
 
 struct Nearest {
@@ -192,15 +233,30 @@ private:
 
 }  // namespace
 
-double distance_to_segment(Vec2 p, Vec2 a, Vec2 b) {
+// Both kernels below run on copies scaled by an exact power of two to unit
+// size (scale.hpp), so that the squares and the quintic's products neither
+// overflow (coordinates from ~1e154) nor underflow (below ~1e-160); the
+// distance, homogeneous of degree 1, is scaled back.
+double distance_to_segment(Vec2 p0, Vec2 a0, Vec2 b0) {
+    detail::Extent ext(a0);
+    ext.add(b0);
+    ext.add(p0);
+    const int k = ext.exponent();
+    Vec2 p = detail::scaled(p0, -k), a = detail::scaled(a0, -k), b = detail::scaled(b0, -k);
     Vec2 d = b - a;
     double l2 = dot(d, d);
-    if (l2 == 0) return distance(p, a);
+    if (l2 == 0) return std::ldexp(distance(p, a), k);
     double t = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
-    return distance(p, lerp(a, b, t));
+    return std::ldexp(distance(p, lerp(a, b, t)), k);
 }
 
-NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
+NearestPoint nearest_point(const CubicBezier& c0, Vec2 p0) {
+    detail::Extent ext(c0.p0);
+    ext.add(c0);
+    ext.add(p0);
+    const int k = ext.exponent();
+    const CubicBezier c = detail::scaled(c0, -k);
+    const Vec2 p = detail::scaled(p0, -k);
     // (Q - p)·Q' in Bernstein form of degree 5: a_i = V_i - p (cubic), e_j = 3(V_{j+1} - V_j) (quadratic);
     // coefficient k = Σ_{i+j=k} C(3,i)C(2,j)/C(5,k) a_i·e_j.
     const Vec2 a[4] = {c.p0 - p, c.p1 - p, c.p2 - p, c.p3 - p};
@@ -209,11 +265,13 @@ NearestPoint nearest_point(const CubicBezier& c, Vec2 p) {
     double b[6] = {};
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) b[i + j] += C3[i] * C2[j] * dot(a[i], e[j]);
-    for (int k = 0; k < 6; ++k) b[k] /= C5[k];
+    for (int i = 0; i < 6; ++i) b[i] /= C5[i];
     NearestPoint best{0, length(a[0])};
     double d1 = length(a[3]);
     if (d1 < best.distance) best = {1, d1};
     nearest_search(c, b, 0, 1, 0, p, c, best);
+    polish_near_cusp(c, p, best);
+    best.distance = std::ldexp(best.distance, k);
     return best;
 }
 
