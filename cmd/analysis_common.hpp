@@ -26,4 +26,17 @@ inline std::string curve_label(const formats::CurveRecord& c, std::size_t index)
 
 [[noreturn]] inline void usage_error(const std::string& message) { throw formats::Error(formats::kExitUsage, message); }
 
+// Runs a command; a data error found after reading (a result beyond the
+// double range, say) is given the input's name like every other message.
+template <class F>
+int naming_input(const std::string& name, F&& run) {
+    try {
+        return run();
+    } catch (const formats::Error& e) {
+        std::string m = e.what();
+        if (e.exit_code() == formats::kExitData && m.rfind(name, 0) != 0) throw formats::Error(e.exit_code(), name + ": " + m);
+        throw;
+    }
+}
+
 }  // namespace splice::cmd

@@ -72,7 +72,10 @@ void setup_distance(CLI::App& app) {
     sub->add_flag("--json", opts->json, "JSON instead of text");
     sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
         ->check(whole_number_between(1, 17));
-    sub->callback([opts] { g_status = run_distance(*opts); });
+    sub->callback([opts] {
+        std::string names = formats::display_name(opts->a) + " and " + formats::display_name(opts->b);
+        g_status = naming_input(names, [&] { return run_distance(*opts); });
+    });
 }
 
 }  // namespace splice::cmd

@@ -146,7 +146,8 @@ void setup_flatten(CLI::App& app) {
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
         ->check(whole_number_between(1, 17));
-    sub->callback([opts] { g_status = run_flatten(*opts); });
+    sub->callback(
+        [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_flatten(*opts); }); });
 }
 
 }  // namespace splice::cmd

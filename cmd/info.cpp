@@ -88,7 +88,7 @@ void setup_info(CLI::App& app) {
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
         ->check(whole_number_between(1, 17));
-    sub->callback([opts] { g_status = run_info(*opts); });
+    sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_info(*opts); }); });
 }
 
 }  // namespace splice::cmd

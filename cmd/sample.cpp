@@ -112,6 +112,8 @@ int run_sample(const SampleOptions& o) {
         SampleValues values = sample_values(spec, table.total());
         if (values.problem) {
             const Diagnostic& d = *values.problem;
+            // A length beyond the double range is the data's fault, not the options'.
+            if (d.field == "length") throw Error(kExitData, curve_label(doc.curves[i], i) + ": " + d.message);
             std::string where = d.field == "at" ? "--at value " + nth(d.index) + ": " : "";
             usage_error(where + d.message + (d.field == "at" ? " (" + curve_label(doc.curves[i], i) + ")" : ""));
         }
@@ -167,7 +169,8 @@ void setup_sample(CLI::App& app) {
         ->check(CLI::IsMember(names, CLI::ignore_case));
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
         ->check(whole_number_between(1, 17));
-    sub->callback([opts] { g_status = run_sample(*opts); });
+    sub->callback(
+        [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_sample(*opts); }); });
 }
 
 }  // namespace splice::cmd

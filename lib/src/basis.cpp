@@ -247,6 +247,23 @@ const BasisSpec kBases[] = {
 
 }  // namespace
 
+namespace {
+
+// The numerators (3·P1, 4·B1, …) overflow before the result does when the
+// points are near the double range (a line between ±1e308). Scaling by a
+// power of two is exact, so the row is recomputed at 1/64 scale and scaled
+// back; a result that is still not finite is a real overflow.
+Vec2 apply_row_scaled(const WindowMatrix& m, int r, const Vec2* w) {
+    double x = 0, y = 0;
+    for (int j = 0; j < m.size; ++j) {
+        x += m.n[r][j] * std::ldexp(w[j].x, -6);
+        y += m.n[r][j] * std::ldexp(w[j].y, -6);
+    }
+    return {std::ldexp(x / m.denominator, 6), std::ldexp(y / m.denominator, 6)};
+}
+
+}  // namespace
+
 CubicBezier apply_window(const WindowMatrix& m, const Vec2* w) {
     Vec2 v[4];
     for (int r = 0; r < 4; ++r) {
@@ -269,6 +286,7 @@ CubicBezier apply_window(const WindowMatrix& m, const Vec2* w) {
             y += m.n[r][j] * w[j].y;
         }
         v[r] = m.denominator == 1 ? Vec2{x, y} : Vec2{x / m.denominator, y / m.denominator};
+        if (!is_finite(v[r])) v[r] = apply_row_scaled(m, r, w);
     }
     return {v[0], v[1], v[2], v[3]};
 }

@@ -61,7 +61,7 @@ TEST_CASE("expected outcomes of some hostile files") {
     CHECK(status_of("nan.pts").err.find("expected a finite number, found \"nan\"") != std::string::npos);
     CHECK(status_of("hex-float.pts").err.find(":1:1: expected a number, found \"0x1p3\"") != std::string::npos);
     CHECK(status_of("huge-tension.pts").err.find("overflow") != std::string::npos);
-    CHECK(status_of("huge-coordinates.pts").err.find("overflow") != std::string::npos);
+    CHECK(status_of("huge-coordinates.pts").status == 0);  // ±1e308: every control point is representable
     CHECK(status_of("long-number.pts").err.find("number out of range") != std::string::npos);
     CHECK(status_of("degree-overflow.pts").err.find("expected an integer") != std::string::npos);
 }

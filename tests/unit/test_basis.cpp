@@ -299,10 +299,38 @@ TEST_CASE("too few points, wrong counts and bad parameters are diagnostics") {
 }
 
 TEST_CASE("overflow on huge but finite coordinates is reported, never emitted") {
+    // V1 = P1 + τ/3 (P2 − P0) = 0 + 4/3 · 3.4e308: beyond the double range.
     MaybeDiagnostic d;
-    std::vector<Vec2> pts = {{0, 0}, {1.7e308, 0}, {-1.7e308, 0}, {1.7e308, 1}, {0, 0}};
-    auto segs = convert("bspline", pts, BasisParams{}, &d);
+    BasisParams p;
+    p.tension = 4;
+    std::vector<Vec2> pts = {{-1.7e308, 0}, {0, 0}, {1.7e308, 0}, {0, 1}};
+    auto segs = convert("catmull-rom", pts, p, &d);
     REQUIRE(d);
     CHECK(d->message.find("overflow") != std::string::npos);
     CHECK(d->field == "point");
+}
+
+TEST_CASE("points near the double range convert when the curve itself is representable") {
+    // The numerators (4·B1 …) overflow, the results do not: the rows are
+    // recomputed at a power-of-two scale, which is exact, so the output is
+    // bit for bit the conversion of the scaled-down points, scaled back up.
+    std::vector<Vec2> pts = {{0, 0}, {1.7e308, 0}, {-1.7e308, 0}, {1.7e308, 1}, {0, 0}};
+    MaybeDiagnostic d;
+    auto segs = convert("bspline", pts, BasisParams{}, &d);
+    REQUIRE(!d);
+    std::vector<Vec2> small;
+    for (Vec2 q : pts) small.push_back({std::ldexp(q.x, -64), std::ldexp(q.y, -64)});
+    auto ref = convert("bspline", small, BasisParams{});
+    REQUIRE(segs.size() == ref.size());
+    for (size_t i = 0; i < segs.size(); ++i)
+        for (auto [a, b] : {std::pair{segs[i].p0, ref[i].p0}, {segs[i].p1, ref[i].p1}, {segs[i].p2, ref[i].p2},
+                            {segs[i].p3, ref[i].p3}}) {
+            CHECK(a.x == std::ldexp(b.x, 64));
+            CHECK(a.y == std::ldexp(b.y, 64));
+        }
+    BasisParams line;
+    line.degree = 1;
+    auto l = convert("bezier-spline", {{1e308, 1e308}, {-1e308, -1e308}}, line, &d);
+    REQUIRE(!d);
+    CHECK(l.size() == 1);
 }

@@ -146,7 +146,7 @@ TEST_CASE("errors: parameters point at their directive") {
     CHECK(error_of(many) ==
           "t.pts:67:1: bezier: degree above 64 (more than 65 points) is not supported; use bezier-spline or bspline for "
           "long point lists");
-    CHECK(error_of("basis bspline\n0 0\n1.7e308 0\n-1.7e308 0\n1.7e308 1\n0 0\n").find("overflow") != std::string::npos);
+    CHECK(error_of("tension 4\n-1.7e308 0\n0 0\n1.7e308 0\n0 1\n").find("overflow") != std::string::npos);
 }
 
 TEST_CASE("errors: a bad override is a usage error") {
