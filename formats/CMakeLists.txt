@@ -17,6 +17,7 @@ add_library(splice_formats STATIC
   src/path_data.cpp
   src/pts_reader.cpp
   src/svg_reader.cpp
+  src/text.cpp
   src/report.cpp
   src/shapes.cpp
   src/writers.cpp

@@ -40,34 +40,6 @@ std::string quote(std::string_view token) {
     return out;
 }
 
-std::string valid_utf8(std::string_view t) {
-    std::string out;
-    out.reserve(t.size());
-    std::size_t i = 0;
-    while (i < t.size()) {
-        unsigned char c = static_cast<unsigned char>(t[i]);
-        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = len > 0 && i + len <= t.size();
-        unsigned long cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
-        for (std::size_t k = 1; ok && k < len; ++k) {
-            unsigned char d = static_cast<unsigned char>(t[i + k]);
-            ok = (d & 0xC0) == 0x80;
-            cp = (cp << 6) | (d & 0x3F);
-        }
-        // Shortest form only, no surrogates, nothing past U+10FFFF.
-        static constexpr unsigned long kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
-        if (ok && (cp < kMin[len] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)) ok = false;
-        if (ok) {
-            out.append(t.substr(i, len));
-            i += len;
-        } else {
-            out += "\xEF\xBF\xBD";
-            i += 1;
-        }
-    }
-    return out;
-}
-
 std::string located(std::string_view file, long long line, long long column, std::string_view message) {
     std::string s(file);
     s += ':' + std::to_string(line) + ':' + std::to_string(column) + ": ";

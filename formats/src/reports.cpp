@@ -9,6 +9,7 @@
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
+#include <splice/formats/text.hpp>
 #include <splice/frame.hpp>
 
 namespace splice::formats {
@@ -22,37 +23,6 @@ std::string fmt(double v, int precision, bool json = false) {
     return std::string(buf, format_number(buf, v, precision));
 }
 
-std::string json_string(std::string_view text) {
-    std::string r = "\"", s = valid_utf8(text);
-    for (char c : s) {
-        unsigned char u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += c;
-        } else if (u < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", u);
-            r += buf;
-        } else {
-            r += c;
-        }
-    }
-    return r + "\"";
-}
-
-std::string xml_escape(std::string_view s) {
-    std::string r;
-    for (char c : s) {
-        switch (c) {
-        case '&': r += "&amp;"; break;
-        case '<': r += "&lt;"; break;
-        case '>': r += "&gt;"; break;
-        case '"': r += "&quot;"; break;
-        default: r += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-        }
-    }
-    return r;
-}
 
 // A measure whose value left the double range (an arc length or a derivative of
 // curves near ±1e308): bad data (65), never "unbounded" in the output. The
@@ -96,7 +66,7 @@ TableWriter::TableWriter(Output& out, TableFormat f, std::vector<std::string> co
         out_.write("{\"columns\": [");
         for (std::size_t i = 0; i < columns_.size(); ++i) {
             if (i) out_.write(", ");
-            out_.write(json_string(columns_[i]));
+            out_.write(json_quote(columns_[i]));
         }
         out_.write("], \"curves\": [");
     }
@@ -107,7 +77,7 @@ void TableWriter::num(double v) { out_.write(fmt(v, precision_, format_ == Table
 void TableWriter::begin_curve(const std::string& name) {
     if (format_ == TableFormat::text && curves_ > 0) out_.put('\n');
     if (format_ == TableFormat::json)
-        out_.write((curves_ > 0 ? ",\n  {\"name\": " : "\n  {\"name\": ") + json_string(name) + ", \"rows\": [");
+        out_.write((curves_ > 0 ? ",\n  {\"name\": " : "\n  {\"name\": ") + json_quote(name) + ", \"rows\": [");
     ++curves_;
     rows_ = 0;
 }
@@ -170,7 +140,7 @@ std::string rect_json(const Rect& r, int p) {
 
 void info_text(Output& o, const CurveSummary& c, std::size_t index, const ContinuityTolerance& tol, int p) {
     if (index > 0) o.put('\n');
-    o.write("curve " + one_based(index) + (c.name.empty() ? "" : " " + json_string(c.name)) + "\n");
+    o.write("curve " + one_based(index) + (c.name.empty() ? "" : " " + json_quote(c.name)) + "\n");
     auto line = [&](const char* key, const std::string& value) {
         char buf[32];
         std::snprintf(buf, sizeof buf, "  %-16s ", key);
@@ -220,7 +190,7 @@ void info_text(Output& o, const CurveSummary& c, std::size_t index, const Contin
 void info_json(Output& o, const CurveSummary& c, std::size_t index, int p) {
     auto n = [p](double v) { return fmt(v, p, true); };
     o.write(index > 0 ? ",\n  {" : "\n  {");
-    o.write("\"name\": " + json_string(c.name) + ", \"basis\": " + json_string(c.basis) +
+    o.write("\"name\": " + json_quote(c.name) + ", \"basis\": " + json_quote(c.basis) +
             ", \"points\": " + std::to_string(c.points) + ", \"segments\": " + std::to_string(c.segments) +
             ", \"subpaths\": " + std::to_string(c.subpaths) + ", \"closed\": " + (c.closed ? "true" : "false") +
             ",\n   \"bounds\": " + rect_json(c.tight, p) + ", \"control_bounds\": " + rect_json(c.control, p) +
@@ -232,12 +202,12 @@ void info_json(Output& o, const CurveSummary& c, std::size_t index, int p) {
             ", \"direction\": " + std::to_string(c.function.direction));
     if (!c.function.is_function)
         o.write(", \"segment\": " + std::to_string(c.function.segment) + ", \"u\": " + n(c.function.u) +
-                ", \"reason\": " + json_string(c.function.reason));
+                ", \"reason\": " + json_quote(c.function.reason));
     o.write("},\n   \"joints\": [");
     for (std::size_t i = 0; i < c.joints.size(); ++i) {
         const Joint& j = c.joints[i].joint;
         o.write(i ? ",\n     {" : "\n     {");
-        o.write("\"segments\": [" + std::to_string(c.joints[i].index) + ", " + std::to_string(c.joints[i].next) + "], \"class\": " + json_string(j.label()) +
+        o.write("\"segments\": [" + std::to_string(c.joints[i].index) + ", " + std::to_string(c.joints[i].next) + "], \"class\": " + json_quote(j.label()) +
                 ", \"c0\": " + (j.c0 ? "true" : "false") + ", \"c1\": " + (j.c1 ? "true" : "false") +
                 ", \"c2\": " + (j.c2 ? "true" : "false") + ", \"g1\": " + (j.g1 ? "true" : "false") +
                 ", \"g2\": " + (j.g2 ? "true" : "false") + ", \"gap\": " + n(j.gap) + ", \"angle\": " + n(j.angle) +
@@ -325,7 +295,7 @@ void write_polylines(Output& o, const std::vector<PolylineCurve>& curves, Polyli
         for (std::size_t ci = 0; ci < curves.size(); ++ci) {
             const auto& c = curves[ci];
             o.write(ci ? ",\n  {" : "\n  {");
-            o.write("\"name\": " + json_string(c.name) + ", \"polylines\": [");
+            o.write("\"name\": " + json_quote(c.name) + ", \"polylines\": [");
             for (std::size_t i = 0; i < c.polylines.size(); ++i) {
                 o.write(i ? ",\n    {" : "\n    {");
                 o.write(std::string("\"closed\": ") + (c.closed[i] ? "true" : "false") + ", \"points\": [");
@@ -358,7 +328,7 @@ void write_distance(Output& o, const DistanceReport& r, bool json, int p) {
         o.write(", \"curves\": [");
         for (std::size_t i = 0; i < r.pairs.size(); ++i) {
             o.write(i ? ",\n  {" : "\n  {");
-            o.write("\"a\": " + json_string(r.pairs[i].name_a) + ", \"b\": " + json_string(r.pairs[i].name_b) +
+            o.write("\"a\": " + json_quote(r.pairs[i].name_a) + ", \"b\": " + json_quote(r.pairs[i].name_b) +
                     ", \"distance\": " + n(r.pairs[i].distance.distance) + "}");
         }
         o.write(r.pairs.empty() ? "]}\n" : "\n]}\n");

@@ -5,6 +5,7 @@
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
+#include <splice/formats/text.hpp>
 #include <splice/frame.hpp>
 
 namespace splice::formats {
@@ -33,40 +34,6 @@ private:
     Output& out_;
     int precision_;
 };
-
-std::string xml_escape(std::string_view text) {
-    std::string r, s = valid_utf8(text);
-    for (char c : s) {
-        switch (c) {
-        case '&': r += "&amp;"; break;
-        case '<': r += "&lt;"; break;
-        case '>': r += "&gt;"; break;
-        case '"': r += "&quot;"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20 && c != '\t') r += ' ';
-            else r += c;
-        }
-    }
-    return r;
-}
-
-std::string json_escape(std::string_view text) {
-    std::string r = "\"", s = valid_utf8(text);
-    for (char c : s) {
-        unsigned char u = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += c;
-        } else if (u < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", u);
-            r += buf;
-        } else {
-            r += c;
-        }
-    }
-    return r + "\"";
-}
 
 // Path data: "M x y C x y x y x y … Z". Shared by the svg and path writers.
 class PathData {
@@ -249,7 +216,7 @@ public:
     void begin_curve(const CurveInfo& info) override {
         Output& o = n_.out();
         o.write(curves_++ > 0 ? ",\n  {" : "\n  {");
-        o.write("\"name\": " + json_escape(info.name) + ", \"basis\": " + json_escape(info.basis->name) +
+        o.write("\"name\": " + json_quote(info.name) + ", \"basis\": " + json_quote(info.basis->name) +
                 ", \"closed\": " + (info.params.closed ? "true" : "false") + ", \"segments\": [");
         segments_ = 0;
     }

@@ -36,11 +36,6 @@ private:
 // (\t, \xNN), shortened to about 40 characters with "…".
 std::string quote(std::string_view token);
 
-// `text` with every invalid UTF-8 sequence (stray bytes, overlong forms,
-// surrogates, code points above U+10FFFF) replaced by U+FFFD, so that names
-// read from a file can go into XML and JSON, which must be valid UTF-8.
-std::string valid_utf8(std::string_view text);
-
 // "FILE:LINE:COL: message".
 std::string located(std::string_view file, long long line, long long column, std::string_view message);
 
