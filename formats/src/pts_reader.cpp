@@ -377,6 +377,15 @@ private:
         fail(curve_pos_, d.message);
     }
 
+    // A comma between two digits with no space around it: "1,5" (which reads
+    // as the two numbers 1 and 5), the likely cause of too many numbers.
+    bool has_decimal_comma() const {
+        for (std::size_t i = 1; i + 1 < line_.size(); ++i)
+            if (line_[i] == ',' && line_[i - 1] >= '0' && line_[i - 1] <= '9' && line_[i + 1] >= '0' && line_[i + 1] <= '9')
+                return true;
+        return false;
+    }
+
     void point() {
         Pos first = pos_of(tokens_[0]);
         if (!has_points_) start_curve(first);
@@ -393,7 +402,8 @@ private:
             // Also the error of a weight column on a basis without one: three numbers where two are expected.
             const Token& extra = tokens_[static_cast<std::size_t>(columns)];
             fail(pos_of(extra), "expected " + std::to_string(columns) + " numbers per point, found " +
-                                    std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")");
+                                    std::to_string(tokens_.size()) + " (" + quote(extra.text) + ")" +
+                                    (has_decimal_comma() ? "; a decimal comma? write 1.5, not 1,5" : ""));
         }
         if (tokens_.size() < static_cast<std::size_t>(least))
             fail(end_pos(), "expected " + std::to_string(least) +

@@ -92,7 +92,9 @@ TEST_CASE("errors: malformed numbers name line, column and token") {
     CHECK(status == 65);
     CHECK(error_of("0 0\n1 2x\n") == "t.pts:2:3: expected a number, found \"2x\"");
     CHECK(error_of("0 0\n1 0x1p3\n") == "t.pts:2:3: expected a number, found \"0x1p3\"");
-    CHECK(error_of("0 0\n1 1,5\n") == "t.pts:2:5: expected 2 numbers per point, found 3 (\"5\")");
+    CHECK(error_of("0 0\n1 1,5\n") ==
+          "t.pts:2:5: expected 2 numbers per point, found 3 (\"5\"); a decimal comma? write 1.5, not 1,5");
+    CHECK(error_of("0 0\n1 2 3\n") == "t.pts:2:5: expected 2 numbers per point, found 3 (\"3\")");  // no comma, no hint
     CHECK(error_of("0 0\n  1e400 1\n") == "t.pts:2:3: number out of range, found \"1e400\"");
     CHECK(error_of("0 0\n1 -\n") == "t.pts:2:3: expected a number, found \"-\"");
 }
