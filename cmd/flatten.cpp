@@ -50,10 +50,13 @@ int run_flatten(const FlattenCmdOptions& o) {
         usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
     Document doc = load(o.input, o.basis);
     Rect all = doc.bounds();
-    double extent = std::max(all.width(), all.height());
-    if (o.tolerance < 1e-12 * extent)
-        usage_error("--tolerance " + num(o.tolerance) + " is below 1e-12 of the curves' extent (" + num(extent) +
+    // Half the extent never overflows, even for curves spanning ±1.8e308.
+    double half = all.empty ? 0 : std::max(all.max.x / 2 - all.min.x / 2, all.max.y / 2 - all.min.y / 2);
+    if (o.tolerance < 2e-12 * half) {
+        std::string extent = std::isfinite(2 * half) ? num(2 * half) : "more than the double range, 1.8e308";
+        usage_error("--tolerance " + num(o.tolerance) + " is below 1e-12 of the curves' extent (" + extent +
                     "): too fine for double precision");
+    }
 
     FlattenOptions fo;
     fo.method = *parse_flatten_method(o.method);

@@ -30,16 +30,23 @@ double gl_speed(const CubicBezier& c, double a, double b) {
 
 // Adaptive: accept `whole` when the two halves agree with it to `tol`
 // (absolute), else recurse with half the tolerance on each half. The halves'
-// sum is returned (the better estimate). Depth 50 bounds the work at cusps
-// (one path of halvings, not a tree); a non-finite estimate stops at once,
-// since no halving can make it finite (it used to recurse ~2^50 times).
-double adaptive(const CubicBezier& c, double a, double b, double whole, double tol, int depth) {
+// sum is returned (the better estimate). A non-finite estimate stops at once,
+// since no halving can make it finite. Two more bounds keep the work finite
+// on any input: agreement to the rounding noise of the estimates counts as
+// agreement (a tolerance below it can never be met), and `budget` caps the
+// number of halvings for one integral (fuzzing found curves whose speed has
+// a kink near a turning point, spread over 300 decades, that recursed as a
+// tree to depth 50). Smooth segments meet the tolerance long before either.
+double adaptive(const CubicBezier& c, double a, double b, double whole, double tol, int depth, long& budget) {
     double m = 0.5 * (a + b);
     double left = gl_speed(c, a, m), right = gl_speed(c, m, b);
     double both = left + right;
     if (!std::isfinite(both) || !(tol > 0)) return both;
-    if (std::fabs(both - whole) <= tol || depth >= 50 || m <= a || m >= b) return both;
-    return adaptive(c, a, m, left, 0.5 * tol, depth + 1) + adaptive(c, m, b, right, 0.5 * tol, depth + 1);
+    double noise = 64 * std::numeric_limits<double>::epsilon() * (std::fabs(left) + std::fabs(right));
+    if (std::fabs(both - whole) <= std::max(tol, noise) || depth >= 50 || m <= a || m >= b || --budget <= 0)
+        return both;
+    return adaptive(c, a, m, left, 0.5 * tol, depth + 1, budget) +
+           adaptive(c, m, b, right, 0.5 * tol, depth + 1, budget);
 }
 
 // The kernels on a copy of unit size (see scale.hpp); callers scale back.
@@ -50,7 +57,8 @@ double arc_length_unit(const CubicBezier& c, double u0, double u1, double rel_to
     // absolute tolerance when the first estimate is tiny (nearly a point).
     double poly = distance(c.p0, c.p1) + distance(c.p1, c.p2) + distance(c.p2, c.p3);
     double tol = rel_tol * std::max(whole, 1e-300 * poly);
-    return adaptive(c, u0, u1, whole, tol, 0);
+    long budget = 20000;
+    return adaptive(c, u0, u1, whole, tol, 0, budget);
 }
 
 double curvature_unit(const CubicBezier& c, double u) {

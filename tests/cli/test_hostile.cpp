@@ -50,6 +50,33 @@ TEST_CASE("every hostile .pts file keeps the promises, in every output format") 
     CHECK(files >= 20);
 }
 
+TEST_CASE("every hostile .pts file keeps the promises through the analysis commands too") {
+    // Found by a random probe: curves spanning 300 decades made the arc-length
+    // quadrature recurse as a tree (sample --by arclength hung).
+    fs::path dir = fs::path(SPLICE_SOURCE_DIR) / "tests/hostile/pts";
+    for (const auto& e : fs::directory_iterator(dir)) {
+        for (std::vector<std::string> args : {std::vector<std::string>{"sample", "--count", "7", "--by", "arclength",
+                                                                       "--columns", "x,y,u,s,dx,dy,k"},
+                                              {"info", "--json"},
+                                              {"flatten", "--tolerance", "0.5"}}) {
+            args.push_back(e.path().string());
+            auto r = run(args, "", "", 30);
+            CAPTURE(e.path().filename().string());
+            CAPTURE(args[0]);
+            CAPTURE(r.err);
+            CHECK(!r.signaled);
+            // flatten refuses a tolerance too fine for the curves' size as a usage error (64).
+            CHECK((r.status == 0 || r.status == 65 || (r.status == 64 && args[0] == "flatten")));
+            CHECK(r.out.find("nan") == std::string::npos);
+            // Messages never print a computed inf or nan (quoting the offending token is fine).
+            bool quotes_token = r.err.find("found \"") != std::string::npos;
+            CHECK((quotes_token || r.err.find("inf") == std::string::npos));
+            CHECK((quotes_token || r.err.find("nan") == std::string::npos));
+            if (r.status != 0) CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        }
+    }
+}
+
 TEST_CASE("expected outcomes of some hostile files") {
     fs::path dir = fs::path(SPLICE_SOURCE_DIR) / "tests/hostile/pts";
     auto status_of = [&](const char* name) { return run({"convert", (dir / name).string(), "--to", "path"}, "", "", 30); };
