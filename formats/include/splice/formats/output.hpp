@@ -1,6 +1,7 @@
 // Output: atomic files and held-back standard output.
 //
-// A regular file is written to a temporary beside the target (".NAME.XXXXXX"),
+// A regular file is written to a temporary beside the target (".NAME." plus a
+// random suffix from mkstemp),
 // checked on every write, fsync'ed, given the mode the umask allows and
 // renamed into place by commit(). Until then the target is untouched; on any
 // error, destruction, SIGINT or SIGTERM the temporary is removed.
