@@ -12,6 +12,16 @@ endif()
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# ccache, when installed, makes repeated and parallel-worktree builds cheap; the
+# build does not need it (CI's clean machine has none). SPLICE_CCACHE=OFF opts out.
+option(SPLICE_CCACHE "Compile through ccache when it is installed" ON)
+if(SPLICE_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(SPLICE_CCACHE_PROGRAM ccache)
+  if(SPLICE_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${SPLICE_CCACHE_PROGRAM})
+  endif()
+endif()
+
 option(SPLICE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(SPLICE_WERROR "Treat warnings as errors" OFF)
 option(SPLICE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
