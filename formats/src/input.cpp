@@ -31,11 +31,19 @@ bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(
 
 }  // namespace
 
+bool is_wide_text(std::string_view t) {
+    auto u = [&](std::size_t i) { return i < t.size() ? static_cast<unsigned char>(t[i]) : 0x100u; };
+    return (u(0) == 0xFE && u(1) == 0xFF) || (u(0) == 0xFF && u(1) == 0xFE) ||
+           (u(0) == 0 && u(1) == 0 && u(2) == 0xFE && u(3) == 0xFF) || (u(0) == '<' && u(1) == 0) ||
+           (u(0) == 0 && u(1) == '<') || (u(0) == 0 && u(1) == 0 && u(2) == 0);
+}
+
 InputKind sniff_input(const std::string& path, LineReader& in) {
     if (has_extension(path, ".svg")) return InputKind::svg;
     if (has_extension(path, ".pdf")) return InputKind::pdf;
     if (has_extension(path, ".png")) return InputKind::png;
     std::string_view head = in.peek();
+    if (is_wide_text(head)) throw Error(kExitData, located(display_name(path), 1, 1, kWideTextMessage));
     if (starts_with(head, "\xEF\xBB\xBF")) head.remove_prefix(3);
     if (starts_with(head, "\x89PNG\r\n\x1A\n")) return InputKind::png;
     std::string_view text = head;

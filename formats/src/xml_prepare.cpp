@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/input.hpp>
 #include <splice/formats/path_data.hpp>
 
 namespace splice::formats {
@@ -583,12 +584,7 @@ private:
 // Refuses UTF-16 and UTF-32 text and encodings the readers would decode
 // differently; transcodes ISO-8859-1. Returns whether it transcoded.
 bool settle_encoding(std::string& t, const std::string& name) {
-    auto u = [&](std::size_t i) { return i < t.size() ? static_cast<unsigned char>(t[i]) : 0x100u; };
-    bool wide = (u(0) == 0xFE && u(1) == 0xFF) || (u(0) == 0xFF && u(1) == 0xFE) ||
-                (u(0) == 0 && u(1) == 0 && u(2) == 0xFE && u(3) == 0xFF) ||
-                (u(0) == '<' && u(1) == 0) || (u(0) == 0 && u(1) == '<') || (u(0) == 0 && u(1) == 0 && u(2) == 0);
-    if (wide)
-        throw Error(kExitData, located(name, 1, 1, "UTF-16 or UTF-32 text; splice reads SVG in UTF-8 (convert it with iconv -t UTF-8)"));
+    if (is_wide_text(t)) throw Error(kExitData, located(name, 1, 1, kWideTextMessage));
     std::size_t bom = starts(t, 0, "\xEF\xBB\xBF") ? 3 : 0;
     if (!starts(t, bom, "<?xml") || t.size() <= bom + 5 || !is_space(t[bom + 5])) return false;
     std::size_t end = t.find("?>", bom);

@@ -86,3 +86,43 @@ TEST_CASE("PDF and PNG on stdin: render draws the PDF; convert and render refuse
         CHECK(png.err == "splice: <stdin>: PNG input holds no curves (curves come from .pts, Bézier text or SVG)\n");
     }
 }
+
+TEST_CASE("UTF-16 and UTF-32 text is refused the same way from a file, a .pts and stdin (65, at 1:1)") {
+    auto wide = [](const std::string& ascii, bool big_endian, bool bom) {
+        std::string w = bom ? (big_endian ? std::string("\xFE\xFF") : std::string("\xFF\xFE")) : std::string();
+        for (char c : ascii) {
+            if (big_endian) w += '\0';
+            w += c;
+            if (!big_endian) w += '\0';
+        }
+        return w;
+    };
+    const std::string kMessage = "1:1: UTF-16 or UTF-32 text; splice reads UTF-8 (convert it with iconv -t UTF-8)";
+    test::TempDir dir;
+    for (const std::string& body : {kSvg, kPts}) {
+        for (bool be : {false, true}) {
+            for (bool bom : {false, true}) {
+                if (body == kPts && !bom) continue;  // "0\0 \0" without a BOM: NUL bytes are caught as .pts errors
+                std::string in = wide(body, be, bom);
+                CAPTURE(body);
+                CAPTURE(be);
+                CAPTURE(bom);
+                for (const char* cmd : {"convert", "render", "info"}) {
+                    auto r = test::run({cmd, "-"}, in);
+                    CHECK(r.status == 65);
+                    CHECK(r.out.empty());
+                    CHECK(r.err == "splice: <stdin>:" + kMessage + "\n");
+                }
+                std::string file = dir.write(body == kSvg ? "wide.svg" : "wide.pts", in);
+                auto f = test::run({"convert", file, "-o", dir.file("out.svg")});
+                CHECK(f.status == 65);
+                CHECK(f.err == "splice: " + file + ":" + kMessage + "\n");
+                for (const std::string& name : dir.list()) CHECK(name.rfind("wide.", 0) == 0);  // no output, no temporary
+            }
+        }
+    }
+    std::string utf32 = std::string("\0\0\xFE\xFF", 4) + std::string("\0\0\0<", 4);
+    auto r = test::run({"convert", "-"}, utf32);
+    CHECK(r.status == 65);
+    CHECK(r.err == "splice: <stdin>:" + kMessage + "\n");
+}

@@ -70,7 +70,16 @@ enum class InputKind { pts, bezier, svg, pdf, png };
 // is PDF and '<' is SVG (an XML declaration, a DOCTYPE, a comment or <svg>);
 // a first data line of exactly eight numbers is the Bézier text of
 // `convert --to bezier` (see looks_like_bezier); anything else is .pts.
+// Wide text (is_wide_text) without one of those extensions is refused
+// here (65, at 1:1), so stdin and .pts files say what is wrong.
 InputKind sniff_input(const std::string& path, LineReader& in);
+
+// Whether text starts like UTF-16 or UTF-32 (a BOM of either, or a NUL byte
+// beside '<' or among the first three bytes): splice reads UTF-8 only, and
+// every reader refuses such text with the same message, located at 1:1.
+bool is_wide_text(std::string_view head);
+inline constexpr const char* kWideTextMessage =
+    "UTF-16 or UTF-32 text; splice reads UTF-8 (convert it with iconv -t UTF-8)";
 
 // "SVG", "PDF", "PNG", "Bézier text", ".pts": for messages.
 const char* input_kind_name(InputKind kind);
