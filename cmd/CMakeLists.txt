@@ -6,6 +6,7 @@ add_executable(splice
   golden.cpp
   golden_runner.cpp
   spawn.cpp
+  child_registry.cpp
   render.cpp
   render_options.cpp
   sample.cpp

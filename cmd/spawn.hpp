@@ -2,8 +2,16 @@
 // namespace splice: its TU includes <fcntl.h>, which declares ::splice().
 #pragma once
 
+#include <sys/types.h>
+
+#include <cstddef>
 #include <string>
 #include <vector>
+
+// splice::formats::register_child / unregister_child (formats/output.hpp),
+// reached through cmd/child_registry.cpp, which can name namespace splice.
+std::size_t splice_register_child(pid_t pid);
+void splice_unregister_child(std::size_t slot);
 
 // Runs argv[0] with argv, stdin from /dev/null, stdout and stderr into
 // `log_path` (truncated). Returns the exit status, 128 + signal when killed,

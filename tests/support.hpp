@@ -43,9 +43,10 @@ public:
     }
     const std::string& path() const { return path_; }
     // Names in the directory (for "no stray temporary" checks).
-    std::vector<std::string> list() const {
+    std::vector<std::string> list() const { return list_of(path_); }
+    static std::vector<std::string> list_of(const std::string& dir) {
         std::vector<std::string> out;
-        FILE* p = popen(("ls -A '" + path_ + "'").c_str(), "r");
+        FILE* p = popen(("ls -A '" + dir + "'").c_str(), "r");
         char line[4096];
         while (p && std::fgets(line, sizeof line, p)) {
             std::string s = line;

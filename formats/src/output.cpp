@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <splice/formats/errors.hpp>
@@ -47,12 +49,47 @@ constexpr int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGPIPE
                                    SIGBUS,  SIGFPE,  SIGILL};
 constexpr std::size_t kSignalCount = sizeof kCleanupSignals / sizeof kCleanupSignals[0];
 struct sigaction g_previous[kSignalCount];
+std::once_flag g_install_once;  // the handlers, installed by the first output or child
+
+// Children to stop before dying (register_child): pids in atomic slots, 0
+// when free.
+std::atomic<pid_t> g_child[kSlots];
+static_assert(std::atomic<pid_t>::is_always_lock_free, "the handler reads child pids");
 
 bool is_fault(int sig) { return sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL; }
+
+// SIGTERM to every registered child, then wait for each (they remove their
+// temporaries and die); one that is still alive after 5 s gets SIGKILL.
+// Async-signal-safe: kill, waitpid, nanosleep.
+void stop_children() {
+    bool any = false;
+    for (auto& c : g_child)
+        if (pid_t pid = c.load(std::memory_order_acquire); pid > 0) kill(pid, SIGTERM), any = true;
+    if (!any) return;
+    for (int waited_ms = 0;; waited_ms += 10) {
+        bool alive = false;
+        for (auto& c : g_child) {
+            pid_t pid = c.load(std::memory_order_acquire);
+            if (pid <= 0) continue;
+            pid_t r = waitpid(pid, nullptr, WNOHANG);
+            if (r == 0) alive = true;  // still running (r < 0: reaped by its waiting thread)
+            else c.store(0, std::memory_order_release);
+        }
+        if (!alive) return;
+        if (waited_ms >= 5000) {
+            for (auto& c : g_child)
+                if (pid_t pid = c.load(std::memory_order_acquire); pid > 0) kill(pid, SIGKILL);
+            return;
+        }
+        struct timespec ten_ms {0, 10 * 1000 * 1000};
+        nanosleep(&ten_ms, nullptr);
+    }
+}
 
 extern "C" void remove_temp_and_die(int sig, siginfo_t* info, void*) {
     for (std::size_t i = 0; i < kSlots; ++i)
         if (g_state[i].load(std::memory_order_acquire) == kReady) unlink(g_temp[i]);
+    stop_children();
     for (std::size_t i = 0; i < kSignalCount; ++i) {
         if (kCleanupSignals[i] != sig) continue;
         struct sigaction before = g_previous[i];
@@ -93,8 +130,7 @@ void ensure_signal_stack() {
 // The slot now holding `path`, or kSlots when none is free (or the path is
 // too long): that output is then not removed by a signal, only by errors.
 std::size_t register_temp(const std::string& path) {
-    static std::once_flag once;
-    std::call_once(once, install_handlers);
+    std::call_once(g_install_once, install_handlers);
     ensure_signal_stack();
     if (path.size() >= kPathMax) return kSlots;
     for (std::size_t i = 0; i < kSlots; ++i) {
@@ -120,6 +156,20 @@ mode_t current_umask() {
 }
 
 }  // namespace
+
+std::size_t register_child(pid_t pid) {
+    std::call_once(g_install_once, install_handlers);
+    ensure_signal_stack();
+    for (std::size_t i = 0; i < kSlots; ++i) {
+        pid_t expected = 0;
+        if (g_child[i].compare_exchange_strong(expected, pid, std::memory_order_acq_rel)) return i;
+    }
+    return kSlots;
+}
+
+void unregister_child(std::size_t slot) {
+    if (slot < kSlots) g_child[slot].store(0, std::memory_order_release);
+}
 
 Output::Output(const std::string& path, bool streamable, const std::string& input)
     : path_(path), display_(path == "-" ? "<stdout>" : path), to_stdout_(path == "-"), streamable_(streamable) {

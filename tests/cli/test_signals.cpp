@@ -6,12 +6,15 @@
 #include <doctest/doctest.h>
 
 #include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <sys/resource.h>
 
 #include <cstdlib>
 
 #include <chrono>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <thread>
 
@@ -109,4 +112,56 @@ TEST_CASE("SIGKILL cannot be caught: the temporary .NAME.XXXXXX stays (documente
     REQUIRE(d.left.size() == 1);
     CHECK(d.left[0].rfind(".out.svg.", 0) == 0);
     CHECK(d.left[0].size() == std::string(".out.svg.XXXXXX").size());
+}
+
+TEST_CASE("SIGTERM to `golden check -j 2` stops its stages: no temporary file is left anywhere") {
+    // Two cases whose first stage (convert) reads a FIFO that the test keeps
+    // open after a few points: each child holds a temporary in the output
+    // folder and waits. SIGTERM goes to the golden process only (as a CI
+    // timeout sends it); it must pass it on and wait, so the children remove
+    // their temporaries before it dies.
+    test::TempDir dir;
+    std::string suite = dir.file("suite");
+    std::string out = dir.file("out");
+    REQUIRE(test::sh("mkdir -p '" + suite + "' '" + out + "'") == 0);
+    std::vector<std::string> fifos;
+    std::string manifest = "# two cases that wait on their input\n";
+    for (const char* name : {"one", "two"}) {
+        std::string fifo = suite + "/" + name + ".pts";
+        REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+        fifos.push_back(fifo);
+        manifest += std::string(name) + " " + name + ".pts convert --to svg | render --width 50\n";
+    }
+    std::ofstream(suite + "/MANIFEST") << manifest;
+    std::vector<std::string> args{SPLICE_BINARY, "golden", "check", suite + "/MANIFEST", "--out", out, "-j", "2"};
+    std::vector<std::string> env = child_environment();
+    auto argv = pointers(args), envp = pointers(env);
+    pid_t pid = -1;
+    REQUIRE(posix_spawn(&pid, SPLICE_BINARY, nullptr, nullptr, argv.data(), envp.data()) == 0);
+    // "r+" (O_RDWR) opens a FIFO without waiting for the reader; the test
+    // keeps it open. (<fcntl.h> is not included: its ::splice() hides namespace splice.)
+    std::vector<std::FILE*> writers;
+    for (const auto& f : fifos) {
+        std::FILE* w = std::fopen(f.c_str(), "r+");
+        REQUIRE(w != nullptr);
+        std::fputs("0 0\n1 1\n2 0\n", w);
+        std::fflush(w);
+        writers.push_back(w);
+    }
+    auto temporaries = [&] {
+        int n = 0;
+        for (const auto& name : test::TempDir::list_of(out))
+            if (!name.empty() && name[0] == '.') ++n;
+        return n;
+    };
+    for (int i = 0; i < 2500 && temporaries() < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    CHECK(temporaries() == 2);  // both stages are running, each with its temporary
+    kill(pid, SIGTERM);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    CHECK(WIFSIGNALED(st));
+    CHECK(WTERMSIG(st) == SIGTERM);
+    CHECK(temporaries() == 0);
+    for (const auto& name : test::TempDir::list_of(out)) CHECK(name.find(".svg") == std::string::npos);  // no stage output
+    for (std::FILE* w : writers) std::fclose(w);
 }

@@ -19,6 +19,8 @@
 // end) is held whole.
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstddef>
 #include <cstdio>
 #include <string>
@@ -26,6 +28,16 @@
 #include <vector>
 
 namespace splice::formats {
+
+// Child processes this one waits for (golden's stages). A signal that ends
+// this process first sends SIGTERM to each registered child and waits for it
+// (up to 5 s, then SIGKILL), so the children remove their own temporaries
+// before this process dies: killing `splice golden check -j 4` leaves no
+// temporary file behind. register_child returns a slot for unregister_child;
+// call both with signals blocked around the spawn (see cmd/spawn.cpp), so no
+// signal falls between the fork and the registration.
+std::size_t register_child(pid_t pid);
+void unregister_child(std::size_t slot);
 
 class Output {
 public:
