@@ -1,0 +1,78 @@
+# The lecture notes' figures, rebuilt from the .pts sources in this folder.
+#
+#   make -j                          # with ../../build/splice
+#   make -j SPLICE=/usr/bin/splice   # with another binary
+#   make clean
+#
+# Every figure depends on its source and on the binary, so a second `make`
+# does nothing until one of them changes. splice writes each output
+# atomically: an interrupted run never leaves a half-written figure that make
+# would take as up to date.
+
+SPLICE ?= ../../build/splice
+W      ?= 480
+# The sources are in mathematical coordinates: y grows upwards.
+YUP    := --y-up
+
+FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png catmull-rom-1.5.png \
+           bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
+           flatness-0.5.png flatness-0.1.png flatness-0.02.png circle.bez circle.png \
+           circle-error.pts circle-error.png nurbs-circle.png theta.png
+
+.PHONY: all clean
+.DELETE_ON_ERROR:
+
+all: $(FIGURES)
+
+de-casteljau.png: de-casteljau.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show casteljau=0.5,points $(YUP)
+
+bernstein.png: bernstein.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --stroke-width 0.012 $(YUP)
+
+continuity.png: continuity.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon,joints $(YUP)
+
+catmull-rom-%.png: catmull-rom.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --tension $* --show points $(YUP)
+
+bspline.png: bspline.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon,hull $(YUP)
+
+closed-loops.png: closed-loops.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show points $(YUP)
+
+# Flattening: the polyline at each tolerance, written as SVG, then rendered.
+flatness-%.svg: flatness.pts $(SPLICE)
+	$(SPLICE) flatten $< --flatness $* --to svg -o $@
+
+flatness-%.png: flatness-%.svg $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W)
+
+# The 4-cubic circle (kappa = 0.5523) and its radial error, sampled along the
+# cubics: (r - 1) in units of 1e-4 r against the angle in degrees.
+circle.bez: $(SPLICE)
+	$(SPLICE) convert --circle 0,0,1 --to bezier -o $@
+
+circle.png: circle.bez $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon $(YUP)
+
+circle-error.pts: circle.bez $(SPLICE)
+	$(SPLICE) sample $< --count 721 -o $@.xy
+	awk 'BEGIN { print "# radial error of the 4-cubic circle: angle (deg), (r - 1) / 1e-4"; \
+	    print "basis bezier-spline"; print "degree 1"; pi = atan2(0, -1) } \
+	    { a = atan2($$2, $$1) * 180 / pi; if (a < 0) a += 360; if (NR > 1 && a < last - 180) a += 360; \
+	      last = a; printf "%.6f %.6f\n", a, (sqrt($$1 * $$1 + $$2 * $$2) - 1) * 1e4 }' $@.xy > $@.tmp
+	mv $@.tmp $@ && rm -f $@.xy
+
+circle-error.png: circle-error.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width 600 $(YUP)
+
+nurbs-circle.png: nurbs-circle.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon $(YUP)
+
+theta.png: theta.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ --width 600 --show points,polygon $(YUP)
+
+clean:
+	rm -f $(FIGURES)
