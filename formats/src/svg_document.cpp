@@ -35,7 +35,7 @@ void Walker::check_structure() const {
 }
 
 Walker::Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
-    text_ = prepare_xml(in.read_all(o.max_input_size), file_, {o.strict, o.warn});
+    text_ = prepare_xml(in.read_all(o.max_input_size), file_, {o.strict, o.warn, &source_map_});
     // Newline offsets, for lines in messages (pugixml parses in place).
     for (const char* p = text_.data(), *e = p + text_.size();
          (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(e - p)))); ++p)
@@ -57,6 +57,7 @@ Walker::Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
 }
 
 std::pair<long long, long long> Walker::line_col(std::size_t offset) const {
+    if (!source_map_.pieces.empty()) return source_map_.line_col(offset);  // after entity expansion
     auto it = std::lower_bound(newlines_.begin(), newlines_.end(), offset);
     long long line = static_cast<long long>(it - newlines_.begin()) + 1;
     std::size_t start = it == newlines_.begin() ? 0 : *(it - 1) + 1;

@@ -23,6 +23,7 @@
 #include <pugixml.hpp>
 
 #include <splice/affine.hpp>
+#include <splice/formats/xml_prepare.hpp>
 #include <splice/formats/path_data.hpp>
 #include <splice/formats/svg_reader.hpp>
 
@@ -234,6 +235,7 @@ private:
     std::string file_;
     std::string text_;
     std::vector<std::size_t> newlines_;
+    XmlSourceMap source_map_;  // prepared offsets to the input's (entities expanded)
     pugi::xml_document doc_;
     pugi::xml_node root_;
     CurveHandler* handler_ = nullptr;

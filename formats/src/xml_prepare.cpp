@@ -147,6 +147,7 @@ public:
         Sink s{&out_};
         out_.reserve(t.size());
         walk(t, kContent, s, nullptr, 0);
+        if (o_.source_map && !o_.source_map->pieces.empty()) o_.source_map->source = text_;
         return changed_ || transcoded ? std::move(out_) : std::move(text_);
     }
 
@@ -342,6 +343,7 @@ private:
         if (!owner) {
             at_ = j;
             at_name_ = name;
+            std::size_t piece_begin = sink.out ? sink.out->size() : 0;
             measure(e, name, ctx, 1);  // refuses a loop or a chain deeper than kMaxEntityDepth
             std::size_t grown = sat_add(total_ - (after - j), e.size[ctx]);
             if (grown > limit_)
@@ -351,6 +353,8 @@ private:
             total_ = grown;
             changed_ = true;
             walk(e.value, ctx, sink, &e, 1, name);
+            if (sink.out == &out_ && o_.source_map)
+                o_.source_map->pieces.push_back({piece_begin, out_.size(), j, after});
         } else if (sink.out) {
             // Measured already (with its owner): at most kMaxEntityDepth levels below the document.
             walk(e.value, ctx, sink, &e, depth + 1, name);
@@ -635,6 +639,26 @@ std::size_t entity_expansion_limit(std::size_t input_size) {
 }
 
 std::size_t entity_work_limit(std::size_t input_size) { return entity_expansion_limit(input_size); }
+
+std::size_t XmlSourceMap::source_offset(std::size_t off) const {
+    auto after = std::upper_bound(pieces.begin(), pieces.end(), off, [](std::size_t o, const Piece& p) { return o < p.begin; });
+    if (after == pieces.begin()) return off;
+    const Piece& p = *(after - 1);
+    if (off < p.end) return p.source_begin;
+    return p.source_end + (off - p.end);
+}
+
+std::pair<long long, long long> XmlSourceMap::line_col(std::size_t off) const {
+    std::string_view t = source;
+    std::size_t at = std::min(source_offset(off), t.size());
+    long long line = 1;
+    std::size_t start = 0;
+    for (std::size_t i = t.find('\n'); i != std::string_view::npos && i < at; i = t.find('\n', i + 1)) {
+        ++line;
+        start = i + 1;
+    }
+    return {line, column_of(t.substr(start), at - start)};
+}
 
 std::string prepare_xml(std::string bytes, const std::string& name, const XmlPrepareOptions& options) {
     std::size_t input_size = bytes.size();

@@ -249,6 +249,30 @@ TEST_CASE("a path's subpaths into a writer that takes the closed flag at the end
     CHECK(test::slurp(out) == "M0 0 L10 0 L10 10 L0 0 Z M20 0 L30 0 M50 0 L60 0 L60 10 L50 0 Z M50 0 L0 0\n");
 }
 
+TEST_CASE("XML: locations after multi-line entity expansions are the input's own") {
+    // Each &g; brings three newlines: the parser sees the </svg> six lines lower,
+    // the message must name line 7 of the file as written.
+    std::string svg = "<!DOCTYPE svg [<!ENTITY g '<g>\n\n\n</g>'>\n"
+                      "<!ENTITY bad '<a></b>'>]>\n"
+                      "<svg xmlns='http://www.w3.org/2000/svg'>&g;&g;\n"
+                      " <path d='M0 0'></svg>\n";
+    int status = 0;
+    std::string e = error_of(svg, {}, &status);
+    CHECK(status == 65);
+    CHECK(e.find("XML: Start-end tags mismatch") != std::string::npos);
+    CHECK(e.substr(0, e.find(": XML")) == "t.svg:7:" + std::to_string(std::string(" <path d='M0 0'></").size() + 1));
+    // An error inside an expansion is reported at the reference that brought it in.
+    std::string inner = "<!DOCTYPE svg [<!ENTITY g '<g>\n\n</g>'>\n<!ENTITY bad '<a></b>'>]>\n"
+                        "<svg xmlns='http://www.w3.org/2000/svg'>&g;\n  &bad;</svg>\n";
+    CHECK(error_of(inner, {}, &status).rfind("t.svg:6:3: XML: Start-end tags mismatch", 0) == 0);
+    // Warnings too: the path after two expansions is on line 6.
+    std::string warned = "<!DOCTYPE svg [<!ENTITY g '<g>\n\n\n</g>'>]>\n"
+                         "<svg xmlns='http://www.w3.org/2000/svg'>&g;&g;\n <path d='M0 0 Q'/></svg>\n";
+    auto r = read(warned);
+    REQUIRE(r.warnings.size() == 1);
+    CHECK(r.warnings[0].rfind("t.svg:6:", 0) == 0);
+}
+
 TEST_CASE("XML: errors located, internal entities expanded, not SVG") {
     int status = 0;
     CHECK(error_of("<svg>\n  <rect></svg>", {}, &status).rfind("t.svg:2:", 0) == 0);

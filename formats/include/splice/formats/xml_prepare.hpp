@@ -56,8 +56,11 @@
 //   spaces, newlines kept), the rest of the DOCTYPE kept, so no parser sees
 //   an entity declaration and lines after it are unchanged. A document with
 //   no internal subset, no entity reference and no transcoding is passed on
-//   unchanged. Locations in later messages refer to the prepared text,
-//   which is the input's up to the first expanded reference.
+//   unchanged. Locations in later messages (the XML parser's, the SVG
+//   reader's) are mapped back through an XmlSourceMap: a byte that came
+//   from an entity is reported at the reference that brought it in, every
+//   other byte at its own place in the input, however many lines the
+//   expansions before it added or removed.
 //
 // Errors are Error(65), "NAME:LINE:COL: message", at the first bad byte,
 // the declaration or the reference concerned.
@@ -66,14 +69,34 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace splice::formats {
+
+// Where the prepared text's bytes came from. Each top-level entity reference
+// that was expanded is a piece: prepared bytes [begin, end) replaced source
+// bytes [source_begin, source_end) (the reference, '&' to ';'). Bytes
+// outside every piece are the source's own, shifted by the pieces before.
+struct XmlSourceMap {
+    struct Piece {
+        std::size_t begin, end, source_begin, source_end;
+    };
+    std::string source;         // the text before expansion (UTF-8); set only when a piece exists
+    std::vector<Piece> pieces;  // in order
+    // The source offset of prepared offset `off` (inside a piece: its reference).
+    std::size_t source_offset(std::size_t off) const;
+    // 1-based line and column (in characters) of prepared offset `off`, in the source.
+    std::pair<long long, long long> line_col(std::size_t off) const;
+};
 
 struct XmlPrepareOptions {
     bool strict = false;  // warnings are errors
     // Receives each warning, located ("FILE:LINE:COL: warning: …");
     // default: "splice: " + warning on stderr.
     std::function<void(const std::string&)> warn;
+    // When set, receives the map from prepared offsets to the input's.
+    XmlSourceMap* source_map = nullptr;
 };
 
 inline constexpr std::size_t kEntityFloorBytes = 1u << 20;
