@@ -51,6 +51,9 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(pugixml REQUIRED)  # libpugixml-dev: SVG input
 find_package(fmt 9 CONFIG REQUIRED)  # libfmt-dev: Dragonbox digits for shortest numbers (header-only)
 
+# Install directories (bin, lib, include, share/man, ...): used by the install rules of every directory.
+include(GNUInstallDirs)
+
 add_subdirectory(lib)
 add_subdirectory(formats)
 add_subdirectory(cmd)
@@ -67,3 +70,23 @@ if(SPLICE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# --- Install: the CMake package and pkg-config ---------------------------------
+# The targets install themselves (lib/, formats/, formats/graphics/, cmd/);
+# here the package users find them with: find_package(splice) giving
+# splice::curves and splice::formats, and splice.pc. See the README's "Install".
+include(CMakePackageConfigHelpers)
+set(SPLICE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/splice)
+install(EXPORT spliceTargets NAMESPACE splice:: DESTINATION ${SPLICE_CMAKE_DIR})
+configure_package_config_file(cmake/spliceConfig.cmake.in ${PROJECT_BINARY_DIR}/spliceConfig.cmake
+  INSTALL_DESTINATION ${SPLICE_CMAKE_DIR})
+# 0.x: a new minor version may change the API, so only the same minor matches.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/spliceConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/spliceConfig.cmake ${PROJECT_BINARY_DIR}/spliceConfigVersion.cmake
+  DESTINATION ${SPLICE_CMAKE_DIR})
+# pkg-config: the prefix found from the .pc file's own place (${pcfiledir}), so
+# `cmake --install --prefix` elsewhere stays right.
+file(RELATIVE_PATH SPLICE_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+configure_file(cmake/splice.pc.in ${PROJECT_BINARY_DIR}/splice.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/splice.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

@@ -12,6 +12,7 @@ add_executable(splice
   info.cpp
   flatten.cpp
   distance.cpp
+  generate.cpp
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)
@@ -20,3 +21,37 @@ target_compile_definitions(splice PRIVATE SPLICE_VERSION="${PROJECT_VERSION}")
 set_target_properties(splice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # render/compare/golden load libsplice-graphics.so at run time; build it with the binary.
 add_dependencies(splice splice_graphics)
+
+# --- Install (GNUInstallDirs) ---------------------------------------------------
+# The module's place (LIBDIR/splice, see formats/CMakeLists.txt), for the man page's FILES.
+file(RELATIVE_PATH splice_module_reldir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/splice)
+set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  SPLICE_MODULE_RELDIR="${splice_module_reldir}" SPLICE_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/splice")
+# splice links no shared library of its own (the module is dlopen()ed by path);
+# dependencies outside the system directories stay found through the link path.
+set_target_properties(splice PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS splice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page and the completions, written by the binary itself from its
+# option tables after every link (so they follow every option change), into
+# build/share/ as they are installed.
+set(SPLICE_SHARE_DIR ${PROJECT_BINARY_DIR}/share)
+set(splice_man ${SPLICE_SHARE_DIR}/man/man1/splice.1)
+set(splice_bash ${SPLICE_SHARE_DIR}/bash-completion/completions/splice)
+set(splice_zsh ${SPLICE_SHARE_DIR}/zsh/site-functions/_splice)
+set(splice_fish ${SPLICE_SHARE_DIR}/fish/vendor_completions.d/splice.fish)
+if(NOT CMAKE_CROSSCOMPILING)
+  add_custom_command(TARGET splice POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${SPLICE_SHARE_DIR}/man/man1 ${SPLICE_SHARE_DIR}/bash-completion/completions
+            ${SPLICE_SHARE_DIR}/zsh/site-functions ${SPLICE_SHARE_DIR}/fish/vendor_completions.d
+    COMMAND splice --generate man ${splice_man}
+    COMMAND splice --generate bash ${splice_bash}
+    COMMAND splice --generate zsh ${splice_zsh}
+    COMMAND splice --generate fish ${splice_fish}
+    COMMENT "Writing the splice man page and shell completions"
+    VERBATIM)
+  install(FILES ${splice_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${splice_bash} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
+  install(FILES ${splice_zsh} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+  install(FILES ${splice_fish} DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
+endif()

@@ -12,8 +12,10 @@
 #include <CLI/CLI.hpp>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/graphics.hpp>
 
 #include "commands.hpp"
+#include "generate.hpp"
 
 namespace splice::cmd {
 int g_status = 0;
@@ -78,6 +80,17 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
     return "";
 }
 
+// "splice 0.2.0", then the graphics libraries in use, or why there are none.
+std::string version_text() {
+    std::string v = "splice " SPLICE_VERSION;  // CMake project(VERSION)
+    try {
+        auto g = splice::formats::graphics_versions();
+        return v + "\ngraphics: " + g.libraries + "\nmodule: " + g.module;
+    } catch (const splice::formats::Error& e) {
+        return v + "\ngraphics: module missing: " + one_line(e.what());
+    }
+}
+
 // "splice render" for the deepest subcommand the parse reached.
 std::string command_path(CLI::App& app) {
     std::string path = "splice";
@@ -95,7 +108,7 @@ std::string command_path(CLI::App& app) {
 int main(int argc, char** argv) {
     using splice::formats::Error;
     CLI::App app{kDescription, "splice"};
-    app.set_version_flag("--version", "splice " SPLICE_VERSION);  // CMake project(VERSION)
+    app.set_version_flag("--version", version_text);
     app.require_subcommand(1);
     app.fallthrough(false);
     splice::cmd::setup_convert(app);
@@ -126,6 +139,9 @@ int main(int argc, char** argv) {
         if (!rest.empty()) sub->footer(rest);
     }
     try {
+        // Hidden: the build writes the man page and completions with it (cmd/generate.cpp).
+        if (argc >= 2 && std::string(argv[1]) == "--generate")
+            return splice::cmd::generate(app, std::vector<std::string>(argv + 2, argv + argc));
         try {
             if (std::string m = unknown_command(app, argc, argv); !m.empty()) {
                 std::fprintf(stderr, "splice: %s\n", m.c_str());

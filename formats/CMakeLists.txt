@@ -35,8 +35,27 @@ add_library(splice_formats STATIC
 add_library(splice::formats ALIAS splice_formats)
 # Dragonbox's full power-of-ten table: fewer instructions per number than the compressed one.
 set_source_files_properties(src/number.cpp PROPERTIES COMPILE_DEFINITIONS FMT_USE_FULL_CACHE_DRAGONBOX=1)
-target_include_directories(splice_formats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(splice_formats PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(splice_formats PUBLIC cxx_std_20)
-target_link_libraries(splice_formats PUBLIC splice::curves PRIVATE pugixml::pugixml fmt::fmt-header-only splice_warnings)
+# fmt is header-only (compiled into number.cpp) and the warning flags are this
+# build's own: neither is a dependency of the installed static library. pugixml is
+# (libpugixml.so at link time): the CMake package finds it, splice.pc requires it.
+target_link_libraries(splice_formats PUBLIC splice::curves
+  PRIVATE pugixml::pugixml $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:splice_warnings>)
+
+# Where the graphics module is installed, and where the loader looks for it:
+# SPLICE_MODULE_RELDIR from the binary's own directory (/proc/self/exe), so an
+# installed tree works wherever it is moved or installed to (`cmake --install
+# --prefix`); the configured absolute directory as the last resort (programs
+# linking splice::formats live in other directories).
+set(SPLICE_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/splice)
+file(RELATIVE_PATH SPLICE_MODULE_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/splice)
+set_property(SOURCE src/graphics_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  SPLICE_MODULE_RELDIR="${SPLICE_MODULE_RELDIR}" SPLICE_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/splice")
+
+set_target_properties(splice_formats PROPERTIES OUTPUT_NAME splice-formats EXPORT_NAME formats)
+install(TARGETS splice_formats EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/splice DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
 
 add_subdirectory(graphics)

@@ -14,7 +14,14 @@ add_library(splice_curves STATIC
   src/overlay.cpp
 )
 add_library(splice::curves ALIAS splice_curves)
-target_include_directories(splice_curves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(splice_curves PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(splice_curves PUBLIC cxx_std_20)  # its headers are C++20, so are its users
-target_link_libraries(splice_curves PRIVATE splice_warnings)
+# The warning flags are this build's business: not exported to users of the installed library.
+target_link_libraries(splice_curves PRIVATE $<BUILD_INTERFACE:splice_warnings>)
 target_sources(splice_curves PRIVATE src/analysis.cpp src/flatten.cpp src/distance.cpp)
+
+# Installed as libsplice-curves.a, imported as splice::curves (find_package(splice), splice.pc).
+set_target_properties(splice_curves PROPERTIES OUTPUT_NAME splice-curves EXPORT_NAME curves)
+install(TARGETS splice_curves EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/splice DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")

@@ -2,13 +2,13 @@
 # one dlopen()ed boundary (see formats/include/splice/formats/graphics.hpp),
 # built next to the splice binary, where the loader looks for it.
 #
-# graphics.cpp is compiled once, into the OBJECT library splice_graphics_objects:
+# graphics.cpp (and versions.cpp) is compiled once, into the OBJECT library splice_graphics_objects:
 # the module is those objects, and the PNG fuzz target and its corpus replay
 # (tests/fuzz/, tests/) link the same objects in directly. Its usage
 # requirements (the graphics libraries) come with it.
 pkg_check_modules(GRAPHICS_DEPS REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-ps cairo-svg
                   librsvg-2.0 poppler-glib freetype2 libpng)
-add_library(splice_graphics_objects OBJECT graphics.cpp)
+add_library(splice_graphics_objects OBJECT graphics.cpp versions.cpp)
 set_target_properties(splice_graphics_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden
@@ -31,3 +31,9 @@ if(NOT SPLICE_FUZZ)
   # has undefined sanitizer symbols by design; everywhere else none are allowed.
   target_link_options(splice_graphics PRIVATE -Wl,--no-undefined)
 endif()
+
+# Installed where the loader looks from the installed binary (formats/CMakeLists.txt):
+# LIBDIR/splice/, a private directory (a dlopen()ed module, no soname, no headers).
+# Its dependencies outside the system directories stay found (the link path as RPATH).
+set_target_properties(splice_graphics PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+install(TARGETS splice_graphics LIBRARY DESTINATION ${SPLICE_MODULE_INSTALL_DIR})

@@ -26,6 +26,9 @@
 
 #include <splice/formats/graphics.hpp>
 
+// versions.cpp: the run-time library versions (also the table's `versions`).
+extern "C" const char* splice_graphics_versions();
+
 namespace sf = splice::formats;
 
 namespace {
@@ -532,14 +535,6 @@ void render_pdf_impl(const std::string& data, const std::string& name, const sf:
     page.finish(t);
 }
 
-const char* versions_impl() {
-    static std::string v = std::string("cairo ") + cairo_version_string() + ", librsvg " +
-                           std::to_string(LIBRSVG_MAJOR_VERSION) + "." + std::to_string(LIBRSVG_MINOR_VERSION) + "." +
-                           std::to_string(LIBRSVG_MICRO_VERSION) + ", poppler " + poppler_get_version() + ", libpng " +
-                           png_get_libpng_ver(nullptr);
-    return v.c_str();
-}
-
 const sf::GraphicsApi kApi = {
     sf::kGraphicsApiVersion,
     sizeof(sf::GraphicsApi),
@@ -562,7 +557,7 @@ const sf::GraphicsApi kApi = {
         return guarded([&] { decode_png_impl(d, n, max, im); });
     },
     [](const sf::Image& im, double dpi, std::string& b) { return guarded([&] { encode_png_impl(im, dpi, b); }); },
-    versions_impl,
+    splice_graphics_versions,
 };
 
 }  // namespace

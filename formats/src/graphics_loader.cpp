@@ -36,30 +36,62 @@ void isolate_glib() {
     unsetenv("DBUS_SESSION_BUS_ADDRESS");
 }
 
-const GraphicsApi* load() {
-    isolate_glib();
-    std::vector<std::string> candidates;
-    if (const char* env = std::getenv("SPLICE_GRAPHICS_MODULE"); env && *env) candidates.emplace_back(env);
+#ifndef SPLICE_MODULE_RELDIR
+#define SPLICE_MODULE_RELDIR "../lib/splice"
+#endif
+
+constexpr const char* kModuleFile = "libsplice-graphics.so";
+
+// The places to look, in order (graphics.hpp): $SPLICE_GRAPHICS_MODULE; beside
+// the binary (the build tree); the installed layout relative to the binary;
+// the configured install directory (for other programs linking splice::formats).
+std::vector<std::string> module_candidates() {
+    std::vector<std::string> c;
+    if (const char* env = std::getenv("SPLICE_GRAPHICS_MODULE"); env && *env) c.emplace_back(env);
     std::string dir = exe_dir();
-    candidates.push_back(dir + "/libsplice-graphics.so");
-    candidates.push_back(dir + "/../lib/splice/libsplice-graphics.so");
+    auto add = [&c](std::string path) {
+        for (const auto& p : c)
+            if (p == path) return;
+        c.push_back(std::move(path));
+    };
+    add(dir + "/" + kModuleFile);
+    add(dir + "/" SPLICE_MODULE_RELDIR "/" + kModuleFile);
+#ifdef SPLICE_MODULE_DIR
+    add(std::string(SPLICE_MODULE_DIR "/") + kModuleFile);
+#endif
+    return c;
+}
+
+struct Module {
+    void* handle;
+    std::string path;
+};
+
+// The first candidate that dlopen()s; Error(70) naming every path tried and why.
+Module open_module() {
+    isolate_glib();
     std::string errors;
-    for (const auto& path : candidates) {
-        void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-        if (!h) {
-            const char* e = dlerror();
-            if (!errors.empty()) errors += "; ";
-            errors += e ? e : path;
-            continue;
-        }
-        using Entry = const GraphicsApi* (*)();
-        auto entry = reinterpret_cast<Entry>(dlsym(h, "splice_graphics_v1"));
-        const GraphicsApi* api = entry ? entry() : nullptr;
-        if (!api || api->version != kGraphicsApiVersion || api->size != sizeof(GraphicsApi))
-            throw Error(kExitSoftware, path + ": not a splice graphics module of this version (rebuild splice)");
-        return api;
+    for (const auto& path : module_candidates()) {
+        if (void* h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) return {h, path};
+        const char* e = dlerror();
+        std::string why = e ? e : "cannot be loaded";
+        // dlerror() usually starts with the path; say it once.
+        if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+        errors += (errors.empty() ? "" : "; ") + path + " (" + why + ")";
     }
-    throw Error(kExitSoftware, "cannot load the graphics module (render, compare and golden need it): " + errors);
+    throw Error(kExitSoftware, std::string("cannot load the graphics module ") + kModuleFile +
+                                   " (render, compare and golden need it); tried " + errors +
+                                   "; set SPLICE_GRAPHICS_MODULE to its path");
+}
+
+const GraphicsApi* load() {
+    Module m = open_module();
+    using Entry = const GraphicsApi* (*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(m.handle, "splice_graphics_v1"));
+    const GraphicsApi* api = entry ? entry() : nullptr;
+    if (!api || api->version != kGraphicsApiVersion || api->size != sizeof(GraphicsApi))
+        throw Error(kExitSoftware, m.path + ": not a splice graphics module of this version (rebuild splice)");
+    return api;
 }
 
 void check(const GraphicsStatus& s) {
@@ -101,6 +133,14 @@ const GraphicsApi& graphics() {
     static const GraphicsApi* api = nullptr;
     std::call_once(once, [] { api = load(); });
     return *api;
+}
+
+GraphicsVersions graphics_versions() {
+    Module m = open_module();
+    using Entry = const char* (*)();
+    auto entry = reinterpret_cast<Entry>(dlsym(m.handle, "splice_graphics_versions"));
+    if (!entry) throw Error(kExitSoftware, m.path + ": not a splice graphics module of this version (rebuild splice)");
+    return {entry(), m.path};
 }
 
 std::string render_scene(const Scene& scene, const RenderTarget& target) {

@@ -11,7 +11,10 @@
 // table's `version` and `size` are checked when it is loaded.
 //
 // The module is found at, in order: $SPLICE_GRAPHICS_MODULE (tests, odd
-// installs), the directory of /proc/self/exe, ../lib/splice/ from there.
+// installs), the directory of /proc/self/exe (the build tree), the installed
+// LIBDIR/splice/ relative to it (../lib/splice/ by default, so an installed
+// tree can move), and the configured install directory
+// (CMAKE_INSTALL_FULL_LIBDIR/splice, for other programs linking splice::formats).
 #pragma once
 
 #include <cstddef>
@@ -79,6 +82,16 @@ void check_drawable(const RenderTarget& target, const Frame& view, const std::st
 
 // Loads the module once (thread-safe); throws Error(70) when it cannot.
 const GraphicsApi& graphics();
+
+// The graphics libraries in use, read from the module's own
+// splice_graphics_versions symbol (formats/graphics/versions.cpp), and the
+// module's path; for `splice --version`. Throws Error(70) naming every path
+// tried when the module cannot be loaded.
+struct GraphicsVersions {
+    std::string libraries;  // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39"
+    std::string module;     // the path it was loaded from
+};
+GraphicsVersions graphics_versions();
 
 // The calls, with a failed Status rethrown as Error.
 std::string render_scene(const Scene& scene, const RenderTarget& target);

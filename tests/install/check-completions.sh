@@ -1,0 +1,47 @@
+#!/bin/bash
+# The bash completion offers what --help lists: every command at every depth,
+# every option of each, and the choice values of each {a,b,c} option, read
+# from the help text of the binary (not from a list kept here).
+#
+#   check-completions.sh SPLICE COMPLETION_FILE
+set -u
+splice=$1
+# shellcheck source=/dev/null
+source "$2" || { echo "cannot source $2" >&2; exit 1; }
+status=0
+complete_words() {  # the completions of the words given, the last one being completed
+    COMP_WORDS=("$@")
+    COMP_CWORD=$((${#COMP_WORDS[@]} - 1))
+    COMPREPLY=()
+    _splice
+    printf '%s\n' "${COMPREPLY[@]}"
+}
+missing() { echo "$1: the completion lacks $2" >&2; status=1; }
+
+check() {  # check WORD... : the command path
+    local help cmd opts line names choices sub
+    help=$("$splice" "${@:2}" --help) || { echo "$* --help failed" >&2; status=1; return; }
+    opts=$(complete_words "$@" -)
+    # Option lines: "  -o,--output TEXT   description" (two spaces, then a dash).
+    while IFS= read -r line; do
+        names=${line#  }
+        names=${names%% *}
+        for n in ${names//,/ }; do
+            grep -qxF -- "$n" <<<"$opts" || missing "$*" "$n"
+        done
+        if [[ $line =~ \{([^}]*)\} ]]; then
+            choices=$(complete_words "$@" "${names##*,}" "")
+            for c in ${BASH_REMATCH[1]//,/ }; do
+                grep -qxF -- "${c%%->*}" <<<"$choices" || missing "$* ${names##*,}" "the value ${c%%->*}"
+            done
+        fi
+    done < <(grep -E '^  -' <<<"$help")
+    # Subcommand lines: "  name   description", under "Subcommands:".
+    for sub in $(sed -n '/^Subcommands:/,$p' <<<"$help" | grep -E '^  [a-z][a-z0-9-]*  ' | awk '{print $1}'); do
+        grep -qxF "$sub" <<<"$(complete_words "$@" "")" || missing "$*" "the command $sub"
+        check "$@" "$sub"
+    done
+}
+check splice
+[ "$status" -eq 0 ] && echo "completions: every command, option and choice of --help is offered"
+exit "$status"
