@@ -7,11 +7,14 @@
 #   make test-sanitize   the whole suite under AddressSanitizer + UBSan (build-sanitize/)
 #   make fuzz     each libFuzzer target for FUZZ_SECONDS (default 60) with clang (build-fuzz/)
 #   make golden-update  re-render golden/MANIFEST and rewrite the references that changed
+#   make install  build, then install under PREFIX (default /usr/local; DESTDIR= for staging)
 #   make clean    remove build/ and out/
 
 BUILD     ?= build
 JOBS      ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_FLAGS ?=
+PREFIX    ?= /usr/local
+DESTDIR   ?=
 
 # Debian 12 packages the build and the tests need.
 DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-dev doctest-dev \
@@ -20,7 +23,7 @@ DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-de
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= pts path_data svg png xml_prepare
 
-.PHONY: all build test test-sanitize fuzz demo bench clean deps golden-update
+.PHONY: all build test test-sanitize fuzz demo bench clean deps golden-update install
 
 all: build
 
@@ -71,6 +74,13 @@ bench: deps
 golden-update: deps
 	@$(MAKE) --no-print-directory build
 	$(BUILD)/splice golden update golden/MANIFEST --out $(BUILD)/golden-out -j $(JOBS)
+
+# The prefix is configured too: it is the graphics module's last-resort path
+# compiled into the loader (and the man page's FILES); see the README's "Install".
+install: $(BUILD)/CMakeCache.txt
+	cmake -S . -B $(BUILD) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
+	cmake --build $(BUILD) -j $(JOBS)
+	DESTDIR=$(DESTDIR) cmake --install $(BUILD)
 
 clean:
 	rm -rf $(BUILD) build-sanitize build-fuzz out
