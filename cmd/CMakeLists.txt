@@ -23,10 +23,8 @@ set_target_properties(splice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINAR
 add_dependencies(splice splice_graphics)
 
 # --- Install (GNUInstallDirs) ---------------------------------------------------
-# The module's place (LIBDIR/splice, see formats/CMakeLists.txt), for the man page's FILES.
-file(RELATIVE_PATH splice_module_reldir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/splice)
-set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  SPLICE_MODULE_RELDIR="${splice_module_reldir}" SPLICE_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/splice")
+# The module's place (LIBDIR/splice, set in formats/CMakeLists.txt), for the man page's FILES.
+set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
 # splice links no shared library of its own (the module is dlopen()ed by path);
 # dependencies outside the system directories stay found through the link path.
 set_target_properties(splice PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
@@ -52,6 +50,15 @@ if(NOT CMAKE_CROSSCOMPILING)
     VERBATIM)
   install(FILES ${splice_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
   install(FILES ${splice_bash} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
-  install(FILES ${splice_zsh} DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+  # zsh's fpath holds /usr/local/share/zsh/site-functions; Debian's zsh reads
+  # packages' completions from /usr/share/zsh/vendor-completions.
+  # -DSPLICE_ZSH_COMPLETION_DIR=... chooses another.
+  if(DEFINED SPLICE_ZSH_COMPLETION_DIR)
+  elseif(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+    set(SPLICE_ZSH_COMPLETION_DIR ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
+  else()
+    set(SPLICE_ZSH_COMPLETION_DIR ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
+  endif()
+  install(FILES ${splice_zsh} DESTINATION ${SPLICE_ZSH_COMPLETION_DIR})
   install(FILES ${splice_fish} DESTINATION ${CMAKE_INSTALL_DATADIR}/fish/vendor_completions.d)
 endif()

@@ -51,8 +51,10 @@ target_link_libraries(splice_formats PUBLIC splice::curves
 # linking splice::formats live in other directories).
 set(SPLICE_MODULE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/splice)
 file(RELATIVE_PATH SPLICE_MODULE_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/splice)
-set_property(SOURCE src/graphics_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+set(SPLICE_MODULE_DEFINITIONS
   SPLICE_MODULE_RELDIR="${SPLICE_MODULE_RELDIR}" SPLICE_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/splice")
+set(SPLICE_MODULE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS} PARENT_SCOPE)  # cmd/generate.cpp: the man page's FILES
+set_property(SOURCE src/graphics_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
 
 set_target_properties(splice_formats PROPERTIES OUTPUT_NAME splice-formats EXPORT_NAME formats)
 install(TARGETS splice_formats EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

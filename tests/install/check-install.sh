@@ -20,9 +20,13 @@ for f in bin/splice "$libdir/splice/libsplice-graphics.so" "$libdir/libsplice-cu
          "$libdir/cmake/splice/spliceConfig.cmake" "$libdir/cmake/splice/spliceConfigVersion.cmake" \
          "$libdir/cmake/splice/spliceTargets.cmake" "$libdir/pkgconfig/splice.pc" \
          share/man/man1/splice.1 share/bash-completion/completions/splice \
-         share/zsh/site-functions/_splice share/fish/vendor_completions.d/splice.fish; do
+         share/fish/vendor_completions.d/splice.fish; do
     [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
+
+# zsh: site-functions, or vendor-completions under /usr (cmd/CMakeLists.txt).
+zsh_completion=$(ls "$prefix"/share/zsh/*/_splice 2>/dev/null | head -n 1)
+[ -n "$zsh_completion" ] || fail "not installed: share/zsh/.../_splice"
 
 # The points every check converts: the library example and the installed CLI must agree.
 printf '0 0\n1 2\n3 1\n4 3\n6 0\n7 2.5\n' >"$tmp/points.txt"
@@ -75,6 +79,6 @@ fi
 grep -q '^\.TH SPLICE 1' "$prefix/share/man/man1/splice.1" || fail "splice.1 has no .TH"
 bash -c '. "$1"; complete -p splice' sh "$prefix/share/bash-completion/completions/splice" | grep -q -- '-F _splice splice' ||
     fail "the bash completion does not register"
-if command -v zsh >/dev/null; then zsh -n "$prefix/share/zsh/site-functions/_splice" || fail "_splice: zsh syntax"; fi
+if command -v zsh >/dev/null; then zsh -n "$zsh_completion" || fail "_splice: zsh syntax"; fi
 if command -v fish >/dev/null; then fish -n "$prefix/share/fish/vendor_completions.d/splice.fish" || fail "splice.fish: fish syntax"; fi
 echo "install test: ok ($prefix)"
