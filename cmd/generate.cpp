@@ -70,7 +70,8 @@ std::vector<std::string> choices_of(const std::string& type) {
     return out;
 }
 
-std::string one_line(std::string s) {
+// Newlines and tabs as spaces (a description on one line).
+std::string flat(std::string s) {
     for (char& c : s)
         if (c == '\n' || c == '\t') c = ' ';
     return s;
@@ -81,7 +82,7 @@ std::string first_sentence(const std::string& d) {
     std::size_t cut = d.find("\n\n");
     for (const char* stop : {". ", ".\n"})
         if (auto at = d.find(stop); at < cut) cut = at;
-    std::string s = one_line(d.substr(0, cut));
+    std::string s = flat(d.substr(0, cut));
     while (!s.empty() && (s.back() == '.' || s.back() == ' ')) s.pop_back();
     return s;
 }
@@ -97,7 +98,7 @@ Command walk(CLI::App& app, std::vector<std::string> path) {
         x.shorts = o->get_snames();
         x.longs = o->get_lnames();
         x.name = o->get_name();
-        x.description = one_line(o->get_description());
+        x.description = flat(o->get_description());
         x.takes_value = o->get_items_expected_max() > 0;
         x.type = x.takes_value ? o->get_type_name() : "";
         x.choices = choices_of(x.type);
