@@ -7,6 +7,7 @@
 #include "generate.hpp"
 
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -136,14 +137,25 @@ std::string join(const std::vector<std::string>& v, std::string_view sep) {
 
 // ---------------------------------------------------------------- man page
 
-// Text for roff: backslashes, dashes (so options copy as typed) and lines
-// that would start a request.
+// Text for roff: backslashes, dashes (so options copy as typed), and
+// non-ASCII characters as \[uXXXX] (troff reads bytes; man runs preconv,
+// groff -man and mandoc alone do not).
 std::string roff(std::string_view s) {
     std::string out;
-    for (char ch : s) {
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        auto ch = static_cast<unsigned char>(s[i]);
         if (ch == '\\') out += "\\e";
         else if (ch == '-') out += "\\-";
-        else out += ch;
+        else if (ch < 0x80) out += static_cast<char>(ch);
+        else {
+            // UTF-8 (our own help text): the lead byte says how many follow.
+            int more = ch >= 0xF0 ? 3 : ch >= 0xE0 ? 2 : 1;
+            unsigned cp = ch & (0x3Fu >> more);
+            for (int k = 0; k < more && i + 1 < s.size(); ++k) cp = cp << 6 | (static_cast<unsigned char>(s[++i]) & 0x3Fu);
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "\\[u%04X]", cp);
+            out += buf;
+        }
     }
     return out;
 }
