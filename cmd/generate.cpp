@@ -434,7 +434,9 @@ std::string zsh_script(const Command& root) {
             std::string names = words.size() == 1 ? words[0] : "{'" + join(words, "','") + "'}";
             std::string guard = o.help ? "'(- *)'" : o.repeatable ? "'*'" : words.size() > 1 ? "'(" + join(words, " ") + ")'" : "";
             std::string spec = guard + (words.size() == 1 ? "'" + names : names + "'") + "[" + zsh_text(o.description) + "]";
-            if (o.takes_value) spec += ":" + zsh_text(o.type.empty() ? "value" : o.type, kZshColon) + ":" + zsh_action(o);
+            // The message: the type as --help shows it; "value" over a list of choices.
+            std::string message = o.type.empty() || !o.choices.empty() ? "value" : o.type;
+            if (o.takes_value) spec += ":" + zsh_text(message, kZshColon) + ":" + zsh_action(o);
             s += "        " + spec + "' \\\n";
         }
         int n = 0;
