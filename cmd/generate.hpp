@@ -3,6 +3,12 @@
 // options and descriptions, the choice values of IsMember/Transformer checks),
 // so they cannot drift from the options that exist. Hidden: the build runs it
 // after linking (cmd/CMakeLists.txt) to write build/share/.
+//
+// Choice values are read from the validators' descriptions as --help prints
+// them: CLI::IsMember(choice_names(kTable)) gives "{a,b,c}". A custom check
+// offers its values to the completions the same way, by describing itself as
+// "{a,b,c}" (Validator::description). Free text values (no check) complete
+// as file names; numbers (checked) complete as nothing.
 #pragma once
 
 #include <string>
