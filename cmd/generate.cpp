@@ -204,9 +204,11 @@ std::string man_synopsis(const Command& c) {
     return s;
 }
 
-void man_options(std::string& m, const std::vector<Opt>& opts, bool with_help) {
+// `skip_help`: the top level's help flag, listed once under OPTIONS; a
+// command whose help flag is spelled otherwise lists its own.
+void man_options(std::string& m, const std::vector<Opt>& opts, const std::vector<std::string>& skip_help = {}) {
     for (const Opt& o : opts) {
-        if (o.help && !with_help) continue;
+        if (o.help && option_words(o) == skip_help) continue;
         std::vector<std::string> names;
         for (const std::string& w : option_words(o)) names.push_back("\\fB" + roff(w) + "\\fR");
         if (names.empty()) names.push_back("\\fI" + roff(o.name) + "\\fR");
@@ -259,7 +261,10 @@ std::string man_page(const Command& root) {
     m += ".SH DESCRIPTION\n";
     man_text(m, description);
     m += ".SH OPTIONS\n";
-    man_options(m, root.options, true);
+    man_options(m, root.options);
+    std::vector<std::string> root_help;
+    for (const Opt& o : root.options)
+        if (o.help) root_help = option_words(o);
     m += ".SH COMMANDS\n";
     each_command(root, [&](const Command& c) {
         if (c.path.size() == 1) return;
@@ -271,11 +276,11 @@ std::string man_page(const Command& root) {
         if (c.footer.rfind(lead, 0) != 0 || lead.empty()) man_text(m, c.description);
         if (!c.footer.empty()) man_text(m, c.footer);
         bool listed = !c.positionals.empty();
-        for (const Opt& o : c.options) listed = listed || !o.help;
+        for (const Opt& o : c.options) listed = listed || !o.help || option_words(o) != root_help;
         if (listed) {
             m += ".PP\nArguments and options:\n";
-            man_options(m, c.positionals, false);
-            man_options(m, c.options, false);
+            man_options(m, c.positionals);
+            man_options(m, c.options, root_help);
         }
         if (!c.subs.empty()) {
             m += ".PP\nCommands:\n";

@@ -120,6 +120,7 @@ add_fuzz_replay(xml_prepare)
 # Packaging: install into a temporary prefix, build examples/library against it, run it (tests/install/).
 add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/check-install.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${CMAKE_INSTALL_LIBDIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
-# The bash completion (written by `splice --generate bash` after linking) offers every command, option and choice of --help.
+# The bash completion and the man page (written by `splice --generate` after linking) have every command,
+# option and choice of --help.
 add_test(NAME completions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check-completions.sh $<TARGET_FILE:splice>
-         ${PROJECT_BINARY_DIR}/share/bash-completion/completions/splice)
+         ${PROJECT_BINARY_DIR}/share/bash-completion/completions/splice ${PROJECT_BINARY_DIR}/share/man/man1/splice.1)
