@@ -33,7 +33,8 @@ install(TARGETS splice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The man page and the completions, written by the binary itself from its
 # option tables after every link (so they follow every option change), into
-# build/share/ as they are installed.
+# build/share/ as they are installed. (Leak checks off: a sanitizer build's
+# LeakSanitizer must not fail the build over a generator run.)
 set(SPLICE_SHARE_DIR ${PROJECT_BINARY_DIR}/share)
 set(splice_man ${SPLICE_SHARE_DIR}/man/man1/splice.1)
 set(splice_bash ${SPLICE_SHARE_DIR}/bash-completion/completions/splice)
@@ -43,10 +44,10 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_custom_command(TARGET splice POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E make_directory ${SPLICE_SHARE_DIR}/man/man1 ${SPLICE_SHARE_DIR}/bash-completion/completions
             ${SPLICE_SHARE_DIR}/zsh/site-functions ${SPLICE_SHARE_DIR}/fish/vendor_completions.d
-    COMMAND splice --generate man ${splice_man}
-    COMMAND splice --generate bash ${splice_bash}
-    COMMAND splice --generate zsh ${splice_zsh}
-    COMMAND splice --generate fish ${splice_fish}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:splice> --generate man ${splice_man}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:splice> --generate bash ${splice_bash}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:splice> --generate zsh ${splice_zsh}
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0 $<TARGET_FILE:splice> --generate fish ${splice_fish}
     COMMENT "Writing the splice man page and shell completions"
     VERBATIM)
   install(FILES ${splice_man} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
