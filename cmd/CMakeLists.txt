@@ -5,6 +5,7 @@ add_executable(splice
   convert.cpp
   golden.cpp
   golden_runner.cpp
+  output_names.cpp
   spawn.cpp
   render.cpp
   render_options.cpp

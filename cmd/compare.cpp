@@ -14,6 +14,7 @@
 
 #include "commands.hpp"
 #include "golden_runner.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -22,7 +23,8 @@ namespace {
 using namespace splice::formats;
 
 struct CompareOptions {
-    std::string actual, expected, diff;
+    std::string actual, expected, diff, diff_positional;
+    std::string diff_layout = "overlay";
     double threshold = 0;
     int channel_tolerance = 0;
     std::optional<long long> max_diff_pixels;
@@ -33,7 +35,15 @@ struct CompareOptions {
     long long max_pixels = 100'000'000;
 };
 
-int run_compare(const CompareOptions& o) {
+int run_compare(const CompareOptions& opts) {
+    CompareOptions o = opts;
+    if (!o.diff_positional.empty()) {
+        if (!o.diff.empty() && o.diff != o.diff_positional)
+            throw Error(kExitUsage, "the diff image is named twice (" + quote(o.diff_positional) + " and --diff " +
+                                        quote(o.diff) + "): give one");
+        o.diff = o.diff_positional;
+    }
+    check_output_name(kCompareDiffOutputs, o.diff, "png");
     DiffOptions d;
     d.threshold = o.threshold;
     d.channel_tolerance = o.channel_tolerance;
@@ -42,6 +52,8 @@ int run_compare(const CompareOptions& o) {
     DiffLimits limits;
     if (o.max_diff_pixels) limits.max_diff_pixels = *o.max_diff_pixels;
     if (o.max_diff_ratio) limits.max_diff_ratio = *o.max_diff_ratio;
+    // `--diff -` puts the PNG on stdout: every word goes to stderr then.
+    std::FILE* text = o.diff == "-" ? stderr : stdout;
 
     // The diff goes beside the inputs: never over one of them (an input
     // named twice, ACTUAL as EXPECTED, is harmless only without --update).
@@ -50,19 +62,19 @@ int run_compare(const CompareOptions& o) {
     Image actual = decode_png(actual_bytes, display_name(o.actual), o.max_pixels);
     if (o.update && !file_exists(o.expected)) {
         write_atomically(o.expected, actual_bytes, o.actual);
-        std::printf("created %s from %s\n", o.expected.c_str(), o.actual.c_str());
+        std::fprintf(text, "created %s from %s\n", o.expected.c_str(), o.actual.c_str());
         return kExitOk;
     }
     Image expected = decode_png(read_binary(o.expected), display_name(o.expected), o.max_pixels);
     Image diff;
-    DiffResult r = diff_images(actual, expected, d, o.diff.empty() ? nullptr : &diff);
+    DiffResult r = diff_images(actual, expected, d, o.diff.empty() ? nullptr : &diff, *parse_diff_layout(o.diff_layout));
     bool pass = within_limits(r, limits);
     if (!o.diff.empty()) write_atomically(o.diff, encode_png(diff));
-    if (o.json) std::printf("%s\n", describe_json(r, pass, actual, expected).c_str());
-    else std::printf("%s\n", describe(r, pass, actual, expected).c_str());
+    if (o.json) std::fprintf(text, "%s\n", describe_json(r, pass, actual, expected, d, limits).c_str());
+    else std::fprintf(text, "%s\n", describe(r, pass, actual, expected).c_str());
     if (!pass && o.update) {
         write_atomically(o.expected, actual_bytes, o.actual);
-        if (!o.json) std::printf("updated %s from %s\n", o.expected.c_str(), o.actual.c_str());
+        if (!o.json) std::fprintf(text, "updated %s from %s\n", o.expected.c_str(), o.actual.c_str());
         return kExitOk;
     }
     return pass ? kExitOk : kExitDifferent;
@@ -77,17 +89,26 @@ void setup_compare(CLI::App& app) {
         "Compare two PNG images (golden-image testing).\n\n"
         "Prints one line: equal/different, the number and ratio of differing pixels, the largest\n"
         "channel difference, RMSE and PSNR. Exit status 0 equal within the limits, 1 different (sizes that\n"
-        "differ are always different), 65 invalid PNG, 66 missing file. By default any difference counts;\n"
-        "--channel-tolerance and --threshold (pixelmatch's YIQ distance, 0.1 is its usual value) make\n"
-        "small differences equal, --max-diff-pixels/--max-diff-ratio allow a few differing pixels.\n\n"
+        "differ are always different), 65 invalid PNG, 66 missing file. By default any difference counts\n"
+        "(pixelmatch and odiff default to --threshold 0.1; splice to 0, so that a changed figure never\n"
+        "passes unnoticed); --channel-tolerance and --threshold (pixelmatch's YIQ distance) make small\n"
+        "differences equal, --max-diff-pixels/--max-diff-ratio allow a few differing pixels.\n"
+        "DIFF (or --diff): the inputs' size, changed pixels in red over a faded grey copy of EXPECTED\n"
+        "(as pixelmatch draws it); --diff-layout panels puts expected | diff | actual side by side.\n"
+        "--diff - writes the PNG to stdout and the line (or JSON) to stderr.\n\n"
         "Examples:\n"
-        "  splice compare out/figure.png golden/figure.png --diff out/figure.diff.png\n"
+        "  splice compare out/figure.png golden/figure.png out/figure.diff.png\n"
         "  splice compare actual.png expected.png --threshold 0.1 --ignore-antialiasing --max-diff-ratio 0.001\n"
-        "  splice compare shot.png ref.png --ignore 0,0,200,20 --json\n"
+        "  splice compare shot.png ref.png --ignore 0,0,200,20 --json | jq .pass\n"
+        "  splice compare a.png b.png --diff - --diff-layout panels | display\n"
         "  splice compare new.png golden/new.png --update      # accept the new picture");
     sub->add_option("actual", o->actual, "the image just made")->required();
     sub->add_option("expected", o->expected, "the reference image")->required();
-    sub->add_option("--diff", o->diff, "write expected | differences (red over a faded copy) | actual");
+    sub->add_option("diff", o->diff_positional, "write the diff image here (as --diff; - for stdout)");
+    sub->add_option("--diff", o->diff, "write the diff image (PNG; - for stdout)");
+    sub->add_option("--diff-layout", o->diff_layout,
+                    choice_list(kDiffLayouts) + ": the inputs' size (default) or expected | diff | actual")
+        ->check(CLI::IsMember(choice_names(kDiffLayouts)));
     sub->add_option("--threshold", o->threshold, "perceptual YIQ distance 0..1 under which pixels are equal (default 0)")
         ->check(number_between(0, 1));
     sub->add_option("--channel-tolerance", o->channel_tolerance, "largest channel difference 0..255 that is equal (default 0)")
@@ -99,7 +120,7 @@ void setup_compare(CLI::App& app) {
     sub->add_flag("--ignore-antialiasing", o->ignore_antialiasing, "do not count anti-aliased edge pixels");
     sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)")->allow_extra_args(false);
     sub->add_flag("--update", o->update, "write ACTUAL over EXPECTED (atomically) when they differ or EXPECTED is missing");
-    sub->add_flag("--json", o->json, "print the figures as one JSON object");
+    sub->add_flag("--json", o->json, "print the figures and the limits as one JSON object (schema splice.compare/2)");
     sub->add_option("--max-pixels", o->max_pixels, "refuse images with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     sub->callback([o] { g_status = run_compare(*o); });

@@ -19,6 +19,7 @@
 
 #include "commands.hpp"
 #include "curve_options.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -75,6 +76,7 @@ int run_convert(const ConvertOptions& o) {
     if (shape && o.input != "-") throw Error(kExitUsage, shape_option + " generates the curve: give no input file");
 
     OutputFormat format = choose_format(o);
+    check_output_name(kConvertOutputs, o.output, choice_name(kOutputFormats, format));
     std::optional<LineReader> in;
     InputKind kind = InputKind::pts;
     if (!shape) in.emplace(o.input), kind = sniff_input(o.input, *in);

@@ -13,6 +13,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -47,6 +48,7 @@ int run_flatten(const FlattenCmdOptions& o) {
     if (o.epsilon && o.method != "flatness") usage_error("--epsilon applies to --method flatness only");
     if (o.epsilon && !(*o.epsilon >= 1e-12 && std::isfinite(*o.epsilon)))
         usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
+    check_output_name(kFlattenOutputs, o.output, o.to);
     Document doc = load(o.input, o.curve);
     Rect all = doc.bounds();
     // Half the extent never overflows, even for curves spanning ±1.8e308.

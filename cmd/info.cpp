@@ -9,6 +9,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -51,6 +52,7 @@ CurveSummary summarise(const CurveRecord& rec, const ContinuityTolerance& tol) {
 }
 
 int run_info(const InfoOptions& o) {
+    check_output_name(kInfoOutputs, o.output, o.json ? "json" : "text");
     Document doc = load(o.input, o.curve);
     ContinuityTolerance tol;
     std::vector<CurveSummary> curves;

@@ -7,6 +7,7 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -78,6 +79,103 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
     return "";
 }
 
+// Edit distance with adjacent transpositions (optimal string alignment):
+// "--too" is 1 from "--to", "--jsno" 1 from "--json".
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i)
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[a.size()][b.size()];
+}
+
+// Every option name of `app` as typed: "--to", "-o", "--help".
+std::vector<std::string> option_names(const CLI::App& app) {
+    std::vector<std::string> out;
+    for (const CLI::Option* opt : app.get_options()) {
+        for (const auto& l : opt->get_lnames()) out.push_back("--" + l);
+        for (const auto& s : opt->get_snames()) out.push_back("-" + s);
+    }
+    return out;
+}
+
+// The option of `app` nearest to `typed` ("--too" → "--to"): the one it is
+// a prefix of, if only one, else the nearest by edit distance when close
+// enough to be a typo (1 for short names, 2 up to 8 letters, 3 beyond).
+std::string nearest_option(const CLI::App& app, const std::string& typed) {
+    std::vector<std::string> names = option_names(app);
+    std::string prefixed;
+    int prefixes = 0;
+    for (const auto& n : names)
+        if (typed.size() > 2 && n.size() > typed.size() && n.compare(0, typed.size(), typed) == 0) prefixed = n, ++prefixes;
+    if (prefixes == 1) return prefixed;
+    std::size_t letters = typed.size() - (typed.rfind("--", 0) == 0 ? 2 : 1);
+    if (letters < 2) return "";  // -j for -h would be a guess, not a typo
+    std::size_t limit = letters <= 4 ? 1 : letters <= 8 ? 2 : 3;
+    std::string best;
+    std::size_t best_d = limit + 1;
+    for (const auto& n : names)
+        if (std::size_t d = edit_distance(typed, n); d < best_d) best = n, best_d = d;
+    return best;
+}
+
+// The subcommands (by path, "splice sample") that have an option `typed`.
+void owners_of(CLI::App& at, const std::string& path, const std::string& typed, std::vector<std::string>& out) {
+    for (CLI::App* s : at.get_subcommands({})) {
+        std::string p = path + " " + s->get_name();
+        if (s->get_option_no_throw(typed)) out.push_back(p);
+        owners_of(*s, p, typed, out);
+    }
+}
+
+// The first option that the (sub)command it follows does not have, found
+// before CLI11 parses: CLI11 would take the next word as a positional
+// argument and complain about something else ("splice convert --too path
+// t.pts": "arguments were not expected: t.pts --too"), or say that a
+// subcommand is required ("splice --foo"). Returns the message, or "".
+std::string unknown_option(CLI::App& app, int argc, char** argv) {
+    CLI::App* at = &app;
+    std::string path = "splice";
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--") break;
+        if (a.size() < 2 || a[0] != '-') {
+            // A subcommand name moves the check to its options; other words are
+            // values, or a command that does not exist (unknown_command's).
+            std::vector<CLI::App*> subs = at->get_subcommands({});
+            auto next = std::find_if(subs.begin(), subs.end(), [&](CLI::App* s) { return s->check_name(a); });
+            if (next == subs.end() && !subs.empty()) return "";
+            if (next != subs.end()) at = *next, path += " " + (*next)->get_name();
+            continue;
+        }
+        if ((a[1] >= '0' && a[1] <= '9') || a[1] == '.') continue;  // a negative number: a value
+        std::string name = a[1] == '-' ? a.substr(0, a.find('=')) : a.substr(0, 2);  // -ofile, -j2: the -o, the -j
+        if (const CLI::Option* opt = at->get_option_no_throw(name)) {
+            // Its value, when not attached (--x=V, -oFILE), is the next word, even
+            // one that starts with '-' (--threshold -nan is the value's error).
+            bool attached = a[1] == '-' ? a.find('=') != std::string::npos : a.size() > 2;
+            if (!attached && opt->get_items_expected_min() > 0) ++i;
+            continue;
+        }
+        std::string m = "unknown option " + name + (at == &app ? "" : " for " + path);
+        if (std::string near = nearest_option(*at, name); !near.empty()) m += "; did you mean " + near + "?";
+        std::vector<std::string> owners;
+        owners_of(*at, path, name, owners);
+        if (!owners.empty()) {
+            m += "; " + name + " is an option of ";
+            for (std::size_t k = 0; k < owners.size(); ++k) m += (k ? ", " : "") + owners[k];
+            m += ": put it after the command";
+        }
+        return m + " (see " + path + " --help)";
+    }
+    return "";
+}
+
 // "splice render" for the deepest subcommand the parse reached.
 std::string command_path(CLI::App& app) {
     std::string path = "splice";
@@ -127,10 +225,11 @@ int main(int argc, char** argv) {
     }
     try {
         try {
-            if (std::string m = unknown_command(app, argc, argv); !m.empty()) {
-                std::fprintf(stderr, "splice: %s\n", m.c_str());
-                return splice::formats::kExitUsage;
-            }
+            for (auto check : {unknown_option, unknown_command})
+                if (std::string m = check(app, argc, argv); !m.empty()) {
+                    std::fprintf(stderr, "splice: %s\n", m.c_str());
+                    return splice::formats::kExitUsage;
+                }
             app.parse(argc, argv);
         } catch (const CLI::CallForHelp& e) {
             return app.exit(e);

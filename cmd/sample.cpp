@@ -12,6 +12,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -96,6 +97,7 @@ int run_sample(const SampleOptions& o) {
     spec.at = o.at;
     if (chosen == 0) spec.count = 11;
 
+    check_output_name(kSampleOutputs, o.output, o.to);
     Document doc = load(o.input, o.curve);
     Output out(o.output, true, o.input);
     if (!o.function.empty()) {

@@ -107,11 +107,12 @@ void blit(Image& dst, const Image& src, int ox) {
         }
 }
 
-Image make_canvas(const Image& actual, const Image& expected, int& w, int& h) {
+// The canvas: the inputs' size (overlay), or three panels with 4 px gutters.
+Image make_canvas(const Image& actual, const Image& expected, DiffLayout layout, int& w, int& h) {
     w = std::max(actual.width, expected.width);
     h = std::max(actual.height, expected.height);
     Image d;
-    d.width = expected.width + w + actual.width + 2 * 4;  // 4 px gutters
+    d.width = layout == DiffLayout::panels ? expected.width + w + actual.width + 2 * 4 : w;
     d.height = h;
     d.rgba.assign(static_cast<std::size_t>(d.width) * d.height * 4, 255);
     return d;
@@ -124,12 +125,13 @@ std::string fmt(double v, int precision = 6) {
 
 }  // namespace
 
-DiffResult diff_images(const Image& actual, const Image& expected, const DiffOptions& o, Image* diff) {
+DiffResult diff_images(const Image& actual, const Image& expected, const DiffOptions& o, Image* diff, DiffLayout layout) {
     DiffResult r;
     int w = 0, h = 0;
-    if (diff) *diff = make_canvas(actual, expected, w, h);
-    const int mid = expected.width + 4;
-    if (diff) {
+    if (diff) *diff = make_canvas(actual, expected, layout, w, h);
+    const bool panels = layout == DiffLayout::panels;
+    const int mid = panels ? expected.width + 4 : 0;
+    if (diff && panels) {
         blit(*diff, expected, 0);
         blit(*diff, actual, mid + std::max(actual.width, expected.width) + 4);
     }
@@ -193,8 +195,14 @@ bool within_limits(const DiffResult& r, const DiffLimits& l) {
     return true;
 }
 
+bool identical(const DiffResult& r) { return r.same_size && r.max_channel_diff == 0; }
+
+std::optional<DiffLayout> parse_diff_layout(std::string_view name) { return parse_choice(kDiffLayouts, name); }
+
 std::string describe(const DiffResult& r, bool pass, const Image& a, const Image& e) {
-    std::string s = pass ? "equal" : "different";
+    // "equal within the limits" when pixels differ but no more than allowed:
+    // plain "equal" beside 1,618 differing pixels would say what is not so.
+    std::string s = !pass ? "different" : r.different > 0 ? "equal within the limits" : "equal";
     if (!r.same_size)
         return s + ": sizes differ (actual " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                ", expected " + std::to_string(e.width) + "x" + std::to_string(e.height) + ")";
@@ -208,15 +216,37 @@ std::string describe(const DiffResult& r, bool pass, const Image& a, const Image
     return s;
 }
 
-std::string describe_json(const DiffResult& r, bool pass, const Image& a, const Image& e) {
-    std::string s = "{\"equal\": " + std::string(pass ? "true" : "false") +
-                    ", \"same_size\": " + (r.same_size ? "true" : "false") +
-                    ", \"actual_size\": [" + std::to_string(a.width) + ", " + std::to_string(a.height) + "]" +
-                    ", \"expected_size\": [" + std::to_string(e.width) + ", " + std::to_string(e.height) + "]" +
+std::string describe_json(const DiffResult& r, bool pass, const Image& a, const Image& e, const DiffOptions& o,
+                          const DiffLimits& l) {
+    auto b = [](bool v) { return std::string(v ? "true" : "false"); };
+    auto size = [](const Image& im) {
+        std::string t = "[";  // appends: one operator+ chain trips a false -Wrestrict in g++ 12
+        t += std::to_string(im.width);
+        t += ", ";
+        t += std::to_string(im.height);
+        t += ']';
+        return t;
+    };
+    std::string ignore = "[";
+    for (std::size_t i = 0; i < o.ignore.size(); ++i) {
+        const IgnoreRect& g = o.ignore[i];
+        ignore += (i ? ", [" : "[") + std::to_string(g.x) + ", " + std::to_string(g.y) + ", " + std::to_string(g.width) +
+                  ", " + std::to_string(g.height) + "]";
+    }
+    ignore += "]";
+    std::string s = "{\"schema\": \"" + std::string(kCompareSchema) + "\", \"pass\": " + b(pass) +
+                    ", \"identical\": " + b(identical(r)) + ", \"same_size\": " + b(r.same_size) +
+                    ", \"actual_size\": " + size(a) + ", \"expected_size\": " + size(e) +
                     ", \"different_pixels\": " + std::to_string(r.different) + ", \"ratio\": " + fmt(r.ratio) +
                     ", \"antialiased_ignored\": " + std::to_string(r.antialiased) +
+                    ", \"compared_pixels\": " + std::to_string(r.compared) +
                     ", \"max_channel_diff\": " + std::to_string(r.max_channel_diff) + ", \"rmse\": " + fmt(r.rmse) +
-                    ", \"psnr\": " + (std::isinf(r.psnr) ? std::string("null") : fmt(r.psnr)) + "}";
+                    ", \"psnr\": " + (std::isinf(r.psnr) ? std::string("null") : fmt(r.psnr)) +
+                    ", \"limits\": {\"threshold\": " + fmt(o.threshold) +
+                    ", \"channel_tolerance\": " + std::to_string(o.channel_tolerance) +
+                    ", \"max_diff_pixels\": " + (l.max_diff_pixels >= 0 ? std::to_string(l.max_diff_pixels) : "null") +
+                    ", \"max_diff_ratio\": " + (l.max_diff_ratio >= 0 ? fmt(l.max_diff_ratio) : std::string("null")) +
+                    ", \"ignore_antialiasing\": " + b(o.ignore_antialiasing) + ", \"ignore\": " + ignore + "}}";
     return s;
 }
 

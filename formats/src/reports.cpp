@@ -53,7 +53,7 @@ TableWriter::TableWriter(Output& out, TableFormat f, std::vector<std::string> co
         }
         out_.put('\n');
     } else if (format_ == TableFormat::json) {
-        out_.write("{\"columns\": [");
+        out_.write("{\"schema\": \"" + std::string(kSampleSchema) + "\", \"columns\": [");
         for (std::size_t i = 0; i < columns_.size(); ++i) {
             if (i) out_.write(", ");
             out_.write(json_quote(columns_[i]));
@@ -215,7 +215,7 @@ void write_info(Output& o, const std::vector<CurveSummary>& curves, const Contin
         for (std::size_t i = 0; i < curves.size(); ++i) info_text(o, curves[i], i, tol, p > 0 ? p : 8);
         return;
     }
-    o.write("{\"tolerances\": {\"position\": " + fmt(tol.position, 0, true) + ", \"derivative\": " +
+    o.write("{\"schema\": \"" + std::string(kInfoSchema) + "\", \"tolerances\": {\"position\": " + fmt(tol.position, 0, true) + ", \"derivative\": " +
             fmt(tol.derivative, 0, true) + ", \"angle\": " + fmt(tol.angle, 0, true) + ", \"curvature\": " +
             fmt(tol.curvature, 0, true) + "},\n \"curves\": [");
     for (std::size_t i = 0; i < curves.size(); ++i) info_json(o, curves[i], i, p);
@@ -281,7 +281,7 @@ void write_polylines(Output& o, const std::vector<PolylineCurve>& curves, Polyli
         return;
     }
     case PolylineFormat::json: {
-        o.write("{\"curves\": [");
+        o.write("{\"schema\": \"" + std::string(kFlattenSchema) + "\", \"curves\": [");
         for (std::size_t ci = 0; ci < curves.size(); ++ci) {
             const auto& c = curves[ci];
             o.write(ci ? ",\n  {" : "\n  {");
@@ -311,7 +311,7 @@ void write_distance(Output& o, const DistanceReport& r, bool json, int p) {
     bool within = !r.tolerance || r.overall.distance <= *r.tolerance;
     if (json) {
         auto n = [p](double v) { return fmt(v, p, true); };
-        o.write("{\"distance\": " + n(r.overall.distance) + ", \"from\": [" + n(r.overall.from.x) + ", " +
+        o.write("{\"schema\": \"" + std::string(kDistanceSchema) + "\", \"distance\": " + n(r.overall.distance) + ", \"from\": [" + n(r.overall.from.x) + ", " +
                 n(r.overall.from.y) + "], \"to\": [" + n(r.overall.to.x) + ", " + n(r.overall.to.y) + "], \"from_input\": " +
                 (r.overall.from_a ? "\"A\"" : "\"B\""));
         if (r.tolerance) o.write(", \"tolerance\": " + n(*r.tolerance) + ", \"within\": " + (within ? "true" : "false"));

@@ -57,7 +57,7 @@ TEST_CASE("sample columns, csv and json") {
     CHECK(c.out.find("1,0,6,12,") != std::string::npos);
     auto j = test::run({"sample", "--count", "2", "--to", "json"}, kTwoPieces);
     REQUIRE(j.status == 0);
-    CHECK(j.out == "{\"columns\": [\"x\", \"y\"], \"curves\": [\n  {\"name\": \"\", \"rows\": [\n    [0,0],\n    [6,3]\n  ]}\n]}\n");
+    CHECK(j.out == "{\"schema\": \"splice.sample/1\", \"columns\": [\"x\", \"y\"], \"curves\": [\n  {\"name\": \"\", \"rows\": [\n    [0,0],\n    [6,3]\n  ]}\n]}\n");
 }
 
 TEST_CASE("sample --function: theta(t) and the non-function error") {

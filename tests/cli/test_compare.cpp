@@ -58,7 +58,10 @@ TEST_CASE("compare: exit codes, one line, --diff, --ignore, --update, --json") {
     CHECK(diff.status == 1);
     CHECK(diff.out.rfind("different: ", 0) == 0);
     CHECK(diff.out.find("max channel diff 255") != std::string::npos);
-    CHECK(png_size(dir.file("d.png")).w == 100 * 3 + 8);
+    CHECK(png_size(dir.file("d.png")).w == 100);  // the inputs' size, as pixelmatch draws it
+    CHECK(test::run({"compare", a, b, "--diff", dir.file("p.png"), "--diff-layout", "panels"}).status == 1);
+    CHECK(png_size(dir.file("p.png")).w == 100 * 3 + 8);  // expected | diff | actual
+    CHECK(test::run({"compare", a, b, "--diff-layout", "side"}).status == 64);
     auto sizes = test::run({"compare", a, c, "--max-diff-ratio", "1"});
     CHECK(sizes.status == 1);
     CHECK(sizes.out.find("sizes differ") != std::string::npos);
@@ -66,7 +69,7 @@ TEST_CASE("compare: exit codes, one line, --diff, --ignore, --update, --json") {
     CHECK(test::run({"compare", a, b, "--ignore", "0,0,100"}).status == 64);
     CHECK(test::run({"compare", a, b, "--max-diff-ratio", "0.9"}).status == 0);
     auto json = test::run({"compare", a, b, "--json"});
-    CHECK(json.out.rfind("{\"equal\": false", 0) == 0);
+    CHECK(json.out.rfind("{\"schema\": \"splice.compare/2\", \"pass\": false, \"identical\": false", 0) == 0);
     // Unreadable and invalid PNGs.
     CHECK(test::run({"compare", dir.file("none.png"), a}).status == 66);
     CHECK(test::run({"compare", dir.write("t.png", "not a png"), a}).status == 65);
@@ -90,6 +93,50 @@ TEST_CASE("compare: exit codes, one line, --diff, --ignore, --update, --json") {
     CHECK(u2.status == 0);
     CHECK(u2.out.find("updated") != std::string::npos);
     CHECK(test::slurp(ref) == test::slurp(b));
+}
+
+TEST_CASE("compare: pixelmatch/odiff habits: DIFF as the third argument, --diff - on stdout, JSON with its limits") {
+    test::TempDir dir;
+    auto a = dir.file("a.png"), b = dir.file("b.png");
+    std::string fig = kSrc + "/golden/inputs/bezier-cubic.pts";
+    REQUIRE(test::run({"render", fig, "-o", a, "--width", "100"}).status == 0);
+    REQUIRE(test::run({"render", fig, "-o", b, "--width", "100", "--stroke", "red"}).status == 0);
+    // The third positional argument is the diff image, as in `pixelmatch a b diff` and `odiff a b diff`.
+    auto third = test::run({"compare", a, b, dir.file("d.png")});
+    CHECK(third.status == 1);
+    CHECK(third.out.rfind("different: ", 0) == 0);
+    CHECK(png_size(dir.file("d.png")).w == 100);
+    CHECK(test::slurp(dir.file("d.png")) == (test::run({"compare", a, b, "--diff", dir.file("e.png")}), test::slurp(dir.file("e.png"))));
+    // Both spellings naming different files: a usage error before anything is read.
+    auto twice = test::run({"compare", a, b, dir.file("x.png"), "--diff", dir.file("y.png")});
+    CHECK(twice.status == 64);
+    CHECK(twice.err.find("the diff image is named twice") != std::string::npos);
+    CHECK(test::run({"compare", a, b, dir.file("x.png"), "--diff", dir.file("x.png")}).status == 1);
+    // A diff name that is not PNG is refused, whatever its case; .PNG is PNG.
+    auto jpg = test::run({"compare", a, b, dir.file("d.jpg")});
+    CHECK(jpg.status == 64);
+    CHECK(jpg.err == "splice: " + dir.file("d.jpg") + ": compare --diff writes png, not jpg\n");
+    CHECK(test::run({"compare", a, b, dir.file("D.PNG")}).status == 1);
+    // --diff -: only the PNG on stdout, the verdict on stderr.
+    auto piped = test::run({"compare", a, b, "--diff", "-"});
+    CHECK(piped.status == 1);
+    CHECK(piped.out == test::slurp(dir.file("d.png")));
+    CHECK(piped.err.rfind("different: ", 0) == 0);
+    auto piped_json = test::run({"compare", a, b, "-", "--json", "--diff-layout", "panels"});
+    CHECK(piped_json.out.rfind("\x89PNG", 0) == 0);
+    CHECK(piped_json.err.rfind("{\"schema\": \"splice.compare/2\"", 0) == 0);
+    // Within the limits: "pass" is true, "identical" false, and the limits used are named.
+    auto within = test::run({"compare", a, b, "--json", "--max-diff-ratio", "0.5", "--threshold", "0.01",
+                             "--ignore", "0,0,3,4", "--ignore-antialiasing"});
+    CHECK(within.status == 0);
+    CHECK(within.out.find("\"pass\": true, \"identical\": false") != std::string::npos);
+    CHECK(within.out.find("\"limits\": {\"threshold\": 0.01, \"channel_tolerance\": 0, \"max_diff_pixels\": null, "
+                          "\"max_diff_ratio\": 0.5, \"ignore_antialiasing\": true, \"ignore\": [[0, 0, 3, 4]]}}\n") !=
+          std::string::npos);
+    auto text = test::run({"compare", a, b, "--max-diff-ratio", "0.5"});
+    CHECK(text.out.rfind("equal within the limits: ", 0) == 0);
+    auto same = test::run({"compare", a, a, "--json"});
+    CHECK(same.out.find("\"pass\": true, \"identical\": true") != std::string::npos);
 }
 
 TEST_CASE("compare: PNG colour types and interlacing decode to the same straight RGBA") {

@@ -273,7 +273,10 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
     CHECK(golden.err == "splice: unknown command \"bogus\" (splice golden commands: check, update; see splice golden --help)\n");
     auto extra = test::run({"render", "--frob"});
     CHECK(extra.status == 64);
-    CHECK(extra.err == "splice: The following argument was not expected: --frob (see splice render --help)\n");
+    CHECK(extra.err == "splice: unknown option --frob for splice render (see splice render --help)\n");
+    auto positional = test::run({"render", "a.pts", "b.pts", "-o", "x.png"});  // CLI11's own words remain for the rest
+    CHECK(positional.status == 64);
+    CHECK(positional.err.find("not expected: b.pts (see splice render --help)") != std::string::npos);
     auto none = test::run({});
     CHECK(none.status == 64);
     CHECK(lines(none.err) == 1);

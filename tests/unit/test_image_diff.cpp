@@ -82,7 +82,7 @@ TEST_CASE("two fully transparent pixels are equal whatever their colour channels
 TEST_CASE("images of different sizes are never equal") {
     Image a = solid(4, 4, 0, 0, 0), e = solid(4, 5, 0, 0, 0);
     Image diff;
-    DiffResult r = diff_images(a, e, {}, &diff);
+    DiffResult r = diff_images(a, e, {}, &diff, DiffLayout::panels);
     CHECK_FALSE(r.same_size);
     CHECK_FALSE(within_limits(r, {1000000, 1}));
     CHECK(describe(r, false, a, e) == "different: sizes differ (actual 4x4, expected 4x5)");
@@ -125,7 +125,7 @@ TEST_CASE("the diff picture is expected | differences | actual, differences in r
     Image a = solid(3, 2, 0, 0, 255), e = solid(3, 2, 0, 0, 255);
     set(a, 1, 1, 0, 255, 0);
     Image d;
-    diff_images(a, e, {}, &d);
+    diff_images(a, e, {}, &d, DiffLayout::panels);
     REQUIRE(d.width == 3 + 4 + 3 + 4 + 3);
     auto px = [&](int x, int y) {
         const std::uint8_t* p = d.rgba.data() + (static_cast<std::size_t>(y) * d.width + x) * 4;
@@ -143,9 +143,56 @@ TEST_CASE("JSON figures") {
     Image a = solid(2, 1, 0, 0, 0), e = solid(2, 1, 0, 0, 0);
     set(a, 0, 0, 10, 0, 0);
     DiffResult r = diff_images(a, e, {});
-    std::string j = describe_json(r, false, a, e);
-    CHECK(j.find("\"equal\": false") != std::string::npos);
+    DiffOptions o;
+    o.threshold = 0.05;
+    o.ignore.push_back({1, 0, 0, 0});
+    DiffLimits l{3, -1};
+    std::string j = describe_json(r, false, a, e, o, l);
+    CHECK(j.rfind("{\"schema\": \"splice.compare/2\", \"pass\": false, \"identical\": false", 0) == 0);
+    CHECK(j.find("\"equal\"") == std::string::npos);  // version 1's name, which said "equal" of a pass
     CHECK(j.find("\"different_pixels\": 1") != std::string::npos);
     CHECK(j.find("\"ratio\": 0.5") != std::string::npos);
     CHECK(j.find("\"max_channel_diff\": 10") != std::string::npos);
+    CHECK(j.find("\"limits\": {\"threshold\": 0.05, \"channel_tolerance\": 0, \"max_diff_pixels\": 3, "
+                 "\"max_diff_ratio\": null, \"ignore_antialiasing\": false, \"ignore\": [[1, 0, 0, 0]]}}") != std::string::npos);
+    // Passing within the limits is not being identical; identical images are both.
+    std::string within = describe_json(r, true, a, e, {}, {1, -1});
+    CHECK(within.find("\"pass\": true, \"identical\": false") != std::string::npos);
+    CHECK(describe(r, true, a, e).rfind("equal within the limits: 1 pixel differ", 0) == 0);
+    DiffResult same = diff_images(e, e, {});
+    CHECK(describe_json(same, true, e, e, {}, {}).find("\"pass\": true, \"identical\": true") != std::string::npos);
+    // A pass under a threshold is not identical either.
+    DiffOptions loose;
+    loose.threshold = 0.5;
+    DiffResult near = diff_images(a, e, loose);
+    CHECK(near.different == 0);
+    CHECK_FALSE(identical(near));
+}
+
+TEST_CASE("the default diff picture is the inputs' size: red over a faded grey copy of expected") {
+    Image a = solid(3, 2, 0, 0, 255), e = solid(3, 2, 0, 0, 255);
+    set(a, 1, 1, 0, 255, 0);
+    Image d;
+    DiffOptions o;
+    o.ignore.push_back({2, 0, 1, 1});
+    diff_images(a, e, o, &d);
+    REQUIRE(d.width == 3);
+    REQUIRE(d.height == 2);
+    auto px = [&](int x, int y) {
+        const std::uint8_t* p = d.rgba.data() + (static_cast<std::size_t>(y) * d.width + x) * 4;
+        return std::array<int, 4>{p[0], p[1], p[2], p[3]};
+    };
+    CHECK(px(1, 1) == std::array<int, 4>{255, 0, 0, 255});  // the differing pixel
+    CHECK(px(2, 0) == std::array<int, 4>{0, 0, 255, 255});  // the ignored rectangle
+    auto faded = px(0, 0);                                  // blue, faded to a light grey
+    CHECK(faded[0] == faded[1]);
+    CHECK(faded[1] == faded[2]);
+    CHECK(faded[0] > 200);
+    CHECK(faded[0] < 255);
+    // Different sizes: the larger canvas, all red.
+    Image big = solid(4, 3, 0, 0, 255);
+    diff_images(big, e, {}, &d);
+    CHECK(d.width == 4);
+    CHECK(d.height == 3);
+    CHECK(px(3, 2) == std::array<int, 4>{255, 0, 0, 255});
 }

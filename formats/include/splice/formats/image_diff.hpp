@@ -23,8 +23,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
+
+#include <splice/choices.hpp>
 
 namespace splice::formats {
 
@@ -56,12 +60,20 @@ struct DiffResult {
     double psnr = 0;               // +inf when rmse == 0
 };
 
+// How the diff picture is laid out. overlay (the default, as pixelmatch and
+// odiff draw it): the inputs' size, a faded grey copy of expected with the
+// counted pixels in red, ignored anti-aliased pixels in yellow and ignored
+// rectangles in blue. panels: expected | that overlay | actual, side by side
+// with 4 px white gutters. Different sizes: the larger canvas, all red.
+enum class DiffLayout { overlay, panels };
+inline constexpr Choice<DiffLayout> kDiffLayouts[] = {{"overlay", DiffLayout::overlay}, {"panels", DiffLayout::panels}};
+std::optional<DiffLayout> parse_diff_layout(std::string_view name);
+
 // Compares two images. Different sizes: same_size = false, every pixel of
 // the larger canvas counts as different. With `diff` non-null, also draws
-// the three-panel picture: expected | differences | actual, where the middle
-// panel is a faded grey copy of expected with counted pixels in red,
-// ignored anti-aliased pixels in yellow and ignored rectangles in blue.
-DiffResult diff_images(const Image& actual, const Image& expected, const DiffOptions& options, Image* diff = nullptr);
+// the diff picture in `layout`.
+DiffResult diff_images(const Image& actual, const Image& expected, const DiffOptions& options, Image* diff = nullptr,
+                       DiffLayout layout = DiffLayout::overlay);
 
 // Pass/fail limits: pass when every set limit holds; with none set, 0 pixels.
 struct DiffLimits {
@@ -70,9 +82,25 @@ struct DiffLimits {
 };
 bool within_limits(const DiffResult& r, const DiffLimits& limits);
 
-// "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR inf dB"
+// Same size and no compared pixel differs in any channel (whatever the
+// tolerances: a pass under --threshold is not identical).
+bool identical(const DiffResult& r);
+
+// The JSON schema of describe_json (README "JSON schemas"): version 2
+// renamed 1's "equal" to "pass" and added "identical", "compared_pixels"
+// and "limits".
+inline constexpr std::string_view kCompareSchema = "splice.compare/2";
+
+// "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR unbounded (identical pixels)";
+// "equal within the limits: …" when it passes with counted pixels; "different: …" when it fails.
 std::string describe(const DiffResult& r, bool pass, const Image& actual, const Image& expected);
-// The same figures as one JSON object (no newline).
-std::string describe_json(const DiffResult& r, bool pass, const Image& actual, const Image& expected);
+// The same figures and the limits used, as one JSON object (no newline):
+// {"schema", "pass", "identical", "same_size", "actual_size", "expected_size",
+//  "different_pixels", "ratio", "antialiased_ignored", "compared_pixels",
+//  "max_channel_diff", "rmse", "psnr" (null when identical),
+//  "limits": {"threshold", "channel_tolerance", "max_diff_pixels" (null: not set),
+//             "max_diff_ratio" (null), "ignore_antialiasing", "ignore": [[x, y, w, h], …]}}
+std::string describe_json(const DiffResult& r, bool pass, const Image& actual, const Image& expected,
+                          const DiffOptions& options, const DiffLimits& limits);
 
 }  // namespace splice::formats

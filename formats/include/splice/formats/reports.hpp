@@ -7,15 +7,19 @@
 //                between curves
 //   table csv    a header "curve,<columns>", then one row per line with the
 //                curve's 1-based index first
-//   table json   {"columns": [...], "curves": [{"name": ..., "rows": [[...], ...]}]}
+//   table json   {"schema": "splice.sample/1", "columns": [...], "curves": [{"name": ..., "rows": [[...], ...]}]}
 //   polylines    text: "x y" per vertex, a blank line between polylines;
 //                svg: an SVG document with one <polyline> (or <polygon> when
 //                closed) per subpath, framed like `convert`'s SVG;
-//                json: {"curves": [{"name", "polylines": [{"closed", "points": [[x,y], ...]}]}]}
+//                json: {"schema": "splice.flatten/1", "curves": [{"name", "polylines": [{"closed", "points": [[x,y], ...]}]}]}
+//
+// Every JSON document starts with its "schema": NAME/VERSION, the version
+// bumped when a field changes meaning or goes (README "JSON schemas").
 #pragma once
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <splice/choices.hpp>
@@ -24,6 +28,11 @@
 #include <splice/formats/output.hpp>
 
 namespace splice::formats {
+
+inline constexpr std::string_view kSampleSchema = "splice.sample/1";
+inline constexpr std::string_view kInfoSchema = "splice.info/1";
+inline constexpr std::string_view kFlattenSchema = "splice.flatten/1";
+inline constexpr std::string_view kDistanceSchema = "splice.distance/1";
 
 enum class TableFormat { text, csv, json };
 inline constexpr Choice<TableFormat> kTableFormats[] = {
@@ -100,7 +109,7 @@ struct DistanceReport {
 };
 
 // text: "distance D" (and "  within|exceeds tolerance T"), then "curve i D" per pair;
-// json: {"distance", "from", "to", "tolerance", "within", "curves": [...]}.
+// json: {"schema", "distance", "from", "to", "from_input", "tolerance", "within", "curves": [...]}.
 void write_distance(Output& out, const DistanceReport& report, bool json, int precision = 0);
 
 }  // namespace splice::formats
