@@ -1,6 +1,7 @@
 // splice golden check|update MANIFEST: golden-image suites (ours and users').
 #include <unistd.h>
 
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,10 +49,7 @@ void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
             refuse_overwriting(o.report_dir + "/" + c.name + kind, inputs);
 }
 
-int run(GoldenCli& g, bool update) {
-    GoldenOptions o = g.options;
-    o.update = update;
-    o.splice = self_exe();
+void parse_shard(const GoldenCli& g, GoldenOptions& o) {
     if (!g.shard.empty()) {
         auto slash = g.shard.find('/');
         int k = 0, n = 0;
@@ -69,17 +67,39 @@ int run(GoldenCli& g, bool update) {
         o.shard_index = k;
         o.shard_count = n;
     }
+}
+
+int run(GoldenCli& g, bool update) {
+    GoldenOptions o = g.options;
+    o.update = update;
+    o.splice = self_exe();
+    // In a GitHub Actions job, failures also become annotations on the manifest's lines.
+    const char* actions = std::getenv("GITHUB_ACTIONS");
+    o.annotations = actions && std::string(actions) == "true";
+    parse_shard(g, o);
     Manifest m = read_manifest(g.manifest);
     refuse_overwriting_inputs(m, o);
     return run_golden(m, o);
 }
 
-void add_common(CLI::App* sub, GoldenCli& g) {
+int list(GoldenCli& g) {
+    GoldenOptions o = g.options;
+    parse_shard(g, o);
+    return list_golden(read_manifest(g.manifest), o);
+}
+
+// The options of check, update and list: which cases, and JSON.
+void add_selection(CLI::App* sub, GoldenCli& g) {
     sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
+    sub->add_option("--case", g.options.only, "only this case (repeatable)")->allow_extra_args(false);
+    sub->add_option("--shard", g.shard, "K/N: the K-th of N stable slices (for CI matrices)");
+    sub->add_flag("--json", g.options.json, "one JSON document on stdout (README \"JSON schemas\"); the lines go to stderr");
+}
+
+void add_common(CLI::App* sub, GoldenCli& g) {
+    add_selection(sub, g);
     sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
-    sub->add_option("--case", g.options.only, "run only this case (repeatable)")->allow_extra_args(false);
     sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(whole_number_between(1, 256));
-    sub->add_option("--shard", g.shard, "K/N: run the K-th of N stable slices (for CI matrices)");
 }
 
 }  // namespace
@@ -95,21 +115,31 @@ void setup_golden(CLI::App& app) {
         "  splice golden check golden/MANIFEST --report out/report --junit out/golden.xml -j 2\n"
         "  splice golden check golden/MANIFEST --case show-casteljau-0.5\n"
         "  splice golden check golden/MANIFEST --shard 2/4      # CI matrix job 2 of 4\n"
-        "  splice golden update golden/MANIFEST                 # rewrite the references that changed");
+        "  splice golden update golden/MANIFEST                 # rewrite the references that changed\n"
+        "  splice golden list golden/MANIFEST                   # NAME: INPUT -> REFERENCE, for make\n\n"
+        "In a GitHub Actions job (GITHUB_ACTIONS=true) each failed case is also an ::error annotation\n"
+        "on its MANIFEST line.");
     golden->require_subcommand(1);
     CLI::App* check = golden->add_subcommand(
         "check", "Render every case and compare; one line per failure, a summary; exit 1 if any failed.\n\n"
                  "Example:\n  splice golden check golden/MANIFEST --report out/report -j 2");
     add_common(check, *g);
-    check->add_option("--report", g->options.report_dir, "write an HTML report (expected, actual, diff) into DIR");
-    check->add_option("--junit", g->options.junit, "write JUnit XML for CI dashboards");
+    check->add_option("--report", g->options.report_dir, "write an HTML report (expected, actual, diff) into DIR (made if missing)");
+    check->add_option("--junit", g->options.junit, "write JUnit XML for CI dashboards (its folder made if missing)");
     check->callback([g] { g_status = run(*g, false); });
     CLI::App* update = golden->add_subcommand(
         "update", "Render every case and rewrite the references that changed (beyond the case's tolerances),\n"
-                  "listing them. Cases with expect= or an xfail image are only checked.\n\n"
+                  "listing them, and record this machine's library versions in the manifest's\n"
+                  "`# made-with:` line. Cases with expect= or an xfail image are only checked.\n\n"
                   "Example:\n  splice golden update golden/MANIFEST");
     add_common(update, *g);
     update->callback([g] { g_status = run(*g, true); });
+    CLI::App* list_cmd = golden->add_subcommand(
+        "list", "Print each case's input and reference, one line per case: NAME: INPUT -> REFERENCE\n"
+                "(paths as the runner uses them), or with --json the cases with their stages.\n\n"
+                "Example:\n  splice golden list golden/MANIFEST | sed 's/^[^:]*: //'");
+    add_selection(list_cmd, *g);
+    list_cmd->callback([g] { g_status = list(*g); });
 }
 
 }  // namespace splice::cmd

@@ -16,6 +16,7 @@
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/number.hpp>
+#include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
 #include <splice/formats/text.hpp>
 
@@ -81,8 +82,12 @@ void make_dirs(const std::string& path) {
     std::string cur;
     for (std::size_t i = 0; i <= path.size(); ++i) {
         if (i == path.size() || path[i] == '/') {
-            if (!cur.empty() && ::mkdir(cur.c_str(), 0777) != 0 && errno != EEXIST)
-                throw Error(kExitCantCreate, cur + ": cannot create directory: " + std::strerror(errno));
+            if (!cur.empty() && ::mkdir(cur.c_str(), 0777) != 0) {
+                int err = errno;
+                struct stat st;
+                if (err == EEXIST && ::stat(cur.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) err = ENOTDIR;
+                if (err != EEXIST) throw Error(kExitCantCreate, cur + ": cannot create directory: " + std::strerror(err));
+            }
         }
         if (i < path.size()) cur += path[i];
     }
@@ -199,6 +204,7 @@ struct Outcome {
     Status status = Status::pass;
     std::string message;
     std::string actual, reference, diff;  // paths (may be empty)
+    std::string figures;                  // the comparison with the reference, splice.compare JSON (may be empty)
     double seconds = 0;
 };
 
@@ -253,12 +259,13 @@ private:
 
     // Compares; writes the diff image when they differ. Returns pass.
     bool compare(const GoldenCase& c, const Image& actual, const std::string& ref, const std::string& diff_path,
-                 std::string& line) {
+                 std::string& line, std::string* figures = nullptr) {
         Image expected = decode_png(read_binary(ref), ref);
         Image diff;
         DiffResult r = diff_images(actual, expected, c.diff, &diff);
         bool pass = within_limits(r, c.limits);
         line = describe(r, pass, actual, expected);
+        if (figures) *figures = describe_json(r, pass, actual, expected, c.diff, c.limits);
         if (!pass && !diff_path.empty()) write_atomically(diff_path, encode_png(diff));
         return pass;
     }
@@ -279,7 +286,7 @@ private:
                 out.status = Status::created;
                 return out;
             }
-            if (compare(c, actual, out.reference, "", line)) return out;
+            if (compare(c, actual, out.reference, "", line, &out.figures)) return out;
             write_atomically(out.reference, bytes);
             out.status = Status::updated;
             out.message = "was " + line;
@@ -290,7 +297,7 @@ private:
             out.message = "no reference image " + out.reference + " (run: splice golden update " + m_.path + ")";
             return out;
         }
-        if (compare(c, actual, out.reference, diff_path, line)) {
+        if (compare(c, actual, out.reference, diff_path, line, &out.figures)) {
             if (has_xfail) {
                 out.status = Status::xpass;
                 out.message = "passes although " + xfail + " exists: delete it";
@@ -392,6 +399,59 @@ void write_junit(const std::string& path, const std::vector<const GoldenCase*>& 
     write_atomically(path, x);
 }
 
+// A GitHub Actions workflow command's data: %, CR and LF escaped; in a
+// property value (file=, title=) also ':' and ','.
+std::string actions_escape(const std::string& s, bool property) {
+    std::string out;
+    for (char c : s) {
+        if (c == '%') out += "%25";
+        else if (c == '\r') out += "%0D";
+        else if (c == '\n') out += "%0A";
+        else if (property && c == ':') out += "%3A";
+        else if (property && c == ',') out += "%2C";
+        else out += c;
+    }
+    return out;
+}
+
+std::string json_or_null(const std::string& s) { return s.empty() ? "null" : json_quote(s); }
+
+std::string seconds_text(double s) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", s);
+    return buf;
+}
+
+// The manifest with its `# made-with:` line set to `versions`: replaced in
+// place, or added after the comment lines that open the file.
+std::string with_made_with(const std::string& text, const std::string& versions) {
+    const std::string tag = "# made-with:";
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        std::size_t nl = text.find('\n', start);
+        lines.push_back(text.substr(start, nl == std::string::npos ? std::string::npos : nl - start));
+        start = nl == std::string::npos ? text.size() : nl + 1;
+    }
+    bool replaced = false;
+    std::size_t header = 0;  // lines of the opening comment block
+    bool in_header = true;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        std::size_t ws = lines[i].find_first_not_of(" \t");
+        std::string_view t = ws == std::string::npos ? std::string_view{} : std::string_view(lines[i]).substr(ws);
+        if (t.substr(0, tag.size()) == tag) {
+            lines[i] = lines[i].substr(0, ws) + tag + " " + versions;
+            replaced = true;
+        }
+        if (in_header && !t.empty() && t[0] == '#') header = i + 1;
+        else in_header = false;
+    }
+    if (!replaced) lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(header), tag + " " + versions);
+    std::string out;
+    for (const auto& l : lines) out += l + "\n";
+    return out;
+}
+
 }  // namespace
 
 IgnoreRect parse_ignore_rect(const std::string& text, const std::string& what) {
@@ -458,7 +518,7 @@ Manifest read_manifest(const std::string& path) {
     return m;
 }
 
-int run_golden(const Manifest& m, const GoldenOptions& o) {
+std::vector<const GoldenCase*> select_cases(const Manifest& m, const GoldenOptions& o) {
     std::vector<const GoldenCase*> cases;
     for (const auto& name : o.only)
         if (std::none_of(m.cases.begin(), m.cases.end(), [&](const GoldenCase& c) { return c.name == name; }))
@@ -468,10 +528,29 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
         if (o.shard_count > 1 && shard_of(c.name, o.shard_count) != o.shard_index) continue;
         cases.push_back(&c);
     }
+    return cases;
+}
+
+std::string case_input(const Manifest& m, const GoldenCase& c) { return join(m.dir, c.input); }
+
+std::string case_reference(const Manifest& m, const GoldenCase& c) {
+    return join(m.dir, (c.expect.empty() ? c.name : c.expect) + ".png");
+}
+
+int run_golden(const Manifest& m, const GoldenOptions& o) {
+    std::vector<const GoldenCase*> cases = select_cases(m, o);
     make_dirs(o.out_dir);
+    // The report's and the JUnit file's folders now, not after the run: a
+    // folder that cannot be made fails before any case (73), and one that is
+    // merely missing is made (CI artifacts go to fresh paths).
+    if (!o.report_dir.empty()) make_dirs(o.report_dir);
+    if (!o.junit.empty()) make_dirs(directory_of(o.junit));
+    // With --json the document is stdout's; the words go to stderr.
+    std::FILE* text = o.json ? stderr : stdout;
     std::string versions = graphics().versions();
     if (!m.made_with.empty() && m.made_with != versions)
-        std::printf("note: the references were made with %s; this machine has %s\n", m.made_with.c_str(), versions.c_str());
+        std::fprintf(text, "note: the references were made with %s; this machine has %s\n", m.made_with.c_str(),
+                     versions.c_str());
 
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Outcome> outcomes(cases.size());
@@ -486,15 +565,23 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
             std::lock_guard<std::mutex> lock(print);
             const GoldenCase& c = *cases[i];
             if (r.status == Status::fail || r.status == Status::xpass) {
-                std::printf("%s %s: %s\n", status_name(r.status), c.name.c_str(), r.message.c_str());
+                std::fprintf(text, "%s %s: %s\n", status_name(r.status), c.name.c_str(), r.message.c_str());
                 if (!r.diff.empty())
-                    std::printf("  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(),
-                                r.diff.c_str(), compare_command(c, r).c_str());
+                    std::fprintf(text, "  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(),
+                                 r.diff.c_str(), compare_command(c, r).c_str());
+                if (o.annotations) {
+                    // One workflow command per failed case, on the manifest line that defines it.
+                    std::string msg = std::string(status_name(r.status)) + " " + c.name + ": " + r.message +
+                                      (r.diff.empty() ? "" : "\ndiff image: " + r.diff);
+                    std::fprintf(stderr, "::error file=%s,line=%lld,title=%s::%s\n", actions_escape(m.path, true).c_str(),
+                                 c.line, actions_escape("golden " + c.name, true).c_str(), actions_escape(msg, false).c_str());
+                }
             } else if (r.status == Status::created || r.status == Status::updated) {
-                std::printf("%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
-                            r.message.empty() ? "" : (r.message + ")").c_str());
+                std::fprintf(text, "%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
+                             r.message.empty() ? "" : (r.message + ")").c_str());
             }
-            std::fflush(stdout);
+            std::fflush(text);
+            if (text != stderr) std::fflush(stderr);
         }
     };
     // Two phases: cases with expect= compare with another case's reference,
@@ -515,20 +602,79 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
 
     long long count[6] = {};
     for (const auto& r : outcomes) ++count[static_cast<int>(r.status)];
-    long long failed = count[static_cast<int>(Status::fail)] + count[static_cast<int>(Status::xpass)];
-    std::printf("golden: %zu case%s, %lld passed, %lld failed", cases.size(), cases.size() == 1 ? "" : "s",
-                count[static_cast<int>(Status::pass)], failed);
-    if (count[static_cast<int>(Status::xfail)]) std::printf(", %lld xfail", count[static_cast<int>(Status::xfail)]);
-    if (o.update)
-        std::printf(", %lld created, %lld updated", count[static_cast<int>(Status::created)],
-                    count[static_cast<int>(Status::updated)]);
-    std::printf(" (%.1f s)\n", seconds);
+    auto n = [&](Status s) { return count[static_cast<int>(s)]; };
+    long long failed = n(Status::fail) + n(Status::xpass);
+    std::fprintf(text, "golden: %zu case%s, %lld passed, %lld failed", cases.size(), cases.size() == 1 ? "" : "s",
+                 n(Status::pass), failed);
+    if (n(Status::xfail)) std::fprintf(text, ", %lld xfail", n(Status::xfail));
+    if (o.update) std::fprintf(text, ", %lld created, %lld updated", n(Status::created), n(Status::updated));
+    std::fprintf(text, " (%.1f s)\n", seconds);
+    // The references just written were made with this machine's libraries:
+    // the manifest says so (a missing line is added even when none changed).
+    bool wrote = n(Status::created) + n(Status::updated) > 0;
+    if (o.update && (wrote || m.made_with.empty()) && m.made_with != versions) {
+        write_atomically(m.path, with_made_with(read_binary(m.path), versions));
+        std::fprintf(text, "made-with: %s (recorded in %s)\n", versions.c_str(), m.path.c_str());
+    }
     if (!o.report_dir.empty()) {
         write_report(o.report_dir, m, cases, outcomes);
-        std::printf("report: %s/index.html\n", o.report_dir.c_str());
+        std::fprintf(text, "report: %s/index.html\n", o.report_dir.c_str());
     }
     if (!o.junit.empty()) write_junit(o.junit, cases, outcomes, seconds);
+    if (o.json) {
+        // Manifest order (the run put expect= cases last).
+        std::vector<std::size_t> order(cases.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cases[a]->line < cases[b]->line; });
+        std::string j = "{\"schema\": \"" + std::string(kGoldenSchema) + "\", \"manifest\": " + json_quote(m.path) +
+                        ", \"mode\": " + (o.update ? "\"update\"" : "\"check\"") + ", \"versions\": " + json_quote(versions) +
+                        ", \"made_with\": " + json_or_null(m.made_with) + ",\n \"cases\": [";
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const GoldenCase& c = *cases[order[k]];
+            const Outcome& r = outcomes[order[k]];
+            j += std::string(k ? ",\n  {" : "\n  {") + "\"name\": " + json_quote(c.name) + ", \"line\": " +
+                 std::to_string(c.line) + ", \"status\": \"" + status_name(r.status) + "\", \"input\": " +
+                 json_quote(case_input(m, c)) + ", \"reference\": " + json_quote(case_reference(m, c)) +
+                 ", \"actual\": " + json_or_null(r.actual) + ", \"diff\": " + json_or_null(r.diff) +
+                 ", \"message\": " + json_quote(r.message) + ", \"seconds\": " + seconds_text(r.seconds) +
+                 ",\n   \"compare\": " + (r.figures.empty() ? "null" : r.figures) + "}";
+        }
+        j += std::string(order.empty() ? "]" : "\n ]") + ",\n \"summary\": {\"cases\": " + std::to_string(cases.size()) +
+             ", \"passed\": " + std::to_string(n(Status::pass)) + ", \"failed\": " + std::to_string(failed) +
+             ", \"xfail\": " + std::to_string(n(Status::xfail)) + ", \"created\": " + std::to_string(n(Status::created)) +
+             ", \"updated\": " + std::to_string(n(Status::updated)) + ", \"seconds\": " + seconds_text(seconds) + "}}\n";
+        std::fputs(j.c_str(), stdout);
+        std::fflush(stdout);
+    }
     return failed ? kExitDifferent : kExitOk;
+}
+
+int list_golden(const Manifest& m, const GoldenOptions& o) {
+    std::vector<const GoldenCase*> cases = select_cases(m, o);
+    std::string out;
+    if (!o.json) {
+        for (const GoldenCase* c : cases) out += c->name + ": " + case_input(m, *c) + " -> " + case_reference(m, *c) + "\n";
+    } else {
+        out = "{\"schema\": \"" + std::string(kGoldenListSchema) + "\", \"manifest\": " + json_quote(m.path) + ", \"cases\": [";
+        for (std::size_t k = 0; k < cases.size(); ++k) {
+            const GoldenCase& c = *cases[k];
+            std::string stages;
+            for (std::size_t i = 0; i < c.stages.size(); ++i) {
+                stages += i ? ", [" : "[";
+                for (std::size_t w = 0; w < c.stages[i].size(); ++w) stages += (w ? ", " : "") + json_quote(c.stages[i][w]);
+                stages += "]";
+            }
+            out += std::string(k ? ",\n  {" : "\n  {") + "\"name\": " + json_quote(c.name) + ", \"line\": " +
+                   std::to_string(c.line) + ", \"inputs\": [" + json_quote(case_input(m, c)) + "], \"reference\": " +
+                   json_quote(case_reference(m, c)) + ", \"expect\": " + json_or_null(c.expect) + ", \"stages\": [" +
+                   stages + "]}";
+        }
+        out += cases.empty() ? "]}\n" : "\n]}\n";
+    }
+    Output w("-", true);
+    w.write(out);
+    w.commit();
+    return kExitOk;
 }
 
 }  // namespace splice::cmd

@@ -28,6 +28,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <splice/formats/image_diff.hpp>
@@ -61,11 +62,25 @@ struct GoldenOptions {
     int shard_index = 1, shard_count = 1;  // run the K-th of N stable slices
     std::vector<std::string> only;         // case names (empty: all)
     std::string splice;                    // the splice binary the stages run
+    bool json = false;                     // one splice.golden/1 document on stdout; the words on stderr
+    bool annotations = false;              // ::error workflow commands on stderr (GITHUB_ACTIONS is set)
 };
+
+// JSON schemas (README "JSON schemas").
+inline constexpr std::string_view kGoldenSchema = "splice.golden/1";
+inline constexpr std::string_view kGoldenListSchema = "splice.golden-list/1";
 
 // Runs the cases; prints one line per failure (and per update) and a summary.
 // Returns 0 when nothing failed, 1 otherwise.
+// With `update`, references written set the manifest's `# made-with:` line to
+// this machine's library versions (a missing line is added in any case).
+// With `annotations`, one `::error file=MANIFEST,line=N,title=…::…` line per
+// failed case on stderr. The --report and --junit folders are made first.
 int run_golden(const Manifest& manifest, const GoldenOptions& options);
+
+// `golden list`: "NAME: INPUT -> REFERENCE" per selected case (for make), or
+// with `json` one splice.golden-list/1 document.
+int list_golden(const Manifest& manifest, const GoldenOptions& options);
 
 // "X,Y,W,H" → rectangle; throws Error(64) naming `what`.
 formats::IgnoreRect parse_ignore_rect(const std::string& text, const std::string& what);

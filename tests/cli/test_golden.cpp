@@ -14,6 +14,24 @@ using test::png_size;
 using test::sh;
 using test::Size;
 
+std::size_t count_of(const std::string& s, const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = s.find(what); at != std::string::npos; at = s.find(what, at + 1)) ++n;
+    return n;
+}
+
+// Runs with GITHUB_ACTIONS set to `value` (or unset), as a CI job would.
+test::Run run_in_actions(const std::vector<std::string>& args, const char* value) {
+    const char* old = std::getenv("GITHUB_ACTIONS");
+    std::string saved = old ? old : "";
+    if (value) setenv("GITHUB_ACTIONS", value, 1);
+    else unsetenv("GITHUB_ACTIONS");
+    auto r = test::run(args);
+    if (old) setenv("GITHUB_ACTIONS", saved.c_str(), 1);
+    else unsetenv("GITHUB_ACTIONS");
+    return r;
+}
+
 }  // namespace
 
 TEST_CASE("golden: check, failure lines, report, JUnit, xfail, shards, update") {
@@ -81,4 +99,84 @@ TEST_CASE("golden: check, failure lines, report, JUnit, xfail, shards, update") 
     auto bm = test::run({"golden", "check", dir.file("BAD")});
     CHECK(bm.status == 65);
     CHECK(bm.err.find("BAD:1:19: threshold needs a number") != std::string::npos);
+}
+
+TEST_CASE("golden in CI: missing report folders are made, made-with, ::error annotations, list, --json") {
+    test::TempDir dir;
+    std::string inputs = kSrc + "/golden/inputs";
+    dir.write("MANIFEST", "# a user's suite\n"
+                          "#   NAME INPUT COMMAND\n"
+                          "\n"
+                          "one   " + inputs + "/bezier-cubic.pts render --width 60\n"
+                          "two   " + inputs + "/bspline.pts      render --width 60   [expect=one]\n"
+                          "three " + inputs + "/catmull.pts      render --width 60\n");
+    auto m = dir.file("MANIFEST"), out = dir.file("out");
+    // list: one line per case for make, the expect= case naming the reference it compares with.
+    auto list = test::run({"golden", "list", m});
+    CHECK(list.status == 0);
+    CHECK(list.out == "one: " + inputs + "/bezier-cubic.pts -> " + dir.file("one.png") + "\n" +
+                          "two: " + inputs + "/bspline.pts -> " + dir.file("one.png") + "\n" +
+                          "three: " + inputs + "/catmull.pts -> " + dir.file("three.png") + "\n");
+    CHECK(test::run({"golden", "list", m, "--case", "three"}).out == "three: " + inputs + "/catmull.pts -> " + dir.file("three.png") + "\n");
+    auto lj = test::run({"golden", "list", m, "--json"});
+    CHECK(lj.out.rfind("{\"schema\": \"splice.golden-list/1\", \"manifest\": \"" + m + "\", \"cases\": [", 0) == 0);
+    CHECK(lj.out.find("{\"name\": \"two\", \"line\": 5, \"inputs\": [\"" + inputs + "/bspline.pts\"], \"reference\": \"" +
+                      dir.file("one.png") + "\", \"expect\": \"one\", \"stages\": [[\"render\", \"--width\", \"60\"]]}") !=
+          std::string::npos);
+    // update records the library versions under the opening comments; a second update keeps one line.
+    auto up = test::run({"golden", "update", m, "--out", out});
+    CHECK(up.status == 1);  // two compares a bspline with one's bezier: a failure, not a reference
+    std::string text = test::slurp(m);
+    auto tag = text.find("# made-with: cairo ");
+    REQUIRE(tag != std::string::npos);
+    CHECK(text.rfind("# a user's suite\n#   NAME INPUT COMMAND\n# made-with: ", 0) == 0);
+    CHECK(up.out.find("made-with: cairo ") != std::string::npos);
+    CHECK(text.find("\none   " + inputs) != std::string::npos);  // the cases untouched
+    CHECK(test::run({"golden", "update", m, "--out", out}).status == 1);
+    CHECK(count_of(test::slurp(m), "made-with:") == 1);
+    CHECK(test::run({"golden", "check", m, "--out", out, "--case", "one"}).out.find("note: the references were made with") ==
+          std::string::npos);
+    // A made-with line of other versions is replaced in place when a reference is rewritten.
+    std::string other = test::slurp(m);
+    other.replace(tag, other.find('\n', tag) - tag, "  # made-with: cairo 0.1");
+    dir.write("MANIFEST", other);
+    sh("cp '" + dir.file("three.png") + "' '" + dir.file("one.png") + "'");
+    auto up2 = test::run({"golden", "update", m, "--out", out, "--case", "one"});
+    CHECK(up2.out.find("note: the references were made with cairo 0.1") != std::string::npos);
+    CHECK(up2.out.find("UPDATED " + dir.file("one.png")) != std::string::npos);
+    CHECK(test::slurp(m).find("\n  # made-with: cairo 1") != std::string::npos);
+    CHECK(count_of(test::slurp(m), "made-with:") == 1);
+    // --junit and --report into folders that do not exist yet: made, and the result is the run's.
+    auto ci = run_in_actions({"golden", "check", m, "--out", out, "--junit", dir.file("a/b/golden.xml"), "--report",
+                              dir.file("c/d/report")},
+                             "true");
+    CHECK(ci.status == 1);
+    CHECK(test::slurp(dir.file("a/b/golden.xml")).find("failures=\"1\"") != std::string::npos);
+    CHECK(test::slurp(dir.file("c/d/report/index.html")).find("two") != std::string::npos);
+    // One annotation per failed case, on its manifest line (6 now: made-with went in as line 3); none outside Actions.
+    CHECK(count_of(ci.err, "::error ") == 1);
+    CHECK(ci.err.find("::error file=" + m + ",line=6,title=golden two::FAIL two: different") != std::string::npos);
+    CHECK(ci.err.find("%0Adiff image: " + out + "/two.diff.png") != std::string::npos);
+    CHECK(run_in_actions({"golden", "check", m, "--out", out}, nullptr).err.find("::error") == std::string::npos);
+    // A folder that cannot be made: 73 before any case runs.
+    dir.write("file", "");
+    auto blocked = test::run({"golden", "check", m, "--out", out, "--junit", dir.file("file/j.xml")});
+    CHECK(blocked.status == 73);
+    CHECK(blocked.out.find("golden: ") == std::string::npos);
+    // --json: one document on stdout, in manifest order, with each comparison; the lines on stderr.
+    auto j = test::run({"golden", "check", m, "--out", out, "--json"});
+    CHECK(j.status == 1);
+    CHECK(j.out.rfind("{\"schema\": \"splice.golden/1\", \"manifest\": \"" + m + "\", \"mode\": \"check\"", 0) == 0);
+    auto one = j.out.find("{\"name\": \"one\", \"line\": 5, \"status\": \"PASS\"");
+    auto two = j.out.find("{\"name\": \"two\", \"line\": 6, \"status\": \"FAIL\"");
+    auto three = j.out.find("{\"name\": \"three\", \"line\": 7, \"status\": \"PASS\"");
+    CHECK(one < two);
+    CHECK(two < three);
+    CHECK(three != std::string::npos);
+    CHECK(j.out.find("\"diff\": \"" + out + "/two.diff.png\"") != std::string::npos);
+    CHECK(j.out.find("\"compare\": {\"schema\": \"splice.compare/2\", \"pass\": false") != std::string::npos);
+    CHECK(j.out.find("\"summary\": {\"cases\": 3, \"passed\": 2, \"failed\": 1, \"xfail\": 0") != std::string::npos);
+    CHECK(j.out.find("FAIL two") == std::string::npos);
+    CHECK(j.err.find("FAIL two: different") != std::string::npos);
+    CHECK(j.err.find("golden: 3 cases, 2 passed, 1 failed") != std::string::npos);
 }

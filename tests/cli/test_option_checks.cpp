@@ -270,7 +270,7 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
                          "info, flatten, distance; see splice --help)\n");
     auto golden = test::run({"golden", "bogus"});
     CHECK(golden.status == 64);
-    CHECK(golden.err == "splice: unknown command \"bogus\" (splice golden commands: check, update; see splice golden --help)\n");
+    CHECK(golden.err == "splice: unknown command \"bogus\" (splice golden commands: check, update, list; see splice golden --help)\n");
     auto extra = test::run({"render", "--frob"});
     CHECK(extra.status == 64);
     CHECK(extra.err == "splice: unknown option --frob for splice render (see splice render --help)\n");
