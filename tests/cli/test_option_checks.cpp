@@ -295,3 +295,90 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
         CHECK(r.err.rfind("splice: " + dir.file("bad.svg") + ": invalid SVG: ", 0) == 0);
     }
 }
+
+TEST_CASE("a mistyped option is named with the nearest one of its command; exit 64 before any input is read") {
+    test::TempDir dir;
+    std::string c = dir.write("t.pts", kCurve);
+    // CLI11 alone took `path` as the input and complained about t.pts.
+    auto too = test::run({"convert", "--too", "path", c});
+    CHECK(too.status == 64);
+    CHECK(too.out.empty());
+    CHECK(too.err == "splice: unknown option --too for splice convert; did you mean --to? (see splice convert --help)\n");
+    CHECK(test::run({"convert", "--too=path", c}).err.find("did you mean --to?") != std::string::npos);
+    CHECK(test::run({"compare", "a.png", "b.png", "--thresh", "0.1"}).err.find("did you mean --threshold?") != std::string::npos);
+    CHECK(test::run({"info", c, "--jsno"}).err.find("did you mean --json?") != std::string::npos);
+    CHECK(test::run({"golden", "check", "M", "--junt", "j.xml"}).err ==
+          "splice: unknown option --junt for splice golden check; did you mean --junit? (see splice golden check --help)\n");
+    // Nothing near: no guess.
+    CHECK(test::run({"flatten", c, "--zzzzzz"}).err == "splice: unknown option --zzzzzz for splice flatten (see splice flatten --help)\n");
+    // Before any command: an unknown option, not "a subcommand is required".
+    auto top = test::run({"--foo"});
+    CHECK(top.status == 64);
+    CHECK(top.err == "splice: unknown option --foo (see splice --help)\n");
+    auto early = test::run({"--to", "path", "convert", c});
+    CHECK(early.status == 64);
+    CHECK(early.err.find("unknown option --to; --to is an option of splice convert, ") != std::string::npos);
+    CHECK(early.err.find(": put it after the command (see splice --help)\n") != std::string::npos);
+    // Values that start with '-' are values: negative numbers, '-' for stdin, an option's next word.
+    CHECK(test::run({"sample", "-", "--at", "-0,0.5"}, kCurve).status == 0);
+    CHECK(test::run({"convert", "--tension", "-0.5", "--to", "path", c}).status == 0);
+    CHECK(test::run({"convert", "-o", "-", "--to", "path", c}).status == 0);
+    CHECK(test::run({"convert", "--help"}).status == 0);
+    CHECK(test::run({"--version"}).status == 0);
+}
+
+TEST_CASE("output names: an extension of a format the command does not write is refused; --to against it warns") {
+    test::TempDir dir;
+    std::string c = dir.write("t.pts", kCurve);
+    // convert writes text: a .png (or .jpg) name is a mistake, pointed at render; nothing is written.
+    auto png = test::run({"convert", c, "-o", dir.file("x.png")});
+    CHECK(png.status == 64);
+    CHECK(png.err == "splice: " + dir.file("x.png") +
+                         ": convert writes svg, path, bezier or json, not png; to draw the curves as PNG or PDF: splice render\n");
+    CHECK(test::run({"convert", c, "-o", dir.file("x.JPG")}).status == 64);
+    CHECK(test::run({"convert", c, "--to", "path", "-o", dir.file("x.PDF")}).status == 64);
+    CHECK(dir.list() == std::vector<std::string>{"t.pts"});
+    // The extension decides without --to, whatever its case.
+    CHECK(test::run({"convert", c, "-o", dir.file("x.SVG")}).status == 0);
+    CHECK(test::slurp(dir.file("x.SVG")).rfind("<?xml", 0) == 0);
+    CHECK(test::run({"convert", c, "-o", dir.file("x.Json")}).status == 0);
+    CHECK(test::slurp(dir.file("x.Json")).rfind("{", 0) == 0);
+    // --to against the extension: written as asked, with a warning.
+    auto against = test::run({"convert", c, "--to", "path", "-o", dir.file("y.svg")});
+    CHECK(against.status == 0);
+    CHECK(against.err == "splice: warning: " + dir.file("y.svg") + ": writing path into a .svg name (that is svg)\n");
+    CHECK(test::slurp(dir.file("y.svg")).rfind("M", 0) == 0);
+    CHECK(test::run({"convert", c, "--to", "bezier", "-o", dir.file("y.txt")}).err.empty());
+    // sample, flatten, info: the same rule over their formats; other extensions are the user's (.dat).
+    auto table = test::run({"sample", c, "-o", dir.file("s.json")});
+    CHECK(table.status == 0);
+    CHECK(table.err == "splice: warning: " + dir.file("s.json") + ": writing text into a .json name (that is json)\n");
+    CHECK(test::run({"sample", c, "--to", "csv", "-o", dir.file("s.CSV")}).err.empty());
+    CHECK(test::run({"sample", c, "-o", dir.file("s.dat")}).err.empty());
+    CHECK(test::run({"sample", c, "-o", dir.file("s.svg")}).status == 64);
+    auto flat = test::run({"flatten", c, "--flatness", "0.5", "-o", dir.file("f.pdf")});
+    CHECK(flat.status == 64);
+    CHECK(flat.err.find(": flatten writes text, svg, json or info, not pdf; ") != std::string::npos);
+    CHECK(test::run({"flatten", c, "--flatness", "0.5", "--to", "svg", "-o", dir.file("f.svg")}).err.empty());
+    CHECK(test::run({"info", c, "-o", dir.file("i.png")}).status == 64);
+    CHECK(test::run({"info", c, "--json", "-o", dir.file("i.json")}).err.empty());
+    CHECK(test::run({"info", c, "-o", dir.file("i.json")}).err.find("warning: ") != std::string::npos);
+}
+
+TEST_CASE("every JSON output starts with its schema name and version") {
+    test::TempDir dir;
+    std::string c = dir.write("t.pts", kCurve);
+    auto starts = [](const test::Run& r, const std::string& schema) {
+        CAPTURE(r.out);
+        CHECK(r.status == 0);
+        CHECK(r.out.rfind("{\"schema\": \"" + schema + "\", ", 0) == 0);
+    };
+    starts(test::run({"info", c, "--json"}), "splice.info/1");
+    starts(test::run({"distance", c, c, "--json"}), "splice.distance/1");
+    starts(test::run({"sample", c, "--to", "json"}), "splice.sample/1");
+    starts(test::run({"sample", c, "--function", "0,1", "--to", "json"}), "splice.sample/1");
+    starts(test::run({"flatten", c, "--flatness", "0.5", "--to", "json"}), "splice.flatten/1");
+    std::string png = dir.file("a.png");
+    REQUIRE(test::run({"render", c, "-o", png}).status == 0);
+    starts(test::run({"compare", png, png, "--json"}), "splice.compare/2");
+}
