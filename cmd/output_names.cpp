@@ -14,8 +14,10 @@ namespace {
 // Extensions that name a format somebody will expect to find in the file:
 // splice's own and the usual pictures. Writing another format under one of
 // these names is a mistake; other extensions (.dat, .out) are the user's.
+// (.pts is not among them: splice reads it, and `convert c.pts -o c.pts` is
+// the refusal to overwrite the input, 73.)
 constexpr std::string_view kKnownExtensions[] = {
-    ".svg", ".json", ".csv", ".txt", ".bezier", ".path", ".d", ".pts", ".png", ".pdf", ".ps", ".eps",
+    ".svg", ".json", ".csv", ".txt", ".bezier", ".path", ".d", ".png", ".pdf", ".ps", ".eps",
     ".jpg", ".jpeg", ".gif", ".webp", ".tif", ".tiff", ".bmp", ".avif", ".heic", ".html", ".xml"};
 
 bool known(std::string_view ext) {
