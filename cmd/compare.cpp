@@ -1,5 +1,7 @@
 // splice compare: two PNGs → one line (or JSON) and an exit status, for
 // golden-image tests in our CI and in users'.
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -52,8 +54,11 @@ int run_compare(const CompareOptions& opts) {
     DiffLimits limits;
     if (o.max_diff_pixels) limits.max_diff_pixels = *o.max_diff_pixels;
     if (o.max_diff_ratio) limits.max_diff_ratio = *o.max_diff_ratio;
-    // `--diff -` puts the PNG on stdout: every word goes to stderr then.
+    // `--diff -` puts the PNG on stdout: every word goes to stderr then. A
+    // terminal is no place for PNG bytes (pipe it: `| display`).
     std::FILE* text = o.diff == "-" ? stderr : stdout;
+    if (o.diff == "-" && ::isatty(STDOUT_FILENO))
+        throw Error(kExitUsage, "--diff -: standard output is a terminal; pipe the PNG to a program or name a file");
 
     // The diff goes beside the inputs: never over one of them (an input
     // named twice, ACTUAL as EXPECTED, is harmless only without --update).
