@@ -1,4 +1,4 @@
-// splice golden check|update MANIFEST: golden-image suites (ours and users').
+// splice golden check|update|list MANIFEST: golden-image suites (ours and users').
 #include <unistd.h>
 
 #include <cstdlib>
