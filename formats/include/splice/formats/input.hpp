@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include <splice/formats/byte_buffer.hpp>
+
 namespace splice::formats {
 
 class LineReader {
@@ -49,7 +51,7 @@ private:
     std::FILE* file_ = nullptr;
     bool eof_ = false;
     bool started_ = false;
-    std::vector<char> buf_;
+    ByteBuffer buf_;
     std::size_t begin_ = 0, end_ = 0;
     long long line_no_ = 0;
 };

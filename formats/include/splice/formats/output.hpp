@@ -27,6 +27,8 @@
 #include <string_view>
 #include <vector>
 
+#include <splice/formats/byte_buffer.hpp>
+
 namespace splice::formats {
 
 // Child processes this one waits for (golden's stages). A signal that ends
@@ -89,7 +91,7 @@ private:
     bool streamable_;
     bool committed_ = false;
     std::size_t signal_slot_ = static_cast<std::size_t>(-1);  // where a signal finds temp_ (output.cpp)
-    std::vector<char> buf_;
+    ByteBuffer buf_;
     std::size_t len_ = 0;
     std::size_t flushed_ = 0;
 };
