@@ -5,3 +5,12 @@ set_target_properties(splice_bench_path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 # Benchmarks (run by `make bench` through bench/run); never part of the tests.
 add_executable(flatten_bench flatten_bench.cpp)
 target_link_libraries(flatten_bench PRIVATE splice::curves splice_warnings)
+# splice fit against npm fit-curve and paper.js (bench/fit_compare): corpus and measure.
+add_executable(fit_bench fit_bench.cpp)
+target_link_libraries(fit_bench PRIVATE splice::curves splice_warnings)
+set_target_properties(fit_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+find_package(Freetype QUIET)
+if(FREETYPE_FOUND)
+  target_link_libraries(fit_bench PRIVATE Freetype::Freetype)
+  target_compile_definitions(fit_bench PRIVATE SPLICE_BENCH_FREETYPE)
+endif()

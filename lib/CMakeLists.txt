@@ -5,6 +5,7 @@ add_library(splice_curves STATIC
   src/circle.cpp
   src/converters.cpp
   src/fit.cpp
+  src/fit_data.cpp
   src/interpolate.cpp
   src/nurbs.cpp
   src/rational.cpp

@@ -355,7 +355,7 @@ private:
         driver_ = std::make_unique<CurveDriver>(s.basis, s.params);
         const BasisSpec* spec = driver_->spec();
         if (!spec) throw Error(kExitUsage, "--basis: unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")");
-        if (auto diag = driver_->check()) report_setting(*diag, s);
+        if (auto diag = driver_->check(); diag && !overrides_.points_only) report_setting(*diag, s);
         info_.name = declared_ ? name_ : std::string();
         info_.basis = spec;
         info_.params = s.params;
@@ -363,7 +363,7 @@ private:
         info_.style = s.style;
         settings_ = s;
         handler_.begin_curve(info_);
-        driver_->start(handler_);
+        if (!overrides_.points_only) driver_->start(handler_);
         points_in_curve_ = 0;
         ++curves_;
     }
@@ -448,12 +448,13 @@ private:
         ++points_in_curve_;
         std::span<const double> r(record.data(), static_cast<std::size_t>(columns));
         handler_.control_point(r);
+        if (overrides_.points_only) return;
         if (auto d = driver_->push(r)) report_curve(*d);
     }
 
     void end_of_curve() {
         if (!driver_) return;
-        if (auto d = driver_->finish()) report_curve(*d);
+        if (auto d = overrides_.points_only ? MaybeDiagnostic{} : driver_->finish()) report_curve(*d);
         driver_.reset();
         handler_.end_curve();
     }

@@ -24,6 +24,7 @@ struct Overrides {
     std::optional<Ends> ends;
     std::optional<int> degree;
     std::optional<double> tolerance;  // --tolerance: absolute, > 0
+    bool points_only = false;         // .pts: records to the handler, no basis converter (splice fit)
 };
 
 // A curve's style as the file sets it; unset fields take the renderer's defaults.

@@ -1,0 +1,287 @@
+// splice fit: few cubic Béziers through points (or an SVG path simplified),
+// within a measured Hausdorff tolerance.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <splice/distance.hpp>
+#include <splice/fit_data.hpp>
+#include <splice/flatten.hpp>
+#include <splice/formats/document.hpp>
+#include <splice/formats/number.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/writers.hpp>
+
+#include "analysis_common.hpp"
+#include "commands.hpp"
+#include "validators.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct FitCmdOptions {
+    std::string input = "-";
+    std::string output = "-";
+    double tolerance = 0;
+    std::string continuity = "g1";
+    double corner = 60;
+    bool closed = false;
+    std::string to;
+    bool json = false;
+    bool verbose = false;
+    int precision = 0;
+};
+
+// One input polyline (a .pts curve, a text of points, or a flattened SVG subpath).
+struct Source {
+    std::string name;
+    std::vector<Vec2> points;
+    bool closed = false;
+    std::vector<CubicBezier> original;  // SVG / Bézier text: the path the fit must stay near
+    std::size_t owner = 0;              // the input curve it belongs to
+};
+
+// The points of every .pts curve, unconverted.
+class PointsHandler final : public CurveHandler {
+public:
+    std::vector<Source> curves;
+    void begin_curve(const CurveInfo& info) override {
+        curves.push_back({info.name, {}, info.params.closed, {}, curves.size()});
+    }
+    void control_point(std::span<const double> r) override { curves.back().points.push_back({r[0], r[1]}); }
+    void segment(const CubicBezier&) override {}
+    void end_curve() override {}
+};
+
+std::string num(double v, int p = 0) {
+    char buf[kMaxNumberChars];
+    return std::string(buf, format_number(buf, v, p));
+}
+
+struct Fitted {
+    std::string name;
+    std::vector<FitData> parts;  // one per subpath
+};
+
+// The share of the tolerance spent on flattening an SVG path, and on its arcs.
+constexpr double kFlattenShare = 0.05, kArcShare = 0.01;
+
+FitData fit_source(const Source& src, const FitDataOptions& base) {
+    FitDataOptions fo = base;
+    fo.closed = base.closed || src.closed;
+    if (src.original.empty()) return fit_points(src.points, fo);
+    // Against the original path: the fit of the polyline is within TOL' of it,
+    // the polyline within the flattening bound of the path (triangle
+    // inequality); the result is then measured against the path itself and
+    // refitted tighter in the rare case that measure is above the budget.
+    const double budget = base.tolerance * (1 - kArcShare);
+    fo.tolerance = budget - base.tolerance * kFlattenShare;
+    for (int attempt = 0;; ++attempt, fo.tolerance *= 0.8) {
+        FitData f = fit_points(src.points, fo);
+        f.max_error = hausdorff(f.segments, src.original).distance;
+        if (f.max_error <= budget || attempt == 5) {
+            f.met = f.met && f.max_error <= budget;
+            return f;
+        }
+    }
+}
+
+std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string>& names) {
+    LineReader in(o.input);
+    InputKind kind = sniff_input(o.input, in);
+    std::vector<Source> out;
+    if (kind == InputKind::pts) {
+        Overrides ov;
+        ov.points_only = true;
+        if (o.closed) ov.closed = true;
+        PointsHandler h;
+        read_pts(in, ov, h);
+        for (auto& c : h.curves) {
+            names.push_back(c.name);
+            out.push_back(std::move(c));
+        }
+        return out;
+    }
+    Overrides ov;
+    ov.tolerance = o.tolerance * kArcShare;  // SVG arcs as cubics within this
+    Document doc = read_document(in, kind, ov);
+    FlattenOptions fl;
+    fl.tolerance = o.tolerance * kFlattenShare;
+    for (const auto& rec : doc.curves) {
+        names.push_back(rec.info.name);
+        for (const auto& sp : rec.subpaths) {
+            Source s;
+            s.name = rec.info.name;
+            s.original = cubics_of(sp);
+            if (s.original.empty()) continue;
+            s.closed = sp.closed;
+            s.owner = names.size() - 1;
+            for (const auto& v : flatten(s.original, fl)) s.points.push_back(v.p);
+            out.push_back(std::move(s));
+        }
+    }
+    return out;
+}
+
+void write_pts(Output& out, const std::vector<Fitted>& curves, const FitCmdOptions& o, bool c2) {
+    out.write("# splice fit --tolerance " + num(o.tolerance) + " --continuity " + o.continuity +
+              ": convert this file to get the fitted curve\n");
+    auto point = [&](Vec2 v) { out.write(num(v.x, o.precision) + " " + num(v.y, o.precision) + "\n"); };
+    std::size_t index = 0;
+    for (const auto& c : curves) {
+        for (const auto& f : c.parts) {
+            ++index;
+            std::string name = c.name.empty() ? "" : " " + c.name + (c.parts.size() > 1 ? "-" + std::to_string(index) : "");
+            out.write("\ncurve" + name + "\n");
+            if (c2 && !f.control.empty()) {
+                out.write("basis bspline\n");
+                if (f.closed && f.knots.empty()) out.write("closed\n");
+                if (!f.knots.empty()) {
+                    out.write("knots");
+                    for (double t : f.knots) out.write(" " + num(t, o.precision));
+                    out.write("\n");
+                }
+                for (Vec2 v : f.control) point(v);
+                continue;
+            }
+            out.write("basis bezier-spline\n");
+            if (f.closed && f.segments.size() > 1) out.write("closed\n");
+            for (std::size_t i = 0; i < f.segments.size(); ++i) {
+                const auto& s = f.segments[i];
+                if (i == 0) point(s.p0);
+                point(s.p1);
+                point(s.p2);
+                if (!(f.closed && f.segments.size() > 1 && i + 1 == f.segments.size())) point(s.p3);
+            }
+        }
+    }
+}
+
+int run_fit(const FitCmdOptions& o) {
+    if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) usage_error("--tolerance must be a positive number");
+    FitDataOptions fo;
+    fo.tolerance = o.tolerance;
+    fo.continuity = *parse_choice(kFitContinuities, o.continuity);
+    fo.corner_degrees = o.corner;
+    fo.closed = o.closed;
+    std::string to = o.json ? "json" : o.to;
+    if (to.empty() && o.output != "-") {
+        if (has_extension(o.output, ".pts")) to = "pts";
+        else if (auto f = format_for_path(o.output)) to = std::string(choice_name(kOutputFormats, *f));
+    }
+    if (to.empty()) to = "svg";
+
+    std::vector<std::string> names;
+    std::vector<Source> sources = read_sources(o, names);
+    std::vector<Fitted> curves;
+    for (const auto& n : names) curves.push_back({n, {}});
+    const bool from_path = !sources.empty() && !sources.front().original.empty();
+    for (std::size_t i = 0; i < sources.size(); ++i) {
+        const Source& s = sources[i];
+        if (auto d = check_fit_input(s.points, fo)) {
+            std::string where = from_path ? "" : "curve " + std::to_string(i + 1) + ": ";
+            throw Error(kExitData, where + d->message +
+                                       (d->index >= 0 ? " (point " + std::to_string(d->index + 1) + ")" : std::string()));
+        }
+        FitData f = fit_source(s, fo);
+        if (!f.met)
+            throw Error(kExitData, "could not fit within --tolerance " + num(o.tolerance) +
+                                       " (worst measured " + num(f.max_error, 6) + "); try a larger tolerance" +
+                                       (fo.continuity != FitContinuity::g1 ? " or --continuity g1" : ""));
+        curves[s.owner].parts.push_back(std::move(f));
+    }
+    std::size_t segments = 0;
+    double worst = 0;
+    for (const auto& c : curves)
+        for (const auto& f : c.parts) segments += f.segments.size(), worst = std::max(worst, f.max_error);
+
+    const bool c2 = fo.continuity == FitContinuity::c2;
+    if (to == "pts") {
+        Output out(o.output, true, o.input);
+        write_pts(out, curves, o, c2);
+        out.commit();
+    } else {
+        OutputFormat format = *parse_format(to);
+        Output out(o.output, is_streamable(format), o.input);
+        WriterOptions wo;
+        wo.precision = o.precision;
+        auto writer = make_writer(format, out, wo);
+        const BasisSpec* basis = find_basis(c2 ? "bspline" : "bezier-spline");
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            const auto& c = curves[i];
+            if (c.parts.empty()) continue;
+            CurveInfo info;
+            info.name = c.name;
+            info.basis = basis;
+            info.index = static_cast<long long>(i);
+            info.params.closed = c.parts.front().closed;
+            writer->begin_curve(info);
+            double err = 0;
+            long long count = 0;
+            for (std::size_t k = 0; k < c.parts.size(); ++k) {
+                if (k > 0) writer->next_subpath(c.parts[k].closed);
+                for (const auto& s : c.parts[k].segments) writer->segment(s);
+                err = std::max(err, c.parts[k].max_error);
+                count += static_cast<long long>(c.parts[k].segments.size());
+            }
+            writer->accuracy(Accuracy{o.tolerance, err, count});
+            writer->end_curve();
+        }
+        writer->finish();
+        out.commit();
+    }
+    if (o.verbose)
+        std::fprintf(stderr, "splice: fit: %zu segments, worst measured distance %s, tolerance %s, continuity %s\n",
+                     segments, num(worst, 6).c_str(), num(o.tolerance).c_str(), o.continuity.c_str());
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_fit(CLI::App& app) {
+    auto opts = std::make_shared<FitCmdOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "fit",
+        "Fit few cubic Béziers to points, or simplify an SVG path, within a measured tolerance:\n"
+        "every input point within TOL of the curve and every point of the curve within TOL of the\n"
+        "input polyline (Hausdorff distance <= TOL, certified piece by piece; -v reports the worst).\n"
+        "SVG input: each subpath fitted, the distance held against the original path.\n\n"
+        "Inputs: `x y` per line (# comments), a .pts file (each curve's points fitted on their own;\n"
+        "its basis is not applied; `closed` curves give closed fits), SVG, or Bézier text.\n"
+        "Joints are G1 (default), C1, or C2 (a cubic B-spline); a turn sharper than --corner\n"
+        "degrees over a stretch about TOL long stays a corner.\n"
+        "Output: svg, path, bezier, json (with tolerance and max_error) as in convert, or pts: a\n"
+        ".pts file (bezier-spline, or bspline with knots for c2) that convert turns into the same curve.\n\n"
+        "Examples:\n"
+        "  splice fit samples.txt --tolerance 0.5 -o curve.svg\n"
+        "  splice fit drawing.svg --tolerance 0.1 --to path -v\n"
+        "  splice fit stroke.pts --tolerance 0.2 --continuity c2 --to pts -o smooth.pts\n"
+        "  splice fit ring.txt --tolerance 0.01 --closed --to json");
+    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("--tolerance", opts->tolerance, "the largest distance between the fit and the input (input units)")
+        ->required()
+        ->check(positive_number());
+    sub->add_option("--continuity", opts->continuity, "joints: " + choice_list(kFitContinuities) + " (default g1)")
+        ->check(CLI::IsMember(choice_names(kFitContinuities)));
+    sub->add_option("--corner", opts->corner, "turns sharper than this many degrees stay corners (default 60; 180: none)")
+        ->check(number_between(0, 180));
+    sub->add_flag("--closed", opts->closed, "the points form a loop (the seam is smooth)");
+    std::vector<std::string> to = choice_names(kOutputFormats);
+    to.emplace_back("pts");
+    sub->add_option("--to", opts->to, "svg, path, bezier, json or pts (default: from -o's extension, else svg)")
+        ->check(CLI::IsMember(to));
+    sub->add_flag("--json", opts->json, "the same as --to json");
+    sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
+    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
+        ->check(whole_number_between(1, 17));
+    sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });
+}
+
+}  // namespace splice::cmd
