@@ -354,7 +354,8 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, End start, bo
              std::vector<Piece>& out) {
     const std::size_t last = q.size() - 1;
     const std::size_t first = out.size();
-    std::size_t s = 0;
+    std::size_t s = 0, prev_s = 0;
+    End prev_start{};
     bool met = true;
     while (s < last) {
         auto end_for = [&](std::size_t e) {
@@ -365,17 +366,40 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, End start, bo
         auto attempt = [&](std::size_t e) { return fit_piece(q.subspan(s, e - s + 1), start, end_for(e), tol); };
         std::optional<Piece> good;
         std::size_t lo = s, hi = 0, step = 1;
-        // Doubling: the first miss bounds the reach.
+        // Doubling: the first miss after a fit bounds the reach. Before any
+        // fit the doubling goes on: with a C1 handle fixed at the start a
+        // short piece can miss where a longer one fits.
         for (;;) {
             std::size_t e = std::min(s + step, last);
             auto p = attempt(e);
-            if (!p) {
+            if (!p && good) {
                 hi = e;
                 break;
             }
-            good = p, lo = e;
+            if (p) good = p, lo = e;
             if (e == last) break;
             step *= 2;
+        }
+        if (!good && k == FitContinuity::c1 && out.size() > first) {
+            // C1: the previous piece's handle may be too long for what follows:
+            // refit it with a shorter end handle (same tangent), then retry.
+            Piece prev = out.back();
+            bool retried = false;
+            Vec2 handle = prev.c.p3 - prev.c.p2;
+            for (int j = 1; j <= 10; ++j) {
+                handle = 0.5 * handle;
+                End bound{End::fixed, prev.c.p3 - handle};
+                auto refit = fit_piece(q.subspan(prev_s, s - prev_s + 1), prev_start, bound, tol);
+                if (!refit) continue;
+                End trial = next_start(refit->c, k);
+                if (fit_piece(q.subspan(s, 2), trial, end_for(s + 1), tol)) {
+                    out.back() = *refit;
+                    start = trial;
+                    retried = true;
+                    break;
+                }
+            }
+            if (retried) continue;  // the reach from s again, now that the next point fits
         }
         if (!good) {
             // Not even the next point: bind nothing at the start (a corner) as a last resort.
@@ -392,6 +416,7 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, End start, bo
             }
         }
         out.push_back(*good);
+        prev_s = s, prev_start = start;
         start = next_start(good->c, k);
         s = lo;
     }
@@ -483,12 +508,81 @@ std::vector<CubicBezier> spline_pieces(const Spline& sp, bool closed) {
     return sink.out;
 }
 
+// The open spline's normal equations are banded (each point touches four
+// consecutive control points): half-bandwidth 3, solved by Cholesky in O(n).
+bool banded_least_squares(std::span<const Vec2> p, const std::vector<double>& arc, const std::vector<double>& t,
+                          Spline& sp, std::size_t n) {
+    constexpr std::size_t kBand = 4;  // diagonal + 3
+    std::vector<double> a(n * kBand, 0.0);  // a[i*kBand + d] = A(i, i+d)
+    std::vector<Vec2> rhs(n);
+    const auto& kn = sp.knots;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        double w[4];
+        std::size_t span = static_cast<std::size_t>(std::upper_bound(kn.begin(), kn.end(), t[k]) - kn.begin()) - 1;
+        span = std::clamp(span, std::size_t{3}, n - 1);
+        basis_values(kn, span, t[k], w);
+        for (std::size_t i = 0; i < 4; ++i) {
+            std::size_t r = span - 3 + i;
+            rhs[r] += w[i] * p[k];
+            for (std::size_t j = i; j < 4; ++j) a[r * kBand + (j - i)] += w[i] * w[j];
+        }
+    }
+    const double pull = 1e-3;
+    for (std::size_t i = 0; i < n; ++i) {
+        double xi = (kn[i + 1] + kn[i + 2] + kn[i + 3]) / 3;
+        a[i * kBand] += pull;
+        rhs[i] += pull * point_at(p, arc, false, xi);
+    }
+    // Clamped ends: rows 0 and n-1 become identities (moved to the right-hand side).
+    for (std::size_t end : {std::size_t{0}, n - 1}) {
+        Vec2 v = end == 0 ? p.front() : p.back();
+        for (std::size_t d = 1; d < kBand; ++d) {
+            if (end + d < n) rhs[end + d] -= a[end * kBand + d] * v, a[end * kBand + d] = 0;
+            if (end >= d) rhs[end - d] -= a[(end - d) * kBand + d] * v, a[(end - d) * kBand + d] = 0;
+        }
+        a[end * kBand] = 1;
+        rhs[end] = v;
+    }
+    // Banded Cholesky A = L·Lᵀ, L stored as its transpose's rows in `a`.
+    for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t d = 0; d < kBand && i + d < n; ++d) {
+            double v = a[i * kBand + d];
+            for (std::size_t k = 1; k + d < kBand && k <= i; ++k) v -= a[(i - k) * kBand + k] * a[(i - k) * kBand + k + d];
+            if (d == 0) {
+                if (!(v > 0)) return false;
+                a[i * kBand] = std::sqrt(v);
+            } else {
+                a[i * kBand + d] = v / a[i * kBand];
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {  // forward: Lᵀ-rows
+        Vec2 v = rhs[i];
+        for (std::size_t k = 1; k < kBand && k <= i; ++k) v -= a[(i - k) * kBand + k] * rhs[i - k];
+        rhs[i] = v / a[i * kBand];
+    }
+    for (std::size_t i = n; i-- > 0;) {  // back
+        Vec2 v = rhs[i];
+        for (std::size_t d = 1; d < kBand && i + d < n; ++d) v -= a[i * kBand + d] * rhs[i + d];
+        rhs[i] = v / a[i * kBand];
+    }
+    for (Vec2 v : rhs)
+        if (!is_finite(v)) return false;
+    sp.control = rhs;
+    return true;
+}
+
+// Closed splines are solved densely (the periodic system wraps around): up to this many control points.
+constexpr std::size_t kMaxDenseControls = 3000;
+
 // For points with parameters t (in the spline's domain), the least-squares
-// control points (open: ends fixed at the data's ends), with a faint
-// second-difference smoothing so that spans without data stay determined.
-bool spline_least_squares(std::span<const Vec2> p, const std::vector<double>& t, Spline& sp, bool closed,
-                          std::size_t count) {
+// control points (open: ends fixed at the data's ends); `arc` is the
+// polyline's cumulative length (arc_lengths).
+bool spline_least_squares(std::span<const Vec2> p, const std::vector<double>& arc, const std::vector<double>& t,
+                          Spline& sp, bool closed, std::size_t count) {
     const std::size_t n = count;
+    if (closed && n > kMaxDenseControls) return false;
+    if (!closed) return banded_least_squares(p, arc, t, sp, n);
     std::vector<double> a(n * n, 0.0);
     std::vector<Vec2> rhs(n);
     auto add = [&](std::size_t i, std::size_t j, double v) { a[i * n + j] += v; };
@@ -515,12 +609,16 @@ bool spline_least_squares(std::span<const Vec2> p, const std::vector<double>& t,
             for (int j = 0; j < 4; ++j) add(idx[i], idx[j], w[i] * w[j]);
         }
     }
-    const double smooth = 1e-7 * static_cast<double>(p.size()) / static_cast<double>(n);
-    for (std::size_t i = 0; i + 2 < n + (closed ? 2 : 0); ++i) {
-        std::size_t j[3] = {i % n, (i + 1) % n, (i + 2) % n};
-        double c[3] = {1, -2, 1};
-        for (int x = 0; x < 3; ++x)
-            for (int y = 0; y < 3; ++y) add(j[x], j[y], smooth * c[x] * c[y]);
+    // A faint pull of each control point towards the polyline at its Greville
+    // abscissa: spans with few points or none stay determined, and as knots
+    // are added the spline tends to the polyline (refinement converges).
+    const double pull = 1e-3;
+    const double total = arc.back();
+    for (std::size_t i = 0; i < n; ++i) {
+        double xi = closed ? static_cast<double>(i) / static_cast<double>(n) * total
+                           : (sp.knots[i + 1] + sp.knots[i + 2] + sp.knots[i + 3]) / 3;
+        add(i, i, pull);
+        rhs[i] += pull * point_at(p, arc, closed, xi);
     }
     if (!closed) {
         // Clamp the ends: rows 0 and n-1 become identities.
@@ -570,7 +668,7 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
         }
         std::vector<CubicBezier> pieces;
         for (int it = 0; it < 6; ++it) {
-            if (!spline_least_squares(p, t, sp, closed, count)) return false;
+            if (!spline_least_squares(p, s, t, sp, closed, count)) return false;
             pieces = spline_pieces(sp, closed);
             if (pieces.empty()) return false;
             // Newton steps on each point's parameter, within its piece.
@@ -662,7 +760,7 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
         }
         if (closed) {
             spans = spans + std::max<std::size_t>(1, spans / 4);
-            if (spans > 4 * n + 8) return false;
+            if (spans > 16 * n + 8) return false;
         } else {
             std::vector<double> next;
             for (std::size_t j = 0; j < pieces.size(); ++j) {
@@ -670,7 +768,7 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
                 if (bad[j]) next.push_back(0.5 * (bounds[j] + bounds[j + 1]));
             }
             interior = next;
-            if (interior.size() > 4 * n + 8) return false;
+            if (interior.size() > 16 * n + 8) return false;
         }
     }
     return false;
@@ -763,8 +861,11 @@ FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
         return out;
     }
     std::vector<std::size_t> corners = find_corners(p, closed, tol, options.corner_degrees);
-    const bool c2 = options.continuity == FitContinuity::c2;
-    const FitContinuity cont = c2 ? FitContinuity::g1 : options.continuity;
+    // C1 is met by the C2 spline (its pieces are C2, hence C1) and, where that
+    // fails, by the greedy reach with mirrored handles (often stuck: a handle
+    // fitted for one piece can be too long for the next).
+    const bool c2 = options.continuity != FitContinuity::g1;
+    const FitContinuity cont = FitContinuity::g1;
     std::vector<Piece> pieces;
     std::vector<std::size_t> run_counts;
     bool met = true;
@@ -800,12 +901,36 @@ FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
                                   : fit_c2_runs(runs, tol, run_counts, out);
         if (ok) {
             out.closed = closed;
+            // Corners of the spline: where its tangent turns (the triple knots).
+            out.corners.clear();
+            for (std::size_t i = closed ? 0 : 1; i < out.segments.size(); ++i) {
+                const CubicBezier& a = out.segments[(i + out.segments.size() - 1) % out.segments.size()];
+                Vec2 ta = unit(a.p3 - a.p2), tb = unit(out.segments[i].p1 - out.segments[i].p0);
+                if (dot(ta, tb) < 1 - 1e-9) out.corners.push_back(i);
+            }
+            if (options.continuity == FitContinuity::c1) out.control.clear(), out.knots.clear();
             scale_all(out, 1 / k);
             return out;
         }
-        out.met = false;  // G1 pieces instead, reported as not met
-        out.control.clear();
-        out.knots.clear();
+        out = FitData{};
+        out.closed = closed;
+        if (options.continuity == FitContinuity::c2) {
+            out.met = false;  // G1 pieces instead, reported as not met
+        } else {
+            pieces.clear();
+            met = true;
+            if (closed && corners.empty()) {
+                std::vector<Vec2> loop = p;
+                loop.push_back(p.front());
+                met = fit_run(loop, tol, FitContinuity::c1, End{}, true, nullptr, pieces) && pieces.size() > 1;
+            } else {
+                for (std::size_t r = 0; r + 1 < runs.cuts.size(); ++r) {
+                    if (r > 0 || closed) out.corners.push_back(pieces.size());
+                    std::span<const Vec2> run(runs.seq.data() + runs.cuts[r], runs.cuts[r + 1] - runs.cuts[r] + 1);
+                    met = fit_run(run, tol, FitContinuity::c1, End{}, false, nullptr, pieces) && met;
+                }
+            }
+        }
     }
     for (const auto& pc : pieces) {
         out.segments.push_back(pc.c);
