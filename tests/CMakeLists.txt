@@ -92,6 +92,7 @@ add_dependencies(cli_analysis splice)
 add_splice_test(unit_bezier_reader unit/test_bezier_reader.cpp)
 # The bases of issue 3, one file per unit (helpers: unit/bases_support.hpp).
 add_splice_test(unit_fit unit/test_fit.cpp)
+add_splice_test(unit_fit_data unit/test_fit_data.cpp)
 add_splice_test(unit_interpolate unit/test_interpolate.cpp)
 add_splice_test(unit_hermite unit/test_hermite.cpp)
 add_splice_test(unit_nurbs unit/test_nurbs.cpp)

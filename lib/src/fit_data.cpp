@@ -90,57 +90,81 @@ double segment_distance2(Vec2 x, Vec2 a, Vec2 b) {
     return dot(e, e);
 }
 
-// Distance from x to the polyline edges q[lo..hi] (an upper bound of the distance to all of it).
-double to_edges(std::span<const Vec2> q, std::size_t lo, std::size_t hi, Vec2 x) {
-    if (lo == hi) return distance(x, q[lo]);
-    double best = HUGE_VAL;
-    for (std::size_t j = lo; j < hi; ++j) best = std::min(best, segment_distance2(x, q[j], q[j + 1]));
-    return std::sqrt(best);
-}
-
 // The certificate: every point of c within tol of the polyline q (see the header).
-// `u` are the points' parameters (hints for where to look first).
+// `u` are the points' parameters, sorted (hints for where to look first).
+// An interval [a, b] of c's parameter is certified by either of:
+//   Lipschitz  (d(a) + d(b) + A)/2 ≤ tol, A the length of the piece's control
+//              polygon (≥ its arc length), d the distance to the polyline;
+//   convexity  the piece's four control points within tol of one edge: the
+//              distance to a segment is convex and the piece lies in the hull
+//              of its control points (this one certifies long pieces that
+//              follow a straight stretch, where the first would need a sample
+//              every 2·tol).
+// Otherwise the interval is halved.
 bool curve_near_polyline(const CubicBezier& c, std::span<const Vec2> q, std::span<const double> u, double tol,
                          double& worst) {
-    const double speed = 3 * std::max({distance(c.p0, c.p1), distance(c.p1, c.p2), distance(c.p2, c.p3)});
     const std::size_t last = q.size() - 1;
-    auto dist = [&](double t) {
+    const double tol2 = tol * tol;
+    // The distance from c(t) to the polyline (an upper bound: a window of
+    // edges around the parameter's neighbours), and the nearest edge found.
+    auto dist = [&](double t, std::size_t& edge) {
         std::size_t j = static_cast<std::size_t>(std::upper_bound(u.begin(), u.end(), t) - u.begin());
-        std::size_t lo = j > 4 ? j - 4 : 0, hi = std::min(last, j + 3);
         Vec2 x = c.eval(t);
-        double d = to_edges(q, lo, hi, x);
-        // Further afield only when near the limit (any part of the polyline
-        // gives an upper bound, so a narrow search can only be too strict).
-        if (d > 0.5 * tol) d = std::min(d, to_edges(q, j > 64 ? j - 64 : 0, std::min(last, j + 63), x));
-        return d;
+        if (last == 0) return edge = 0, distance(x, q[0]);
+        auto scan = [&](std::size_t lo, std::size_t hi, double& best) {
+            for (std::size_t k = lo; k < hi; ++k)
+                if (double d2 = segment_distance2(x, q[k], q[k + 1]); d2 < best) best = d2, edge = k;
+        };
+        double best = HUGE_VAL;
+        scan(j > 4 ? j - 4 : 0, std::min(last, j + 3), best);
+        if (best > 0.25 * tol2) scan(j > 64 ? j - 64 : 0, std::min(last, j + 63), best);
+        return std::sqrt(best);
+    };
+    auto within_edge = [&](const CubicBezier& piece, std::size_t e) {
+        if (last == 0) return false;
+        for (std::size_t k = e > 0 ? e - 1 : 0; k <= std::min(last - 1, e + 1); ++k) {
+            if (segment_distance2(piece.p0, q[k], q[k + 1]) <= tol2 && segment_distance2(piece.p1, q[k], q[k + 1]) <= tol2 &&
+                segment_distance2(piece.p2, q[k], q[k + 1]) <= tol2 && segment_distance2(piece.p3, q[k], q[k + 1]) <= tol2)
+                return true;
+        }
+        return false;
     };
     struct Interval {
         double a, b, da, db;
+        std::size_t edge;
         int depth;
     };
     constexpr int kStart = 8;
     std::vector<Interval> stack;
-    double prev = dist(0.0);
+    std::size_t edge = 0;
+    double prev = dist(0.0, edge);
     worst = std::max(worst, prev);
     if (prev > tol) return false;
     for (int k = 1; k <= kStart; ++k) {
-        double b = static_cast<double>(k) / kStart, d = dist(b);
+        double b = static_cast<double>(k) / kStart;
+        std::size_t eb = 0;
+        double d = dist(b, eb);
         worst = std::max(worst, d);
         if (d > tol) return false;
-        stack.push_back({static_cast<double>(k - 1) / kStart, b, prev, d, 0});
+        stack.push_back({static_cast<double>(k - 1) / kStart, b, prev, d, eb, 0});
         prev = d;
     }
     long long budget = 20000;
     while (!stack.empty()) {
         Interval iv = stack.back();
         stack.pop_back();
-        if ((iv.da + iv.db + speed * (iv.b - iv.a)) / 2 <= tol) continue;
-        if (iv.depth > 40 || --budget < 0) return false;
-        double m = 0.5 * (iv.a + iv.b), dm = dist(m);
+        CubicBezier piece = c.subsegment(iv.a, iv.b);
+        double arc = distance(piece.p0, piece.p1) + distance(piece.p1, piece.p2) + distance(piece.p2, piece.p3);
+        if ((iv.da + iv.db + arc) / 2 <= tol) continue;
+        if (within_edge(piece, iv.edge)) continue;
+        if (iv.depth > 50 || --budget < 0) return false;
+        double m = 0.5 * (iv.a + iv.b);
+        std::size_t em = 0;
+        double dm = dist(m, em);
         worst = std::max(worst, dm);
         if (dm > tol) return false;
-        stack.push_back({iv.a, m, iv.da, dm, iv.depth + 1});
-        stack.push_back({m, iv.b, dm, iv.db, iv.depth + 1});
+        stack.push_back({iv.a, m, iv.da, dm, em, iv.depth + 1});
+        stack.push_back({m, iv.b, dm, iv.db, em, iv.depth + 1});
     }
     return true;
 }
@@ -640,7 +664,10 @@ bool spline_least_squares(std::span<const Vec2> p, const std::vector<double>& ar
 }
 
 // Fits p (open, or closed: the loop) by a C2 cubic B-spline; `start_spans` spans to begin with.
-bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, FitData& out) {
+// `uniform`: knots evenly spaced (refined by adding spans everywhere), so that
+// the pieces are C2 in each segment's own parameter too (what C1 output needs);
+// otherwise knots are added only in the spans that miss (C2 in the spline's parameter).
+bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, bool uniform, FitData& out) {
     const std::size_t n = p.size();
     auto s = arc_lengths(p, closed);
     const double total = s.back();
@@ -758,9 +785,12 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
             out.max_error = worst;
             return true;
         }
-        if (closed) {
+        if (closed || uniform) {
             spans = spans + std::max<std::size_t>(1, spans / 4);
             if (spans > 16 * n + 8) return false;
+            interior.clear();
+            for (std::size_t i = 1; i < spans; ++i)
+                interior.push_back(static_cast<double>(i) * total / static_cast<double>(spans));
         } else {
             std::vector<double> next;
             for (std::size_t j = 0; j < pieces.size(); ++j) {
@@ -805,14 +835,14 @@ Runs split_at_corners(const std::vector<Vec2>& p, const std::vector<std::size_t>
 
 // C2 with corners: each run its own clamped spline, joined into one with a
 // knot of multiplicity 3 at each corner (C0 there, C2 elsewhere).
-bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, FitData& out) {
+bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, bool uniform, FitData& out) {
     std::vector<Vec2> control;
     std::vector<double> knots(4, 0.0);
     double offset = 0, worst = 0;
     for (std::size_t i = 0; i + 1 < r.cuts.size(); ++i) {
         std::span<const Vec2> run(r.seq.data() + r.cuts[i], r.cuts[i + 1] - r.cuts[i] + 1);
         FitData part;
-        if (!fit_c2(run, false, tol, g1_counts[i], part)) return false;
+        if (!fit_c2(run, false, tol, g1_counts[i], uniform, part)) return false;
         worst = std::max(worst, part.max_error);
         std::size_t from = control.empty() ? 0 : 1;  // the corner point is shared
         control.insert(control.end(), part.control.begin() + static_cast<std::ptrdiff_t>(from), part.control.end());
@@ -897,8 +927,9 @@ FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
     }
     if (c2) {
         // The G1 count is the first guess of the spans the spline needs.
-        bool ok = corners.empty() ? fit_c2(p, closed, tol, std::max<std::size_t>(1, pieces.size()), out)
-                                  : fit_c2_runs(runs, tol, run_counts, out);
+        const bool uniform = options.continuity == FitContinuity::c1;
+        bool ok = corners.empty() ? fit_c2(p, closed, tol, std::max<std::size_t>(1, pieces.size()), uniform, out)
+                                  : fit_c2_runs(runs, tol, run_counts, uniform, out);
         if (ok) {
             out.closed = closed;
             // Corners of the spline: where its tangent turns (the triple knots).

@@ -38,6 +38,12 @@
 // periodic when closed), parameters refined by Newton steps, knots added in
 // every span that misses the certificate, until all pass. Its Bézier pieces
 // come from the bspline basis converter, so the `.pts` form reproduces them.
+// The joints are C2 in the spline's own parameter (non-uniform knots): as
+// Bézier segments each on [0, 1] the derivatives scale by the ratio of the
+// knot spans, i.e. G2 with C2 after that rescaling.
+// C1: the same spline with uniform knots (refined by adding spans
+// everywhere), so the segments are C2, hence C1, as they stand; where that
+// fails, the greedy reach with each handle mirrored into the next piece.
 //
 // Coordinates are scaled by an exact power of two to unit size first, so any
 // finite input works (1e-12 or 1e12 alike).
