@@ -118,3 +118,6 @@ add_splice_test(cli_signals cli/test_signals.cpp)
 add_dependencies(cli_signals splice)
 add_splice_test(unit_xml_prepare unit/test_xml_prepare.cpp)
 add_fuzz_replay(xml_prepare)
+# splice fit (issue 14).
+add_splice_test(cli_fit cli/test_fit.cpp)
+add_dependencies(cli_fit splice)
