@@ -306,7 +306,6 @@ std::optional<Piece> fit_piece(std::span<const Vec2> q, const End& s, const End&
     for (std::size_t i = 1; i < n; ++i) u[i] = total += distance(q[i - 1], q[i]);
     for (std::size_t i = 1; i < n; ++i) u[i] = total > 0 ? u[i] / total : static_cast<double>(i) / static_cast<double>(n - 1);
     const double chord = distance(q.front(), q.back());
-    Piece best{};
     double worst = 0;
     if (n > 2) {
         CubicBezier c = least_squares(q, u, s, e);
@@ -341,7 +340,6 @@ std::optional<Piece> fit_piece(std::span<const Vec2> q, const End& s, const End&
         if (s.kind == End::free && e.kind == End::free) break;
         if (s.kind != End::direction && e.kind != End::direction) break;  // nothing to shorten
     }
-    (void)best;
     return std::nullopt;
 }
 
@@ -676,21 +674,30 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
     // Domain: open [0, spans] with clamped knots (non-uniform once refined), closed [0, spans).
     std::vector<double> interior;  // open: the interior knots
     for (std::size_t i = 1; i < spans; ++i) interior.push_back(static_cast<double>(i) * total / static_cast<double>(spans));
+    // The pieces' boundaries in the parameter t.
+    auto piece_bounds = [&] {
+        std::vector<double> b;
+        if (closed) {
+            for (std::size_t i = 0; i <= spans; ++i) b.push_back(static_cast<double>(i));
+        } else {
+            b.push_back(0);
+            b.insert(b.end(), interior.begin(), interior.end());
+            b.push_back(total);
+        }
+        return b;
+    };
     for (int round = 0; round < 40; ++round) {
         Spline sp;
         std::size_t count;
         std::vector<double> t(n);
-        double domain;
         if (closed) {
             count = spans;
-            domain = static_cast<double>(spans);
-            for (std::size_t i = 0; i < n; ++i) t[i] = s[i] / total * domain;
+            for (std::size_t i = 0; i < n; ++i) t[i] = s[i] / total * static_cast<double>(spans);
         } else {
             sp.knots.assign(4, 0.0);
             for (double k : interior) sp.knots.push_back(k);
             for (int i = 0; i < 4; ++i) sp.knots.push_back(total);
             count = sp.knots.size() - 4;
-            domain = total;
             for (std::size_t i = 0; i < n; ++i) t[i] = s[i];
         }
         std::vector<CubicBezier> pieces;
@@ -699,13 +706,7 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
             pieces = spline_pieces(sp, closed);
             if (pieces.empty()) return false;
             // Newton steps on each point's parameter, within its piece.
-            std::vector<double> bounds;  // piece boundaries in t
-            if (closed) for (std::size_t i = 0; i <= spans; ++i) bounds.push_back(static_cast<double>(i));
-            else {
-                bounds.push_back(0);
-                for (double k : interior) bounds.push_back(k);
-                bounds.push_back(total);
-            }
+            const std::vector<double> bounds = piece_bounds();
             for (std::size_t i = closed ? 0 : 1; i + (closed ? 0 : 1) < n; ++i) {
                 std::size_t j = static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), t[i]) - bounds.begin());
                 j = std::clamp<std::size_t>(j, 1, pieces.size()) - 1;
@@ -721,19 +722,10 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
             if (closed) t[0] = 0;
         }
         // Check every piece against its own points and part of the polyline.
-        std::vector<double> bounds;
-        if (closed) for (std::size_t i = 0; i <= spans; ++i) bounds.push_back(static_cast<double>(i));
-        else {
-            bounds.push_back(0);
-            for (double k : interior) bounds.push_back(k);
-            bounds.push_back(total);
-        }
+        const std::vector<double> bounds = piece_bounds();
         std::vector<bool> bad(pieces.size(), false);
         double worst = 0;
         bool all = true;
-        // Polyline indices by parameter: the points whose t lies in the piece, one more each side.
-        std::vector<std::size_t> order(n);
-        for (std::size_t i = 0; i < n; ++i) order[i] = i;
         for (std::size_t j = 0; j < pieces.size(); ++j) {
             const CubicBezier& c = pieces[j];
             double a = bounds[j], b = bounds[j + 1];
