@@ -726,19 +726,26 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
         std::vector<bool> bad(pieces.size(), false);
         double worst = 0;
         bool all = true;
+        // The points of each piece (those whose t lies in it; a t on a boundary in both).
+        std::vector<std::vector<std::size_t>> members(pieces.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            std::size_t j = static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), t[i]) - bounds.begin());
+            j = std::clamp<std::size_t>(j, 1, pieces.size()) - 1;
+            members[j].push_back(i);
+            if (j > 0 && t[i] == bounds[j]) members[j - 1].push_back(i);
+        }
         for (std::size_t j = 0; j < pieces.size(); ++j) {
             const CubicBezier& c = pieces[j];
             double a = bounds[j], b = bounds[j + 1];
             std::vector<Vec2> q;
             std::vector<double> u;
-            // Points of this piece, as a run of the polyline (sorted by index; t is monotone enough).
+            // The piece's points span a run of the polyline (from the lowest index to the highest).
             std::size_t lo = n, hi = 0;
-            for (std::size_t i = 0; i < n; ++i)
-                if (t[i] >= a && t[i] <= b) lo = std::min(lo, i), hi = std::max(hi, i);
+            for (std::size_t i : members[j]) lo = std::min(lo, i), hi = std::max(hi, i);
             bool ok = true;
             double w = 0;
-            for (std::size_t i = 0; i < n && ok; ++i) {
-                if (!(t[i] >= a && t[i] <= b)) continue;
+            for (std::size_t i : members[j]) {
+                if (!ok) break;
                 double d = distance(c.eval((t[i] - a) / (b - a)), p[i]);
                 if (d > tol) d = std::min(d, nearest_point(c, p[i]).distance);
                 if (d > tol) ok = false;
