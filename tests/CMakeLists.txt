@@ -92,6 +92,7 @@ add_dependencies(cli_analysis splice)
 add_splice_test(unit_bezier_reader unit/test_bezier_reader.cpp)
 # The bases of issue 3, one file per unit (helpers: unit/bases_support.hpp).
 add_splice_test(unit_fit unit/test_fit.cpp)
+add_splice_test(unit_fit_data unit/test_fit_data.cpp)
 add_splice_test(unit_interpolate unit/test_interpolate.cpp)
 add_splice_test(unit_hermite unit/test_hermite.cpp)
 add_splice_test(unit_nurbs unit/test_nurbs.cpp)
@@ -124,3 +125,6 @@ add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/check-insta
 # option and choice of --help.
 add_test(NAME completions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check-completions.sh $<TARGET_FILE:splice>
          ${PROJECT_BINARY_DIR}/share/bash-completion/completions/splice ${PROJECT_BINARY_DIR}/share/man/man1/splice.1)
+# splice fit (issue 14).
+add_splice_test(cli_fit cli/test_fit.cpp)
+add_dependencies(cli_fit splice)
