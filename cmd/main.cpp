@@ -201,6 +201,19 @@ std::string command_path(CLI::App& app) {
     }
 }
 
+// The commands, in the order of `splice --help`.
+struct CommandSetup {
+    const char* name;
+    void (*setup)(CLI::App&);
+};
+constexpr CommandSetup kCommands[] = {
+    {"convert", splice::cmd::setup_convert}, {"render", splice::cmd::setup_render},
+    {"compare", splice::cmd::setup_compare}, {"golden", splice::cmd::setup_golden},
+    {"sample", splice::cmd::setup_sample},   {"info", splice::cmd::setup_info},
+    {"flatten", splice::cmd::setup_flatten}, {"distance", splice::cmd::setup_distance},
+    {"fit", splice::cmd::setup_fit},
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -209,15 +222,17 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", version_text);
     app.require_subcommand(1);
     app.fallthrough(false);
-    splice::cmd::setup_convert(app);
-    splice::cmd::setup_render(app);
-    splice::cmd::setup_compare(app);
-    splice::cmd::setup_golden(app);
-    splice::cmd::setup_sample(app);
-    splice::cmd::setup_info(app);
-    splice::cmd::setup_flatten(app);
-    splice::cmd::setup_distance(app);
-    splice::cmd::setup_fit(app);
+    // Start-up (issue 11): when the first argument names a command, only that
+    // command's options are declared; CLI11 building all of them was a quarter
+    // of a small `convert`. Anything else (--help, --version, a typo, the
+    // generator) gets the whole tree.
+    const CommandSetup* named = nullptr;
+    if (argc >= 2)
+        for (const CommandSetup& c : kCommands)
+            if (argv[1] == std::string_view(c.name)) named = &c;
+    if (named) named->setup(app);
+    else
+        for (const CommandSetup& c : kCommands) c.setup(app);
     // The top-level list shows each subcommand's first sentence; the rest of
     // its description (formats, examples) is the footer of its own --help.
     for (CLI::App* sub : app.get_subcommands({})) {
