@@ -1,5 +1,6 @@
 add_executable(splice
   main.cpp
+  batch.cpp
   curve_options.cpp
   compare.cpp
   convert.cpp

@@ -1,20 +1,23 @@
 // Shared option wiring for the analysis commands (sample, info, flatten,
 // distance): reading an input into a Document under the curve options, and turning a lib Diagnostic
-// about an option's value into a usage error.
+// about an option's value into a usage error; many inputs as a batch (batch.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <splice/diagnostic.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/errors.hpp>
 
+#include "batch.hpp"
 #include "curve_options.hpp"
 
 namespace splice::cmd {
 
-inline formats::Document load(const std::string& input, const CurveOptions& curve) {
-    return formats::read_document(input, curve.overrides());
+inline formats::Document load(const std::string& input, const CurveOptions& curve, const formats::PtsOptions& pts = {}) {
+    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, pts);
 }
 
 // "curve 2 \"name\"" for messages (1-based, the name when there is one).
@@ -37,6 +40,61 @@ int naming_input(const std::string& name, F&& run) {
         if (e.exit_code() == formats::kExitData && m.rfind(name, 0) != 0) throw formats::Error(e.exit_code(), name + ": " + m);
         throw;
     }
+}
+
+// The inputs of a command that writes one result per input to standard
+// output (or -o FILE), and the per-input fields a batch sets on a copy of the
+// command's options: `input`, `held` (the batch's in-memory result) and `pts`.
+struct Inputs {
+    std::vector<std::string> inputs{"-"};
+    BatchOptions batch;
+    std::string depfile;
+};
+
+// Declares the positional inputs, -j, -q and --depfile.
+inline void add_inputs(CLI::App* sub, Inputs& in, const std::string& help) {
+    sub->add_option("input", in.inputs, help + "; several: each result under a ==> NAME <== header (JSON: one line each)");
+    add_batch_options(sub, in.batch);
+    add_depfile_option(sub, in.depfile);
+}
+
+// Where one input's result goes: the batch's held output, or `path` opened
+// here (atomically) and made final by commit().
+class ResultOutput {
+public:
+    ResultOutput(formats::Output* held, const std::string& path, const std::string& input) : held_(held) {
+        if (!held_) own_.emplace(path, true, input);
+    }
+    formats::Output& get() { return held_ ? *held_ : *own_; }
+    void commit() {
+        if (own_) own_->commit();
+    }
+
+private:
+    formats::Output* held_;
+    std::optional<formats::Output> own_;
+};
+
+// Runs `run(options)` once per input of `o` (options with .inputs, .input,
+// .output, .held, .pts, .batch, .depfile), each under naming_input: one
+// input as always, several as run_stdout_batch (JSON lines when `json`).
+template <class O, class Run>
+int run_each_input(const O& o, bool json, Run run) {
+    Depfile::require_file_output(o.depfile, o.output);
+    Depfile deps(o.depfile, o.inputs.size());
+    auto one = [&](std::size_t i, formats::Output* held) {
+        O each = o;
+        each.input = o.inputs[i];
+        each.held = held;
+        each.pts = deps.reader_options(i);
+        naming_input(formats::display_name(each.input), [&] { return run(each); });
+        deps.made(i, o.output, {o.inputs[i]});  // several rules for one target: make merges them
+    };
+    int status = formats::kExitOk;
+    if (o.inputs.size() == 1) one(0, nullptr);
+    else status = run_stdout_batch(o.inputs, o.batch, o.output, json, [&](std::size_t i, formats::Output& held) { one(i, &held); });
+    deps.write();
+    return status;
 }
 
 }  // namespace splice::cmd

@@ -17,6 +17,7 @@
 #include <splice/formats/svg_reader.hpp>
 #include <splice/formats/writers.hpp>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "curve_options.hpp"
 #include "validators.hpp"
@@ -28,8 +29,10 @@ using namespace splice::formats;
 
 struct ConvertOptions {
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
-    std::string input = "-";
+    std::vector<std::string> inputs{"-"};
     std::string output = "-";
+    BatchOptions batch;
+    std::string depfile;
     std::string to;
     CurveOptions curve;
     int precision = 0;
@@ -64,7 +67,16 @@ OutputFormat choose_format(const ConvertOptions& o) {
     return OutputFormat::svg;
 }
 
-int run_convert(const ConvertOptions& o) {
+// Converts `input` into `given` (a batch's held result) or, when that is
+// null, into `own`, opened here as o.output once the input is open and its
+// kind known. The caller commits.
+void convert_into(const ConvertOptions& o, const std::string& input, Output* given, std::optional<Output>& own,
+                  const PtsOptions& pts) {
+    auto open = [&](bool streamable) -> Output& {
+        if (given) return *given;
+        own.emplace(o.output, streamable, input);
+        return *own;
+    };
     Overrides ov = o.curve.overrides();
 
     std::optional<Shape> shape;
@@ -72,12 +84,13 @@ int run_convert(const ConvertOptions& o) {
     if (!o.circle.empty()) shape = Shape{Shape::circle, o.circle}, shape_option = "--circle";
     if (!o.ellipse.empty()) shape = Shape{Shape::ellipse, o.ellipse}, shape_option = "--ellipse";
     if (!o.arc.empty()) shape = Shape{Shape::arc, o.arc}, shape_option = "--arc";
-    if (shape && o.input != "-") throw Error(kExitUsage, shape_option + " generates the curve: give no input file");
+    if (shape && (o.inputs.size() != 1 || input != "-"))
+        throw Error(kExitUsage, shape_option + " generates the curve: give no input file");
 
     OutputFormat format = choose_format(o);
     std::optional<LineReader> in;
     InputKind kind = InputKind::pts;
-    if (!shape) in.emplace(o.input), kind = sniff_input(o.input, *in);
+    if (!shape) in.emplace(input), kind = sniff_input(input, *in);
     SvgOptions so;
     so.strict = o.strict;
     so.keep_transforms = o.keep_transforms;
@@ -87,12 +100,10 @@ int run_convert(const ConvertOptions& o) {
     so.max_input_size = o.max_input_size;
     if (kind == InputKind::svg && format == OutputFormat::svg) {
         // The document itself, structure kept, streamed.
-        Output out(o.output, true, o.input);
-        convert_svg(*in, so, out);
-        out.commit();
-        return kExitOk;
+        convert_svg(*in, so, open(true));
+        return;
     }
-    Output out(o.output, is_streamable(format), o.input);
+    Output& out = open(is_streamable(format));
     WriterOptions wo;
     wo.precision = o.precision;
     wo.margin = o.margin;
@@ -100,19 +111,53 @@ int run_convert(const ConvertOptions& o) {
     if (kind == InputKind::svg) {
         read_svg(*in, so, *writer);
         writer->finish();
-        out.commit();
-        return kExitOk;
+        return;
     }
     ReportingHandler report(*writer, stderr);
     CurveHandler& inner = o.verbose ? static_cast<CurveHandler&>(report) : *writer;
     BoundsHandler bounds(&inner);
     CurveHandler& handler = o.margin && format == OutputFormat::svg ? bounds : inner;
     if (shape) write_shape(*shape, shape_option, handler);
-    else read_curves(*in, kind, so, handler);
+    else read_curves(*in, kind, so, handler, pts);
     if (o.margin && format == OutputFormat::svg) check_margin(bounds.bounds(), *o.margin);
     writer->finish();
-    out.commit();
-    return kExitOk;
+}
+
+// One input to one output as always; several inputs (or -o DIR/) as a
+// batch: one file each in the folder, or results in input order on stdout.
+int run_convert(const ConvertOptions& o) {
+    Depfile::require_file_output(o.depfile, o.output);
+    Depfile deps(o.depfile, o.inputs.size());
+    int status = kExitOk;
+    if (is_folder(o.output)) {
+        std::string ext = o.to.empty() ? "svg" : o.to;  // the format names are their extensions
+        std::vector<std::string> targets = folder_targets(o.inputs, o.output, ext);
+        ConvertOptions each = o;
+        each.to = ext;
+        status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
+            ConvertOptions one = each;
+            one.output = targets[i];
+            std::optional<Output> out;
+            convert_into(one, o.inputs[i], nullptr, out, deps.reader_options(i));
+            out->commit();
+            deps.made(i, targets[i], {o.inputs[i]});
+        });
+    } else if (o.inputs.size() > 1) {
+        if (o.output != "-")
+            throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or standard output, not -o " + o.output);
+        status = run_stdout_batch(o.inputs, o.batch, "-", choose_format(o) == OutputFormat::json,
+                                  [&](std::size_t i, Output& held) {
+                                      std::optional<Output> unused;
+                                      convert_into(o, o.inputs[i], &held, unused, {});
+                                  });
+    } else {
+        std::optional<Output> out;
+        convert_into(o, o.inputs[0], nullptr, out, deps.reader_options(0));
+        out->commit();
+        deps.made(0, o.output, {o.inputs[0]});
+    }
+    deps.write();
+    return status;
 }
 
 }  // namespace
@@ -143,8 +188,10 @@ void setup_convert(CLI::App& app) {
         "  splice convert --circle 0,0,10 -o circle.svg\n"
         "  splice convert drawing.svg -o flat.svg          # shapes → M/L/C/Z paths\n"
         "  splice convert --basis catmull-rom --to path sketch.svg");
-    sub->add_option("input", opts->input, "control-point file (.pts) or SVG document, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("input", opts->inputs, "control-point files (.pts) or SVG documents, - for stdin (default)");
+    sub->add_option("-o,--output", opts->output,
+                    "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
+                    "per input; written atomically");
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
         ->check(CLI::IsMember(choice_names(kOutputFormats)));
     add_curve_options(sub, opts->curve);
@@ -180,6 +227,8 @@ void setup_convert(CLI::App& app) {
                   "SVG input: treat recoverable problems (bad path data, negative radii, ...) as errors (exit 65)");
     sub->add_flag("--keep-transforms", opts->keep_transforms,
                   "SVG output from SVG input: keep transform attributes instead of applying them to coordinates");
+    add_batch_options(sub, opts->batch);
+    add_depfile_option(sub, opts->depfile);
     sub->callback([opts] { g_status = run_convert(*opts); });
 }
 

@@ -20,9 +20,11 @@ namespace {
 
 using namespace splice::formats;
 
-struct FlattenCmdOptions {
+struct FlattenCmdOptions : Inputs {
     std::string input = "-";
     std::string output = "-";
+    Output* held = nullptr;
+    PtsOptions pts;
     double flatness = 0;  // curve ↔ polyline distance; --tolerance is the curve options' (curve → cubics)
     std::string method = "optimal";
     std::string to = "text";
@@ -47,7 +49,7 @@ int run_flatten(const FlattenCmdOptions& o) {
     if (o.epsilon && o.method != "flatness") usage_error("--epsilon applies to --method flatness only");
     if (o.epsilon && !(*o.epsilon >= 1e-12 && std::isfinite(*o.epsilon)))
         usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
-    Document doc = load(o.input, o.curve);
+    Document doc = load(o.input, o.curve, o.pts);
     Rect all = doc.bounds();
     // Half the extent never overflows, even for curves spanning ±1.8e308.
     double half = all.empty ? 0 : std::max(all.max.x / 2 - all.min.x / 2, all.max.y / 2 - all.min.y / 2);
@@ -86,7 +88,8 @@ int run_flatten(const FlattenCmdOptions& o) {
         curves.push_back(std::move(pc));
         stats.push_back(st);
     }
-    Output out(o.output, true, o.input);
+    ResultOutput result(o.held, o.output, o.input);
+    Output& out = result.get();
     if (report) {
         for (std::size_t i = 0; i < curves.size(); ++i)
             out.write("curve " + std::to_string(i + 1) + (curves[i].name.empty() ? "" : " \"" + curves[i].name + "\"") +
@@ -96,7 +99,7 @@ int run_flatten(const FlattenCmdOptions& o) {
     } else {
         write_polylines(out, curves, *parse_polyline_format(o.to), o.precision);
     }
-    out.commit();
+    result.commit();
     if (o.verbose) {
         Stats total;
         for (const auto& s : stats) {
@@ -132,7 +135,7 @@ void setup_flatten(CLI::App& app) {
         "  splice flatten examples/demo.pts --flatness 0.1\n"
         "  splice flatten curve.pts --flatness 0.05 --method subdivide --to svg -o curve-lines.svg\n"
         "  splice flatten curve.pts --flatness 0.01 --to info");
-    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    add_inputs(sub, *opts, "input files, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--flatness", opts->flatness, "maximum distance between curve and polyline (curve units)")
         ->required()
@@ -150,7 +153,7 @@ void setup_flatten(CLI::App& app) {
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
         ->check(whole_number_between(1, 17));
     sub->callback(
-        [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_flatten(*opts); }); });
+        [opts] { g_status = run_each_input(*opts, opts->to == "json", run_flatten); });
 }
 
 }  // namespace splice::cmd

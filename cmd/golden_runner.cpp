@@ -3,13 +3,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
-#include <thread>
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/files.hpp>
@@ -19,6 +17,7 @@
 #include <splice/formats/pts_reader.hpp>
 #include <splice/formats/text.hpp>
 
+#include "batch.hpp"
 #include "spawn.hpp"
 
 namespace splice::cmd {
@@ -75,17 +74,6 @@ std::string directory_of(const std::string& path) {
 std::string join(const std::string& dir, const std::string& rel) {
     if (!rel.empty() && rel[0] == '/') return rel;
     return dir == "." ? rel : dir + "/" + rel;
-}
-
-void make_dirs(const std::string& path) {
-    std::string cur;
-    for (std::size_t i = 0; i <= path.size(); ++i) {
-        if (i == path.size() || path[i] == '/') {
-            if (!cur.empty() && ::mkdir(cur.c_str(), 0777) != 0 && errno != EEXIST)
-                throw Error(kExitCantCreate, cur + ": cannot create directory: " + std::strerror(errno));
-        }
-        if (i < path.size()) cur += path[i];
-    }
 }
 
 void apply_option(GoldenCase& c, const Word& w, const std::string& file, long long line) {
@@ -475,42 +463,31 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
 
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Outcome> outcomes(cases.size());
-    std::atomic<std::size_t> next{0};
-    std::size_t end = 0;
     std::mutex print;
     Runner runner(m, o);
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < end;) {
-            outcomes[i] = runner.run(*cases[i]);
-            const Outcome& r = outcomes[i];
-            std::lock_guard<std::mutex> lock(print);
-            const GoldenCase& c = *cases[i];
-            if (r.status == Status::fail || r.status == Status::xpass) {
-                std::printf("%s %s: %s\n", status_name(r.status), c.name.c_str(), r.message.c_str());
-                if (!r.diff.empty())
-                    std::printf("  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(),
-                                r.diff.c_str(), compare_command(c, r).c_str());
-            } else if (r.status == Status::created || r.status == Status::updated) {
-                std::printf("%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
-                            r.message.empty() ? "" : (r.message + ")").c_str());
-            }
-            std::fflush(stdout);
+    auto run_case = [&](std::size_t i) {
+        outcomes[i] = runner.run(*cases[i]);
+        const Outcome& r = outcomes[i];
+        std::lock_guard<std::mutex> lock(print);
+        const GoldenCase& c = *cases[i];
+        if (r.status == Status::fail || r.status == Status::xpass) {
+            std::printf("%s %s: %s\n", status_name(r.status), c.name.c_str(), r.message.c_str());
+            if (!r.diff.empty())
+                std::printf("  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(),
+                            r.diff.c_str(), compare_command(c, r).c_str());
+        } else if (r.status == Status::created || r.status == Status::updated) {
+            std::printf("%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
+                        r.message.empty() ? "" : (r.message + ")").c_str());
         }
+        std::fflush(stdout);
     };
     // Two phases: cases with expect= compare with another case's reference,
     // which `update` may be writing in the first phase.
     std::stable_partition(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); });
     std::size_t phase_one = static_cast<std::size_t>(
         std::count_if(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); }));
-    for (std::size_t limit : {phase_one, cases.size()}) {
-        end = limit;
-        int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(limit - next.load())));
-        std::vector<std::thread> pool;
-        for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
-        next = limit;
-    }
+    parallel_for(0, phase_one, o.jobs, run_case);
+    parallel_for(phase_one, cases.size(), o.jobs, run_case);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     long long count[6] = {};

@@ -16,9 +16,11 @@ namespace {
 
 using namespace splice::formats;
 
-struct InfoOptions {
+struct InfoOptions : Inputs {
     std::string input = "-";
     std::string output = "-";
+    Output* held = nullptr;
+    PtsOptions pts;
     bool json = false;
     CurveOptions curve;
     int precision = 0;
@@ -51,13 +53,13 @@ CurveSummary summarise(const CurveRecord& rec, const ContinuityTolerance& tol) {
 }
 
 int run_info(const InfoOptions& o) {
-    Document doc = load(o.input, o.curve);
+    Document doc = load(o.input, o.curve, o.pts);
     ContinuityTolerance tol;
     std::vector<CurveSummary> curves;
     for (const auto& c : doc.curves) curves.push_back(summarise(c, tol));
-    Output out(o.output, true, o.input);
-    write_info(out, curves, tol, o.json, o.precision);
-    out.commit();
+    ResultOutput result(o.held, o.output, o.input);
+    write_info(result.get(), curves, tol, o.json, o.precision);
+    result.commit();
     return kExitOk;
 }
 
@@ -76,13 +78,13 @@ void setup_info(CLI::App& app) {
         "Examples:\n"
         "  splice info examples/demo.pts\n"
         "  splice info --json curve.bezier | jq '.curves[0].arc_length'");
-    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    add_inputs(sub, *opts, "input files, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default)");
     sub->add_flag("--json", opts->json, "JSON for scripts instead of the table");
     add_curve_options(sub, opts->curve);
     sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
         ->check(whole_number_between(1, 17));
-    sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_info(*opts); }); });
+    sub->callback([opts] { g_status = run_each_input(*opts, opts->json, run_info); });
 }
 
 }  // namespace splice::cmd

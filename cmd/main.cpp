@@ -13,6 +13,7 @@
 
 #include <splice/formats/errors.hpp>
 
+#include "batch.hpp"
 #include "commands.hpp"
 
 namespace splice::cmd {
@@ -33,25 +34,6 @@ constexpr const char* kDescription =
     "  splice golden check golden/MANIFEST                 # a whole suite\n\n"
     "Exit status: 0 success, 64 usage, 65 bad input data, 66 input missing, 70 internal\n"
     "error, 73 output cannot be created, 74 I/O error.";
-
-// Every error is one line: messages from libraries (librsvg, libxml, poppler)
-// may hold newlines; they become "; " here, at the single error boundary.
-std::string one_line(std::string m) {
-    while (!m.empty() && (m.back() == '\n' || m.back() == '\r' || m.back() == ' ')) m.pop_back();
-    std::string out;
-    out.reserve(m.size());
-    for (std::size_t i = 0; i < m.size(); ++i) {
-        if (m[i] != '\n' && m[i] != '\r') {
-            out += m[i];
-            continue;
-        }
-        while (i + 1 < m.size() && (m[i + 1] == '\n' || m[i + 1] == '\r' || m[i + 1] == ' ')) ++i;
-        while (!out.empty() && out.back() == ' ') out.pop_back();
-        if (!out.empty() && out.back() != ':' && out.back() != ';') out += ';';
-        out += ' ';
-    }
-    return out;
-}
 
 // The first word that names no subcommand where one is expected
 // ("splice bogus", "splice golden bogus"): CLI11 would only say that a
@@ -140,22 +122,22 @@ int main(int argc, char** argv) {
             return app.exit(e);
         } catch (const CLI::ValidationError& e) {
             // Our validators say what was expected and what was found: no hint needed.
-            std::fprintf(stderr, "splice: %s\n", one_line(e.what()).c_str());
+            std::fprintf(stderr, "splice: %s\n", splice::cmd::one_line(e.what()).c_str());
             return splice::formats::kExitUsage;
         } catch (const CLI::ParseError& e) {
-            std::fprintf(stderr, "splice: %s (see %s --help)\n", one_line(e.what()).c_str(), command_path(app).c_str());
+            std::fprintf(stderr, "splice: %s (see %s --help)\n", splice::cmd::one_line(e.what()).c_str(), command_path(app).c_str());
             return splice::formats::kExitUsage;
         }
         return splice::cmd::g_status;
     } catch (const Error& e) {
         std::fflush(stdout);
-        std::fprintf(stderr, "splice: %s\n", one_line(e.what()).c_str());
+        std::fprintf(stderr, "splice: %s\n", splice::cmd::one_line(e.what()).c_str());
         return e.exit_code();
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "splice: out of memory\n");
         return splice::formats::kExitSoftware;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "splice: internal error: %s\n", one_line(e.what()).c_str());
+        std::fprintf(stderr, "splice: internal error: %s\n", splice::cmd::one_line(e.what()).c_str());
         return splice::formats::kExitSoftware;
     }
 }

@@ -15,6 +15,7 @@
 #include <splice/formats/scene.hpp>
 #include <splice/formats/xml_prepare.hpp>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "curve_options.hpp"
 #include "render_options.hpp"
@@ -37,6 +38,10 @@ struct RenderOptions {
     long long max_pixels = 100'000'000;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
     CurveOptions curve;
+    std::vector<std::string> inputs{"-"};  // the positional inputs; `input` is the one being rendered
+    BatchOptions batch;
+    std::string depfile;
+    PtsOptions pts;  // per input: where its includes are recorded
 };
 
 RenderFormat choose_format(const RenderOptions& o) {
@@ -93,7 +98,7 @@ int run_render(const RenderOptions& o) {
         std::string show;
         for (const auto& s : o.show) show += s + ",";
         so.show = parse_show(show);
-        Document doc = read_document(in, kind, ov, o.max_input_size);
+        Document doc = read_document(in, kind, ov, o.max_input_size, o.pts);
         Scene scene = build_scene(doc, so);
         t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
         check_drawable(t, scene.frame, display_name(o.input));
@@ -125,6 +130,36 @@ int run_render(const RenderOptions& o) {
     return kExitOk;
 }
 
+// Several inputs, or -o DIR/: one output per input (batch.hpp), or one
+// multi-page PDF. One input to one file: run_render.
+int run_renders(const RenderOptions& o) {
+    Depfile::require_file_output(o.depfile, o.output);
+    std::vector<std::string> targets;
+    if (is_folder(o.output)) {
+        std::string ext = o.to.empty() ? "png" : o.to;
+        targets = folder_targets(o.inputs, o.output, ext);
+    } else if (o.inputs.size() > 1) {
+        throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or -o FILE.pdf (one page each), not -o " +
+                                    (o.output == "-" ? std::string("- (stdout)") : o.output));
+    } else {
+        targets = {o.output};
+    }
+    Depfile deps(o.depfile, o.inputs.size());
+    auto job = [&](std::size_t i) {
+        RenderOptions one = o;
+        one.input = o.inputs[i];
+        one.output = targets[i];
+        one.pts = deps.reader_options(i);
+        run_render(one);
+        deps.made(i, targets[i], {o.inputs[i]});
+    };
+    int status = kExitOk;
+    if (o.inputs.size() == 1 && !is_folder(o.output)) job(0);  // errors as always: one line from main
+    else status = run_file_batch(o.inputs, o.batch, job);
+    deps.write();
+    return status;
+}
+
 }  // namespace
 
 void setup_render(CLI::App& app) {
@@ -144,8 +179,10 @@ void setup_render(CLI::App& app) {
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels --zoom 2\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
         "  splice render figure.svg -o figure.png --height 300 --background white");
-    sub->add_option("input", o->input, ".pts, .svg or .pdf input, - for stdin (default; the kind is sniffed)");
-    sub->add_option("-o,--output", o->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("input", o->inputs, ".pts, .svg or .pdf inputs, - for stdin (default; the kind is sniffed)");
+    sub->add_option("-o,--output", o->output,
+                    "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
+                    "per input; written atomically");
     sub->add_option("--to", o->to, "output format (default: from the output's extension, else png)")
         ->check(CLI::IsMember(choice_names(kRenderFormats)));
     auto* w = sub->add_option("--width", o->width, "width in px; alone it keeps the aspect ratio")
@@ -176,7 +213,9 @@ void setup_render(CLI::App& app) {
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
-    sub->callback([o] { g_status = run_render(*o); });
+    add_batch_options(sub, o->batch);
+    add_depfile_option(sub, o->depfile);
+    sub->callback([o] { g_status = run_renders(*o); });
 }
 
 }  // namespace splice::cmd

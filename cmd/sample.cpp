@@ -19,9 +19,11 @@ namespace {
 
 using namespace splice::formats;
 
-struct SampleOptions {
+struct SampleOptions : Inputs {
     std::string input = "-";
     std::string output = "-";
+    Output* held = nullptr;
+    PtsOptions pts;
     std::optional<long long> count;
     std::optional<double> step;
     std::vector<double> at;
@@ -96,11 +98,12 @@ int run_sample(const SampleOptions& o) {
     spec.at = o.at;
     if (chosen == 0) spec.count = 11;
 
-    Document doc = load(o.input, o.curve);
-    Output out(o.output, true, o.input);
+    Document doc = load(o.input, o.curve, o.pts);
+    ResultOutput result(o.held, o.output, o.input);
+    Output& out = result.get();
     if (!o.function.empty()) {
         run_function(o, doc, out);
-        out.commit();
+        result.commit();
         return kExitOk;
     }
     TableWriter w(out, *parse_table_format(o.to), columns, o.precision);
@@ -125,7 +128,7 @@ int run_sample(const SampleOptions& o) {
         w.end_curve();
     }
     w.finish();
-    out.commit();
+    result.commit();
     return kExitOk;
 }
 
@@ -147,7 +150,7 @@ void setup_sample(CLI::App& app) {
         "  splice sample curve.pts --count 5\n"
         "  splice sample curve.pts --by arclength --step 10 --columns x,y,s,k --to csv\n"
         "  splice sample anim.pts --function 0,0.5,1");
-    sub->add_option("input", opts->input, "input file, - for stdin (default)");
+    add_inputs(sub, *opts, "input files, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
     sub->add_option("--count", opts->count, "N samples, both ends included (default 11)")
         ->check(whole_number<long long>(std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max(),
@@ -167,7 +170,7 @@ void setup_sample(CLI::App& app) {
     sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
         ->check(whole_number_between(1, 17));
     sub->callback(
-        [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_sample(*opts); }); });
+        [opts] { g_status = run_each_input(*opts, opts->to == "json", run_sample); });
 }
 
 }  // namespace splice::cmd

@@ -7,6 +7,7 @@ add_library(splice_formats STATIC
   src/color.cpp
   src/curve_driver.cpp
   src/document.cpp
+  src/depfile.cpp
   src/graphics_loader.cpp
   src/image_diff.cpp
   src/scene.cpp

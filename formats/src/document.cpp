@@ -67,11 +67,12 @@ void replay(const Document& doc, CurveHandler& h) {
     }
 }
 
-void read_curves(LineReader& in, InputKind kind, const SvgOptions& options, CurveHandler& handler) {
+void read_curves(LineReader& in, InputKind kind, const SvgOptions& options, CurveHandler& handler,
+                 const PtsOptions& pts) {
     switch (kind) {
         case InputKind::svg: return read_svg(in, options, handler);
         case InputKind::bezier: return read_bezier(in, handler);  // splice's own --to bezier text
-        case InputKind::pts: return read_pts(in, options.overrides, handler);
+        case InputKind::pts: return read_pts(in, options.overrides, handler, pts);
         case InputKind::pdf:
         case InputKind::png: break;
     }
@@ -79,20 +80,22 @@ void read_curves(LineReader& in, InputKind kind, const SvgOptions& options, Curv
                                " input holds no curves (curves come from .pts, Bézier text or SVG)");
 }
 
-Document read_document(LineReader& in, InputKind kind, const Overrides& overrides, std::size_t max_input_size) {
+Document read_document(LineReader& in, InputKind kind, const Overrides& overrides, std::size_t max_input_size,
+                       const PtsOptions& pts) {
     Document doc;
     DocumentBuilder b(doc);
     SvgOptions o;
     o.overrides = overrides;
     o.tolerance = overrides.tolerance.value_or(0);
     o.max_input_size = max_input_size;
-    read_curves(in, kind, o, b);
+    read_curves(in, kind, o, b, pts);
     return doc;
 }
 
-Document read_document(const std::string& path, const Overrides& overrides, std::size_t max_input_size) {
+Document read_document(const std::string& path, const Overrides& overrides, std::size_t max_input_size,
+                       const PtsOptions& pts) {
     LineReader in(path);
-    return read_document(in, sniff_input(path, in), overrides, max_input_size);
+    return read_document(in, sniff_input(path, in), overrides, max_input_size, pts);
 }
 
 }  // namespace splice::formats

@@ -2,14 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <deque>
 #include <iterator>
 #include <memory>
 #include <optional>
 #include <span>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 #include <splice/ends.hpp>
 #include <splice/formats/errors.hpp>
@@ -54,6 +59,7 @@ struct Token {
 
 struct Pos {
     long long line = 0, column = 0;
+    const std::string* file = nullptr;  // set where includes may change the file; null: the current one
 };
 
 // Settings of a curve, with where each came from (for messages).
@@ -68,22 +74,29 @@ struct Settings {
 
 class Reader {
 public:
-    Reader(LineReader& in, const Overrides& o, CurveHandler& h) : in_(in), overrides_(o), handler_(h) {}
+    Reader(LineReader& in, const Overrides& o, const PtsOptions& po, CurveHandler& h)
+        : in_(&in), overrides_(o), options_(po), handler_(h) {
+        names_.push_back(in.name());
+        name_of_current_ = &names_.back();
+        dir_ = in.name() == display_name("-") ? std::string() : directory_of(in.name());
+        struct stat st {};
+        if (in.name() != display_name("-") && stat(in.name().c_str(), &st) == 0) open_files_.push_back({st.st_dev, st.st_ino});
+    }
 
     void run() {
         std::string_view line;
-        while (in_.next(line)) parse_line(line);
+        while (in_->next(line)) parse_line(line);
         end_of_curve();
         if (declared_ && !has_points_) fail(curve_pos_, "curve " + quote(name_) + " has no points");
-        if (curves_ == 0) throw Error(kExitData, in_.name() + ": no control points");
+        if (curves_ == 0) throw Error(kExitData, in_->name() + ": no control points");
     }
 
 private:
     [[noreturn]] void fail(Pos p, const std::string& message) {
-        throw Error(kExitData, located(in_.name(), p.line, p.column, message));
+        throw Error(kExitData, located(p.file ? *p.file : in_->name(), p.line, p.column, message));
     }
-    Pos pos_of(const Token& t) const { return {in_.line_number(), column_of(line_, t.offset)}; }
-    Pos end_pos() const { return {in_.line_number(), column_of(line_, line_.size())}; }
+    Pos pos_of(const Token& t) const { return {in_->line_number(), column_of(line_, t.offset), name_of_current_}; }
+    Pos end_pos() const { return {in_->line_number(), column_of(line_, line_.size()), name_of_current_}; }
 
     // Splits a line (comment removed) into tokens: separators are blanks or one comma.
     void tokenize(std::string_view line) {
@@ -94,7 +107,7 @@ private:
             char c = line[i];
             if (is_space(c)) { ++i; continue; }
             if (c == ',') {
-                if (!after_token || comma) fail({in_.line_number(), column_of(line_, i)}, "unexpected ','");
+                if (!after_token || comma) fail({in_->line_number(), column_of(line_, i)}, "unexpected ','");
                 comma = true;
                 ++i;
                 continue;
@@ -189,6 +202,7 @@ private:
         using S = Settings;
         static const Directive table[] = {
             {"curve", Arity::some, Where::anywhere, &R::curve},
+            {"include", Arity::some, Where::anywhere, &R::include},
             {"basis", Arity::one, Where::before_points, &R::basis},
             {"tension", Arity::one, Where::before_points, &R::plain_number, &B::tension, &S::tension_pos},
             {"degree", Arity::one, Where::before_points, &R::degree},
@@ -347,6 +361,70 @@ private:
         (start ? s.start_tangent_pos : s.end_tangent_pos) = pos_of(tokens_[1]);
     }
 
+    // `include FILE`: the lines of FILE read here, as if written in place.
+    // FILE is the rest of the line (blanks inside kept), relative to the
+    // including file's directory (standard input: the current directory).
+    // Refused, located at the include line: when the options forbid it,
+    // past kMaxIncludeDepth, a missing or unreadable file, a directory, a
+    // device, FIFO or socket (checked before opening, so nothing blocks), a
+    // symbolic link loop, and a file already being read (a cycle).
+    void include(const Directive&, Settings&) {
+        const Token& d = tokens_[0];
+        const Pos at = pos_of(d);
+        std::string_view rest = directive_line_.substr(d.offset + d.text.size());
+        while (!rest.empty() && is_space(rest.front())) rest.remove_prefix(1);
+        while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+        if (rest.empty()) fail(end_pos(), "directive \"include\" needs a file name");
+        if (!options_.includes) fail(at, "include is not allowed here");
+        if (depth_ >= kMaxIncludeDepth)
+            fail(at, "include nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
+        std::string path = rest.front() == '/' || dir_.empty() ? std::string(rest) : dir_ + std::string(rest);
+        const std::string shown = quote(path);
+        struct stat st {};
+        if (stat(path.c_str(), &st) != 0) {
+            int e = errno;
+            fail(at, "include " + shown + ": " + (e == ELOOP ? std::string("symbolic link loop") : std::strerror(e)));
+        }
+        if (S_ISDIR(st.st_mode)) fail(at, "include " + shown + ": is a directory");
+        if (!S_ISREG(st.st_mode)) fail(at, "include " + shown + ": not a regular file (a device, FIFO or socket)");
+        for (const auto& f : open_files_)
+            if (f.first == st.st_dev && f.second == st.st_ino) fail(at, "include " + shown + ": include cycle (the file is already being read)");
+        std::optional<LineReader> inner;
+        try {
+            inner.emplace(path);
+        } catch (const Error& e) {
+            fail(at, std::string("include: ") + e.what());
+        }
+        if (options_.dependencies) options_.dependencies->push_back(path);
+        names_.push_back(inner->name());
+        // Save what the included lines overwrite; the directive is this line's last use of them.
+        LineReader* outer = in_;
+        const std::string* outer_name = name_of_current_;
+        std::string outer_dir = dir_;
+        in_ = &*inner;
+        name_of_current_ = &names_.back();
+        dir_ = directory_of(path);
+        open_files_.push_back({st.st_dev, st.st_ino});
+        ++depth_;
+        std::string_view line;
+        try {
+            while (in_->next(line)) parse_line(line);
+        } catch (const Error& e) {
+            throw Error(e.exit_code(), std::string(e.what()) + " (included from " + *at.file + ":" +
+                                           std::to_string(at.line) + ")");
+        }
+        --depth_;
+        open_files_.pop_back();
+        in_ = outer;
+        name_of_current_ = outer_name;
+        dir_ = outer_dir;
+    }
+    // "dir/" of "dir/file" ("" for a bare name).
+    static std::string directory_of(const std::string& path) {
+        auto slash = path.rfind('/');
+        return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+    }
+
     // Applies the command line over the file, validates, starts the converter.
     void start_curve(Pos first_point) {
         Settings s = declared_ ? current_ : defaults_;
@@ -458,8 +536,16 @@ private:
         handler_.end_curve();
     }
 
-    LineReader& in_;
+    static constexpr int kMaxIncludeDepth = 16;
+
+    LineReader* in_;  // the file being read: the input, or an included file
     const Overrides& overrides_;
+    const PtsOptions& options_;
+    std::deque<std::string> names_;  // every file read (Pos::file points here)
+    const std::string* name_of_current_ = nullptr;
+    std::string dir_;  // the current file's directory, for relative includes
+    std::vector<std::pair<dev_t, ino_t>> open_files_;  // the include stack, for cycles
+    int depth_ = 0;
     CurveHandler& handler_;
     std::string_view line_;
     std::string_view directive_line_;  // the directive's line without its comment
@@ -497,8 +583,8 @@ std::optional<double> parse_number(std::string_view s) {
     return v;
 }
 
-void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler) {
-    Reader(in, overrides, handler).run();
+void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options) {
+    Reader(in, overrides, options, handler).run();
 }
 
 }  // namespace splice::formats

@@ -38,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         splice::formats::LineReader in("fuzz.pts", text);
         Checker c;
-        splice::formats::read_pts(in, {}, c);
+        splice::formats::PtsOptions no_files;
+        no_files.includes = false;  // a fuzz target never touches the file system
+        splice::formats::read_pts(in, {}, c, no_files);
     } catch (const splice::formats::Error& e) {
         std::string m = e.what();
         if (m.empty() || m.find('\n') != std::string::npos) std::abort();

@@ -62,15 +62,16 @@ void replay(const Document& doc, CurveHandler& handler);
 // Reads the curves of an input of the given kind (see sniff_input) into a
 // handler: SVG by read_svg (warnings go to stderr), Bézier text by
 // read_bezier (.pts overrides do not apply to it), .pts by read_pts with
-// options.overrides. PDF and PNG hold no curves: Error(65).
-void read_curves(LineReader& in, InputKind kind, const SvgOptions& options, CurveHandler& handler);
+// options.overrides and `pts` (includes). PDF and PNG hold no curves: Error(65).
+void read_curves(LineReader& in, InputKind kind, const SvgOptions& options, CurveHandler& handler,
+                 const PtsOptions& pts = {});
 
 // Reads any input splice understands into a Document (read_curves; SVG arcs
 // within overrides.tolerance). Throws Error like read_pts / read_svg.
 Document read_document(LineReader& in, InputKind kind, const Overrides& overrides,
-                       std::size_t max_input_size = LineReader::kDefaultMaxInput);
+                       std::size_t max_input_size = LineReader::kDefaultMaxInput, const PtsOptions& pts = {});
 // The same for a path ("-": stdin), its kind sniffed.
 Document read_document(const std::string& path, const Overrides& overrides,
-                       std::size_t max_input_size = LineReader::kDefaultMaxInput);
+                       std::size_t max_input_size = LineReader::kDefaultMaxInput, const PtsOptions& pts = {});
 
 }  // namespace splice::formats

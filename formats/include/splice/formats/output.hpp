@@ -60,6 +60,10 @@ public:
     // Overwrites bytes already written (same length). For held stdout or files.
     void patch(std::size_t at, std::string_view bytes);
 
+    // What was written, for a standard output that is held whole (not
+    // streamable) and not committed: batches collect each input's result so.
+    std::string_view held() const { return {buf_.data(), len_}; }
+
     // Makes the output final: renames the file into place, or writes stdout.
     void commit();
     const std::string& name() const { return display_; }

@@ -25,18 +25,36 @@
 //   stroke COLOR|none   stroke-width W (> 0)   fill COLOR|none
 //   dash L [L …] | dash none   (dash lengths ≥ 0, not all 0, in input units)
 // Colors as in color.hpp (#rgb, #rrggbb, #rrggbbaa, CSS names).
+//
+// `include FILE` (anywhere, the rest of the line is the name) reads FILE's
+// lines in place, as if written there. FILE is relative to the including
+// file's directory; for standard input (or in-memory input), to the current
+// directory. Located errors (65) at the include line: forbidden by
+// PtsOptions, nested deeper than 16 files, missing or unreadable, a
+// directory, a device, FIFO or socket (refused before opening, so nothing
+// blocks), a symbolic link loop, a file already being read (a cycle).
+// Errors inside an included file are located there, "(included from F:L)".
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include <splice/formats/curve_handler.hpp>
 #include <splice/formats/input.hpp>
 
 namespace splice::formats {
 
+struct PtsOptions {
+    bool includes = true;  // false: `include` is an error (fuzzing, untrusted text)
+    // When set, receives the path of every included file, in reading order
+    // (as opened: relative to the current directory unless absolute).
+    std::vector<std::string>* dependencies = nullptr;
+};
+
 // Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
-void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler);
+void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options = {});
 
 // Parses one .pts number token exactly as the reader does: a finite decimal
 // (`.5`, `5.`, `+1e1`); nullopt for anything else (NaN, inf, hex, junk, 1e400).
