@@ -9,6 +9,7 @@
 #include <splice/basis.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
@@ -42,6 +43,7 @@ struct RenderOptions {
     BatchOptions batch;
     std::string depfile;
     PtsOptions pts;  // per input: where its includes are recorded
+    std::string* bytes = nullptr;  // set: the rendered file goes here, not to `output` (a page of a joined PDF)
 };
 
 RenderFormat choose_format(const RenderOptions& o) {
@@ -102,6 +104,7 @@ int run_render(const RenderOptions& o) {
         Scene scene = build_scene(doc, so);
         t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
         check_drawable(t, scene.frame, display_name(o.input));
+        if (o.bytes) return *o.bytes = render_scene(scene, t), kExitOk;
         Output out(o.output, false, o.input);  // refuses to overwrite the input before any work
         bytes = render_scene(scene, t);
         out.write(bytes);
@@ -123,10 +126,33 @@ int run_render(const RenderOptions& o) {
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, o.dpi) : pdf_size(data, name, o.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
+    if (o.bytes) return *o.bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t), kExitOk;
     Output out(o.output, false, o.input);
     bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
     out.write(bytes);
     out.commit();
+    return kExitOk;
+}
+
+// Several inputs into one PDF, a page each in input order; written only when
+// every page could be made (a missing page would mislead).
+int run_multipage(const RenderOptions& o) {
+    refuse_overwriting(o.output, o.inputs);
+    Depfile deps(o.depfile, o.inputs.size());
+    std::vector<std::string> pages(o.inputs.size());
+    int status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
+        RenderOptions one = o;
+        one.input = o.inputs[i];
+        one.pts = deps.reader_options(i);
+        one.bytes = &pages[i];
+        run_render(one);
+        deps.made(i, o.output, {o.inputs[i]});
+    });
+    if (status != kExitOk) return status;
+    Output out(o.output, false);
+    out.write(join_pdf(pages, source_date_epoch()));
+    out.commit();
+    deps.write();
     return kExitOk;
 }
 
@@ -138,6 +164,8 @@ int run_renders(const RenderOptions& o) {
     if (is_folder(o.output)) {
         std::string ext = o.to.empty() ? "png" : o.to;
         targets = folder_targets(o.inputs, o.output, ext);
+    } else if (o.inputs.size() > 1 && choose_format(o) == RenderFormat::pdf && o.output != "-") {
+        return run_multipage(o);
     } else if (o.inputs.size() > 1) {
         throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or -o FILE.pdf (one page each), not -o " +
                                     (o.output == "-" ? std::string("- (stdout)") : o.output));

@@ -532,6 +532,32 @@ void render_pdf_impl(const std::string& data, const std::string& name, const sf:
     page.finish(t);
 }
 
+void join_pdf_impl(const std::vector<std::string>& pdfs, long long epoch, std::string& out) {
+    if (pdfs.empty()) fail(70, "no pages to join");
+    std::unique_ptr<Page> page;
+    sf::RenderTarget t;
+    t.format = sf::RenderFormat::pdf;
+    t.dpi = 72;  // 1 unit = 1 pt: poppler's page sizes as they are
+    t.source_date_epoch = epoch;
+    for (std::size_t i = 0; i < pdfs.size(); ++i) {
+        auto doc = load_pdf(pdfs[i], "page " + std::to_string(i + 1));
+        std::unique_ptr<PopplerPage, GObjectDeleter> pp(poppler_document_get_page(doc.get(), 0));
+        double w = 0, h = 0;
+        poppler_page_get_size(pp.get(), &w, &h);
+        if (!page) {
+            t.canvas.width = w;
+            t.canvas.height = h;
+            page = std::make_unique<Page>(t, out);
+        }
+        cairo_pdf_surface_set_size(page->surface.get(), w, h);
+        Context ctx(cairo_create(page->surface.get()));
+        poppler_page_render_for_printing(pp.get(), ctx.get());
+        cairo_show_page(ctx.get());
+        check_cairo(cairo_status(ctx.get()), "drawing");
+    }
+    page->finish(t);
+}
+
 const char* versions_impl() {
     static std::string v = std::string("cairo ") + cairo_version_string() + ", librsvg " +
                            std::to_string(LIBRSVG_MAJOR_VERSION) + "." + std::to_string(LIBRSVG_MINOR_VERSION) + "." +
@@ -563,6 +589,9 @@ const sf::GraphicsApi kApi = {
     },
     [](const sf::Image& im, double dpi, std::string& b) { return guarded([&] { encode_png_impl(im, dpi, b); }); },
     versions_impl,
+    [](const std::vector<std::string>& p, long long epoch, std::string& b) {
+        return guarded([&] { join_pdf_impl(p, epoch, b); });
+    },
 };
 
 }  // namespace

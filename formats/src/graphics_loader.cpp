@@ -138,5 +138,10 @@ std::string encode_png(const Image& image, double dpi) {
     check(graphics().encode_png(image, dpi, b));
     return b;
 }
+std::string join_pdf(const std::vector<std::string>& pdfs, long long source_date_epoch) {
+    std::string b;
+    check(graphics().join_pdf(pdfs, source_date_epoch, b));
+    return b;
+}
 
 }  // namespace splice::formats

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include <splice/choices.hpp>
 #include <splice/formats/image_diff.hpp>
@@ -64,6 +65,9 @@ struct GraphicsApi {
     GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
     // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39".
     const char* (*versions)();
+    // One PDF of the first pages of `pdfs`, in order, each at its own size
+    // (poppler draws each page onto a Cairo PDF page: vectors stay vectors).
+    GraphicsStatus (*join_pdf)(const std::vector<std::string>& pdfs, long long source_date_epoch, std::string& bytes);
 };
 
 constexpr int kGraphicsApiVersion = 1;
@@ -88,5 +92,6 @@ VectorSize pdf_size(const std::string& data, const std::string& name, double dpi
 std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target);
 Image decode_png(const std::string& data, const std::string& name, long long max_pixels = 100'000'000);
 std::string encode_png(const Image& image, double dpi = 96);
+std::string join_pdf(const std::vector<std::string>& pdfs, long long source_date_epoch = -1);
 
 }  // namespace splice::formats
