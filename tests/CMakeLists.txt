@@ -46,6 +46,8 @@ add_splice_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
 add_dependencies(cli_hostile_svg_png splice splice_graphics)
 add_splice_test(cli_hostile cli/test_hostile.cpp)
 add_dependencies(cli_hostile splice)
+add_splice_test(cli_batch cli/test_batch.cpp)
+add_dependencies(cli_batch splice splice_graphics)
 # Golden images: one ctest per case of golden/MANIFEST (ctest -R golden/NAME);
 # actual images and diffs go to build/golden-out/, never into golden/.
 set(SPLICE_GOLDEN_MANIFEST ${PROJECT_SOURCE_DIR}/golden/MANIFEST)
