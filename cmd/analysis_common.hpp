@@ -37,7 +37,10 @@ int naming_input(const std::string& name, F&& run) {
         return run();
     } catch (const formats::Error& e) {
         std::string m = e.what();
-        if (e.exit_code() == formats::kExitData && m.rfind(name, 0) != 0) throw formats::Error(e.exit_code(), name + ": " + m);
+        // An error in an included file is located there already.
+        bool included = m.find(" (included from ") != std::string::npos;
+        if (e.exit_code() == formats::kExitData && m.rfind(name, 0) != 0 && !included)
+            throw formats::Error(e.exit_code(), name + ": " + m);
         throw;
     }
 }

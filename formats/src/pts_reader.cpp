@@ -379,11 +379,11 @@ private:
         if (depth_ >= kMaxIncludeDepth)
             fail(at, "include nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
         std::string path = rest.front() == '/' || dir_.empty() ? std::string(rest) : dir_ + std::string(rest);
-        const std::string shown = quote(path);
+        const std::string shown = quote(rest);  // as written; the location names the including file
         struct stat st {};
         if (stat(path.c_str(), &st) != 0) {
             int e = errno;
-            fail(at, "include " + shown + ": " + (e == ELOOP ? std::string("symbolic link loop") : std::strerror(e)));
+            fail(at, "include " + shown + ": " + (e == ELOOP ? "symbolic link loop" : "cannot open: " + std::string(std::strerror(e))));
         }
         if (S_ISDIR(st.st_mode)) fail(at, "include " + shown + ": is a directory");
         if (!S_ISREG(st.st_mode)) fail(at, "include " + shown + ": not a regular file (a device, FIFO or socket)");
@@ -410,8 +410,10 @@ private:
         try {
             while (in_->next(line)) parse_line(line);
         } catch (const Error& e) {
-            throw Error(e.exit_code(), std::string(e.what()) + " (included from " + *at.file + ":" +
-                                           std::to_string(at.line) + ")");
+            // The file that included the failing one (the nearest, to keep the line short).
+            std::string m = e.what();
+            if (m.find(" (included from ") != std::string::npos) throw;
+            throw Error(e.exit_code(), m + " (included from " + *at.file + ":" + std::to_string(at.line) + ")");
         }
         --depth_;
         open_files_.pop_back();

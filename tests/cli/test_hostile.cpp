@@ -4,6 +4,9 @@
 // no NaN or infinity in any output, memory that does not grow with the input.
 #include <doctest/doctest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "support.hpp"
@@ -139,4 +142,96 @@ TEST_CASE("a line longer than the 64 MiB limit is refused with a message") {
     CHECK(r.status == 65);
     CHECK(r.err == "splice: <stdin>:2:1: line longer than 64 MiB\n");
     CHECK(r.out.empty());
+}
+
+// ---- include (issue 13): every refusal is a located error, never a hang ----
+
+namespace {
+
+// Runs convert and the analysis commands on `file` (from `cwd`): the same one
+// line from each, exit 65, nothing on stdout.
+std::string include_error(const std::string& file, const std::string& cwd = "", const std::string& stdin_text = "") {
+    std::string first;
+    for (std::vector<std::string> args : {std::vector<std::string>{"convert", "--to", "path"}, {"info"}, {"sample"}}) {
+        args.push_back(file);
+        auto r = run(args, stdin_text, cwd, 30);
+        CAPTURE(args[0]);
+        CAPTURE(r.err);
+        CHECK(!r.signaled);
+        CHECK(r.status == 65);
+        CHECK(r.out.empty());
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        if (first.empty()) first = r.err;
+        CHECK(r.err == first);
+    }
+    return first;
+}
+
+}  // namespace
+
+TEST_CASE("include: the hostile files are refused at the include line") {
+    fs::path dir = fs::path(SPLICE_SOURCE_DIR) / "tests/hostile/pts";
+    auto at = [&](const std::string& name, const std::string& where) {
+        std::string path = (dir / name).string();
+        std::string err = include_error(path);
+        CAPTURE(name);
+        CHECK(err.rfind("splice: " + path + ":" + where + ": include", 0) == 0);
+        return err;
+    };
+    CHECK(at("include-missing.pts", "2:1").find("\"no-such-file.pts\": cannot open: No such file") != std::string::npos);
+    CHECK(at("include-self.pts", "3:3").find("include cycle") != std::string::npos);
+    CHECK(at("include-directory.pts", "1:1").find("is a directory") != std::string::npos);
+    CHECK(at("include-device.pts", "1:1").find("not a regular file") != std::string::npos);
+    // a includes b, whose include of a closes the cycle.
+    std::string cycle = include_error((dir / "include-cycle-a.pts").string());
+    CHECK(cycle.rfind("splice: " + (dir / "include-cycle-b.pts").string() + ":2:1: include \"include-cycle-a.pts\": include cycle", 0) == 0);
+    CHECK(cycle.find("(included from " + (dir / "include-cycle-a.pts").string() + ":1)") != std::string::npos);
+    // An error inside an included file is located there, and says where it was included.
+    std::string inner = include_error((dir / "include-bad-outer.pts").string());
+    CHECK(inner.rfind("splice: " + (dir / "include-bad-inner.pts").string() + ":3:3: ", 0) == 0);
+    CHECK(inner.find("(included from " + (dir / "include-bad-outer.pts").string() + ":2)") != std::string::npos);
+}
+
+TEST_CASE("include: FIFOs, symbolic link loops and deep chains are refused, never a hang") {
+    test::TempDir tmp;
+    std::string fifo = tmp.file("pipe.pts");
+    REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);  // opening it would block until a writer came
+    tmp.write("fifo.pts", "include pipe.pts\n0 0\n1 1\n");
+    CHECK(include_error(tmp.file("fifo.pts")) ==
+          "splice: " + tmp.file("fifo.pts") + ":1:1: include \"pipe.pts\": not a regular file (a device, FIFO or socket)\n");
+
+    REQUIRE(symlink("loop-b.pts", tmp.file("loop-a.pts").c_str()) == 0);
+    REQUIRE(symlink("loop-a.pts", tmp.file("loop-b.pts").c_str()) == 0);
+    tmp.write("loop.pts", "0 0\ninclude loop-a.pts\n1 1\n");
+    CHECK(include_error(tmp.file("loop.pts")) ==
+          "splice: " + tmp.file("loop.pts") + ":2:1: include \"loop-a.pts\": symbolic link loop\n");
+
+    // A chain of distinct files deeper than 16: refused at the 17th include.
+    auto d = [](int i) {
+        std::string name = "d";
+        name += std::to_string(i);
+        name += ".pts";
+        return name;
+    };
+    for (int i = 0; i < 20; ++i) tmp.write(d(i), "include " + d(i + 1) + "\n");
+    tmp.write("d20.pts", "0 0\n1 1\n");
+    std::string deep = include_error(tmp.file("d0.pts"));
+    CHECK(deep.rfind("splice: " + tmp.file("d16.pts") + ":1:1: include nested deeper than 16 files", 0) == 0);
+    // 16 levels are fine.
+    CHECK(run({"convert", "--to", "path", tmp.file("d4.pts")}).status == 0);
+
+    // The same file included twice, not nested, is no cycle.
+    tmp.write("twice.pts", "include d20.pts\ncurve second\ninclude d20.pts\n");
+    CHECK(run({"convert", "--to", "path", tmp.file("twice.pts")}).status == 0);
+}
+
+TEST_CASE("include from standard input is relative to the current directory") {
+    test::TempDir tmp;
+    fs::create_directory(tmp.file("sub"));
+    tmp.write("sub/points.pts", "0 0\n1 2\n3 1\n4 3\n");
+    auto r = run({"convert", "--to", "path", "-"}, "basis bspline\ninclude sub/points.pts\n", tmp.path());
+    CHECK(r.status == 0);
+    CHECK(r.out == run({"convert", "--to", "path", "--basis", "bspline", tmp.file("sub/points.pts")}).out);
+    std::string err = include_error("-", tmp.path(), "include points.pts\n");
+    CHECK(err == "splice: <stdin>:1:1: include \"points.pts\": cannot open: No such file or directory\n");
 }

@@ -33,7 +33,8 @@
 // PtsOptions, nested deeper than 16 files, missing or unreadable, a
 // directory, a device, FIFO or socket (refused before opening, so nothing
 // blocks), a symbolic link loop, a file already being read (a cycle).
-// Errors inside an included file are located there, "(included from F:L)".
+// Errors inside an included file are located there, with "(included from
+// F:L)" naming the nearest file that included it.
 #pragma once
 
 #include <optional>
