@@ -235,3 +235,32 @@ TEST_CASE("include from standard input is relative to the current directory") {
     std::string err = include_error("-", tmp.path(), "include points.pts\n");
     CHECK(err == "splice: <stdin>:1:1: include \"points.pts\": cannot open: No such file or directory\n");
 }
+
+TEST_CASE("include is refused when the reader options forbid it (the pts fuzz target's setting)") {
+    test::TempDir tmp;
+    std::string inner = tmp.write("inner.pts", "0 0\n1 1\n");
+    std::string text = "include " + inner + "\n";
+    splice::formats::PtsOptions no_files;
+    no_files.includes = false;
+    splice::formats::LineReader in("fuzz.pts", text);
+    test::Collect c;
+    int status = 0;
+    std::string message;
+    try {
+        splice::formats::read_pts(in, {}, c, no_files);
+    } catch (const splice::formats::Error& e) {
+        status = e.exit_code();
+        message = e.what();
+    }
+    CHECK(status == 65);
+    CHECK(message == "fuzz.pts:1:1: include is not allowed here");
+    // Allowed, the same text reads the file, and the dependency is recorded.
+    std::vector<std::string> deps;
+    splice::formats::PtsOptions files;
+    files.dependencies = &deps;
+    splice::formats::LineReader again("fuzz.pts", text);
+    test::Collect d;
+    splice::formats::read_pts(again, {}, d, files);
+    CHECK(d.curves.size() == 1);
+    CHECK(deps == std::vector<std::string>{inner});
+}
