@@ -187,7 +187,8 @@ void setup_convert(CLI::App& app) {
         "  splice convert --tolerance 1e-4 --verbose --to json nurbs.pts\n"
         "  splice convert --circle 0,0,10 -o circle.svg\n"
         "  splice convert drawing.svg -o flat.svg          # shapes → M/L/C/Z paths\n"
-        "  splice convert --basis catmull-rom --to path sketch.svg");
+        "  splice convert --basis catmull-rom --to path sketch.svg\n"
+        "  splice convert *.pts -o svg/ -j 4                 # a batch: svg/NAME.svg each");
     sub->add_option("input", opts->inputs, "control-point files (.pts) or SVG documents, - for stdin (default)");
     sub->add_option("-o,--output", opts->output,
                     "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "

@@ -77,7 +77,8 @@ void setup_info(CLI::App& app) {
         "Input: .pts, SVG, or the Bézier text of `convert --to bezier`.\n\n"
         "Examples:\n"
         "  splice info examples/demo.pts\n"
-        "  splice info --json curve.bezier | jq '.curves[0].arc_length'");
+        "  splice info --json curve.bezier | jq '.curves[0].arc_length'\n"
+        "  splice info --json *.pts > all.jsonl             # many inputs: one JSON document per line");
     add_inputs(sub, *opts, "input files, - for stdin (default)");
     sub->add_option("-o,--output", opts->output, "output file, - for stdout (default)");
     sub->add_flag("--json", opts->json, "JSON for scripts instead of the table");

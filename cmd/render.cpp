@@ -206,7 +206,9 @@ void setup_render(CLI::App& app) {
         "  splice render examples/demo.pts -o demo.png --width 400\n"
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels --zoom 2\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
-        "  splice render figure.svg -o figure.png --height 300 --background white");
+        "  splice render figure.svg -o figure.png --height 300 --background white\n"
+        "  splice render figures/*.pts -o out/ --depfile out/figures.d   # a batch: out/NAME.png each\n"
+        "  splice render a.pts b.pts c.svg -o slides.pdf                 # one page per input");
     sub->add_option("input", o->inputs, ".pts, .svg or .pdf inputs, - for stdin (default; the kind is sniffed)");
     sub->add_option("-o,--output", o->output,
                     "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
