@@ -84,8 +84,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     if (!o.circle.empty()) shape = Shape{Shape::circle, o.circle}, shape_option = "--circle";
     if (!o.ellipse.empty()) shape = Shape{Shape::ellipse, o.ellipse}, shape_option = "--ellipse";
     if (!o.arc.empty()) shape = Shape{Shape::arc, o.arc}, shape_option = "--arc";
-    if (shape && (o.inputs.size() != 1 || input != "-"))
-        throw Error(kExitUsage, shape_option + " generates the curve: give no input file");
+    // (run_convert refused an input file beside a generated shape.)
 
     OutputFormat format = choose_format(o);
     std::optional<LineReader> in;
@@ -126,6 +125,9 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
 // One input to one output as always; several inputs (or -o DIR/) as a
 // batch: one file each in the folder, or results in input order on stdout.
 int run_convert(const ConvertOptions& o) {
+    const char* shape = !o.circle.empty() ? "--circle" : !o.ellipse.empty() ? "--ellipse" : !o.arc.empty() ? "--arc" : nullptr;
+    if (shape && (o.inputs.size() != 1 || o.inputs[0] != "-"))
+        throw Error(kExitUsage, std::string(shape) + " generates the curve: give no input file");
     Depfile::require_file_output(o.depfile, o.output);
     Depfile deps(o.depfile, o.inputs.size());
     int status = kExitOk;
