@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -101,6 +102,20 @@ TEST_CASE("one bad input fails that file with its one-line error; the rest compl
     CHECK(fs::exists(dir.file("out/a.svg")));
     CHECK(fs::exists(dir.file("out/c.svg")));
     CHECK(!fs::exists(dir.file("out/bad.svg")));
+}
+
+TEST_CASE("a full disk for one output of a batch: that file fails (74), the others are complete") {
+    test::TempDir dir;
+    std::string a = dir.write("a.pts", kCurve), b = dir.write("b.pts", kOther), c = dir.write("c.pts", kCurve);
+    fs::create_directory(dir.file("out"));
+    // Writing b's output through this link hits ENOSPC on every write.
+    REQUIRE(symlink("/dev/full", dir.file("out/b.png").c_str()) == 0);
+    auto r = run({"render", a, b, c, "-o", dir.file("out"), "-j", "2"});
+    CHECK(r.status == 74);
+    CHECK(r.err == "splice: " + dir.file("out/b.png") + ": write error: No space left on device\n");
+    CHECK(complete_png(dir.file("out/a.png")));
+    CHECK(complete_png(dir.file("out/c.png")));
+    for (const auto& e : fs::directory_iterator(dir.file("out"))) CHECK(e.path().filename().string()[0] != '.');
 }
 
 TEST_CASE("the exit status is the first failed input's, in input order") {
