@@ -3,13 +3,11 @@
 #include <sys/stat.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
-#include <thread>
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/files.hpp>
@@ -20,6 +18,7 @@
 #include <splice/formats/pts_reader.hpp>
 #include <splice/formats/text.hpp>
 
+#include "batch.hpp"
 #include "spawn.hpp"
 
 namespace splice::cmd {
@@ -76,21 +75,6 @@ std::string directory_of(const std::string& path) {
 std::string join(const std::string& dir, const std::string& rel) {
     if (!rel.empty() && rel[0] == '/') return rel;
     return dir == "." ? rel : dir + "/" + rel;
-}
-
-void make_dirs(const std::string& path) {
-    std::string cur;
-    for (std::size_t i = 0; i <= path.size(); ++i) {
-        if (i == path.size() || path[i] == '/') {
-            if (!cur.empty() && ::mkdir(cur.c_str(), 0777) != 0) {
-                int err = errno;
-                struct stat st;
-                if (err == EEXIST && ::stat(cur.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) err = ENOTDIR;
-                if (err != EEXIST) throw Error(kExitCantCreate, cur + ": cannot create directory: " + std::strerror(err));
-            }
-        }
-        if (i < path.size()) cur += path[i];
-    }
 }
 
 void apply_option(GoldenCase& c, const Word& w, const std::string& file, long long line) {
@@ -554,12 +538,10 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
 
     auto t0 = std::chrono::steady_clock::now();
     std::vector<Outcome> outcomes(cases.size());
-    std::atomic<std::size_t> next{0};
-    std::size_t end = 0;
     std::mutex print;
     Runner runner(m, o);
-    auto worker = [&] {
-        for (std::size_t i; (i = next++) < end;) {
+    auto run_case = [&](std::size_t i) {
+        {
             outcomes[i] = runner.run(*cases[i]);
             const Outcome& r = outcomes[i];
             std::lock_guard<std::mutex> lock(print);
@@ -583,21 +565,15 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
             std::fflush(text);
             if (text != stderr) std::fflush(stderr);
         }
+        std::fflush(stdout);
     };
     // Two phases: cases with expect= compare with another case's reference,
     // which `update` may be writing in the first phase.
     std::stable_partition(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); });
     std::size_t phase_one = static_cast<std::size_t>(
         std::count_if(cases.begin(), cases.end(), [](const GoldenCase* c) { return c->expect.empty(); }));
-    for (std::size_t limit : {phase_one, cases.size()}) {
-        end = limit;
-        int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(limit - next.load())));
-        std::vector<std::thread> pool;
-        for (int j = 1; j < jobs; ++j) pool.emplace_back(worker);
-        worker();
-        for (auto& t : pool) t.join();
-        next = limit;
-    }
+    parallel_for(0, phase_one, o.jobs, run_case);
+    parallel_for(phase_one, cases.size(), o.jobs, run_case);
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     long long count[6] = {};

@@ -9,12 +9,14 @@
 #include <splice/basis.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/scene.hpp>
 #include <splice/formats/xml_prepare.hpp>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "curve_options.hpp"
 #include "render_options.hpp"
@@ -37,6 +39,11 @@ struct RenderOptions {
     long long max_pixels = 100'000'000;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
     CurveOptions curve;
+    std::vector<std::string> inputs{"-"};  // the positional inputs; `input` is the one being rendered
+    BatchOptions batch;
+    std::string depfile;
+    PtsOptions pts;  // per input: where its includes are recorded
+    std::string* bytes = nullptr;  // set: the rendered file goes here, not to `output` (a page of a joined PDF)
 };
 
 RenderFormat choose_format(const RenderOptions& o) {
@@ -93,10 +100,11 @@ int run_render(const RenderOptions& o) {
         std::string show;
         for (const auto& s : o.show) show += s + ",";
         so.show = parse_show(show);
-        Document doc = read_document(in, kind, ov, o.max_input_size);
+        Document doc = read_document(in, kind, ov, o.max_input_size, o.pts);
         Scene scene = build_scene(doc, so);
         t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
         check_drawable(t, scene.frame, display_name(o.input));
+        if (o.bytes) return *o.bytes = render_scene(scene, t), kExitOk;
         Output out(o.output, false, o.input);  // refuses to overwrite the input before any work
         bytes = render_scene(scene, t);
         out.write(bytes);
@@ -118,11 +126,66 @@ int run_render(const RenderOptions& o) {
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, o.dpi) : pdf_size(data, name, o.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
+    if (o.bytes) return *o.bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t), kExitOk;
     Output out(o.output, false, o.input);
     bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
     out.write(bytes);
     out.commit();
     return kExitOk;
+}
+
+// Several inputs into one PDF, a page each in input order; written only when
+// every page could be made (a missing page would mislead).
+int run_multipage(const RenderOptions& o) {
+    refuse_overwriting(o.output, o.inputs);
+    Depfile deps(o.depfile, o.inputs.size());
+    std::vector<std::string> pages(o.inputs.size());
+    int status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
+        RenderOptions one = o;
+        one.input = o.inputs[i];
+        one.pts = deps.reader_options(i);
+        one.bytes = &pages[i];
+        run_render(one);
+        deps.made(i, o.output, {o.inputs[i]});
+    });
+    if (status != kExitOk) return status;
+    Output out(o.output, false);
+    out.write(join_pdf(pages, source_date_epoch()));
+    out.commit();
+    deps.write();
+    return kExitOk;
+}
+
+// Several inputs, or -o DIR/: one output per input (batch.hpp), or one
+// multi-page PDF. One input to one file: run_render.
+int run_renders(const RenderOptions& o) {
+    Depfile::require_file_output(o.depfile, o.output);
+    std::vector<std::string> targets;
+    if (is_folder(o.output)) {
+        std::string ext = o.to.empty() ? "png" : o.to;
+        targets = folder_targets(o.inputs, o.output, ext);
+    } else if (o.inputs.size() > 1 && choose_format(o) == RenderFormat::pdf && o.output != "-") {
+        return run_multipage(o);
+    } else if (o.inputs.size() > 1) {
+        throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or -o FILE.pdf (one page each), not -o " +
+                                    (o.output == "-" ? std::string("- (stdout)") : o.output));
+    } else {
+        targets = {o.output};
+    }
+    Depfile deps(o.depfile, o.inputs.size());
+    auto job = [&](std::size_t i) {
+        RenderOptions one = o;
+        one.input = o.inputs[i];
+        one.output = targets[i];
+        one.pts = deps.reader_options(i);
+        run_render(one);
+        deps.made(i, targets[i], {o.inputs[i]});
+    };
+    int status = kExitOk;
+    if (o.inputs.size() == 1 && !is_folder(o.output)) job(0);  // errors as always: one line from main
+    else status = run_file_batch(o.inputs, o.batch, job);
+    deps.write();
+    return status;
 }
 
 }  // namespace
@@ -143,9 +206,13 @@ void setup_render(CLI::App& app) {
         "  splice render examples/demo.pts -o demo.png --width 400\n"
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels --zoom 2\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
-        "  splice render figure.svg -o figure.png --height 300 --background white");
-    sub->add_option("input", o->input, ".pts, .svg or .pdf input, - for stdin (default; the kind is sniffed)");
-    sub->add_option("-o,--output", o->output, "output file, - for stdout (default); written atomically");
+        "  splice render figure.svg -o figure.png --height 300 --background white\n"
+        "  splice render figures/*.pts -o out/ --depfile out/figures.d   # a batch: out/NAME.png each\n"
+        "  splice render a.pts b.pts c.svg -o slides.pdf                 # one page per input");
+    sub->add_option("input", o->inputs, ".pts, .svg or .pdf inputs, - for stdin (default; the kind is sniffed)");
+    sub->add_option("-o,--output", o->output,
+                    "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
+                    "per input; written atomically");
     sub->add_option("--to", o->to, "output format (default: from the output's extension, else png)")
         ->check(CLI::IsMember(choice_names(kRenderFormats)));
     auto* w = sub->add_option("--width", o->width, "width in px; alone it keeps the aspect ratio")
@@ -176,7 +243,9 @@ void setup_render(CLI::App& app) {
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
-    sub->callback([o] { g_status = run_render(*o); });
+    add_batch_options(sub, o->batch);
+    add_depfile_option(sub, o->depfile);
+    sub->callback([o] { g_status = run_renders(*o); });
 }
 
 }  // namespace splice::cmd
