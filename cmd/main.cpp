@@ -70,7 +70,7 @@ std::string version_text() {
         auto g = splice::formats::graphics_versions();
         return v + "\ngraphics: " + g.libraries + "\nmodule: " + g.module;
     } catch (const splice::formats::Error& e) {
-        return v + "\ngraphics: module missing: " + one_line(e.what());
+        return v + "\ngraphics: module missing: " + splice::cmd::one_line(e.what());
     }
 }
 
