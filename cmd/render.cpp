@@ -1,6 +1,9 @@
 // splice render: control points (drawn with Cairo), SVG (librsvg) or PDF
 // (poppler) → png | pdf | ps | eps | svg.
+#include <cstdio>
 #include <cstdlib>
+#include <iterator>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,8 +32,9 @@ struct RenderOptions {
     std::string input = "-";
     std::string output = "-";
     std::string to;
-    std::optional<double> width, height, zoom, margin, stroke_width;
-    double dpi = 96;
+    std::optional<double> width, height, zoom, zoom_x, zoom_y, margin, stroke_width;
+    std::optional<double> dpi, dpi_x, dpi_y;
+    bool keep_aspect = false, unlimited = false;
     std::string background, stroke, fill, dash;
     bool y_up = false;
     std::vector<std::string> show;
@@ -39,17 +43,53 @@ struct RenderOptions {
     CurveOptions curve;
 };
 
-RenderFormat choose_format(const RenderOptions& o) {
-    if (!o.to.empty()) return *parse_choice(kRenderFormats, o.to);
-    if (o.output != "-")
-        for (const auto& f : kRenderFormats)
-            if (has_extension(o.output, "." + std::string(f.name))) return f.value;
+std::string lower(std::string s) {
+    for (char& c : s)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return s;
+}
+
+// The output's extension, lower-cased, without the dot ("" when none).
+std::string extension_of(const std::string& path) {
+    auto slash = path.find_last_of('/');
+    std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    auto dot = base.find_last_of('.');
+    if (dot == std::string::npos || dot == 0) return "";
+    return lower(base.substr(dot + 1));
+}
+
+std::string format_list() {
+    std::string s;
+    for (std::size_t i = 0; i < std::size(kRenderFormats); ++i)
+        s += std::string(i == 0 ? "" : i + 1 == std::size(kRenderFormats) ? " or " : ", ") + std::string(kRenderFormats[i].name);
+    return s;
+}
+
+// --to (or -f), else the output's extension (any case), else png. An
+// extension splice does not write is an error unless --to says the format;
+// --to against a contradicting extension warns.
+RenderFormat choose_format(const std::string& to, const std::string& output) {
+    std::string ext = output == "-" ? "" : extension_of(output);
+    auto by_ext = ext.empty() ? std::nullopt : parse_choice(kRenderFormats, ext);
+    if (!to.empty()) {
+        RenderFormat f = *parse_choice(kRenderFormats, lower(to));
+        if (!ext.empty() && (!by_ext || *by_ext != f))
+            std::fprintf(stderr, "splice: warning: %s: the extension .%s contradicts --to %s; writing %s\n",
+                         output.c_str(), ext.c_str(), lower(to).c_str(), lower(to).c_str());
+        return f;
+    }
+    if (by_ext) return *by_ext;
+    if (!ext.empty())
+        throw Error(kExitUsage, output + ": splice render does not write ." + ext + " files; it writes " + format_list() +
+                                    " (name the output so, or choose one with --to)");
     return RenderFormat::png;
 }
 
 Paint paint_option(const std::string& text, const char* option) {
     auto p = parse_paint(text);
-    if (!p) throw Error(kExitUsage, std::string(option) + ": expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found " + quote(text));
+    if (!p)
+        throw Error(kExitUsage, std::string(option) + ": expected a color (#rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS "
+                                                      "name) or none, found " + quote(text));
     return *p;
 }
 
@@ -62,10 +102,20 @@ long long source_date_epoch() {
     return v;
 }
 
-int run_render(const RenderOptions& o) {
+// The option checks that are the same for every input.
+void check_options(const RenderOptions& o) {
+    if (o.zoom && (o.zoom_x || o.zoom_y))
+        throw Error(kExitUsage, "--zoom cannot be used with --x-zoom or --y-zoom (as in rsvg-convert)");
+}
+
+// Renders one input into one output file ("-": stdout). The batch driver
+// calls this once per input.
+void render_file(const RenderOptions& o, const std::string& input, const std::string& output) {
     RenderTarget t;
-    t.format = choose_format(o);
-    t.dpi = o.dpi;
+    t.format = choose_format(o.to, output);
+    t.dpi = o.dpi_x.value_or(o.dpi.value_or(96));
+    t.dpi_y = o.dpi_y.value_or(o.dpi.value_or(96));
+    t.unlimited = o.unlimited;
     t.source_date_epoch = source_date_epoch();
     if (!o.background.empty()) {
         Paint p = paint_option(o.background, "--background");
@@ -74,12 +124,16 @@ int run_render(const RenderOptions& o) {
     SizeOptions size;
     size.width = o.width;
     size.height = o.height;
-    size.zoom = o.zoom;
+    size.zoom_x = o.zoom ? *o.zoom : o.zoom_x.value_or(1);
+    size.zoom_y = o.zoom ? *o.zoom : o.zoom_y.value_or(1);
+    size.keep_aspect = o.keep_aspect;
     size.max_pixels = o.max_pixels;
     size.raster = t.format == RenderFormat::png;
+    std::size_t max_input = o.unlimited ? std::numeric_limits<std::size_t>::max() : o.max_input_size;
 
-    LineReader in(o.input);
-    InputKind kind = sniff_input(o.input, in);
+    LineReader in(input);
+    InputKind kind = sniff_input(input, in);
+    std::string name = display_name(input);
     std::string bytes;
     if (kind != InputKind::svg && kind != InputKind::pdf) {  // curves (PNG: refused by the reader)
         Overrides ov = o.curve.overrides();
@@ -93,15 +147,22 @@ int run_render(const RenderOptions& o) {
         std::string show;
         for (const auto& s : o.show) show += s + ",";
         so.show = parse_show(show);
-        Document doc = read_document(in, kind, ov, o.max_input_size);
+        Document doc = read_document(in, kind, ov, max_input);
         Scene scene = build_scene(doc, so);
-        t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, display_name(o.input));
-        check_drawable(t, scene.frame, display_name(o.input));
-        Output out(o.output, false, o.input);  // refuses to overwrite the input before any work
+        size.default_side = kDefaultSide;  // the width and height convert's SVG says
+        // A plot with no size asked for: 512 x 384, x and y scaled separately.
+        if ((so.show.axes || so.show.grid) && !o.width && !o.height && size.zoom_x == 1 && size.zoom_y == 1) {
+            size.width = kDefaultSide;
+            size.height = 0.75 * kDefaultSide;
+        }
+        t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, name);
+        add_axes(scene, t.canvas);
+        check_drawable(t, scene.frame, name);
+        Output out(output, false, input);  // refuses to overwrite the input before any work
         bytes = render_scene(scene, t);
         out.write(bytes);
         out.commit();
-        return kExitOk;
+        return;
     }
     const char* only_pts = nullptr;
     if (!o.show.empty()) only_pts = "--show";
@@ -111,17 +172,21 @@ int run_render(const RenderOptions& o) {
     else if (o.curve.any()) only_pts = "basis options";
     if (only_pts)
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
-                                    (kind == InputKind::svg ? "SVG" : "PDF") + " (" + display_name(o.input) + ")");
-    std::string name = display_name(o.input);
-    std::string data = in.read_all(o.max_input_size);
+                                    (kind == InputKind::svg ? "SVG" : "PDF") + " (" + name + ")");
+    std::string data = in.read_all(max_input);
     if (kind == InputKind::svg) data = prepare_xml(std::move(data), name);  // what convert reads too
-    VectorSize natural = kind == InputKind::svg ? svg_size(data, name, o.dpi) : pdf_size(data, name, o.dpi);
+    VectorSize natural = kind == InputKind::svg ? svg_size(data, name, t) : pdf_size(data, name, t.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
-    Output out(o.output, false, o.input);
+    Output out(output, false, input);
     bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
     out.write(bytes);
     out.commit();
+}
+
+int run_render(const RenderOptions& o) {
+    check_options(o);
+    render_file(o, o.input, o.output);
     return kExitOk;
 }
 
@@ -144,22 +209,39 @@ void setup_render(CLI::App& app) {
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels --zoom 2\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
         "  splice render figure.svg -o figure.png --height 300 --background white");
+    // rsvg-convert's spellings: -h is the height, help is --help or -?.
+    sub->set_help_flag("-?,--help", "print this help and exit");
     sub->add_option("input", o->input, ".pts, .svg or .pdf input, - for stdin (default; the kind is sniffed)");
     sub->add_option("-o,--output", o->output, "output file, - for stdout (default); written atomically");
-    sub->add_option("--to", o->to, "output format (default: from the output's extension, else png)")
-        ->check(CLI::IsMember(choice_names(kRenderFormats)));
-    auto* w = sub->add_option("--width", o->width, "width in px; alone it keeps the aspect ratio")
-                  ->check(positive_number());
-    auto* h = sub->add_option("--height", o->height, "height in px; alone it keeps the aspect ratio; with --width the "
-                                                     "picture fits inside both")
-                  ->check(positive_number());
-    sub->add_option("--zoom", o->zoom, "scale factor over the natural size (1 unit = 1 px)")
-        ->check(positive_number())
-        ->excludes(w)
-        ->excludes(h);
-    sub->add_option("--dpi", o->dpi, "resolution: PNG metadata, vector page size (px·72/dpi pt), SVG/PDF units (default 96)")
+    sub->add_option("-f,--format,--to", o->to,
+                    "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
+                    "case, else png)")
+        ->check(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));
+    sub->add_option("-w,--width", o->width, "width in px; alone it keeps the aspect ratio")->check(positive_number());
+    sub->add_option("-h,--height", o->height,
+                    "height in px; alone it keeps the aspect ratio; with --width the picture is stretched to exactly "
+                    "W x H (x and y scale separately) unless -a")
         ->check(positive_number());
-    sub->add_option("--background", o->background, "background color (default transparent)");
+    sub->add_flag("-a,--keep-aspect-ratio", o->keep_aspect,
+                  "with --width and --height: fit inside W x H keeping the aspect ratio instead of stretching");
+    sub->add_option("-z,--zoom", o->zoom,
+                    "scale factor over the natural size (SVG: its own size; .pts: larger side 512 px); with "
+                    "--width/--height those are a maximum")
+        ->check(positive_number());
+    sub->add_option("-x,--x-zoom", o->zoom_x, "horizontal zoom factor (as --zoom, along x only)")->check(positive_number());
+    sub->add_option("-y,--y-zoom", o->zoom_y, "vertical zoom factor (as --zoom, along y only)")->check(positive_number());
+    auto* dpi = sub->add_option("--dpi", o->dpi,
+                                "resolution along x and y: PNG metadata, vector page size (px·72/dpi pt), SVG/PDF units "
+                                "(default 96)")
+                    ->check(positive_number());
+    sub->add_option("-d,--dpi-x", o->dpi_x, "resolution along x (PNG metadata, page width, SVG units; default 96)")
+        ->check(positive_number())
+        ->excludes(dpi);
+    sub->add_option("-p,--dpi-y", o->dpi_y, "resolution along y (page height, SVG units; default 96)")
+        ->check(positive_number())
+        ->excludes(dpi);
+    sub->add_option("-b,--background-color,--background", o->background,
+                    "background color: #rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS name (default transparent)");
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
     sub->add_flag("--y-up", o->y_up, "y grows upwards (mathematical plots); labels stay upright");
@@ -170,9 +252,13 @@ void setup_render(CLI::App& app) {
         ->check(positive_number());
     sub->add_option("--fill", o->fill, "fill color (default none)");
     sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
-    sub->add_option("--max-input-size", o->max_input_size,
-                    "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
-        ->check(positive_whole_number<std::size_t>());
+    auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
+                                      "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
+                          ->check(positive_whole_number<std::size_t>());
+    sub->add_flag("-u,--unlimited", o->unlimited,
+                  "allow huge SVG files (as rsvg-convert): lifts libxml2's size limits and --max-input-size; the "
+                  "entity-expansion bound and the element and depth limits stay")
+        ->excludes(max_input);
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);

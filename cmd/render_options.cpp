@@ -18,7 +18,9 @@ std::string trim(std::string s) {
 
 }  // namespace
 
-const char* show_names() { return "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels"; }
+const char* show_names() {
+    return "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels, axes, grid";
+}
 
 ShowList parse_show(const std::string& list) {
     ShowList s;
@@ -50,6 +52,8 @@ ShowList parse_show(const std::string& list) {
         else if (flag && key == "tangents") s.tangents = true;
         else if (flag && key == "comb") s.comb = true;
         else if (flag && key == "labels") s.labels = true;
+        else if (flag && key == "axes") s.axes = true;
+        else if (flag && key == "grid") s.grid = true;
         else throw Error(kExitUsage, "--show: unknown element " + quote(item) + " (expected " + show_names() + ")");
     }
     return s;

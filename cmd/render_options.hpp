@@ -11,7 +11,7 @@ namespace splice::cmd {
 
 // Parses "points,polygon,casteljau=0.5,…"; throws Error(64) naming the bad item.
 formats::ShowList parse_show(const std::string& list);
-// "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels".
+// "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels, axes, grid".
 const char* show_names();
 
 // Parses a dash pattern "4,2" or "4 2" or "none"; throws Error(64).

@@ -240,7 +240,7 @@ struct Page {
     Surface surface;
     std::string* bytes = nullptr;
     sf::RenderFormat format;
-    double unit = 1;  // device units per px (72/dpi for PDF/PS pages in pt)
+    double unit = 1, unit_y = 1;  // device units per px (72/dpi for PDF/PS pages in pt)
 
     Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.format) {
         const sf::Canvas& c = t.canvas;
@@ -250,14 +250,16 @@ struct Page {
             break;
         case sf::RenderFormat::pdf:
             unit = 72.0 / t.dpi;
-            surface.reset(cairo_pdf_surface_create_for_stream(append, &out, c.width * unit, c.height * unit));
+            unit_y = 72.0 / t.y_dpi();
+            surface.reset(cairo_pdf_surface_create_for_stream(append, &out, c.width * unit, c.height * unit_y));
             check_cairo(cairo_surface_status(surface.get()), "PDF surface");
             set_pdf_dates(t.source_date_epoch);
             break;
         case sf::RenderFormat::ps:
         case sf::RenderFormat::eps:
             unit = 72.0 / t.dpi;
-            surface.reset(cairo_ps_surface_create_for_stream(append, &out, c.width * unit, c.height * unit));
+            unit_y = 72.0 / t.y_dpi();
+            surface.reset(cairo_ps_surface_create_for_stream(append, &out, c.width * unit, c.height * unit_y));
             check_cairo(cairo_surface_status(surface.get()), "PostScript surface");
             if (t.format == sf::RenderFormat::eps) cairo_ps_surface_set_eps(surface.get(), 1);
             break;
@@ -269,7 +271,7 @@ struct Page {
             break;
         }
         check_cairo(cairo_surface_status(surface.get()), "surface");
-        if (t.format != sf::RenderFormat::png) cairo_surface_set_fallback_resolution(surface.get(), t.dpi, t.dpi);
+        if (t.format != sf::RenderFormat::png) cairo_surface_set_fallback_resolution(surface.get(), t.dpi, t.y_dpi());
     }
 
     void set_pdf_dates(long long epoch) {
@@ -321,7 +323,7 @@ struct Page {
 Context context_for(Page& page, const sf::RenderTarget& t) {
     Context cr(cairo_create(page.surface.get()));
     check_cairo(cairo_status(cr.get()), "context");
-    cairo_scale(cr.get(), page.unit, page.unit);
+    cairo_scale(cr.get(), page.unit, page.unit_y);
     if (t.background.a > 0) {
         cairo_save(cr.get());
         cairo_set_source_rgba(cr.get(), t.background.r, t.background.g, t.background.b, t.background.a);
@@ -367,12 +369,12 @@ cairo_font_face_t* label_font() {
     return font.cairo;
 }
 
-void draw_text(cairo_t* cr, const sf::SceneItem& it) {
+// `pen` maps the item's sizes (font, offsets) to device units: the picture's
+// pen scale (sf::pen_scale) times the page unit.
+void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen) {
     double x = it.at.x, y = it.at.y;
     cairo_user_to_device(cr, &x, &y);
-    double dx = 1, dy = 0;
-    cairo_user_to_device_distance(cr, &dx, &dy);
-    const double k = std::hypot(dx, dy);  // device units per user unit
+    const double k = pen;
     cairo_save(cr);
     cairo_identity_matrix(cr);  // upright text, also under --y-up
     cairo_set_font_face(cr, label_font());
@@ -384,7 +386,13 @@ void draw_text(cairo_t* cr, const sf::SceneItem& it) {
     cairo_font_options_destroy(fo);
     cairo_set_font_size(cr, it.font_size * k);
     cairo_set_source_rgba(cr, it.color.r, it.color.g, it.color.b, it.color.a);
-    cairo_move_to(cr, x + it.dx * k, y + it.dy * k);
+    double align = 0;
+    if (it.align != 0) {
+        cairo_text_extents_t e;
+        cairo_text_extents(cr, it.text.c_str(), &e);
+        align = it.align * e.x_advance;
+    }
+    cairo_move_to(cr, x + it.dx * k - align, y + it.dy * k);
     cairo_show_text(cr, it.text.c_str());
     cairo_restore(cr);
 }
@@ -404,9 +412,24 @@ void add_path(cairo_t* cr, const std::vector<sf::Subpath>& sps) {
     }
 }
 
-void draw_path(cairo_t* cr, const sf::SceneItem& it) {
+// The path is built under `geometry` (user units → device, maybe
+// stretched) and stroked under `pen` (uniform): lines and markers stay round
+// in a stretched picture. A marker's subpaths are in pen units around `at`.
+void draw_path(cairo_t* cr, const sf::SceneItem& it, const cairo_matrix_t& geometry, const cairo_matrix_t& pen,
+               const cairo_matrix_t& upright) {
     cairo_new_path(cr);
+    if (it.marker) {  // at the device position of `at`, x right and y down, whatever the geometry's flip
+        double x = it.at.x, y = it.at.y;
+        cairo_matrix_transform_point(&geometry, &x, &y);
+        cairo_matrix_t m = upright;
+        m.x0 = x;
+        m.y0 = y;
+        cairo_set_matrix(cr, &m);
+    } else {
+        cairo_set_matrix(cr, &geometry);
+    }
     add_path(cr, it.subpaths);
+    cairo_set_matrix(cr, &pen);
     if (!it.fill.none) {
         cairo_set_source_rgba(cr, it.fill.color.r, it.fill.color.g, it.fill.color.b, it.fill.color.a);
         cairo_fill_preserve(cr);
@@ -425,22 +448,35 @@ void render_scene_impl(const sf::Scene& scene, const sf::RenderTarget& t, std::s
     Context ctx = context_for(page, t);
     cairo_t* cr = ctx.get();
     const splice::Frame& f = scene.frame;
-    const double s = t.canvas.scale;
+    const double sx = t.canvas.scale, sy = t.canvas.scale_y;
     // User units → px: scale, then move the frame's corner to the origin
     // (y-up: the frame's top edge, y flipped).
+    cairo_matrix_t base, geometry, pen;
+    cairo_get_matrix(cr, &base);
     if (scene.y_up) {
-        cairo_scale(cr, s, -s);
+        cairo_scale(cr, sx, -sy);
         cairo_translate(cr, -f.x, -(f.y + f.height));
     } else {
-        cairo_scale(cr, s, s);
+        cairo_scale(cr, sx, sy);
         cairo_translate(cr, -f.x, -f.y);
     }
+    cairo_get_matrix(cr, &geometry);
+    // Pens: the geometry's own matrix when x and y scale alike (as an SVG
+    // renderer strokes convert's output), else a uniform scale.
+    const double k = sf::pen_scale(t.canvas, f.width, f.height);
+    cairo_matrix_t upright = base;
+    cairo_matrix_scale(&upright, k, k);
+    pen = t.canvas.stretched() ? upright : geometry;
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
     for (const auto& it : scene.items) {
-        if (it.kind == sf::SceneItem::Kind::text) draw_text(cr, it);
-        else draw_path(cr, it);
+        if (it.kind == sf::SceneItem::Kind::text) {
+            cairo_set_matrix(cr, &geometry);
+            draw_text(cr, it, k * std::hypot(base.xx, base.yx));
+        } else {
+            draw_path(cr, it, geometry, pen, upright);
+        }
         check_cairo(cairo_status(cr), "drawing");
     }
     ctx.reset();
@@ -462,16 +498,25 @@ std::string take(GError*& e) {
     return m;
 }
 
-std::unique_ptr<RsvgHandle, GObjectDeleter> load_svg(const std::string& data, const std::string& name, double dpi) {
+// Unlimited (rsvg-convert -u): RSVG_HANDLE_FLAG_UNLIMITED, which lets
+// libxml2 read huge documents (XML_PARSE_HUGE: text nodes and attribute
+// values over 10 MB). Entities never reach librsvg (prepare_xml expands them
+// within its own bound), so this lifts nothing else.
+std::unique_ptr<RsvgHandle, GObjectDeleter> load_svg(const std::string& data, const std::string& name,
+                                                     const sf::RenderTarget& t) {
     GError* e = nullptr;
-    RsvgHandle* h = rsvg_handle_new_from_data(reinterpret_cast<const guint8*>(data.data()), data.size(), &e);
+    std::unique_ptr<GInputStream, GObjectDeleter> in(g_memory_input_stream_new_from_data(data.data(),
+                                                                                         static_cast<gssize>(data.size()), nullptr));
+    RsvgHandle* h = rsvg_handle_new_from_stream_sync(in.get(), nullptr,
+                                                     t.unlimited ? RSVG_HANDLE_FLAG_UNLIMITED : RSVG_HANDLE_FLAGS_NONE,
+                                                     nullptr, &e);
     if (!h) fail(65, name + ": invalid SVG: " + take(e));
-    rsvg_handle_set_dpi(h, dpi);
+    rsvg_handle_set_dpi_x_y(h, t.dpi, t.y_dpi());
     return std::unique_ptr<RsvgHandle, GObjectDeleter>(h);
 }
 
-void svg_size_impl(const std::string& data, const std::string& name, double dpi, sf::VectorSize& size) {
-    auto h = load_svg(data, name, dpi);
+void svg_size_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, sf::VectorSize& size) {
+    auto h = load_svg(data, name, t);
     double w = 0, ht = 0;
     if (!rsvg_handle_get_intrinsic_size_in_pixels(h.get(), &w, &ht)) {
         gboolean has_w, has_h, has_vb;
@@ -487,10 +532,13 @@ void svg_size_impl(const std::string& data, const std::string& name, double dpi,
 }
 
 void render_svg_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, std::string& out) {
-    auto h = load_svg(data, name, t.dpi);
+    auto h = load_svg(data, name, t);
     Page page(t, out);
     Context ctx = context_for(page, t);
-    RsvgRectangle viewport{0, 0, t.canvas.width, t.canvas.height};
+    // As rsvg-convert: the natural size's viewport, scaled to the canvas
+    // (x and y separately when stretched).
+    cairo_scale(ctx.get(), t.canvas.scale, t.canvas.scale_y);
+    RsvgRectangle viewport{0, 0, t.canvas.width / t.canvas.scale, t.canvas.height / t.canvas.scale_y};
     GError* e = nullptr;
     if (!rsvg_handle_render_document(h.get(), ctx.get(), &viewport, &e)) fail(65, name + ": cannot render: " + take(e));
     check_cairo(cairo_status(ctx.get()), "drawing");
@@ -524,8 +572,8 @@ void render_pdf_impl(const std::string& data, const std::string& name, const sf:
     std::unique_ptr<PopplerPage, GObjectDeleter> pp(poppler_document_get_page(doc.get(), 0));
     Page page(t, out);
     Context ctx = context_for(page, t);
-    double k = t.canvas.scale * t.dpi / 72;  // pt → px, then the canvas scale
-    cairo_scale(ctx.get(), k, k);
+    // pt → px, then the canvas scale
+    cairo_scale(ctx.get(), t.canvas.scale * t.dpi / 72, t.canvas.scale_y * t.dpi / 72);
     poppler_page_render(pp.get(), ctx.get());
     check_cairo(cairo_status(ctx.get()), "drawing");
     ctx.reset();
@@ -546,8 +594,8 @@ const sf::GraphicsApi kApi = {
     [](const sf::Scene& s, const sf::RenderTarget& t, std::string& b) {
         return guarded([&] { render_scene_impl(s, t, b); });
     },
-    [](const std::string& d, const std::string& n, double dpi, sf::VectorSize& v) {
-        return guarded([&] { svg_size_impl(d, n, dpi, v); });
+    [](const std::string& d, const std::string& n, const sf::RenderTarget& t, sf::VectorSize& v) {
+        return guarded([&] { svg_size_impl(d, n, t, v); });
     },
     [](const std::string& d, const std::string& n, const sf::RenderTarget& t, std::string& b) {
         return guarded([&] { render_svg_impl(d, n, t, b); });

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 
 namespace splice::formats {
 namespace {
@@ -90,11 +92,92 @@ std::optional<Color> parse_hex(std::string_view h) {
     return std::nullopt;
 }
 
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+// One CSS number, optionally a percentage: "255", "12.5", "50%", ".5".
+// `percent` receives whether it had a '%'. Moves `s` past it.
+std::optional<double> css_number(std::string_view& s, bool& percent) {
+    std::size_t i = 0;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    std::size_t digits = 0;
+    while (i < s.size() && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.')) ++i, ++digits;
+    if (digits == 0) return std::nullopt;
+    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+        std::size_t j = i + 1;
+        if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+        if (j < s.size() && s[j] >= '0' && s[j] <= '9') {
+            i = j;
+            while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i;
+        }
+    }
+    std::string token(s.substr(0, i));
+    char* end = nullptr;
+    double v = std::strtod(token.c_str(), &end);
+    if (end != token.c_str() + token.size() || !std::isfinite(v)) return std::nullopt;
+    percent = i < s.size() && s[i] == '%';
+    s.remove_prefix(i + (percent ? 1 : 0));
+    return v;
+}
+
+void skip_blanks(std::string_view& s) {
+    while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+}
+
+// CSS Color 4 rgb()/rgba() (the names are aliases): three channels, all
+// numbers (0-255) or all percentages, then an optional alpha (0-1 or a
+// percentage); separated by commas ("rgb(255, 0, 0, 0.5)") or by spaces
+// with a slash before the alpha ("rgb(255 0 0 / 50%)"). Out-of-range values
+// are clamped, as CSS says.
+std::optional<Color> parse_rgb_function(std::string_view args) {
+    double v[4] = {0, 0, 0, 1};
+    int n = 0;
+    bool commas = false, slash = false, first_percent = false;
+    skip_blanks(args);
+    while (!args.empty()) {
+        if (n == 4) return std::nullopt;
+        bool percent = false;
+        auto x = css_number(args, percent);
+        if (!x) return std::nullopt;
+        if (n < 3) {
+            if (n == 0) first_percent = percent;
+            else if (percent != first_percent) return std::nullopt;
+            v[n] = std::clamp(percent ? *x / 100 : *x / 255, 0.0, 1.0);
+        } else {
+            v[3] = std::clamp(percent ? *x / 100 : *x, 0.0, 1.0);
+        }
+        ++n;
+        skip_blanks(args);
+        if (args.empty()) break;
+        char sep = args.front();
+        if (sep == ',') {
+            if (n == 1) commas = true;
+            else if (!commas) return std::nullopt;
+            if (n == 4) return std::nullopt;
+            args.remove_prefix(1);
+        } else if (sep == '/') {
+            if (commas || n != 3) return std::nullopt;
+            slash = true;
+            args.remove_prefix(1);
+        } else if (commas || n == 3) {
+            return std::nullopt;  // space-separated needs '/' before the alpha
+        }
+        skip_blanks(args);
+        if (args.empty()) return std::nullopt;  // a trailing separator
+    }
+    if (n < 3 || (slash && n != 4)) return std::nullopt;
+    return Color{v[0], v[1], v[2], v[3]};
+}
+
 }  // namespace
 
 std::optional<Color> parse_color(std::string_view text) {
     if (text.empty()) return std::nullopt;
     if (text[0] == '#') return parse_hex(text.substr(1));
+    if (text.back() == ')') {
+        std::string head = lower(text.substr(0, std::min<std::size_t>(text.find('('), text.size())));
+        if (head == "rgb" || head == "rgba") return parse_rgb_function(text.substr(head.size() + 1, text.size() - head.size() - 2));
+        return std::nullopt;
+    }
     std::string name = lower(text);
     if (name == "transparent") return Color{0, 0, 0, 0};
     std::size_t lo = 0, hi = sizeof kNamed / sizeof kNamed[0];

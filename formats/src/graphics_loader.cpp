@@ -86,7 +86,7 @@ void check_drawable(const RenderTarget& t, const Frame& view, const std::string&
     if (t.format == RenderFormat::png && !(t.dpi / 0.0254 < 4294967295.0))
         cannot("--dpi " + shortest(t.dpi) + " is more than a PNG can record (at most 109 million dpi)");
     double k = t.canvas.scale * unit;
-    if (!usable(t.canvas.scale) || !usable(k))
+    if (!usable(t.canvas.scale) || !usable(t.canvas.scale_y) || !usable(k) || !usable(t.canvas.scale_y * unit))
         cannot("the picture would be scaled by " + shortest(t.canvas.scale) + " px per unit" +
                (page ? " (" + shortest(k) + " pt per unit at --dpi " + shortest(t.dpi) + ")" : std::string()) +
                ", beyond what Cairo can invert (choose another --width, --height or --zoom)");
@@ -108,9 +108,9 @@ std::string render_scene(const Scene& scene, const RenderTarget& target) {
     check(graphics().render_scene(scene, target, b));
     return b;
 }
-VectorSize svg_size(const std::string& data, const std::string& name, double dpi) {
+VectorSize svg_size(const std::string& data, const std::string& name, const RenderTarget& target) {
     VectorSize v;
-    check(graphics().svg_size(data, name, dpi, v));
+    check(graphics().svg_size(data, name, target, v));
     return v;
 }
 std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target) {

@@ -198,6 +198,7 @@ private:
             {"fill", Arity::one, Where::before_points, &R::paint},
             {"stroke-width", Arity::one, Where::before_points, &R::stroke_width},
             {"dash", Arity::some, Where::before_points, &R::dash},
+            {"y-up", Arity::optional_one, Where::before_points, &R::y_up},
             {"continuity", Arity::one, Where::before_points, &R::plain_number, &B::continuity, &S::continuity_pos},
             {"bias", Arity::one, Where::before_points, &R::plain_number, &B::bias, &S::bias_pos},
             {"alpha", Arity::one, Where::before_points, &R::plain_number, &B::alpha, &S::alpha_pos},
@@ -269,16 +270,26 @@ private:
         s.degree_pos = pos_of(tokens_[1]);
     }
 
+    // A flag directive's optional value: true|yes|on|1 or false|no|off|0.
+    bool flag_value() {
+        if (tokens_.size() != 2) return true;
+        std::string_view a = tokens_[1].text;
+        if (iequals(a, "true") || iequals(a, "yes") || iequals(a, "on") || a == "1") return true;
+        if (iequals(a, "false") || iequals(a, "no") || iequals(a, "off") || a == "0") return false;
+        fail(pos_of(tokens_[1]), "expected true or false, found " + quote(a));
+    }
+
     void closed(const Directive&, Settings& s) {
-        bool v = true;
-        if (tokens_.size() == 2) {
-            std::string_view a = tokens_[1].text;
-            if (iequals(a, "true") || iequals(a, "yes") || iequals(a, "on") || a == "1") v = true;
-            else if (iequals(a, "false") || iequals(a, "no") || iequals(a, "off") || a == "0") v = false;
-            else fail(pos_of(tokens_[1]), "expected true or false, found " + quote(a));
-        }
+        bool v = flag_value();
         s.params.closed = v;
         s.closed_pos = pos_of(tokens_.size() == 2 ? tokens_[1] : tokens_[0]);
+    }
+
+    // `y-up [true|false]`: the whole figure's orientation, so only before the first curve.
+    void y_up(const Directive&, Settings& s) {
+        if (&s != &defaults_)
+            fail(pos_of(tokens_[0]), "y-up is the whole figure's orientation: put it before the first `curve` and point");
+        s.style.y_up = flag_value();
     }
 
     void ends(const Directive&, Settings& s) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <iterator>
 
 #include <splice/circle.hpp>
 #include <splice/formats/errors.hpp>
@@ -60,7 +62,9 @@ SceneItem stroked(std::vector<Subpath> sp, Color c, double width, std::vector<do
 
 SceneItem dot(Vec2 p, double r, Color fill, Color ring, double ring_width) {
     SceneItem it;
-    it.subpaths.push_back(circle(p, r));
+    it.marker = true;
+    it.at = p;
+    it.subpaths.push_back(circle({0, 0}, r));
     it.fill = paint(fill);
     it.stroke = ring_width > 0 ? paint(ring) : kNone;
     it.stroke_width = ring_width;
@@ -93,7 +97,10 @@ void add_rect(Rect& r, const Subpath& s) {
 
 class Builder {
 public:
-    Builder(const Document& doc, const SceneOptions& o) : doc_(doc), o_(o) {}
+    Builder(const Document& doc, const SceneOptions& o) : doc_(doc), o_(o) {
+        y_up_ = o.y_up;
+        for (const auto& c : doc.curves) y_up_ = y_up_ || c.info.style.y_up;
+    }
 
     Scene build() {
         Rect curves = doc_.bounds();
@@ -103,7 +110,13 @@ public:
         overlays(all, /*measure=*/true);
         Scene s;
         s.frame = frame_for(all, o_.margin);
-        s.y_up = o_.y_up;
+        s.y_up = y_up_;
+        s.axes = o_.show.axes;
+        s.grid = o_.show.grid;
+        if (s.axes || s.grid) {
+            s.data = plot_frame(all, s.frame);
+            s.frame = s.data;
+        }
         u_ = s.frame.stroke_width;
         items_ = &s.items;
         underlays();
@@ -254,8 +267,10 @@ private:
             if (sp.closed) j.pop_back();  // the seam is the start point
             for (Vec2 q : j) {
                 double h = 2 * u_;
-                SceneItem it = stroked({polyline({q + Vec2{-h, -h}, q + Vec2{h, -h}, q + Vec2{h, h}, q + Vec2{-h, h}}, true)},
-                                       kJoint, 0.6 * u_);
+                SceneItem it = stroked({polyline({Vec2{-h, -h}, Vec2{h, -h}, Vec2{h, h}, Vec2{-h, h}}, true)}, kJoint,
+                                       0.6 * u_);
+                it.marker = true;
+                it.at = q;
                 it.fill = paint(kWhite);
                 items_->push_back(std::move(it));
             }
@@ -268,7 +283,7 @@ private:
     // the final one; the margin absorbs the rest).
     void label_bounds(const std::vector<Vec2>& p, Rect& bounds) const {
         double u = frame_for(doc_.bounds(), o_.margin).stroke_width;
-        double up = o_.y_up ? 1 : -1;
+        double up = y_up_ ? 1 : -1;
         for (std::size_t i = 0; i < p.size(); ++i) {
             double chars = 1 + std::to_string(i).size();
             bounds.add(p[i] + Vec2{3 * u + 0.65 * kLabelSize * u * chars, up * (3 * u + 0.75 * kLabelSize * u)});
@@ -292,15 +307,144 @@ private:
         }
     }
 
+    // A plot's frame: a margin per axis (5 % of each side, or --margin), so
+    // a function over [0, 2] with values up to 60 fills a stretched canvas.
+    Frame plot_frame(const Rect& r, const Frame& uniform) const {
+        if (r.empty || !(r.width() > 0 && r.height() > 0)) return uniform;
+        Frame f = uniform;
+        double mx = o_.margin ? *o_.margin : 0.05 * r.width(), my = o_.margin ? *o_.margin : 0.05 * r.height();
+        f.x = r.min.x - mx;
+        f.y = r.min.y - my;
+        f.width = r.width() + 2 * mx;
+        f.height = r.height() + 2 * my;
+        return f;
+    }
+
     const Document& doc_;
     const SceneOptions& o_;
     std::vector<SceneItem>* items_ = nullptr;
     double u_ = 1, side_ = 1;
+    bool y_up_ = false;
 };
 
 }  // namespace
 
 Scene build_scene(const Document& doc, const SceneOptions& options) { return Builder(doc, options).build(); }
+
+namespace {
+
+const Color kAxis{0.25, 0.25, 0.25, 1};
+const Color kGrid{0.85, 0.85, 0.85, 1};
+constexpr double kDigitWidth = 0.64;  // DejaVu Sans digits, '.' and '-' are at most this many em wide
+
+// Nice ticks: a step of 1, 2 or 5 x 10^k giving about `count` intervals
+// over [lo, hi], and the multiples of it inside.
+struct Ticks {
+    double step = 1;
+    std::vector<double> at;
+    int decimals = 0;
+};
+Ticks nice_ticks(double lo, double hi, double count) {
+    Ticks t;
+    double raw = (hi - lo) / std::max(count, 1.0);
+    if (!(raw > 0) || !std::isfinite(raw)) return t;
+    double mag = std::pow(10, std::floor(std::log10(raw)));
+    double f = raw / mag;
+    t.step = (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * mag;
+    t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(t.step) + 1e-9)));
+    for (double k = std::ceil(lo / t.step - 1e-9); k * t.step <= hi + 1e-9 * t.step && t.at.size() < 1000; ++k)
+        t.at.push_back(k * t.step == 0 ? 0 : k * t.step);
+    return t;
+}
+
+std::string tick_label(double v, int decimals) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", std::min(decimals, 20), v);
+    std::string s = buf;
+    if (s.find_first_not_of("-0.") == std::string::npos) s = "0";  // no "-0"
+    return s;
+}
+
+double text_width(const std::string& s, double font) { return static_cast<double>(s.size()) * kDigitWidth * font; }
+
+}  // namespace
+
+void add_axes(Scene& sc, Canvas& c) {
+    if (!sc.axes && !sc.grid) return;
+    const Frame d = sc.data;
+    const double W = c.width, H = c.height;
+    // Sizes in px, from the canvas: text about a 32nd of its smaller side.
+    const double font = std::clamp(std::min(W, H) / 32, 6.0, 28.0), tick = 0.4 * font, gap = 0.3 * font,
+                 pad = 0.5 * font;
+    Ticks tx = nice_ticks(d.x, d.x + d.width, W / (7 * font)), ty = nice_ticks(d.y, d.y + d.height, H / (3.5 * font));
+    double wide_y = 0, wide_x = 0;
+    std::vector<std::string> lx, ly;
+    for (double v : tx.at) lx.push_back(tick_label(v, tx.decimals)), wide_x = std::max(wide_x, text_width(lx.back(), font));
+    for (double v : ty.at) ly.push_back(tick_label(v, ty.decimals)), wide_y = std::max(wide_y, text_width(ly.back(), font));
+    // Room: left for the y labels, below for the x labels, half a label
+    // beyond the ends where the first and last labels are centred.
+    double left = sc.axes ? pad + wide_y + gap + tick : pad, bottom = sc.axes ? pad + font + gap + tick : pad;
+    double right = sc.axes ? std::max(pad, 0.5 * wide_x) : pad, top = sc.axes ? std::max(pad, 0.5 * font) : pad;
+    double sx = (W - left - right) / d.width, sy = (H - top - bottom) / d.height;
+    if (!(sx > 0 && sy > 0)) return;  // too small a picture for axes: draw the curves only
+    if (!c.stretched()) {
+        double k = std::min(sx, sy);
+        left += 0.5 * (W - left - right - d.width * k);
+        top += 0.5 * (H - top - bottom - d.height * k);
+        sx = sy = k;
+    }
+    c.scale = sx;
+    c.scale_y = sy;
+    Frame& f = sc.frame;
+    f.x = d.x - left / sx;
+    f.width = W / sx;
+    f.height = H / sy;
+    // The data's top edge lands `top` px below the canvas's: device y is
+    // (y - frame.y)·sy, or (frame.y + height - y)·sy with y up.
+    f.y = sc.y_up ? d.y + d.height + top / sy - f.height : d.y - top / sy;
+    const double k = pen_scale(c, f.width, f.height);
+    const double base = sc.y_up ? d.y : d.y + d.height;  // the bottom axis, in curve units
+    std::vector<SceneItem> under;
+    if (sc.grid) {
+        std::vector<Subpath> lines;
+        for (double v : tx.at) lines.push_back(polyline({{v, d.y}, {v, d.y + d.height}}, false));
+        for (double v : ty.at) lines.push_back(polyline({{d.x, v}, {d.x + d.width, v}}, false));
+        under.push_back(stroked(std::move(lines), kGrid, 1 / k));
+    }
+    if (sc.axes) {
+        under.push_back(stroked({polyline({{d.x, d.y}, {d.x, d.y + d.height}}, false),
+                                 polyline({{d.x, base}, {d.x + d.width, base}}, false)},
+                                kAxis, 1 / k));
+        auto label = [&](Vec2 at, const std::string& text, double dx, double dy, double align) {
+            SceneItem it;
+            it.kind = SceneItem::Kind::text;
+            it.at = at;
+            it.dx = dx / k;
+            it.dy = dy / k;
+            it.align = align;
+            it.text = text;
+            it.font_size = font / k;
+            it.color = kAxis;
+            under.push_back(std::move(it));
+        };
+        for (std::size_t i = 0; i < tx.at.size(); ++i) {
+            SceneItem t = stroked({polyline({{0, 0}, {0, tick / k}}, false)}, kAxis, 1 / k);
+            t.marker = true;
+            t.at = {tx.at[i], base};
+            under.push_back(std::move(t));
+            label({tx.at[i], base}, lx[i], 0, tick + gap + 0.76 * font, 0.5);
+        }
+        for (std::size_t i = 0; i < ty.at.size(); ++i) {
+            SceneItem t = stroked({polyline({{0, 0}, {-tick / k, 0}}, false)}, kAxis, 1 / k);
+            t.marker = true;
+            t.at = {d.x, ty.at[i]};
+            under.push_back(std::move(t));
+            label({d.x, ty.at[i]}, ly[i], -(tick + gap), 0.36 * font, 1);
+        }
+        sc.has_text = true;
+    }
+    sc.items.insert(sc.items.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
+}
 
 namespace {
 // A size as a whole number ("440000"), or with 3 digits when it is too
@@ -311,26 +455,55 @@ std::string size_text(double v) {
 }
 }  // namespace
 
+namespace {
+struct Size2 {
+    double w, h;
+};
+Size2 fit_inside(Size2 a, double w, double h) {
+    double k = std::min(w / a.w, h / a.h);
+    return {a.w * k, a.h * k};
+}
+// rsvg-convert's final size (2.54, rsvg-convert.rs ResizeStrategy).
+Size2 final_size(Size2 n, const SizeOptions& o) {
+    bool zoom = o.zoom_x != 1 || o.zoom_y != 1;
+    if (!o.width && !o.height) return {n.w * o.zoom_x, n.h * o.zoom_y};
+    if (!zoom) {
+        if (o.width && o.height) return o.keep_aspect ? fit_inside(n, *o.width, *o.height) : Size2{*o.width, *o.height};
+        if (o.width) return {*o.width, n.h * *o.width / n.w};
+        return {n.w * *o.height / n.h, *o.height};
+    }
+    Size2 z{n.w * o.zoom_x, n.h * o.zoom_y};
+    double mw = o.width.value_or(HUGE_VAL), mh = o.height.value_or(HUGE_VAL);
+    if (!(z.w > mw || z.h > mh)) return z;
+    if (o.keep_aspect) return fit_inside(z, mw, mh);
+    return {o.width.value_or(z.w), o.height.value_or(z.h)};
+}
+}  // namespace
+
+
 Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string& name) {
     Canvas c;
-    double s = 1;
-    if (o.width && o.height) s = std::min(*o.width / nw, *o.height / nh);
-    else if (o.width) s = *o.width / nw;
-    else if (o.height) s = *o.height / nh;
-    else if (o.zoom) s = *o.zoom;
-    c.scale = s;
-    c.width = nw * s;
-    c.height = nh * s;
-    // The side that was asked for is exact; the other rounds up (as rsvg-convert).
+    Size2 n{nw, nh};
+    if (o.default_side) {  // the larger side exactly, the other as convert's SVG computes it
+        double side = *o.default_side;
+        n = nw >= nh ? Size2{side, nh * (side / nw)} : Size2{nw * (side / nh), side};
+    }
+    Size2 f = final_size(n, o);
+    c.width = f.w;
+    c.height = f.h;
+    c.scale = f.w / nw;
+    c.scale_y = f.h / nh;
+    if (std::fabs(c.scale - c.scale_y) <= 1e-12 * c.scale) c.scale_y = c.scale;  // uniform: exactly
+    double s = std::max(c.scale, c.scale_y);
+    // Whole pixels round up (as rsvg-convert), forgiving the last bits of a
+    // division (400 / 330.5 * 330.5 is 400).
     auto whole = [](double v) { return std::ceil(v - 1e-9 * std::max(1.0, v)); };
-    double pw = o.width && (!o.height || *o.width / nw <= *o.height / nh) ? *o.width : whole(c.width);
-    double ph = o.height && (!o.width || *o.height / nh <= *o.width / nw) ? *o.height : whole(c.height);
-    pw = std::max(pw, 1.0);
-    ph = std::max(ph, 1.0);
+    double pw = std::max(whole(c.width), 1.0);
+    double ph = std::max(whole(c.height), 1.0);
     if (!std::isfinite(nw) || !std::isfinite(nh))
         throw Error(kExitData, name + ": cannot draw: the frame around the curves is larger than the largest double "
                                       "(1.8e308); choose a smaller --margin");
-    if (!std::isfinite(c.scale) || !std::isfinite(pw) || !std::isfinite(ph))
+    if (!std::isfinite(c.scale) || !std::isfinite(c.scale_y) || !std::isfinite(pw) || !std::isfinite(ph))
         throw Error(kExitData, name + ": cannot draw: the picture's size overflows at " + size_text(s) +
                                    " px per unit (choose another --width, --height or --zoom)");
     if (!(pw <= kMaxSide && ph <= kMaxSide))

@@ -1,10 +1,12 @@
 #include <splice/formats/writers.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
+#include <splice/formats/scene.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/text.hpp>
 #include <splice/frame.hpp>
@@ -84,6 +86,7 @@ public:
     }
     void begin_curve(const CurveInfo& info) override {
         Output& o = n_.out();
+        y_up_ = y_up_ || info.style.y_up;
         o.write("<path");
         if (!info.name.empty()) {
             o.write(" id=\"");
@@ -117,10 +120,16 @@ public:
         if (!f.is_finite())
             throw Error(kExitData, o.name() + ": arithmetic overflow: the curves span more than the double range, "
                                              "so no SVG frame (viewBox) can hold them");
-        std::string h = "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(f.width) +
-                        "\" height=\"" + num(f.height) + "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' +
+        // The picture's size: its larger side kDefaultSide px (what `render`
+        // draws by default), the viewBox in curve units. A `y-up` file flips
+        // y about the frame's middle, as `render --y-up` draws it.
+        double pw = f.width >= f.height ? kDefaultSide : f.width * (kDefaultSide / f.height);
+        double ph = f.width >= f.height ? f.height * (kDefaultSide / f.width) : kDefaultSide;
+        std::string flip = y_up_ ? " transform=\"matrix(1 0 0 -1 0 " + num(2 * f.y + f.height) + ")\"" : "";
+        std::string h = "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(pw) +
+                        "\" height=\"" + num(ph) + "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' +
                         num(f.width) + ' ' + num(f.height) + "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +
-                        num(f.stroke_width) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">";
+                        num(f.stroke_width) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">";
         if (h.size() > kHeaderRoom) throw Error(kExitSoftware, o.name() + ": SVG header too long");
         h.resize(kHeaderRoom, ' ');
         o.patch(header_at_, h);
@@ -149,6 +158,8 @@ private:
             o.write(" stroke-dasharray=\"" + (d.empty() ? std::string("none") : d) + "\"");
         }
     }
+
+    bool y_up_ = false;
 
     static std::string num(double v) {
         char buf[kMaxNumberChars];

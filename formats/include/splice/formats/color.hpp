@@ -4,6 +4,8 @@
 //   #rgb  #rgba  #rrggbb  #rrggbbaa   (hex digits, either case)
 //   a CSS named color (CSS Color 4: "red", "cornflowerblue", "rebeccapurple",
 //   "transparent"; case-insensitive)
+//   rgb(255, 128, 0)  rgb(100% 50% 0%)  rgba(255, 0, 0, 0.5)  rgb(255 0 0 / 50%)
+//   (CSS Color 4, as rsvg-convert -b takes them; out-of-range values clamp)
 //   none  (only where the caller allows it: no paint at all)
 // Components are straight (not premultiplied) in [0, 1].
 #pragma once

@@ -31,6 +31,7 @@ struct CurveStyle {
     std::optional<Paint> stroke, fill;
     std::optional<double> stroke_width;
     std::optional<std::vector<double>> dash;  // empty vector: solid (`dash none`)
+    bool y_up = false;  // the file's `y-up` directive: the figure's y grows upwards (render, convert)
 };
 
 struct CurveInfo {

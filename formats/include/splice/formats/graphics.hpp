@@ -31,6 +31,9 @@ struct RenderTarget {
     RenderFormat format = RenderFormat::png;
     Canvas canvas;
     double dpi = 96;               // PNG pHYs; vector page = px · 72 / dpi pt; SVG/PDF input units
+    double dpi_y = 0;              // the same along y (rsvg-convert -p); 0: dpi
+    bool unlimited = false;        // SVG input: lift libxml2's size limits (rsvg-convert -u)
+    double y_dpi() const { return dpi_y > 0 ? dpi_y : dpi; }
     Color background{0, 0, 0, 0};  // alpha 0: transparent
     long long source_date_epoch = -1;  // PDF/PS dates; -1: no date at all
 };
@@ -49,8 +52,9 @@ struct GraphicsApi {
     std::size_t size;
     // Draws a scene; `bytes` receives the whole file (PNG, PDF, PS, EPS or SVG).
     GraphicsStatus (*render_scene)(const Scene& scene, const RenderTarget& target, std::string& bytes);
-    // The natural size of an SVG (librsvg's intrinsic size in px at dpi).
-    GraphicsStatus (*svg_size)(const std::string& data, const std::string& name, double dpi, VectorSize& size);
+    // The natural size of an SVG (librsvg's intrinsic size in px at the target's dpi).
+    GraphicsStatus (*svg_size)(const std::string& data, const std::string& name, const RenderTarget& target,
+                               VectorSize& size);
     // Renders an SVG document with rsvg_handle_render_document into the canvas.
     GraphicsStatus (*render_svg)(const std::string& data, const std::string& name, const RenderTarget& target,
                                  std::string& bytes);
@@ -82,7 +86,7 @@ const GraphicsApi& graphics();
 
 // The calls, with a failed Status rethrown as Error.
 std::string render_scene(const Scene& scene, const RenderTarget& target);
-VectorSize svg_size(const std::string& data, const std::string& name, double dpi);
+VectorSize svg_size(const std::string& data, const std::string& name, const RenderTarget& target);
 std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target);
 VectorSize pdf_size(const std::string& data, const std::string& name, double dpi);
 std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target);

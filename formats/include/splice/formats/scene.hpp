@@ -12,11 +12,19 @@
 // larger than four times the picture (nearly straight places) are not drawn;
 // the comb's longest tooth is 15 % of the picture's larger side.
 //
-// Canvas size (the rules of rsvg-convert, so SVG input and .pts input agree):
-// the natural size is the frame's width × height at 1 unit = 1 px; --width
-// alone or --height alone scales uniformly to that width or height; both fit
-// the picture inside W × H keeping the aspect ratio (rsvg-convert -a);
-// --zoom Z multiplies the natural size. Raster sizes round up (ceil).
+// Canvas size (rsvg-convert's rules, so SVG input and .pts input agree and
+// a Makefile written for rsvg-convert works with `splice render`): the
+// natural size is the frame's width x height at 1 unit = 1 px, or, for .pts
+// input (default_side), that size scaled so its larger side is default_side
+// px (what convert's SVG says in its width and height). Then:
+//   --width alone or --height alone: scale uniformly to that width or height;
+//   both: stretch to exactly W x H (x and y scale separately), or with
+//     keep_aspect fit inside W x H keeping the ratio (rsvg-convert -a);
+//   --zoom Z (or --x-zoom / --y-zoom): multiply the natural size; with
+//     --width/--height too, those are a maximum: a side larger than its
+//     maximum is clamped to it (with keep_aspect the picture is fitted
+//     inside instead, keeping its ratio).
+// Raster sizes round up (ceil), as rsvg-convert's do.
 #pragma once
 
 #include <optional>
@@ -37,10 +45,17 @@ struct SceneItem {
     Paint stroke{true, {}}, fill{true, {}};
     double stroke_width = 1;
     std::vector<double> dash;  // empty: solid
+    // A marker (a point's dot, a joint's square, a tick): its subpaths are
+    // around (0, 0) and drawn at the device position of `at`, unstretched.
+    bool marker = false;
     // text: drawn upright at the device position of `at`, moved by
-    // (dx, dy) user units along the device's right and down directions.
+    // (dx, dy) user units along the device's right and down directions,
+    // `align` of its width to the left (0 starts at the point, 0.5 centred,
+    // 1 ends there). Widths, dashes, markers and text sizes are in user
+    // units at the pen scale (pen_scale below: the scale itself unless the
+    // picture is stretched).
     Vec2 at;
-    double dx = 0, dy = 0;
+    double dx = 0, dy = 0, align = 0;
     std::string text;
     double font_size = 10;  // user units
     Color color;
@@ -48,7 +63,11 @@ struct SceneItem {
 
 struct Scene {
     Frame frame;  // the view box, in user units
-    bool y_up = false;
+    bool y_up = false;  // --y-up or the file's `y-up` directive
+    // --show axes / grid: `data` is the curves' bounds with a margin per axis
+    // (5 % of each side); add_axes() widens the frame around it for labels.
+    bool axes = false, grid = false;
+    Frame data;
     std::vector<SceneItem> items;
     bool has_text = false;
 };
@@ -56,7 +75,7 @@ struct Scene {
 // Which lecture elements to draw (render --show, parsed in cmd/render_options).
 struct ShowList {
     bool points = false, polygon = false, joints = false, hull = false, tangents = false, comb = false,
-         labels = false;
+         labels = false, axes = false, grid = false;
     std::vector<double> casteljau, osculating;  // parameters u in [0, 1]
 };
 
@@ -76,7 +95,10 @@ struct SceneOptions {
 Scene build_scene(const Document& doc, const SceneOptions& options);
 
 struct SizeOptions {
-    std::optional<double> width, height, zoom;
+    std::optional<double> width, height;
+    double zoom_x = 1, zoom_y = 1;       // --zoom sets both; 1: no zoom (as rsvg-convert)
+    bool keep_aspect = false;            // rsvg-convert -a
+    std::optional<double> default_side;  // .pts: the natural size's larger side in px
     long long max_pixels = 100'000'000;
     bool raster = true;  // png: pixel-count limit applies
 };
@@ -85,8 +107,30 @@ struct SizeOptions {
 struct Canvas {
     double width = 0, height = 0;
     int px_width = 0, px_height = 0;
-    double scale = 1;  // px per user unit
+    double scale = 1;    // px per user unit along x
+    double scale_y = 1;  // along y: differs from scale only when stretched
+    bool stretched() const { return scale != scale_y; }
 };
+// The scale of pens, markers and text in a stretched picture: the px per
+// unit along the frame's larger side (= scale when x and y scale alike), so
+// the default stroke stays 1 % of that side's length in px. Stroke widths are drawn round with it, never
+// stretched: the stretch applies to the geometry, not to the pen.
+// Inline: the graphics module uses it without linking splice_formats.
+inline double pen_scale(const Canvas& canvas, double frame_width, double frame_height) {
+    if (!canvas.stretched()) return canvas.scale;
+    return frame_width >= frame_height ? canvas.scale : canvas.scale_y;
+}
+// The default larger side, in px, of a .pts picture (render and convert).
+constexpr double kDefaultSide = 512;
+
+// --show axes,grid, once the canvas is known: reserves room for the tick
+// labels inside the canvas (its px size stays), so the frame grows around
+// scene.data and the canvas's scales change (x and y separately when it is
+// stretched, else alike, the data centred), then adds the grid lines at the
+// ticks (nice numbers: 1, 2 or 5 x 10^k), the left and bottom axes, the
+// ticks and their upright labels in curve units. Does nothing without
+// axes or grid.
+void add_axes(Scene& scene, Canvas& canvas);
 constexpr int kMaxSide = 32767;  // Cairo's image surface limit
 // Throws Error(65) "NAME: …" when a side exceeds kMaxSide or the pixel count
 // max_pixels, before anything is allocated.
