@@ -172,9 +172,9 @@ TEST_CASE("render: transforms Cairo cannot invert are refused with 65 before dra
     const Case cases[] = {
         {{"render", tiny, "--width", "100", "-o", png},
          tiny + ": cannot draw: the picture would be scaled by 2.272727272727273e+161 px per unit"},
-        {{"render", c, "--zoom", "1e-300", "-o", png}, c + ": cannot draw: the picture would be scaled by 1e-300 px per unit"},
+        {{"render", c, "--zoom", "1e-300", "-o", png}, c + ": cannot draw: the picture would be scaled by 1.1636363636363636e-299 px per unit"},
         {{"render", c, "--width", "1e-300", "-o", png}, c + ": cannot draw: the picture would be scaled by "},
-        {{"render", c, "--zoom", "1e-300", "-o", pdf}, c + ": cannot draw: the picture would be scaled by 1e-300 px per unit"},
+        {{"render", c, "--zoom", "1e-300", "-o", pdf}, c + ": cannot draw: the picture would be scaled by 1.1636363636363636e-299 px per unit"},
         {{"render", c, "--dpi", "1e-300", "-o", pdf}, c + ": cannot draw: --dpi 1e-300 makes a pixel 7.2e+301 pt on the page"},
         {{"render", c, "--dpi", "1e300", "-o", pdf}, c + ": cannot draw: --dpi 1e+300 makes a pixel 7.2e-299 pt on the page"},
         {{"render", c, "--dpi", "1e300", "-o", dir.file("x.ps")}, c + ": cannot draw: --dpi 1e+300"},
@@ -201,15 +201,15 @@ TEST_CASE("render: transforms Cairo cannot invert are refused with 65 before dra
 TEST_CASE("render: the too-large message gives the real size, not a clamped one") {
     test::TempDir dir;
     std::string huge = dir.write("huge.pts", kHuge1e300);
-    auto r = test::run({"render", huge, "-o", dir.file("x.png")});
+    auto r = test::run({"render", huge, "--zoom", "1e300", "-o", dir.file("x.png")});  // 512 px x 1e300
     CHECK(r.status == 65);
     CHECK(r.err == "splice: " + huge +
-                       ": the picture would be 4.4e+300x3.4e+300 px, more than Cairo's limit of 32767 px per side "
+                       ": the picture would be 5.12e+302x3.96e+302 px, more than Cairo's limit of 32767 px per side "
                        "(use --width, --height or --zoom)\n");
     std::string c = dir.write("c.pts", kCurve);
     auto z = test::run({"render", c, "--zoom", "1e4", "-o", dir.file("x.png")});
     CHECK(z.status == 65);
-    CHECK(z.err.find("the picture would be 440000x340000 px") != std::string::npos);
+    CHECK(z.err.find("the picture would be 5120000x3956364 px") != std::string::npos);  // 1e4 x 512x395.6
 }
 
 TEST_CASE("compare --diff and golden --junit/--report never overwrite an input") {

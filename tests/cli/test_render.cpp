@@ -30,13 +30,30 @@ TEST_CASE("render: size rules, and the same pixels as rsvg-convert on convert's 
     auto r = test::run({"compare", png, ref});
     CHECK(r.status == 0);
     CHECK(r.out.rfind("equal: 0 pixels differ", 0) == 0);
-    // --height alone keeps the aspect ratio; both fit inside.
-    REQUIRE(test::run({"render", kDemo, "-o", png, "--height", "100"}).status == 0);
-    CHECK(png_size(png).h == 100);
+    // --height alone keeps the aspect ratio; both stretch to exactly W x H
+    // (rsvg-convert without -a), with -a they fit inside; all as rsvg-convert
+    // sizes convert's SVG (its width and height: the larger side 512 px).
+    for (std::vector<std::string> opt : {std::vector<std::string>{"--height", "100"},
+                                         {"--height", "100", "--width", "100"},
+                                         {"-h", "100", "-w", "100", "-a"},
+                                         {"--zoom", "2", "--width", "300"},
+                                         {"-z", "0.5"},
+                                         {}}) {
+        std::vector<std::string> args{"render", kDemo, "-o", png};
+        args.insert(args.end(), opt.begin(), opt.end());
+        REQUIRE(test::run(args).status == 0);
+        std::string ropt;
+        for (const auto& a : opt) ropt += a + " ";
+        REQUIRE(sh("rsvg-convert " + ropt + "'" + svg + "' -o '" + ref + "'") == 0);
+        CHECK_MESSAGE(png_size(png).w == png_size(ref).w, ropt);
+        CHECK_MESSAGE(png_size(png).h == png_size(ref).h, ropt);
+    }
+    REQUIRE(test::run({"render", kDemo, "-o", png}).status == 0);
+    CHECK(png_size(png).w == 512);  // the default: the larger side 512 px
     REQUIRE(test::run({"render", kDemo, "-o", png, "--height", "100", "--width", "100"}).status == 0);
     CHECK(png_size(png).w == 100);
-    CHECK(png_size(png).h < 100);
-    CHECK(test::run({"render", kDemo, "-o", png, "--zoom", "2", "--width", "3"}).status == 64);
+    CHECK(png_size(png).h == 100);
+    CHECK(test::run({"render", kDemo, "-o", png, "--zoom", "2", "--x-zoom", "3"}).status == 64);
 }
 
 TEST_CASE("render: SVG input goes through librsvg and matches rsvg-convert") {
@@ -86,7 +103,7 @@ TEST_CASE("render: bad options and data; nothing is left behind") {
     CHECK(r.err.find("s.pts:1:8: expected a color") != std::string::npos);
     CHECK(test::run({"render", dir.file("missing.pts"), "-o", out}).status == 66);
     auto in = dir.write("in.pts", "0 0\n1 1\n2 0\n");
-    CHECK(test::run({"render", in, "-o", in}).status == 73);  // never overwrites its input
+    CHECK(test::run({"render", in, "--to", "png", "-o", in}).status == 73);  // never overwrites its input
     auto list = dir.list();
     CHECK(list.size() == 2);  // s.pts and in.pts only
 }

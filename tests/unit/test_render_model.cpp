@@ -69,15 +69,39 @@ TEST_CASE("canvas sizes follow rsvg-convert's rules") {
     c = plan_canvas(330.5, 170.25, o, "x");
     CHECK(c.px_width == 195);
     CHECK(c.px_height == 100);
-    o.width = 400;  // both: fit inside (rsvg-convert -a): 195x100
+    o.width = 400;  // both: stretched to exactly 400x100 (rsvg-convert -w 400 -h 100)
+    c = plan_canvas(330.5, 170.25, o, "x");
+    CHECK(c.px_width == 400);
+    CHECK(c.px_height == 100);
+    CHECK(c.scale == doctest::Approx(400 / 330.5));
+    CHECK(c.scale_y == doctest::Approx(100 / 170.25));
+    CHECK(c.stretched());
+    o.keep_aspect = true;  // -a: fit inside: 195x100
     c = plan_canvas(330.5, 170.25, o, "x");
     CHECK(c.px_width == 195);
     CHECK(c.px_height == 100);
+    CHECK_FALSE(c.stretched());
     SizeOptions z;
-    z.zoom = 2;  // -z 2: 661x341
+    z.zoom_x = z.zoom_y = 2;  // -z 2: 661x341
     c = plan_canvas(330.5, 170.25, z, "x");
     CHECK(c.px_width == 661);
     CHECK(c.px_height == 341);
+    z.width = 600;  // -z 2 -w 600: the width is a maximum, clamped alone: 600x341
+    c = plan_canvas(330.5, 170.25, z, "x");
+    CHECK(c.px_width == 600);
+    CHECK(c.px_height == 341);
+    z.keep_aspect = true;  // -z 2 -w 600 -a: fitted inside keeping the ratio: 600x310
+    c = plan_canvas(330.5, 170.25, z, "x");
+    CHECK(c.px_width == 600);
+    CHECK(c.px_height == 310);
+    SizeOptions d;
+    d.default_side = kDefaultSide;  // .pts: the larger side 512 px, the other as convert's SVG says
+    c = plan_canvas(330.5, 170.25, d, "x");
+    CHECK(c.px_width == 512);
+    CHECK(c.px_height == 264);
+    c = plan_canvas(6, 7, d, "x");  // lecture units: no longer 6x7 px
+    CHECK(c.px_height == 512);
+    CHECK(c.px_width == 439);
 }
 
 TEST_CASE("canvas limits are checked before anything is allocated") {

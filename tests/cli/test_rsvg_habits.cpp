@@ -1,0 +1,159 @@
+// A Makefile written for rsvg-convert keeps working with `splice render`
+// substituted: the same command lines (-w, -h, -z, -x/-y, -a, -b, -f, -o,
+// -d/-p, stdin/stdout) give the same image sizes, and for SVG input the same
+// pixels. Also render's own rsvg-convert habits: -h is the height, -? is
+// help, output extensions, rgb() colours, --unlimited, the y-up directive and
+// plots (--show axes,grid).
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "support.hpp"
+
+namespace {
+
+const std::string kSrc = SPLICE_SOURCE_DIR;
+
+// Every line runs with $(RSVG) = rsvg-convert, then = splice render.
+const char* const kMakefile =
+    "RSVG ?= rsvg-convert\n"
+    "all:\n"
+    "\t$(RSVG) -w 300 fig.svg -o w.png\n"
+    "\t$(RSVG) -h 80 fig.svg -o h.png\n"
+    "\t$(RSVG) -w 300 -h 100 fig.svg -o wh.png\n"
+    "\t$(RSVG) -w 300 -h 100 -a fig.svg -o wha.png\n"
+    "\t$(RSVG) -a -w 90 -h 300 -o awh.png fig.svg\n"
+    "\t$(RSVG) -z 1.5 -b white fig.svg -o zb.png\n"
+    "\t$(RSVG) -z 2 -w 250 fig.svg -o zw.png\n"
+    "\t$(RSVG) -z 2 -w 250 -h 90 -a fig.svg -o zwha.png\n"
+    "\t$(RSVG) -x 2 -y 0.5 fig.svg -o xy.png\n"
+    "\t$(RSVG) --width=120 --background-color='rgba(0,0,255,0.25)' fig.svg -o rgba.png\n"
+    "\t$(RSVG) -b 'rgb(255 128 0)' -h 50 fig.svg -o rgb.png\n"
+    "\t$(RSVG) -d 192 -p 48 mm.svg -o dpi.png\n"
+    "\t$(RSVG) -f png -h 60 fig.svg > stdout.png\n"
+    "\t$(RSVG) -w 70 < fig.svg > stdin.png\n"
+    "\t$(RSVG) -f pdf -w 200 fig.svg -o fig.pdf\n"
+    "\t$(RSVG) -w 200 demo.svg -o demo.png\n"
+    "\t$(RSVG) -z 0.5 demo.svg -o demo-z.png\n";
+
+const char* const kOutputs[] = {"w.png",   "h.png",   "wh.png",  "wha.png",    "awh.png",   "zb.png",
+                                "zw.png",  "zwha.png", "xy.png", "rgba.png",   "rgb.png",   "dpi.png",
+                                "stdout.png", "stdin.png", "demo.png", "demo-z.png"};
+
+}  // namespace
+
+TEST_CASE("a Makefile for rsvg-convert gives the same images with splice render substituted") {
+    test::TempDir theirs, ours;
+    const std::string fig = kSrc + "/golden/inputs/figure.svg";
+    const std::string mm =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='20mm' height='10mm' viewBox='0 0 20 10'>"
+        "<circle cx='10' cy='5' r='4' fill='teal'/></svg>\n";
+    const std::string splice = std::string(SPLICE_BINARY);
+    for (test::TempDir* d : {&theirs, &ours}) {
+        d->write("Makefile", kMakefile);
+        d->write("fig.svg", test::slurp(fig));
+        d->write("mm.svg", mm);
+        // A .pts figure through convert: its SVG says the same size render draws.
+        REQUIRE(test::run({"convert", kSrc + "/examples/demo.pts", "-o", d->file("demo.svg")}).status == 0);
+    }
+    REQUIRE(test::sh("make -s -C '" + theirs.file("") + "' RSVG=rsvg-convert") == 0);
+    REQUIRE(test::sh("make -s -C '" + ours.file("") + "' RSVG='" + splice + " render'") == 0);
+    for (const char* name : kOutputs) {
+        CAPTURE(name);
+        test::Size a = test::png_size(theirs.file(name)), b = test::png_size(ours.file(name));
+        CHECK(a.w == b.w);
+        CHECK(a.h == b.h);
+        auto r = test::run({"compare", theirs.file(name), ours.file(name)});
+        CHECK_MESSAGE(r.status == 0, r.out);
+    }
+    // PDF pages: the same size (poppler draws both back at 96 dpi).
+    auto a = theirs.file("a.png"), b = ours.file("b.png");
+    REQUIRE(test::run({"render", theirs.file("fig.pdf"), "-o", a}).status == 0);
+    REQUIRE(test::run({"render", ours.file("fig.pdf"), "-o", b}).status == 0);
+    CHECK(test::png_size(a).w == test::png_size(b).w);
+    CHECK(test::png_size(a).h == test::png_size(b).h);
+    CHECK(test::slurp(ours.file("fig.pdf")).rfind("%PDF-", 0) == 0);
+}
+
+TEST_CASE("render: -h is the height, -? and --help are help") {
+    test::TempDir dir;
+    auto png = dir.file("h.png");
+    auto r = test::run({"render", kSrc + "/examples/demo.pts", "-h", "100", "-o", png});
+    REQUIRE(r.status == 0);
+    CHECK(test::png_size(png).h == 100);
+    auto help = test::run({"render", "-?"});
+    CHECK(help.status == 0);
+    CHECK(help.out.find("--keep-aspect-ratio") != std::string::npos);
+    CHECK(test::run({"render", "--help"}).out == help.out);
+}
+
+TEST_CASE("render: output extensions, any case; --to against the extension warns") {
+    test::TempDir dir;
+    const std::string demo = kSrc + "/examples/demo.pts";
+    auto jpg = test::run({"render", demo, "-o", dir.file("x.jpg")});
+    CHECK(jpg.status == 64);
+    CHECK(jpg.err.find(".jpg") != std::string::npos);
+    CHECK(jpg.err.find("png, pdf, ps, eps or svg") != std::string::npos);
+    CHECK(dir.list().empty());
+    REQUIRE(test::run({"render", demo, "-o", dir.file("x.PDF")}).status == 0);
+    CHECK(test::slurp(dir.file("x.PDF")).rfind("%PDF-", 0) == 0);
+    auto w = test::run({"render", demo, "--to", "png", "-o", dir.file("x.svg")});
+    REQUIRE(w.status == 0);
+    CHECK(w.err.find("warning") != std::string::npos);
+    CHECK(w.err.find("contradicts --to png") != std::string::npos);
+    CHECK(test::slurp(dir.file("x.svg")).rfind("\x89PNG", 0) == 0);
+    REQUIRE(test::run({"render", demo, "-f", "PDF", "-o", dir.file("y.pdf")}).status == 0);  // -f: any case
+    CHECK(test::slurp(dir.file("y.pdf")).rfind("%PDF-", 0) == 0);
+    CHECK(test::run({"render", demo, "-b", "rgb(1, 2)", "-o", dir.file("z.png")}).status == 64);
+}
+
+TEST_CASE("render --unlimited reads an SVG with an attribute over libxml2's 10 MB limit") {
+    test::TempDir dir;
+    std::string v;
+    while (v.size() < 10'500'000) v += "ab01 cd23 ";
+    auto big = dir.write("big.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='40' height='20'><g class='" + v +
+                                        "'><path d='M0 0 L40 20' stroke='black'/></g></svg>\n");
+    auto png = dir.file("big.png");
+    auto refused = test::run({"render", big, "-o", png});
+    CHECK(refused.status == 65);
+    CHECK(dir.list().size() == 1);
+    auto ok = test::run({"render", big, "--unlimited", "-o", png});
+    CHECK(ok.status == 0);
+    CHECK(test::png_size(png).w == 40);
+    CHECK(test::run({"render", big, "-u", "--max-input-size", "10", "-o", png}).status == 64);  // one or the other
+}
+
+TEST_CASE("the y-up directive flips render and convert like --y-up") {
+    test::TempDir dir;
+    auto up = dir.write("up.pts", "y-up\n0 0\n10 20\n30 10\n40 30\n");
+    auto plain = dir.write("plain.pts", "0 0\n10 20\n30 10\n40 30\n");
+    auto a = dir.file("a.png"), b = dir.file("b.png"), c = dir.file("c.png"), svg = dir.file("up.svg");
+    REQUIRE(test::run({"render", up, "-o", a, "-w", "200"}).status == 0);
+    REQUIRE(test::run({"render", plain, "--y-up", "-o", b, "-w", "200"}).status == 0);
+    CHECK(test::slurp(a) == test::slurp(b));
+    REQUIRE(test::run({"render", plain, "-o", c, "-w", "200"}).status == 0);
+    CHECK(test::slurp(a) != test::slurp(c));
+    REQUIRE(test::run({"convert", up, "-o", svg}).status == 0);
+    CHECK(test::slurp(svg).find("transform=\"matrix(1 0 0 -1 0 ") != std::string::npos);
+    REQUIRE(test::sh("rsvg-convert -w 200 '" + svg + "' -o '" + c + "'") == 0);
+    CHECK(test::run({"compare", a, c}).status == 0);
+    auto late = test::run({"render", dir.write("late.pts", "curve a\ny-up\n0 0\n1 1\n"), "-o", c});
+    CHECK(late.status == 65);
+    CHECK(late.err.find("late.pts:2:1: y-up is the whole figure's orientation") != std::string::npos);
+}
+
+TEST_CASE("plots: --show axes,grid with -w and -h scale x and y separately") {
+    test::TempDir dir;
+    // θ(t) over t in [0, 2] with values up to 60.
+    auto th = dir.write("theta.pts", "y-up\nbasis bezier-spline\n0 0\n0.5 60\n1.5 -10\n2 50\n");
+    auto png = dir.file("p.png"), plain = dir.file("q.png");
+    REQUIRE(test::run({"render", th, "-w", "600", "-h", "400", "--show", "axes,grid", "-o", png}).status == 0);
+    CHECK(test::png_size(png).w == 600);
+    CHECK(test::png_size(png).h == 400);
+    REQUIRE(test::run({"render", th, "-w", "600", "-h", "400", "-o", plain}).status == 0);
+    CHECK(test::run({"compare", png, plain}).status != 0);  // the axes are drawn
+    REQUIRE(test::run({"render", th, "--show", "axes", "-o", png}).status == 0);
+    CHECK(test::png_size(png).w == 512);  // a plot's default: 512 x 384
+    CHECK(test::png_size(png).h == 384);
+    CHECK(test::run({"render", th, "--show", "axis", "-o", png}).status == 64);
+}
