@@ -197,18 +197,24 @@ void setup_render(CLI::App& app) {
     CLI::App* sub = app.add_subcommand(
         "render",
         "Draw curves, or an SVG or PDF, as PNG, PDF, PostScript, EPS or SVG.\n\n"
-        "Control points (.pts) are converted as by `splice convert` and drawn with Cairo, framed exactly\n"
-        "like convert's SVG (1 unit = 1 px plus a 5 % margin), so `splice render x.pts --width 400` and\n"
-        "any SVG renderer at width 400 on `splice convert x.pts` give the same picture. SVG input is\n"
+        "The options mean what rsvg-convert's do (-w, -h, -a, -z, -x, -y, -d, -p, -b, -f, -o, -u), so a\n"
+        "Makefile written for rsvg-convert works with `splice render` in its place; in render -h is the\n"
+        "height and help is --help or -?. With both -w and -h the picture is stretched to exactly W x H\n"
+        "(x and y scale separately); -a fits it inside instead, keeping the ratio.\n"
+        "Control points (.pts) are converted as by `splice convert` and drawn with Cairo, framed and sized\n"
+        "exactly like convert's SVG (the larger side 512 px by default), so `splice render x.pts -w 400`\n"
+        "and any SVG renderer at width 400 on `splice convert x.pts` give the same picture. SVG input is\n"
         "drawn by librsvg and matches rsvg-convert with the same options; PDF input (first page) by poppler.\n"
+        "The format comes from -f/--to, else the output's extension (any case), else png.\n"
         "Output is deterministic (PDF/PS dates come from SOURCE_DATE_EPOCH, or are left out) and written\n"
-        "atomically. --show draws the lecture's constructions over the curves:\n"
+        "atomically. --show draws the lecture's constructions over the curves, or plot axes:\n"
         "  " + std::string(show_names()) + "\n\n"
         "Examples:\n"
-        "  splice render examples/demo.pts -o demo.png --width 400\n"
-        "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels --zoom 2\n"
+        "  splice render examples/demo.pts -o demo.png -w 400\n"
+        "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels -z 2\n"
+        "  splice render theta.pts -o theta.png -w 600 -h 400 --show axes,grid --y-up\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
-        "  splice render figure.svg -o figure.png --height 300 --background white");
+        "  splice render figure.svg -o figure.png -h 300 -b 'rgb(255 255 255)'");
     // rsvg-convert's spellings: -h is the height, help is --help or -?.
     sub->set_help_flag("-?,--help", "print this help and exit");
     sub->add_option("input", o->input, ".pts, .svg or .pdf input, - for stdin (default; the kind is sniffed)");

@@ -24,6 +24,8 @@
 // command-line defaults; `convert` accepts and ignores them):
 //   stroke COLOR|none   stroke-width W (> 0)   fill COLOR|none
 //   dash L [L …] | dash none   (dash lengths ≥ 0, not all 0, in input units)
+//   y-up [true|false]   (the whole figure's y grows upwards; before the first curve;
+//                        render draws it like --y-up, convert's SVG flips y)
 // Colors as in color.hpp (#rgb, #rrggbb, #rrggbbaa, CSS names).
 #pragma once
 
