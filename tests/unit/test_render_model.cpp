@@ -3,6 +3,7 @@
 // the .pts style directives.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "support.hpp"
@@ -52,6 +53,26 @@ TEST_CASE("colors: #rgb, #rgba, #rrggbb, #rrggbbaa, CSS names, none") {
     CHECK_FALSE(parse_paint("red")->none);
     CHECK(to_hex(*parse_color("#1f77b433")) == "#1f77b433");
     CHECK(to_hex(*parse_color("red")) == "#ff0000");
+}
+
+TEST_CASE("colors: CSS rgb() and rgba(), as rsvg-convert -b takes them") {
+    CHECK(*parse_color("rgb(255, 128, 0)") == Color{1, 128 / 255.0, 0, 1});
+    CHECK(*parse_color("RGB(255,128,0)") == Color{1, 128 / 255.0, 0, 1});
+    CHECK(*parse_color("rgb(100% 50% 0%)") == Color{1, 0.5, 0, 1});
+    CHECK(parse_color("rgba(0, 0, 255, 0.25)")->a == doctest::Approx(0.25));
+    CHECK(parse_color("rgb(0 0 255 / 50%)")->a == doctest::Approx(0.5));
+    CHECK(parse_color("rgba(0 0 255)")->a == 1);         // rgba is an alias: the alpha may be left out
+    CHECK(parse_color("rgb(300, -5, 0)")->r == 1);       // clamped, as CSS says
+    CHECK(parse_color("rgb(300, -5, 0)")->g == 0);
+    CHECK_FALSE(parse_color("rgb(1, 2)"));               // three channels
+    CHECK_FALSE(parse_color("rgb(1, 2, 3, 4, 5)"));
+    CHECK_FALSE(parse_color("rgb(1 2 3 0.5)"));          // space-separated: '/' before the alpha
+    CHECK_FALSE(parse_color("rgb(1, 2 3)"));             // commas or spaces, not both
+    CHECK_FALSE(parse_color("rgb(100%, 2, 3)"));         // all numbers or all percentages
+    CHECK_FALSE(parse_color("rgb(1, 2, 3,)"));
+    CHECK_FALSE(parse_color("rgb(a, b, c)"));
+    CHECK_FALSE(parse_color("hsl(0, 100%, 50%)"));
+    CHECK_FALSE(parse_color("rgb(1, 2, 3"));
 }
 
 TEST_CASE("canvas sizes follow rsvg-convert's rules") {
@@ -212,4 +233,44 @@ TEST_CASE("overlay geometry: hull, curvature, osculating circle, de Casteljau le
     REQUIRE(lv.size() == 4);
     CHECK(lv[3].size() == 1);
     CHECK(lv[3][0] == q.eval(0.3));
+}
+
+TEST_CASE("plots: axes at nice ticks, the canvas's px size kept, x and y scaled separately") {
+    Document d = doc_of("basis bezier-spline\n0 0\n0.5 60\n1.5 -10\n2 50\n");
+    SceneOptions o;
+    o.y_up = true;
+    o.show.axes = o.show.grid = true;
+    Scene s = build_scene(d, o);
+    SizeOptions size;
+    size.width = 600;
+    size.height = 400;
+    Canvas c = plan_canvas(s.frame.width, s.frame.height, size, "t.pts");
+    REQUIRE(c.stretched());
+    add_axes(s, c);
+    CHECK(c.px_width == 600);
+    CHECK(c.px_height == 400);
+    CHECK(s.frame.width * c.scale == doctest::Approx(600));
+    CHECK(s.frame.height * c.scale_y == doctest::Approx(400));
+    // The data frame (5 % margin per axis) sits inside the widened frame.
+    CHECK(s.data.x > s.frame.x);
+    CHECK(s.data.y > s.frame.y);
+    CHECK(s.data.x + s.data.width <= s.frame.x + s.frame.width);
+    CHECK(s.data.y + s.data.height < s.frame.y + s.frame.height);
+    std::vector<std::string> texts;
+    for (const auto& it : s.items)
+        if (it.kind == SceneItem::Kind::text) texts.push_back(it.text);
+    auto has = [&](const std::string& t) { return std::find(texts.begin(), texts.end(), t) != texts.end(); };
+    CHECK(has("0"));
+    CHECK(has("50"));   // y ticks every 5 over the curve's 0..50
+    CHECK(has("45"));
+    CHECK(has("1.0"));  // x ticks every 0.2
+    CHECK(has("0.2"));
+    CHECK_FALSE(has("-0"));
+    CHECK(s.has_text);
+    // Without axes or grid nothing changes.
+    Scene plain = build_scene(d, {});
+    Canvas p = plan_canvas(plain.frame.width, plain.frame.height, size, "t.pts");
+    std::size_t n = plain.items.size();
+    add_axes(plain, p);
+    CHECK(plain.items.size() == n);
 }
