@@ -274,9 +274,13 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
     auto extra = test::run({"render", "--frob"});
     CHECK(extra.status == 64);
     CHECK(extra.err == "splice: unknown option --frob for splice render (see splice render --help)\n");
-    auto positional = test::run({"render", "a.pts", "b.pts", "-o", "x.png"});  // CLI11's own words remain for the rest
+    auto positional = test::run({"compare", "a.png", "b.png", "c.png", "d.png"});  // CLI11's own words remain for the rest
     CHECK(positional.status == 64);
-    CHECK(positional.err.find("not expected: b.pts (see splice render --help)") != std::string::npos);
+    CHECK(positional.err == "splice: The following argument was not expected: d.png (see splice compare --help)\n");
+    // render takes many inputs: into one PNG they are a usage error that says what to do.
+    auto several = test::run({"render", "a.pts", "b.pts", "-o", "x.png"});
+    CHECK(several.status == 64);
+    CHECK(several.err == "splice: several inputs need -o DIR/ (one output each) or -o FILE.pdf (one page each), not -o x.png\n");
     auto none = test::run({});
     CHECK(none.status == 64);
     CHECK(lines(none.err) == 1);
