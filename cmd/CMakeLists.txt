@@ -12,6 +12,7 @@ add_executable(splice
   info.cpp
   flatten.cpp
   distance.cpp
+  offset.cpp
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)

@@ -18,5 +18,6 @@ void setup_sample(CLI::App& app);
 void setup_info(CLI::App& app);
 void setup_flatten(CLI::App& app);
 void setup_distance(CLI::App& app);
+void setup_offset(CLI::App& app);
 
 }  // namespace splice::cmd

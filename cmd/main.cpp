@@ -106,6 +106,7 @@ int main(int argc, char** argv) {
     splice::cmd::setup_info(app);
     splice::cmd::setup_flatten(app);
     splice::cmd::setup_distance(app);
+    splice::cmd::setup_offset(app);
     // The top-level list shows each subcommand's first sentence; the rest of
     // its description (formats, examples) is the footer of its own --help.
     for (CLI::App* sub : app.get_subcommands({})) {

@@ -18,3 +18,4 @@ target_include_directories(splice_curves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_compile_features(splice_curves PUBLIC cxx_std_20)  # its headers are C++20, so are its users
 target_link_libraries(splice_curves PRIVATE splice_warnings)
 target_sources(splice_curves PRIVATE src/analysis.cpp src/flatten.cpp src/distance.cpp)
+target_sources(splice_curves PRIVATE src/offset.cpp)

@@ -1,0 +1,171 @@
+// splice offset: parallel curves and stroke outlines within a measured tolerance.
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <splice/formats/document.hpp>
+#include <splice/formats/output.hpp>
+#include <splice/formats/report.hpp>
+#include <splice/formats/writers.hpp>
+#include <splice/offset.hpp>
+
+#include "analysis_common.hpp"
+#include "commands.hpp"
+#include "render_options.hpp"
+#include "validators.hpp"
+
+namespace splice::cmd {
+namespace {
+
+using namespace splice::formats;
+
+struct OffsetCmdOptions {
+    std::string input = "-";
+    std::string output = "-";
+    std::string to;
+    double distance = 0;
+    CurveOptions curve;
+    bool keep_loops = false, outline = false, verbose = false;
+    std::string join, cap, dash;
+    std::optional<double> miter_limit;
+    int precision = 0;
+};
+
+OutputFormat choose_format(const OffsetCmdOptions& o) {
+    if (!o.to.empty()) return *parse_format(o.to);
+    if (o.output != "-")
+        if (auto f = format_for_path(o.output)) return *f;
+    return OutputFormat::svg;
+}
+
+void check_options(const OffsetCmdOptions& o) {
+    if (!o.curve.tolerance) usage_error("--tolerance is required: the largest distance allowed from the exact offset");
+    if (!o.outline) {
+        const char* stroke_only = !o.join.empty() ? "--join" : !o.cap.empty() ? "--cap" : o.miter_limit ? "--miter-limit" : nullptr;
+        if (stroke_only) usage_error(std::string(stroke_only) + " applies to --outline only");
+    }
+    if (o.outline && o.keep_loops) usage_error("--keep-loops applies to the offset, not to --outline (the outline keeps them)");
+    if (o.outline && !(o.distance != 0)) usage_error("--outline needs a non-zero --distance (the stroke is 2·|D| wide)");
+}
+
+// The offset (or outline) of every subpath of one curve.
+CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, const StrokeOptions& so,
+                          const std::vector<double>& dash) {
+    CurveRecord out;
+    out.info = in.info;
+    if (o.outline) {
+        out.info.style = CurveStyle{};
+        out.info.style.fill = Paint{false, Color{0, 0, 0, 1}};
+        out.info.style.stroke = Paint{true, {}};
+    }
+    Accuracy acc;
+    acc.tolerance = *o.curve.tolerance;
+    auto emit = [&](const OffsetResult& r) {
+        acc.max_error = std::max(acc.max_error, r.max_error);
+        for (const auto& p : r.paths) {
+            Subpath sp;
+            sp.closed = p.closed;
+            for (const auto& c : p.segments) sp.segments.push_back({c, false});
+            acc.fitted += static_cast<long long>(p.segments.size());
+            out.subpaths.push_back(std::move(sp));
+        }
+    };
+    OffsetOptions oo{o.distance, *o.curve.tolerance, o.keep_loops};
+    for (const auto& sp : in.subpaths) {
+        auto chain = cubics_of(sp);
+        if (o.outline) {
+            emit(stroke_outline(chain, sp.closed, so));
+        } else if (dash.empty()) {
+            emit(offset_chain(chain, sp.closed, oo));
+        } else {
+            for (const auto& piece : dash_chain(chain, sp.closed, dash)) emit(offset_chain(piece, false, oo));
+        }
+    }
+    out.accuracy = acc;
+    return out;
+}
+
+int run_offset(const OffsetCmdOptions& o) {
+    check_options(o);
+    std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
+    OutputFormat format = choose_format(o);
+    Document in = load(o.input, o.curve);
+    StrokeOptions so;
+    so.half_width = std::fabs(o.distance);
+    so.tolerance = *o.curve.tolerance;
+    if (!o.join.empty()) so.join = *parse_choice(kJoins, o.join);
+    if (!o.cap.empty()) so.cap = *parse_choice(kCaps, o.cap);
+    so.miter_limit = o.miter_limit.value_or(4);
+    so.dash = dash;
+    Document doc;
+    for (const auto& rec : in.curves) {
+        doc.curves.push_back(offset_record(rec, o, so, dash));
+        for (const auto& sp : doc.curves.back().subpaths)
+            for (const auto& s : sp.segments)
+                if (!is_finite(s.c.p0) || !is_finite(s.c.p1) || !is_finite(s.c.p2) || !is_finite(s.c.p3))
+                    throw Error(kExitData, curve_label(rec, doc.curves.size() - 1) +
+                                               ": the offset leaves the double range (coordinates near 1.8e308)");
+    }
+    Output out(o.output, is_streamable(format), o.input);
+    WriterOptions wo;
+    wo.precision = o.precision;
+    auto writer = make_writer(format, out, wo);
+    ReportingHandler report(*writer, stderr);
+    replay(doc, o.verbose ? static_cast<CurveHandler&>(report) : *writer);
+    writer->finish();
+    out.commit();
+    return kExitOk;
+}
+
+}  // namespace
+
+void setup_offset(CLI::App& app) {
+    auto opts = std::make_shared<OffsetCmdOptions>();
+    CLI::App* sub = app.add_subcommand(
+        "offset",
+        "Offset curves: the parallel curve at signed distance D along the normal (-dy, dx) of the\n"
+        "direction of travel (left of travel when y is up, right on a y-down screen), as few cubics\n"
+        "as possible, each within TOL of the exact offset Q(u) + D·N(u) (measured at 33 points each\n"
+        "way per cubic and 8 more equally spaced in tangent angle; -v and --to json report it).\n"
+        "Where the curvature radius equals |D| the offset has a cusp (it is split there); where it is\n"
+        "smaller the offset makes a loop, removed unless --keep-loops: the part between two crossings\n"
+        "of the offset with itself that runs backwards. Corners are joined by the arc of radius |D|.\n\n"
+        "--outline writes instead the closed outline of the stroke of width 2|D| as SVG paints it\n"
+        "(join miter, cap butt, miter limit 4 unless given; --dash first), to fill with the nonzero\n"
+        "rule: open subpaths give one loop, closed ones two. With --to svg it is drawn filled.\n"
+        "--tolerance (required) is also the one of converting the input to cubics (.pts bases that\n"
+        "are approximated, SVG arcs): the offset is of those cubics.\n"
+        "Inputs: .pts, SVG, Bézier text; outputs as convert: svg, path, bezier, json.\n\n"
+        "Examples:\n"
+        "  splice offset examples/demo.pts --distance 2 --tolerance 0.01 -o demo-offset.svg\n"
+        "  splice offset curve.bezier --distance -5 --tolerance 1e-3 --to bezier -v\n"
+        "  splice offset path.svg --distance 4 --tolerance 0.01 --outline --join round --cap round\n"
+        "  splice offset curve.pts --distance 3 --tolerance 0.01 --outline --dash 10,5 --to path");
+    sub->add_option("input", opts->input, "input file (.pts, .svg, Bézier text), - for stdin (default)");
+    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
+        ->check(CLI::IsMember(choice_names(kOutputFormats)));
+    sub->add_option("--distance", opts->distance, "signed offset distance D (> 0: left of travel, y up)")
+        ->required()
+        ->check(finite_number());
+    add_curve_options(sub, opts->curve);
+    sub->add_flag("--keep-loops", opts->keep_loops, "keep the loops where the curvature radius is below |D|");
+    sub->add_flag("--outline", opts->outline, "the outline of the stroke of width 2|D| instead of the offset");
+    sub->add_option("--join", opts->join, "outline corners: " + choice_list(kJoins) + " (default miter)")
+        ->check(CLI::IsMember(choice_names(kJoins)));
+    sub->add_option("--miter-limit", opts->miter_limit, "miter length / stroke width above which a miter is bevelled (default 4)")
+        ->check(number_between(1, 1e308));
+    sub->add_option("--cap", opts->cap, "outline open ends: " + choice_list(kCaps) + " (default butt)")
+        ->check(CLI::IsMember(choice_names(kCaps)));
+    sub->add_option("--dash", opts->dash, "dash pattern applied first, lengths in input units, e.g. 6,3 (as render)");
+    sub->add_flag("-v,--verbose", opts->verbose, "print one line per curve to stderr: segments, tolerance, measured worst error");
+    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
+        ->check(whole_number_between(1, 17));
+    sub->callback(
+        [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_offset(*opts); }); });
+}
+
+}  // namespace splice::cmd
