@@ -1,4 +1,5 @@
 // splice offset: parallel curves and stroke outlines within a measured tolerance.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -93,6 +94,15 @@ int run_offset(const OffsetCmdOptions& o) {
     std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
     OutputFormat format = choose_format(o);
     Document in = load(o.input, o.curve);
+    // As flatten: a tolerance double precision cannot resolve is refused.
+    Rect all = in.bounds();
+    double size = std::fabs(o.distance);
+    if (!all.empty)
+        size = std::max({size, std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.max.x), std::fabs(all.max.y)});
+    if (*o.curve.tolerance < 1e-12 * size)
+        usage_error("--tolerance " + std::to_string(*o.curve.tolerance) +
+                    " is below 1e-12 of the coordinates and distance (" + std::to_string(size) +
+                    "): too fine for double precision");
     StrokeOptions so;
     so.half_width = std::fabs(o.distance);
     so.tolerance = *o.curve.tolerance;

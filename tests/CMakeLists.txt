@@ -119,3 +119,5 @@ add_splice_test(unit_xml_prepare unit/test_xml_prepare.cpp)
 add_fuzz_replay(xml_prepare)
 # Offsets and stroke outlines (issue 14).
 add_splice_test(unit_offset unit/test_offset.cpp)
+add_splice_test(cli_offset cli/test_offset.cpp)
+add_dependencies(cli_offset splice)

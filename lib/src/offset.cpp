@@ -16,7 +16,7 @@ constexpr int kFitSamples = 16;     // least-squares samples per piece
 constexpr int kErrorSamples = 32;   // 33 points each way per piece
 constexpr int kAngleSamples = 8;    // + 8 interior points equally spaced in tangent angle
 constexpr double kAccept = 0.98;    // fitted pieces are accepted at ≤ 0.98·TOL
-constexpr int kMaxDepth = 40;
+constexpr int kMaxDepth = 24;
 
 Vec2 perp(Vec2 v) { return {-v.y, v.x}; }
 Vec2 unit(Vec2 v) {
@@ -328,6 +328,11 @@ void arc_pieces(Vec2 center, Vec2 from, double phi, double tol, bool reversed, s
 double offset_pieces(const CubicBezier& c, double d, double tol, std::vector<Piece>& out) {
     double worst = 0;
     if (legs(c) == 0) return 0;
+    // Below ~1e-12 of the coordinates no fit can be resolved in doubles (the
+    // caller refuses such a tolerance; this keeps the halving finite anyway).
+    double size = std::fabs(d);
+    for (Vec2 p : {c.p0, c.p1, c.p2, c.p3}) size = std::max({size, std::fabs(p.x), std::fabs(p.y)});
+    tol = std::max(tol, 1e-12 * size);
     Source o{c, d};
     auto cs = cuts(c, d);
     double u0 = 0;
