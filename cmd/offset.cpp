@@ -69,7 +69,7 @@ CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, cons
         for (const auto& p : r.paths) {
             Subpath sp;
             sp.closed = p.closed;
-            for (const auto& c : p.segments) sp.segments.push_back({c, false});
+            for (const auto& c : p.segments) sp.segments.push_back({c, c == CubicBezier::line(c.p0, c.p3)});  // L in path data
             acc.fitted += static_cast<long long>(p.segments.size());
             out.subpaths.push_back(std::move(sp));
         }

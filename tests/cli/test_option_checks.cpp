@@ -267,7 +267,7 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
     auto unknown = test::run({"bogus"});
     CHECK(unknown.status == 64);
     CHECK(unknown.err == "splice: unknown command \"bogus\" (splice commands: convert, render, compare, golden, sample, "
-                         "info, flatten, distance; see splice --help)\n");
+                         "info, flatten, distance, offset; see splice --help)\n");
     auto golden = test::run({"golden", "bogus"});
     CHECK(golden.status == 64);
     CHECK(golden.err == "splice: unknown command \"bogus\" (splice golden commands: check, update; see splice golden --help)\n");
