@@ -464,45 +464,72 @@ void copy_span(const std::vector<Piece>& p, double a, double b, std::vector<Cubi
     }
 }
 
-// Removes the loops (see offset.hpp) from one raw offset.
+// Removes the loops (see offset.hpp) from one raw offset. Each crossing
+// delimits a loop: the part between its two points (on a closed offset the
+// shorter of the two parts, which may run across the seam); a loop is removed
+// when it contains a reversed stretch. Loops are taken smallest first, a loop
+// that partly overlaps one already taken is left (nested ones merge).
 OffsetPath remove_loops(const std::vector<Piece>& p, bool closed, double eps) {
     OffsetPath out;
     out.closed = closed;
     auto xs = self_crossings(p, closed, eps);
     double n = static_cast<double>(p.size());
-    double start = 0, end = n;
-    if (closed) {
-        // A loop across the seam: keep only [a, b] (the largest such part).
-        double best = -1;
-        for (const auto& x : xs)
-            if (!any_reversed(p, x.a, x.b) && (any_reversed(p, x.b, n) || any_reversed(p, 0, x.a)) &&
-                x.b - x.a > best)
-                best = x.b - x.a, start = x.a, end = x.b;
+    struct Loop {
+        double from, to;  // positions; to may exceed n (across the seam)
+    };
+    std::vector<Loop> cand;
+    for (const auto& x : xs) {
+        Loop l{x.a, x.b};
+        if (closed && n - (x.b - x.a) < x.b - x.a) l = {x.b, x.a + n};
+        bool rev = l.to <= n ? any_reversed(p, l.from, l.to) : any_reversed(p, l.from, n) || any_reversed(p, 0, l.to - n);
+        if (rev) cand.push_back(l);
     }
-    double cursor = start;
-    while (true) {
-        const Crossing* pick = nullptr;
-        for (const auto& x : xs) {
-            if (x.a < cursor - 1e-12 || x.b > end + 1e-12) continue;
-            if (pick && x.a > pick->a + 1e-9) break;
-            if (any_reversed(p, x.a, x.b) && (!pick || x.b > pick->b)) pick = &x;
+    std::sort(cand.begin(), cand.end(), [](const Loop& x, const Loop& y) { return x.to - x.from < y.to - y.from; });
+    auto inside = [&](double v, const Loop& l) {  // v in [from, to] on the circle (or the line)
+        if (closed && v < l.from) v += n;
+        return v >= l.from && v <= l.to;
+    };
+    std::vector<Loop> taken;
+    for (const auto& l : cand) {
+        bool ok = true;
+        std::vector<std::size_t> nested;
+        for (std::size_t i = 0; i < taken.size() && ok; ++i) {
+            const Loop& t = taken[i];
+            bool a_in = inside(std::fmod(t.from, n), l), b_in = inside(std::fmod(t.to, n), l);
+            bool l_in = inside(std::fmod(l.from, n), t) && inside(std::fmod(l.to, n), t);
+            if (a_in && b_in) nested.push_back(i);      // t inside l: l replaces it
+            else if (a_in || b_in || l_in) ok = false;  // partial overlap (or inside t already)
         }
-        // The first crossing from the cursor may open no loop: look on.
-        if (!pick) {
-            for (const auto& x : xs)
-                if (x.a >= cursor - 1e-12 && x.b <= end + 1e-12 && any_reversed(p, x.a, x.b)) {
-                    pick = &x;
-                    for (const auto& y : xs)
-                        if (std::fabs(y.a - x.a) < 1e-9 && y.b > pick->b && y.b <= end + 1e-12) pick = &y;
-                    break;
-                }
-        }
-        if (!pick) break;
-        copy_span(p, cursor, pick->a, out.segments);
-        cursor = pick->b;
+        if (!ok || l.to - l.from >= n - 1e-9) continue;
+        for (auto it = nested.rbegin(); it != nested.rend(); ++it) taken.erase(taken.begin() + static_cast<long>(*it));
+        taken.push_back(l);
     }
-    copy_span(p, cursor, end, out.segments);
-    if (closed && !out.segments.empty()) out.segments.back().p3 = out.segments.front().p0;
+    if (taken.empty()) {
+        copy_span(p, 0, n, out.segments);
+        if (closed && !out.segments.empty()) out.segments.back().p3 = out.segments.front().p0;
+        return out;
+    }
+    // The kept parts, in order along the path; a closed one starts where a loop ends.
+    std::sort(taken.begin(), taken.end(), [](const Loop& x, const Loop& y) { return x.from < y.from; });
+    if (!closed) {
+        double cursor = 0;
+        for (const auto& l : taken) {
+            copy_span(p, cursor, l.from, out.segments);
+            cursor = l.to;
+        }
+        copy_span(p, cursor, n, out.segments);
+        return out;
+    }
+    for (std::size_t i = 0; i < taken.size(); ++i) {
+        double from = taken[i].to, to = i + 1 < taken.size() ? taken[i + 1].from : taken[0].from + n;
+        if (from >= n) from -= n, to -= n;
+        if (to <= n) copy_span(p, from, to, out.segments);
+        else {
+            copy_span(p, from, n, out.segments);
+            copy_span(p, 0, to - n, out.segments);
+        }
+    }
+    if (!out.segments.empty()) out.segments.back().p3 = out.segments.front().p0;
     return out;
 }
 

@@ -366,3 +366,31 @@ TEST_CASE("dashes split the chain by arc length, across the seam of a closed cha
     CHECK(ds.front().back().p3.x == doctest::Approx(3));
     CHECK(dash_chain(sq, false, p32).size() == 9);
 }
+
+TEST_CASE("loops of a closed offset, across the seam too, are removed and the rest kept") {
+    // The closed Catmull-Rom loop of golden/inputs/catmull-closed.pts: tight at its five points,
+    // so its inward offset by 25 makes a small swallowtail at each, one of them at the seam.
+    std::vector<CubicBezier> c{{{0, 40}, {5, 21.666666666666668}, {40, 1.6666666666666667}, {60, 0}},
+                               {{60, 0}, {80, -1.6666666666666667}, {113.33333333333333, 13.333333333333334}, {120, 30}},
+                               {{120, 30}, {126.66666666666667, 46.666666666666664}, {115, 86.66666666666667}, {100, 100}},
+                               {{100, 100}, {85, 113.33333333333333}, {46.666666666666664, 120}, {30, 110}},
+                               {{30, 110}, {13.333333333333334, 100}, {-5, 58.333333333333336}, {0, 40}}};
+    double d = 25, tol = 1e-2;
+    OffsetResult kept = offset_chain(c, true, {d, tol, true});
+    OffsetResult r = offset_chain(c, true, {d, tol, false});
+    REQUIRE(r.paths.size() == 1);
+    const auto& s = r.paths[0].segments;
+    CHECK(r.paths[0].closed);
+    CHECK(s.back().p3 == s.front().p0);
+    for (std::size_t i = 1; i < s.size(); ++i) CHECK(s[i].p0 == s[i - 1].p3);
+    Rect box;
+    double m = INFINITY, mk = INFINITY;
+    for (const auto& q : s)
+        for (int j = 0; j <= 50; ++j) box.add(q.eval(j / 50.0)), m = std::min(m, to_output(c, q.eval(j / 50.0)));
+    for (const auto& q : kept.paths[0].segments)
+        for (int j = 0; j <= 50; ++j) mk = std::min(mk, to_output(c, q.eval(j / 50.0)));
+    CHECK(mk < d - 10 * tol);    // the raw offset's loops come closer to the curve
+    CHECK(m >= d - tol);         // what is left does not
+    CHECK(box.width() > 50);     // and it is the inner loop, not a scrap of it
+    CHECK(box.height() > 50);
+}

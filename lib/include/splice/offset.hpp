@@ -32,14 +32,14 @@
 //     parallel curve of a corner); on the inner side of a corner that arc is
 //     a reversed stretch too.
 //
-// Loops (unless keep_loops): a loop is a part of the offset between two
-// points where it crosses itself that contains a reversed stretch. Walking
-// from the start, the first crossing that opens such a loop and its farthest
-// partner crossing delimit what is removed; the walk goes on after it. On a
-// closed offset the part across the seam may be the loop. Crossings that
-// enclose no reversed stretch (an offset of a curve that itself loops) are
-// kept; a reversed stretch that closes no loop (near an open end) is kept.
-//
+// Loops (unless keep_loops): every point where the offset crosses itself
+// delimits a loop, the part between its two passages (on a closed offset the
+// shorter of the two parts, which may run across the seam). A loop is removed
+// when it contains a reversed stretch; loops are taken smallest first, a loop
+// containing loops already taken replaces them, one partly overlapping them
+// is left. Crossings that enclose no reversed stretch (an offset of a curve
+// that itself loops) are kept; a reversed stretch that closes no loop (near
+// an open end) is kept.
 // D = 0 gives the source back; zero-length segments are skipped; no output
 // coordinate is ever NaN (non-finite input is the caller's to refuse).
 #pragma once
