@@ -17,6 +17,7 @@ add_executable(splice
   distance.cpp
   generate.cpp
   fit.cpp
+  offset.cpp
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)

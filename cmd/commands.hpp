@@ -19,5 +19,6 @@ void setup_info(CLI::App& app);
 void setup_flatten(CLI::App& app);
 void setup_distance(CLI::App& app);
 void setup_fit(CLI::App& app);
+void setup_offset(CLI::App& app);
 
 }  // namespace splice::cmd

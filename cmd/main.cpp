@@ -193,7 +193,7 @@ constexpr CommandSetup kCommands[] = {
     {"compare", splice::cmd::setup_compare}, {"golden", splice::cmd::setup_golden},
     {"sample", splice::cmd::setup_sample},   {"info", splice::cmd::setup_info},
     {"flatten", splice::cmd::setup_flatten}, {"distance", splice::cmd::setup_distance},
-    {"fit", splice::cmd::setup_fit},
+    {"fit", splice::cmd::setup_fit},         {"offset", splice::cmd::setup_offset},
 };
 
 }  // namespace

@@ -26,3 +26,4 @@ target_sources(splice_curves PRIVATE src/analysis.cpp src/flatten.cpp src/distan
 set_target_properties(splice_curves PROPERTIES OUTPUT_NAME splice-curves EXPORT_NAME curves)
 install(TARGETS splice_curves EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/splice DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+target_sources(splice_curves PRIVATE src/offset.cpp)

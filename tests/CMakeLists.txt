@@ -132,3 +132,7 @@ add_test(NAME completions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check
 # splice fit (issue 14).
 add_splice_test(cli_fit cli/test_fit.cpp)
 add_dependencies(cli_fit splice)
+# Offsets and stroke outlines (issue 14).
+add_splice_test(unit_offset unit/test_offset.cpp)
+add_splice_test(cli_offset cli/test_offset.cpp)
+add_dependencies(cli_offset splice)
