@@ -80,52 +80,6 @@ DensityTable density_table(const CubicBezier& c) {
     return t;
 }
 
-// One smooth run of segments with its cumulative density.
-class Run {
-public:
-    Run(std::span<const CubicBezier> chain, std::size_t first, std::size_t last)
-        : chain_(chain), first_(first), tables_(last - first + 1), start_(last - first + 2, 0.0) {
-        for (std::size_t k = 0; k < tables_.size(); ++k) {
-            tables_[k] = density_table(chain[first + k]);
-            start_[k + 1] = start_[k] + tables_[k].cum[kTablePieces];
-        }
-    }
-    double total() const { return start_.back(); }
-
-    // Position where the cumulative density reaches w. Callers move forward,
-    // so the segment is found by scanning on from the last one (amortised O(1)).
-    ChainPosition at_density(double w) const {
-        std::size_t k = std::min(hint_, tables_.size() - 1);
-        if (start_[k] > w) {
-            auto it = std::upper_bound(start_.begin() + 1, start_.end(), w);
-            k = std::min<std::size_t>(static_cast<std::size_t>(it - start_.begin()) - 1, tables_.size() - 1);
-        }
-        while (k + 1 < tables_.size() && start_[k + 1] <= w) ++k;
-        hint_ = k;
-        const double* cum = tables_[k].cum;
-        double local = w - start_[k];
-        int i = static_cast<int>(std::upper_bound(cum + 1, cum + kTablePieces + 1, local) - cum) - 1;
-        i = std::clamp(i, 0, kTablePieces - 1);
-        double width = cum[i + 1] - cum[i];
-        double f = width > 0 ? std::clamp((local - cum[i]) / width, 0.0, 1.0) : 0.0;
-        return {first_ + k, std::min(1.0, (i + f) / kTablePieces)};
-    }
-    double density_at(ChainPosition p) const {
-        std::size_t k = p.segment - first_;
-        const double* cum = tables_[k].cum;
-        double x = p.u * kTablePieces;
-        int i = std::clamp(static_cast<int>(x), 0, kTablePieces - 1);
-        return start_[k] + cum[i] + (x - i) * (cum[i + 1] - cum[i]);
-    }
-
-private:
-    std::span<const CubicBezier> chain_;
-    std::size_t first_;
-    std::vector<DensityTable> tables_;
-    std::vector<double> start_;
-    mutable std::size_t hint_ = 0;
-};
-
 Vec2 point_at(std::span<const CubicBezier> chain, ChainPosition p) {
     const CubicBezier& c = chain[p.segment];
     if (p.u == 0) return c.p0;
@@ -133,32 +87,52 @@ Vec2 point_at(std::span<const CubicBezier> chain, ChainPosition p) {
     return c.eval(p.u);
 }
 
-// The exact bound √(h² + overshoot²) of the curve between a and b against the chord (see the header).
-double chord_error(std::span<const CubicBezier> chain, ChainPosition a, ChainPosition b) {
-    Vec2 pa = point_at(chain, a), pb = point_at(chain, b);
+// Range over [u0, u1] of f(u) = f0 + f1·u + f2·u² + f3·u³: the ends and the
+// zeros of f' inside.
+detail::Range power_range(double f0, double f1, double f2, double f3, double u0, double u1) {
+    auto f = [&](double u) { return f0 + u * (f1 + u * (f2 + u * f3)); };
+    double e0 = f(u0), e1 = f(u1);
+    detail::Range r{std::min(e0, e1), std::max(e0, e1)};
+    double roots[2];
+    int n = detail::quadratic_roots(3 * f3, 2 * f2, f1, u0, u1, roots);
+    for (int i = 0; i < n; ++i) {
+        double v = f(roots[i]);
+        r.min = std::min(r.min, v);
+        r.max = std::max(r.max, v);
+    }
+    return r;
+}
+
+// The exact bound √(h² + overshoot²) of the curve between a and b against the
+// chord pa pb (see the header). The offset h(u) = d × (Q(u) − a) and the
+// projection d·(Q(u) − a) are cubics in u; in power form their extremes
+// need no subsegment.
+double chord_error(std::span<const CubicBezier> chain, ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb) {
     Vec2 d = pb - pa;
     double len = norm(d);
     double h = 0, lo = 0, hi = 0, far = 0;
     for (std::size_t k = a.segment; k <= b.segment; ++k) {
         double u0 = k == a.segment ? a.u : 0, u1 = k == b.segment ? b.u : 1;
         if (!(u1 > u0)) continue;
-        CubicBezier q = chain[k].subsegment(u0, u1);
-        const Vec2 v[4] = {q.p0 - pa, q.p1 - pa, q.p2 - pa, q.p3 - pa};
+        const CubicBezier& c = chain[k];
         if (len == 0) {  // a closed loop's single chord: the hull's farthest point bounds it
-            for (const Vec2& w : v) far = std::max(far, length(w));
+            CubicBezier q = c.subsegment(u0, u1);
+            for (Vec2 w : {q.p0, q.p1, q.p2, q.p3}) far = std::max(far, length(w - pa));
             continue;
         }
-        detail::Range off = detail::cubic_range(cross(d, v[0]), cross(d, v[1]), cross(d, v[2]), cross(d, v[3]));
-        detail::Range along = detail::cubic_range(dot(d, v[0]), dot(d, v[1]), dot(d, v[2]), dot(d, v[3]));
-        h = std::max({h, std::fabs(off.min), std::fabs(off.max)});
+        // Q(u) − a = C0 + C1·u + C2·u² + C3·u³
+        Vec2 c0 = c.p0 - pa, c1 = 3.0 * (c.p1 - c.p0), c2 = 3.0 * (c.p0 - 2.0 * c.p1 + c.p2),
+             c3 = c.p3 - c.p0 + 3.0 * (c.p1 - c.p2);
+        detail::Range off = power_range(cross(d, c0), cross(d, c1), cross(d, c2), cross(d, c3), u0, u1);
+        detail::Range along = power_range(dot(d, c0), dot(d, c1), dot(d, c2), dot(d, c3), u0, u1);
+        h = std::max(h, std::max(-off.min, off.max));
         lo = std::min(lo, along.min);
         hi = std::max(hi, along.max);
     }
     if (len == 0) return far;
     h /= len;
-    double over = std::max(-lo / len, hi / len - len);
-    over = std::max(over, 0.0);
-    return std::hypot(h, over);
+    double over = std::max({-lo / len, hi / len - len, 0.0});
+    return std::sqrt(h * h + over * over);
 }
 
 // Global parameter midpoint of two positions (for pieces where the density vanishes).
@@ -172,97 +146,196 @@ ChainPosition parameter_midpoint(ChainPosition a, ChainPosition b) {
     return {k, std::clamp(u, 0.0, 1.0)};
 }
 
+// ---- optimal: Levien's parabola integral, in closed form -------------------
+//
+// R. Levien, "Flattening quadratic Béziers" (2019), as in kurbo's flatten:
+// each cubic is cut into n quadratics (n from its third difference, so that
+// each is within kQuadShare·TOL of it), each quadratic is mapped onto the
+// parabola y = x², where the density ∫ √(κ / (8·TOL)) ds has the closed-form
+// approximation A(x) = x / (1 − D + ⁴√(D⁴ + x²/4)) with an equally closed
+// inverse. Cuts go at equal steps of that integral along the whole smooth
+// run (chords span joints), on the cubic itself (the quadratic's t mapped
+// back to the cubic's u). The density assumes the curvature constant over a
+// chord; where it is not (Catmull-Rom joints, inflections) a chord can miss
+// TOL, so every chord is checked exactly (chord_error) and a chord that fails is
+// shortened by the square law (err ∝ step²) until it passes, the next cut
+// then being a full step further on.
+
+constexpr double kQuadShare = 0.1;  // of TOL, for cubic → quadratics (kurbo's TO_QUAD_TOL)
+
+double parabola_integral(double x) {
+    constexpr double D = 0.67, D4 = D * D * D * D;
+    return x / (1 - D + std::sqrt(std::sqrt(D4 + 0.25 * x * x)));
+}
+double parabola_inverse(double x) {
+    constexpr double B = 0.39;
+    return x * (1 - B + std::sqrt(B * B + 0.25 * x * x));
+}
+
+// One quadratic of a cubic, on the cubic's parameter range [u0, u1], with its
+// parabola parameters; val is its share of the integral, w0 the run's
+// integral where it starts.
+struct QuadPiece {
+    std::size_t segment;
+    double u0, u1;
+    double a0, da, v0, vscale, val, w0;
+
+    // The cubic's u where the run's integral reaches w (w0 ≤ w ≤ w0 + val).
+    double u_at(double w) const {
+        double t = (parabola_inverse(a0 + da * ((w - w0) / val)) - v0) * vscale;
+        return u0 + std::clamp(t, 0.0, 1.0) * (u1 - u0);
+    }
+};
+
+// The parabola parameters of the quadratic p0 p1 p2 (kurbo's estimate_subdiv);
+// val 0 for a straight or degenerate one.
+QuadPiece quad_piece(Vec2 p0, Vec2 p1, Vec2 p2, double sqrt_tol) {
+    QuadPiece q{};
+    Vec2 d01 = p1 - p0, d12 = p2 - p1, dd = d01 - d12;
+    double cr = cross(p2 - p0, dd);
+    double x0 = dot(d01, dd) / cr, x2 = dot(d12, dd) / cr;
+    double scale = std::fabs(cr / (norm(dd) * (x2 - x0)));
+    double a0 = parabola_integral(x0), a2 = parabola_integral(x2);
+    double val = 0;
+    if (std::isfinite(scale)) {
+        double da = std::fabs(a2 - a0), sqrt_scale = std::sqrt(scale);
+        if (std::signbit(x0) == std::signbit(x2)) val = da * sqrt_scale;
+        else val = sqrt_tol * da / parabola_integral(sqrt_tol / sqrt_scale);  // holds the vertex
+    }
+    if (!(val > 0) || !std::isfinite(val)) return q;
+    q.a0 = a0;
+    q.da = a2 - a0;
+    q.v0 = parabola_inverse(a0);
+    q.vscale = 1 / (parabola_inverse(a2) - q.v0);
+    q.val = val;
+    return q;
+}
+
 class Optimal {
 public:
     Optimal(std::span<const CubicBezier> chain, double tol, std::vector<Vertex>& out)
-        : chain_(chain), tol_(tol), out_(out) {}
+        : chain_(chain), tol_(tol), sqrt_tol_(std::sqrt(tol)), step_(2 * kAim * std::sqrt(tol)), out_(out) {}
 
-    // Greedy along the run: from each vertex, the longest chord (in density
-    // steps) that passes the exact check, found from the predicted step
-    // √(8·TOL) and the error's square law (err ∝ Δ²). The last step's size
-    // is the next chord's first guess.
     void run(std::size_t first, std::size_t last) {
-        Run r(chain_, first, last);
-        const double total = r.total();
-        const ChainPosition end{last, 1};
-        ChainPosition a{first, 0};
-        double w = 0, step = std::sqrt(8 * tol_);
-        while (true) {
-            bool have_pass = false;
-            ChainPosition pass{};
-            double pass_w = 0;
-            int tries = 0;
-            for (; tries < 12; ++tries) {
-                double wb = std::min(w + step, total);
-                ChainPosition b = wb >= total ? end : r.at_density(wb);
-                if (!before(a, b, end) && !(b.segment == end.segment && b.u == end.u)) break;  // no progress possible
-                double err = chord_error(chain_, a, b);
-                if (err <= tol_) {
-                    have_pass = true;
-                    pass = b;
-                    pass_w = wb;
-                    if (wb >= total || err >= kAccept * tol_ || tries >= 4) break;
-                    step *= std::min(2.0, 0.99 * std::sqrt(kAim * tol_ / std::max(err, 1e-300 * tol_)) + 0.01);
-                } else {
-                    if (have_pass) break;  // grew too far: keep the last passing chord
-                    step *= std::max(0.25, 0.99 * std::sqrt(kAim * tol_ / err));
-                }
+        pieces_.clear();
+        from_ = 0;
+        total_ = 0;
+        prev_ = {first, 0};
+        prev_p_ = chain_[first].p0;
+        prev_w_ = 0;
+        const double acc = kQuadShare * tol_;
+        for (std::size_t k = first; k <= last; ++k) {
+            const CubicBezier& c = chain_[k];
+            // kurbo: one quadratic is within (√3/36)·|V3 − 3V2 + 3V1 − V0| of the cubic.
+            Vec2 e = (3.0 * c.p2 - c.p3) - (3.0 * c.p1 - c.p0);
+            double ratio = dot(e, e) / (432 * acc * acc);
+            // n = ⌈ratio^(1/6)⌉, without the roots for the usual 1 to 3.
+            int nq = ratio <= 1 ? 1 : ratio <= 64 ? 2 : ratio <= 729 ? 3
+                   : static_cast<int>(std::min(std::ceil(std::cbrt(std::sqrt(ratio))), 65536.0));
+            for (int i = 0; i < nq; ++i) {
+                double u0 = static_cast<double>(i) / nq, u1 = static_cast<double>(i + 1) / nq;
+                CubicBezier s = nq == 1 ? c : c.subsegment(u0, u1);
+                QuadPiece q = quad_piece(s.p0, 0.25 * ((3.0 * s.p1 - s.p0) + (3.0 * s.p2 - s.p3)), s.p3, sqrt_tol_);
+                if (q.val == 0) continue;
+                q.segment = k;
+                q.u0 = u0;
+                q.u1 = u1;
+                q.w0 = total_;
+                total_ += q.val;
+                pieces_.push_back(q);
             }
-            if (!have_pass) {
-                // The density cannot place a passing cut (a straight piece that backtracks, or a cusp):
-                // cut by parameter halving from a to the predicted end instead.
-                double wb = std::min(w + step, total);
-                ChainPosition b = wb >= total ? end : r.at_density(wb);
-                if (!before(a, b, end)) b = end;
-                chord(r, a, b, w, wb, 8);
-                pass = b;
-                pass_w = wb;
-            } else {
-                out_.push_back({point_at(chain_, pass), pass});
-            }
-            if (pass.segment == end.segment && pass.u == end.u) return;
-            a = pass;
-            w = pass_w;
+            while (prev_w_ + step_ < total_) place(step_);
         }
+        // The rest of the run, shortened like any chord while it fails.
+        const ChainPosition end{last, 1};
+        const Vec2 pend = chain_[last].p3;
+        for (int tries = 0;; ++tries) {
+            double err = error(prev_, prev_p_, end, pend);
+            if (err <= tol_) break;
+            double rest = total_ - prev_w_;
+            if (tries >= 16 || !(rest > 1e-9 * step_)) {  // no density left to place a cut by
+                halve(prev_, prev_p_, end, pend, 0);
+                return;
+            }
+            place(rest * std::clamp(0.97 * std::sqrt(tol_ / err), 0.25, 0.97));
+        }
+        out_.push_back({pend, end});
     }
 
 private:
-    void chord(const Run& r, ChainPosition a, ChainPosition b, double wa, double wb, int depth) {
-        double err = chord_error(chain_, a, b);
-        if (err <= tol_ || depth >= kMaxDepth) {
-            out_.push_back({point_at(chain_, b), b});
-            return;
-        }
-        // Error grows like the square of the density span: cut into k equal parts.
-        if (wb - wa > 1e-12 * (std::fabs(wa) + std::fabs(wb)) && depth < 8) {
-            int k = std::clamp(static_cast<int>(std::ceil(std::sqrt(err / tol_))), 2, 64);
-            ChainPosition prev = a;
-            double wprev = wa;
-            for (int i = 1; i <= k; ++i) {
-                double w = i == k ? wb : wa + (wb - wa) * i / k;
-                ChainPosition next = i == k ? b : r.at_density(w);
-                if (i < k && !before(prev, next, b)) continue;  // table too coarse to separate: skip the cut
-                chord(r, prev, next, wprev, w, depth + 1);
-                prev = next;
-                wprev = w;
+    static constexpr double kAim = 1.0;  // step: the integral for an error of TOL on a parabola
+
+    double error(ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb) const {
+        return chord_error(chain_, a, pa, b, pb);
+    }
+
+    ChainPosition at(double w) {
+        while (from_ + 1 < pieces_.size() && pieces_[from_ + 1].w0 <= w) ++from_;
+        const QuadPiece& q = pieces_[from_];
+        return {q.segment, q.u_at(std::min(w, q.w0 + q.val))};
+    }
+
+    // A cut about `step` of the integral after the last one: shortened by the
+    // square law while the chord fails; halving in parameter as a last resort.
+    void place(double step) {
+        double s = step;
+        ChainPosition b{};
+        Vec2 pb{};
+        for (int tries = 0; tries < 8; ++tries) {
+            std::size_t keep = from_;
+            b = at(prev_w_ + s);
+            if (!(prev_.segment < b.segment || (prev_.segment == b.segment && prev_.u < b.u))) {
+                from_ = keep;
+                s *= 2;  // no progress in parameter: take more
+                continue;
             }
+            pb = point_at(chain_, b);
+            double err = error(prev_, prev_p_, b, pb);
+            if (err <= tol_) {
+                accept(b, pb, s);
+                return;
+            }
+            from_ = keep;
+            s *= std::clamp(0.97 * std::sqrt(tol_ / err), 0.25, 0.97);
+        }
+        b = at(prev_w_ + s);
+        pb = point_at(chain_, b);
+        halve(prev_, prev_p_, b, pb, 0);
+        accept(b, pb, s, false);
+    }
+
+    void accept(ChainPosition b, Vec2 pb, double s, bool push = true) {
+        if (push) out_.push_back({pb, b});
+        prev_ = b;
+        prev_p_ = pb;
+        prev_w_ += s;
+        if (from_ > 4096) {  // drop the pieces behind the cut
+            pieces_.erase(pieces_.begin(), pieces_.begin() + static_cast<std::ptrdiff_t>(from_));
+            from_ = 0;
+        }
+    }
+
+    // Parameter halving until every chord passes (emits b's vertex last).
+    void halve(ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb, int depth) {
+        if (depth >= kMaxDepth || error(a, pa, b, pb) <= tol_) {
+            out_.push_back({pb, b});
             return;
         }
         ChainPosition m = parameter_midpoint(a, b);
-        double wm = r.density_at(m);
-        chord(r, a, m, wa, wm, depth + 1);
-        chord(r, m, b, wm, wb, depth + 1);
-    }
-    static constexpr double kAim = 0.95;     // aim a little under TOL so most first guesses pass
-    static constexpr double kAccept = 0.93;   // a passing chord this close to TOL is not grown further
-    static bool before(ChainPosition p, ChainPosition q, ChainPosition end) {
-        auto less = [](ChainPosition x, ChainPosition y) { return x.segment < y.segment || (x.segment == y.segment && x.u < y.u); };
-        return less(p, q) && less(q, end);
+        Vec2 pm = point_at(chain_, m);
+        halve(a, pa, m, pm, depth + 1);
+        halve(m, pm, b, pb, depth + 1);
     }
 
     std::span<const CubicBezier> chain_;
-    double tol_;
+    double tol_, sqrt_tol_, step_;
     std::vector<Vertex>& out_;
+    std::vector<QuadPiece> pieces_;
+    std::size_t from_ = 0;
+    double total_ = 0;
+    ChainPosition prev_{};
+    Vec2 prev_p_{};
+    double prev_w_ = 0;
 };
 
 bool is_corner(const CubicBezier& a, const CubicBezier& b) {
@@ -328,13 +401,17 @@ void flatten_append(std::span<const CubicBezier> original, const FlattenOptions&
     detail::Extent ext(original.front().p0);
     for (const auto& c : original) ext.add(c);
     const int scale = ext.exponent();
+    // One factor for the whole chain (detail::scaled computes 2^k per call).
+    const bool by_factor = scale >= -1022 && scale <= 1022;
+    const double down = by_factor ? std::ldexp(1.0, -scale) : 0, up = by_factor ? std::ldexp(1.0, scale) : 0;
     std::vector<CubicBezier> unit;
     unit.reserve(original.size());
-    for (const auto& c : original) unit.push_back(detail::scaled(c, -scale));
+    for (const auto& c : original)
+        unit.push_back(by_factor ? CubicBezier{c.p0 * down, c.p1 * down, c.p2 * down, c.p3 * down} : detail::scaled(c, -scale));
     const std::span<const CubicBezier> chain(unit);
     const std::size_t first_new = out.size();
     flatten_unit(chain, o, std::ldexp(o.tolerance, -scale), out);
-    for (std::size_t i = first_new; i < out.size(); ++i) out[i].p = detail::scaled(out[i].p, scale);
+    for (std::size_t i = first_new; i < out.size(); ++i) out[i].p = by_factor ? out[i].p * up : detail::scaled(out[i].p, scale);
 }
 
 static void flatten_unit(std::span<const CubicBezier> chain, const FlattenOptions& o, double tol, std::vector<Vertex>& out) {

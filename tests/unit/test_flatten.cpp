@@ -102,6 +102,48 @@ TEST_CASE("optimal: segment count within 1.15x of the integral lower bound, TOL 
     }
 }
 
+// The bench's kind of input: a long walk of short C1 cubics (Catmull-Rom of
+// points a few units apart, the heading turning at random), where the
+// curvature jumps at every joint and Levien's estimate misses TOL on many
+// chords until they are shortened.
+namespace {
+std::vector<CubicBezier> walk_chain(int n) {
+    std::vector<Vec2> pts;
+    Vec2 p{500, 500};
+    double heading = 0;
+    for (int i = 0; i < n + 3; ++i) {
+        pts.push_back(p);
+        heading += test::uniform(-0.6, 0.6);
+        p = p + test::uniform(3, 9) * Vec2{std::cos(heading), std::sin(heading)};
+    }
+    std::vector<CubicBezier> c;
+    for (int i = 1; i + 2 < static_cast<int>(pts.size()); ++i)
+        c.push_back({pts[i], pts[i] + (pts[i + 1] - pts[i - 1]) / 6.0, pts[i + 1] - (pts[i + 2] - pts[i]) / 6.0, pts[i + 1]});
+    return c;
+}
+}  // namespace
+
+TEST_CASE("optimal on a long walk of short cubics: measured within TOL, at most 1.10x the lower bound") {
+    auto chain = walk_chain(3000);
+    for (double tol : {0.025, 0.1, 0.25}) {
+        FlattenOptions o;
+        o.tolerance = tol;
+        auto poly = flatten(chain, o);
+        double n = static_cast<double>(poly.size() - 1);
+        double bound = flatten_lower_bound(chain, tol);
+        double dev = measure_deviation(chain, poly);
+        CAPTURE(tol);
+        CAPTURE(n);
+        CAPTURE(bound);
+        CAPTURE(dev);
+        CHECK(dev <= tol * (1 + 1e-9));
+        CHECK(n <= 1.10 * bound);
+        CHECK(n >= 0.9 * bound);
+        // Chords span joints: fewer chords than cubics need at the coarse tolerance.
+        if (tol == 0.25) CHECK(n < static_cast<double>(chain.size()) * 1.2);
+    }
+}
+
 TEST_CASE("optimal beats the halving methods on counts") {
     auto chain = smooth_chain(12, 1000);
     FlattenOptions o;

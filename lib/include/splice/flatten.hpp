@@ -23,21 +23,25 @@
 //                  Q(t) − L(t) = t(1 − t)((1 − t)u + t v),   L(t) = (1 − t)V0 + tV3,
 //            and t(1 − t) ≤ ¼, so max(ux², vx²) + max(uy², vy²) ≤ 16·TOL² proves
 //            |Q(t) − L(t)| ≤ TOL for every t, hence the Hausdorff bound.
-// optimal    (default) Near the lower bound n ≈ ∫ √(κ / (8·TOL)) ds (the
-//            density of R. Levien, "Flattening quadratic Béziers", 2019): a chord
-//            over a short arc deviates by ≈ κ·Δs²/8, so chords of equal
-//            "density" Δ(∫√κ ds) = √(8·TOL) are all about TOL off. Cut points
-//            are placed at equal steps of that integral along smooth runs of
-//            the whole chain (chords may span joints; a corner, where the
-//            tangent turns by more than 1e-6 rad, is always a vertex). Every
-//            chord is then checked exactly: with d the chord's direction, the
-//            perpendicular offset h(u) = d × (Q(u) − a)/|d| and the projection
-//            p(u) = d·(Q(u) − a)/|d| are cubics in Bernstein form, whose
-//            extrema come from quadratic roots; the piece is within
+// optimal    (default) Near the lower bound n ≈ ∫ √(κ / (8·TOL)) ds, placed in
+//            closed form by R. Levien's method ("Flattening quadratic Béziers",
+//            2019; kurbo's flatten): each cubic becomes n quadratics (n from
+//            its third difference, each within TOL/10 of it), each quadratic is
+//            mapped onto y = x², where that integral has a closed-form
+//            approximation with a closed-form inverse, and cuts go at equal
+//            steps √(8·TOL) of it along each smooth run of the whole chain
+//            (chords may span joints; a corner, where the tangent turns by
+//            more than 1e-6 rad, is always a vertex), on the cubic itself.
+//            The integral assumes the curvature constant along a chord, so a
+//            chord across a curvature jump (every Catmull-Rom joint) can miss
+//            TOL: every chord is checked exactly — with d the chord's
+//            direction, the perpendicular offset h(u) = d × (Q(u) − a)/|d| and
+//            the projection p(u) = d·(Q(u) − a)/|d| are cubics, whose extrema
+//            come from quadratic roots; the piece is within
 //            √(h_max² + overshoot²) of the chord (overshoot: how far p leaves
-//            [0, |d|]), and a chord that fails is cut again (equal density, or
-//            halved in parameter where the density vanishes).
-//
+//            [0, |d|]) — and a chord that fails is shortened by the square law
+//            (error ∝ step²) until it passes (halved in parameter where the
+//            integral cannot place a cut), the next cut one full step on.
 // Scale: every method runs on the chain scaled by an exact power of two to
 // unit size, with the tolerance scaled alike, and scales the vertices back:
 // the same polyline as at ordinary scales, and the same guarantee at any finite
