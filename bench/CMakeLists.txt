@@ -5,3 +5,7 @@ set_target_properties(splice_bench_path PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PR
 # Benchmarks (run by `make bench` through bench/run); never part of the tests.
 add_executable(flatten_bench flatten_bench.cpp)
 target_link_libraries(flatten_bench PRIVATE splice::curves splice_warnings)
+# PNG writers and readers side by side (the graphics module's codec linked in, and libspng, libpng).
+pkg_check_modules(PNG_BENCH_DEPS REQUIRED IMPORTED_TARGET spng libpng)
+add_executable(png_bench png_bench.cpp)
+target_link_libraries(png_bench PRIVATE splice_graphics_objects PkgConfig::PNG_BENCH_DEPS splice_warnings)

@@ -35,6 +35,7 @@ struct RenderOptions {
     bool y_up = false;
     std::vector<std::string> show;
     long long max_pixels = 100'000'000;
+    int png_compression = kDefaultPngCompression;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
     CurveOptions curve;
 };
@@ -66,6 +67,7 @@ int run_render(const RenderOptions& o) {
     RenderTarget t;
     t.format = choose_format(o);
     t.dpi = o.dpi;
+    t.png_compression = o.png_compression;
     t.source_date_epoch = source_date_epoch();
     if (!o.background.empty()) {
         Paint p = paint_option(o.background, "--background");
@@ -173,6 +175,7 @@ void setup_render(CLI::App& app) {
     sub->add_option("--max-input-size", o->max_input_size,
                     "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
         ->check(positive_whole_number<std::size_t>());
+    sub->add_option("--png-compression", o->png_compression, "PNG deflate level: 0 stored, 1 fast … 9 smallest (default 2: as small as 6 on rendered figures, 2-10x faster than zlib's 6)")->check(CLI::Range(0, 9));
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);

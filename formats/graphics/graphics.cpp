@@ -1,8 +1,9 @@
 // libsplice-graphics.so: the only code that touches Cairo, librsvg, poppler,
-// FreeType and libpng. Loaded by formats/src/graphics_loader.cpp with
-// dlopen; see graphics.hpp for the contract. Every entry point catches its
-// own failures and returns a GraphicsStatus; nothing here writes files (the
-// caller writes the returned bytes atomically).
+// FreeType and the PNG libraries (png_codec.cpp: libspng, libdeflate).
+// Loaded by formats/src/graphics_loader.cpp with dlopen; see graphics.hpp for
+// the contract. Every entry point catches its own failures and returns a
+// GraphicsStatus; nothing here writes files (the caller writes the returned
+// bytes atomically).
 #include <cairo-ft.h>
 #include <cairo-pdf.h>
 #include <cairo-ps.h>
@@ -11,12 +12,10 @@
 #include <ft2build.h>
 #include FT_FREETYPE_H
 #include <librsvg/rsvg.h>
-#include <png.h>
 #include <poppler.h>
 
 #include <algorithm>
 #include <cmath>
-#include <csetjmp>
 #include <cstring>
 #include <ctime>
 #include <memory>
@@ -25,6 +24,8 @@
 #include <string>
 
 #include <splice/formats/graphics.hpp>
+
+#include "png_codec.hpp"
 
 namespace sf = splice::formats;
 
@@ -72,130 +73,6 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
     } catch (...) {
         return CAIRO_STATUS_NO_MEMORY;
     }
-}
-
-// ---------------------------------------------------------------- PNG ----
-
-struct PngWriteState {
-    std::string* out;
-};
-
-void png_write_cb(png_structp png, png_bytep data, png_size_t n) {
-    auto* st = static_cast<PngWriteState*>(png_get_io_ptr(png));
-    st->out->append(reinterpret_cast<const char*>(data), n);
-}
-void png_flush_cb(png_structp) {}
-
-[[noreturn]] void png_error_cb(png_structp png, png_const_charp msg) {
-    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
-    if (text) *text = msg;
-    png_longjmp(png, 1);
-}
-void png_warning_cb(png_structp, png_const_charp) {}
-
-// Straight RGBA → PNG (8-bit RGBA, pHYs from dpi, no time stamp, no text).
-void encode_png_impl(const sf::Image& im, double dpi, std::string& out) {
-    std::string err;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
-    if (!png) fail(70, "libpng: cannot create a writer");
-    png_infop info = png_create_info_struct(png);
-    PngWriteState st{&out};
-    std::vector<png_bytep> rows(static_cast<std::size_t>(im.height));
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_write_struct(&png, &info);
-        fail(70, "libpng: " + err);
-    }
-    if (!info) png_error(png, "cannot create info");
-    png_set_write_fn(png, &st, png_write_cb, png_flush_cb);
-    png_set_IHDR(png, info, static_cast<png_uint_32>(im.width), static_cast<png_uint_32>(im.height), 8,
-                 PNG_COLOR_TYPE_RGB_ALPHA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-    auto ppm = static_cast<png_uint_32>(std::lround(dpi / 0.0254));
-    png_set_pHYs(png, info, ppm, ppm, PNG_RESOLUTION_METER);
-    png_write_info(png, info);
-    for (int y = 0; y < im.height; ++y)
-        rows[static_cast<std::size_t>(y)] =
-            const_cast<png_bytep>(im.rgba.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(im.width) * 4);
-    png_write_image(png, rows.data());
-    png_write_end(png, nullptr);
-    png_destroy_write_struct(&png, &info);
-}
-
-struct PngReadState {
-    const std::string* data;
-    std::size_t at;
-};
-
-void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
-    auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
-    if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
-    std::memcpy(out, st->data->data() + st->at, n);
-    st->at += n;
-}
-
-// Defensive decoding: signature, then the header alone; the dimensions are
-// checked against the limits before any row memory is allocated; every
-// chunk's CRC is checked (critical and ancillary alike).
-void decode_png_impl(const std::string& data, const std::string& name, long long max_pixels, sf::Image& im) {
-    if (data.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(data.data()), 0, 8) != 0)
-        fail(65, name + ": not a PNG file (bad signature)");
-    // The header's size first, in plain words, before libpng sees it.
-    if (data.size() >= 24 && data.compare(12, 4, "IHDR") == 0) {
-        auto be32 = [&](std::size_t at) {
-            const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
-            return (static_cast<unsigned long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
-        };
-        unsigned long long w = be32(16), h = be32(20);
-        std::string size = std::to_string(w) + "x" + std::to_string(h);
-        if (w == 0 || h == 0) fail(65, name + ": invalid PNG: the image is " + size + " pixels");
-        if (w > static_cast<unsigned long long>(sf::kMaxSide) || h > static_cast<unsigned long long>(sf::kMaxSide))
-            fail(65, name + ": the image is " + size + " pixels, more than " + std::to_string(sf::kMaxSide) +
-                         " per side; nothing was decoded");
-        if (w * h > static_cast<unsigned long long>(max_pixels))
-            fail(65, name + ": the image is " + size + " pixels, more than the limit of " + std::to_string(max_pixels) +
-                         " (--max-pixels); nothing was decoded");
-    }
-    std::string err;
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
-    if (!png) fail(70, "libpng: cannot create a reader");
-    png_infop info = png_create_info_struct(png);
-    PngReadState st{&data, 0};
-    std::vector<png_bytep> rows;
-    if (setjmp(png_jmpbuf(png))) {
-        png_destroy_read_struct(&png, &info, nullptr);
-        fail(65, name + ": invalid PNG: " + err);
-    }
-    if (!info) png_error(png, "cannot create info");
-    png_set_read_fn(png, &st, png_read_cb);
-    png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
-    png_set_user_limits(png, sf::kMaxSide, sf::kMaxSide);
-    png_set_chunk_malloc_max(png, 64u << 20);
-    png_read_info(png, info);
-    png_uint_32 w = 0, h = 0;
-    int depth = 0, color = 0, interlace = 0;
-    png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
-    if (static_cast<long long>(w) * static_cast<long long>(h) > max_pixels) {
-        png_destroy_read_struct(&png, &info, nullptr);
-        fail(65, name + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) + " px is larger than the limit of " +
-                     std::to_string(max_pixels) + " px");
-    }
-    // Everything to 8-bit straight RGBA.
-    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
-    if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
-    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
-    if (depth == 16) png_set_strip_16(png);
-    if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
-    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
-    png_set_interlace_handling(png);
-    png_read_update_info(png, info);
-    if (png_get_rowbytes(png, info) != static_cast<png_size_t>(w) * 4) png_error(png, "unexpected row layout");
-    im.width = static_cast<int>(w);
-    im.height = static_cast<int>(h);
-    im.rgba.assign(static_cast<std::size_t>(w) * h * 4, 0);
-    rows.resize(h);
-    for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
-    png_read_image(png, rows.data());
-    png_read_end(png, nullptr);
-    png_destroy_read_struct(&png, &info, nullptr);
 }
 
 // Premultiplied native-endian ARGB32 → straight RGBA.
@@ -291,7 +168,8 @@ struct Page {
         cairo_surface_flush(surface.get());
         check_cairo(cairo_surface_status(surface.get()), "drawing");
         if (format == sf::RenderFormat::png) {
-            encode_png_impl(image_of(surface.get()), t.dpi, *bytes);
+            sf::GraphicsStatus st = sf::png::encode(image_of(surface.get()), t.dpi, t.png_compression, *bytes);
+            if (st.code != 0) fail(st.code, st.message);
             return;
         }
         cairo_surface_finish(surface.get());
@@ -535,8 +413,8 @@ void render_pdf_impl(const std::string& data, const std::string& name, const sf:
 const char* versions_impl() {
     static std::string v = std::string("cairo ") + cairo_version_string() + ", librsvg " +
                            std::to_string(LIBRSVG_MAJOR_VERSION) + "." + std::to_string(LIBRSVG_MINOR_VERSION) + "." +
-                           std::to_string(LIBRSVG_MICRO_VERSION) + ", poppler " + poppler_get_version() + ", libpng " +
-                           png_get_libpng_ver(nullptr);
+                           std::to_string(LIBRSVG_MICRO_VERSION) + ", poppler " + poppler_get_version() + ", " +
+                           sf::png::versions();
     return v.c_str();
 }
 
@@ -559,9 +437,11 @@ const sf::GraphicsApi kApi = {
         return guarded([&] { render_pdf_impl(d, n, t, b); });
     },
     [](const std::string& d, const std::string& n, long long max, sf::Image& im) {
-        return guarded([&] { decode_png_impl(d, n, max, im); });
+        return sf::png::decode(d, n, max, im);
     },
-    [](const sf::Image& im, double dpi, std::string& b) { return guarded([&] { encode_png_impl(im, dpi, b); }); },
+    [](const sf::Image& im, double dpi, std::string& b) {
+        return sf::png::encode(im, dpi, sf::kDefaultPngCompression, b);
+    },
     versions_impl,
 };
 

@@ -1,4 +1,4 @@
-// The graphics boundary: Cairo, librsvg, poppler and libpng live in a
+// The graphics boundary: Cairo, librsvg, poppler, libspng and libdeflate live in a
 // separate shared module, libsplice-graphics.so, built next to the splice
 // binary and loaded with dlopen() the first time a command needs it
 // (render, compare, golden). `splice convert` never loads it, so it starts
@@ -27,12 +27,17 @@ enum class RenderFormat { png, pdf, ps, eps, svg };
 inline constexpr Choice<RenderFormat> kRenderFormats[] = {
     {"png", RenderFormat::png}, {"pdf", RenderFormat::pdf}, {"ps", RenderFormat::ps}, {"eps", RenderFormat::eps}, {"svg", RenderFormat::svg}};
 
+// --png-compression's default: libdeflate's level 2, on a 4096² figure half
+// the time of its level 1 and the size of zlib's 6 (bench/RESULTS.md).
+inline constexpr int kDefaultPngCompression = 2;
+
 struct RenderTarget {
     RenderFormat format = RenderFormat::png;
     Canvas canvas;
     double dpi = 96;               // PNG pHYs; vector page = px · 72 / dpi pt; SVG/PDF input units
     Color background{0, 0, 0, 0};  // alpha 0: transparent
     long long source_date_epoch = -1;  // PDF/PS dates; -1: no date at all
+    int png_compression = kDefaultPngCompression;  // 0 stored, 1 … 9 smallest (libdeflate's levels)
 };
 
 struct GraphicsStatus {
@@ -62,11 +67,11 @@ struct GraphicsApi {
     // before any pixel memory). Invalid data: 65.
     GraphicsStatus (*decode_png)(const std::string& data, const std::string& name, long long max_pixels, Image& image);
     GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
-    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39".
+    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libspng 0.7.3, libdeflate 1.14".
     const char* (*versions)();
 };
 
-constexpr int kGraphicsApiVersion = 1;
+constexpr int kGraphicsApiVersion = 2;  // 2: RenderTarget::png_compression
 
 // Refuses, with Error(65) "NAME: cannot draw: …", a target whose
 // user-to-device transform Cairo cannot use: a scale (px per user unit,
