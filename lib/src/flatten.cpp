@@ -214,7 +214,8 @@ QuadPiece quad_piece(Vec2 p0, Vec2 p1, Vec2 p2, double sqrt_tol) {
 class Optimal {
 public:
     Optimal(std::span<const CubicBezier> chain, double tol, std::vector<Vertex>& out)
-        : chain_(chain), tol_(tol), sqrt_tol_(std::sqrt(tol)), step_(2 * kAim * std::sqrt(tol)), out_(out) {}
+        : chain_(chain), tol_(tol), sqrt_tol_(std::sqrt(tol)), step_(2 * kAim * std::sqrt(tol)), out_(out),
+          halve_budget_(100000 + 64 * chain.size()) {}
 
     void run(std::size_t first, std::size_t last) {
         pieces_.clear();
@@ -316,8 +317,11 @@ private:
     }
 
     // Parameter halving until every chord passes (emits b's vertex last).
+    // Bounded in work as a whole (kHalveBudget): only a TOL far below what
+    // doubles resolve along the curve (a control point at 1e300 with TOL
+    // 0.5) exhausts it, and the chords are then kept as they are.
     void halve(ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb, int depth) {
-        if (depth >= kMaxDepth || error(a, pa, b, pb) <= tol_) {
+        if (depth >= kMaxDepth || halve_budget_ == 0 || (--halve_budget_, error(a, pa, b, pb) <= tol_)) {
             out_.push_back({pb, b});
             return;
         }
@@ -336,6 +340,7 @@ private:
     ChainPosition prev_{};
     Vec2 prev_p_{};
     double prev_w_ = 0;
+    std::size_t halve_budget_;
 };
 
 bool is_corner(const CubicBezier& a, const CubicBezier& b) {

@@ -42,6 +42,9 @@
 //            [0, |d|]) — and a chord that fails is shortened by the square law
 //            (error ∝ step²) until it passes (halved in parameter where the
 //            integral cannot place a cut), the next cut one full step on.
+//            The halving is bounded in work (1e5 + 64 per cubic checks): only
+//            a TOL far below what doubles resolve along the curve exhausts it
+//            (the chords are then kept as they are, over TOL).
 // Scale: every method runs on the chain scaled by an exact power of two to
 // unit size, with the tolerance scaled alike, and scales the vertices back:
 // the same polyline as at ordinary scales, and the same guarantee at any finite
