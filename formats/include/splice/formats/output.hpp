@@ -29,7 +29,7 @@ namespace splice::formats {
 
 class Output {
 public:
-    static constexpr std::size_t kHoldBytes = 64u << 20;
+    static constexpr std::size_t kHoldBytes = 1u << 20;  // 64 MiB before 0.2: 137 MiB peaks on a pipe
 
     // `path` "-" means standard output. `input` (may be empty or "-") is refused
     // as a target when it names the same file. Throws Error (73) when the
