@@ -2,7 +2,8 @@
 // splice's writer (row filter "up" + libdeflate, png_codec.cpp) at levels
 // 0-9, libspng's encoder (zlib, its default adaptive filters and "up" only),
 // and libpng's simplified writer (zlib level 6, adaptive filters: what the
-// module used before); decoding with libspng (splice's reader) and libpng.
+// module used before); decoding with splice's reader (libpng), libspng and
+// libpng's simplified reader.
 // Prints, per row, the best and median CPU time of N runs (CPU time, not
 // wall: the machine may be shared) and the file size.
 //
@@ -79,6 +80,17 @@ std::size_t libpng_encode(const Image& im) {
     return size;
 }
 
+std::size_t spng_decode(const std::string& data) {
+    spng_ctx* c = spng_ctx_new(0);
+    spng_set_png_buffer(c, data.data(), data.size());
+    std::size_t size = 0;
+    spng_decoded_image_size(c, SPNG_FMT_RGBA8, &size);
+    std::vector<unsigned char> px(size);
+    spng_decode_image(c, px.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS);
+    spng_ctx_free(c);
+    return size;
+}
+
 std::size_t libpng_decode(const std::string& data) {
     png_image p{};
     p.version = PNG_IMAGE_VERSION;
@@ -123,12 +135,13 @@ int main(int argc, char** argv) {
     std::string ours;
     png::encode(im, 96, 1, ours);
     for (const auto& [label, bytes] : {std::pair{"level-1 file", &ours}, std::pair{"input file", &data}}) {
-        row((std::string("decode ") + label + ": libspng").c_str(), runs, [&] {
+        row((std::string("decode ") + label + ": splice (libpng)").c_str(), runs, [&] {
             Image o;
             png::decode(*bytes, "x", 1'000'000'000, o);
             return o.rgba.size();
         });
-        row((std::string("decode ") + label + ": libpng").c_str(), runs, [&] { return libpng_decode(*bytes); });
+        row((std::string("decode ") + label + ": libspng").c_str(), runs, [&] { return spng_decode(*bytes); });
+        row((std::string("decode ") + label + ": libpng simplified").c_str(), runs, [&] { return libpng_decode(*bytes); });
     }
     return 0;
 }

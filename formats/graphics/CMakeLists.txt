@@ -1,4 +1,4 @@
-# libsplice-graphics.so — Cairo, librsvg, poppler, FreeType, libspng and libdeflate behind
+# libsplice-graphics.so — Cairo, librsvg, poppler, FreeType, libpng and libdeflate behind
 # one dlopen()ed boundary (see formats/include/splice/formats/graphics.hpp),
 # built next to the splice binary, where the loader looks for it.
 #
@@ -7,7 +7,7 @@
 # (tests/fuzz/, tests/) link the same objects in directly. Its usage
 # requirements (the graphics libraries) come with it.
 pkg_check_modules(GRAPHICS_DEPS REQUIRED IMPORTED_TARGET cairo cairo-ft cairo-pdf cairo-ps cairo-svg
-                  librsvg-2.0 poppler-glib freetype2 spng libdeflate)
+                  librsvg-2.0 poppler-glib freetype2 libpng libdeflate)
 add_library(splice_graphics_objects OBJECT graphics.cpp png_codec.cpp)
 set_target_properties(splice_graphics_objects PROPERTIES
   POSITION_INDEPENDENT_CODE ON

@@ -1,5 +1,5 @@
 // libsplice-graphics.so: the only code that touches Cairo, librsvg, poppler,
-// FreeType and the PNG libraries (png_codec.cpp: libspng, libdeflate).
+// FreeType and the PNG libraries (png_codec.cpp: libpng, libdeflate).
 // Loaded by formats/src/graphics_loader.cpp with dlopen; see graphics.hpp for
 // the contract. Every entry point catches its own failures and returns a
 // GraphicsStatus; nothing here writes files (the caller writes the returned

@@ -1,17 +1,19 @@
-// PNG through libdeflate (writing) and libspng (reading); see png_codec.hpp.
+// PNG through libdeflate (writing) and libpng (reading); see png_codec.hpp.
 #include "png_codec.hpp"
 
 #include <libdeflate.h>
-#include <spng.h>
+#include <png.h>
 
 #include <sys/mman.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <cstdint>
+#include <csetjmp>
 #include <cstring>
 #include <memory>
 #include <new>
+#include <vector>
 
 namespace splice::formats::png {
 namespace {
@@ -148,10 +150,28 @@ void encode_impl(const Image& im, double dpi, int level, std::string& out) {
 
 // ------------------------------------------------------------- reading ----
 
-struct ContextDeleter {
-    void operator()(spng_ctx* c) const { spng_ctx_free(c); }
+[[noreturn]] void png_error_cb(png_structp png, png_const_charp msg) {
+    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+    if (text) *text = msg;
+    png_longjmp(png, 1);
+}
+void png_warning_cb(png_structp, png_const_charp) {}
+
+struct PngReadState {
+    const std::string* data;
+    std::size_t at;
 };
 
+void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
+    auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
+    if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
+    std::memcpy(out, st->data->data() + st->at, n);
+    st->at += n;
+}
+
+// libpng, not libspng: on 4096² images libspng decoded no faster (both
+// inflate with zlib; bench/png_bench), so the reader stayed the one the
+// fuzzer and the hostile files have been run against.
 void decode_impl(const std::string& data, const std::string& name, long long max_pixels, Image& im) {
     static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (data.size() < 8 || std::memcmp(data.data(), kSignature, 8) != 0)
@@ -172,36 +192,48 @@ void decode_impl(const std::string& data, const std::string& name, long long max
             throw Failure{65, name + ": the image is " + size + " pixels, more than the limit of " +
                                   std::to_string(max_pixels) + " (--max-pixels); nothing was decoded"};
     }
-    std::unique_ptr<spng_ctx, ContextDeleter> ctx(spng_ctx_new(0));
-    if (!ctx) throw std::bad_alloc();
-    spng_ctx* c = ctx.get();
-    auto check = [&](int r) {
-        if (r == SPNG_EMEM) throw std::bad_alloc();
-        if (r != 0) throw Failure{65, name + ": invalid PNG: " + spng_strerror(r)};
-    };
-    check(spng_set_crc_action(c, SPNG_CRC_ERROR, SPNG_CRC_ERROR));
-    check(spng_set_image_limits(c, static_cast<std::uint32_t>(kMaxSide), static_cast<std::uint32_t>(kMaxSide)));
-    check(spng_set_chunk_limits(c, std::size_t{64} << 20, std::size_t{64} << 20));
-    check(spng_set_png_buffer(c, data.data(), data.size()));
-    spng_ihdr ihdr{};
-    check(spng_get_ihdr(c, &ihdr));
-    if (static_cast<long long>(ihdr.width) * static_cast<long long>(ihdr.height) > max_pixels)
-        throw Failure{65, name + ": PNG of " + std::to_string(ihdr.width) + "x" + std::to_string(ihdr.height) +
+    std::string err;
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
+    if (!png) throw Failure{70, "libpng: cannot create a reader"};
+    png_infop info = png_create_info_struct(png);
+    PngReadState st{&data, 0};
+    std::vector<png_bytep> rows;
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        throw Failure{65, name + ": invalid PNG: " + err};
+    }
+    if (!info) png_error(png, "cannot create info");
+    png_set_read_fn(png, &st, png_read_cb);
+    png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
+    png_set_user_limits(png, kMaxSide, kMaxSide);
+    png_set_chunk_malloc_max(png, 64u << 20);
+    png_read_info(png, info);
+    png_uint_32 w = 0, h = 0;
+    int depth = 0, color = 0, interlace = 0;
+    png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
+    if (static_cast<long long>(w) * static_cast<long long>(h) > max_pixels) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        throw Failure{65, name + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) +
                               " px is larger than the limit of " + std::to_string(max_pixels) + " px"};
-    std::size_t size = 0;
-    check(spng_decoded_image_size(c, SPNG_FMT_RGBA8, &size));
-    if (size != static_cast<std::size_t>(ihdr.width) * ihdr.height * 4) throw Failure{65, name + ": invalid PNG: unexpected row layout"};
-    im.rgba.assign(size, 0);
-    check(spng_decode_image(c, im.rgba.data(), size, SPNG_FMT_RGBA8, SPNG_DECODE_TRNS));
-    check(spng_decode_chunks(c));  // to IEND: the CRCs of what follows the image
-    // libspng stops at IEND's type; its CRC must be there too (a file cut
-    // inside it is truncated, as libpng said).
-    static const char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', '\xae', '\x42', '\x60', '\x82'};
-    auto at = data.rfind(std::string(kIend, 8));
-    if (at == std::string::npos || data.compare(at, 12, kIend, 12) != 0)
-        throw Failure{65, name + ": invalid PNG: the file ends early (truncated PNG)"};
-    im.width = static_cast<int>(ihdr.width);
-    im.height = static_cast<int>(ihdr.height);
+    }
+    // Everything to 8-bit straight RGBA.
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (depth == 16) png_set_strip_16(png);
+    if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != static_cast<png_size_t>(w) * 4) png_error(png, "unexpected row layout");
+    im.width = static_cast<int>(w);
+    im.height = static_cast<int>(h);
+    im.rgba.assign(static_cast<std::size_t>(w) * h * 4, 0);
+    rows.resize(h);
+    for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
 }
 
 }  // namespace
@@ -216,6 +248,6 @@ GraphicsStatus decode(const std::string& data, const std::string& name, long lon
     return st;
 }
 
-std::string versions() { return std::string("libspng ") + spng_version_string() + ", libdeflate " LIBDEFLATE_VERSION_STRING; }
+std::string versions() { return std::string("libpng ") + png_get_libpng_ver(nullptr) + ", libdeflate " LIBDEFLATE_VERSION_STRING; }
 
 }  // namespace splice::formats::png

@@ -8,11 +8,12 @@
 // (IHDR, pHYs from dpi, IDAT, IEND; no time stamp, no text): the same bytes
 // for the same pixels on every run.
 //
-// Decoder: libspng, defensively — the signature, then the header's size
-// against kMaxSide and max_pixels before any pixel memory, every chunk's CRC
-// (critical and ancillary), chunk sizes ≤ 64 MiB, everything to straight
-// 8-bit RGBA (palette, grey, 16-bit, tRNS, interlaced), the chunks after
-// the image read to IEND.
+// Decoder: libpng (libspng decoded no faster: both inflate with zlib),
+// defensively — the signature, then the header's size against kMaxSide and
+// max_pixels before any pixel memory, every chunk's CRC (critical and
+// ancillary), chunk allocations ≤ 64 MiB, everything to straight 8-bit RGBA
+// (palette, grey, 16-bit, tRNS, interlaced), the chunks after the image read
+// to IEND.
 //
 // Both report failure as a GraphicsStatus (65 bad data, 70 internal) and
 // throw nothing.
@@ -26,7 +27,7 @@ namespace splice::formats::png {
 
 GraphicsStatus encode(const Image& image, double dpi, int compression, std::string& out);
 GraphicsStatus decode(const std::string& data, const std::string& name, long long max_pixels, Image& image);
-// "libspng 0.7.3, libdeflate 1.14"
+// "libpng 1.6.39, libdeflate 1.14"
 std::string versions();
 
 }  // namespace splice::formats::png

@@ -1,4 +1,4 @@
-// The graphics boundary: Cairo, librsvg, poppler, libspng and libdeflate live in a
+// The graphics boundary: Cairo, librsvg, poppler, libpng and libdeflate live in a
 // separate shared module, libsplice-graphics.so, built next to the splice
 // binary and loaded with dlopen() the first time a command needs it
 // (render, compare, golden). `splice convert` never loads it, so it starts
@@ -67,7 +67,7 @@ struct GraphicsApi {
     // before any pixel memory). Invalid data: 65.
     GraphicsStatus (*decode_png)(const std::string& data, const std::string& name, long long max_pixels, Image& image);
     GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
-    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libspng 0.7.3, libdeflate 1.14".
+    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39, libdeflate 1.14".
     const char* (*versions)();
 };
 
