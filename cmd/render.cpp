@@ -41,6 +41,7 @@ struct RenderOptions {
     bool y_up = false;
     std::vector<std::string> show;
     long long max_pixels = 100'000'000;
+    int png_compression = kDefaultPngCompression;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
     CurveOptions curve;
     std::vector<std::string> inputs{"-"};  // the positional inputs; `input` is the one being rendered
@@ -123,6 +124,7 @@ void render_file(const RenderOptions& o, const std::string& input, const std::st
     t.dpi = o.dpi_x.value_or(o.dpi.value_or(96));
     t.dpi_y = o.dpi_y.value_or(o.dpi.value_or(96));
     t.unlimited = o.unlimited;
+    t.png_compression = o.png_compression;
     t.source_date_epoch = source_date_epoch();
     if (!o.background.empty()) {
         Paint p = paint_option(o.background, "--background");
@@ -338,6 +340,10 @@ void setup_render(CLI::App& app) {
                   "allow huge SVG files (as rsvg-convert): lifts libxml2's size limits and --max-input-size; the "
                   "entity-expansion bound and the element and depth limits stay")
         ->excludes(max_input);
+    sub->add_option("--png-compression", o->png_compression,
+                    "PNG deflate level: 0 stored, 1 fast ... 9 smallest (default 2: as small as zlib's 6 on rendered "
+                    "figures, 2-10x faster)")
+        ->check(CLI::Range(0, 9));
     sub->add_option("--max-pixels", o->max_pixels, "refuse PNGs with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
