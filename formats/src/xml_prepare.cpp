@@ -262,8 +262,12 @@ private:
         if (starts(s, j, "<!DOCTYPE") && !owner && !seen_element_) return doctype(j, sink);
         if (j + 1 >= s.size() || !name_start(s[j + 1])) {
             if (owner) fail(at_, "markup declarations cannot appear in an entity's value" + in_value(owner, owner_name));
-            sink.put("<");
-            return j + 1;
+            // Not markup: a fatal error in XML. Passing it on would let an
+            // expansion after it ("<&e;") make a tag that was not there, read
+            // differently by the next reader (found by fuzz_xml_prepare).
+            if (starts(s, j, "<!DOCTYPE")) fail(j, "a DOCTYPE declaration must come before the root element, once");
+            if (starts(s, j, "<!")) fail(j, "'<!' here must begin a comment (<!--) or a CDATA section (<![CDATA[)");
+            fail(j, "'<' must begin a tag (write &lt; for the character)");
         }
         if (!owner) seen_element_ = true;
         std::size_t k = j;

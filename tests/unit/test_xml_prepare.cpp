@@ -92,6 +92,14 @@ TEST_CASE("entity errors, as XML has them") {
     CHECK(error_of("<!DOCTYPE svg [<!ENTITY a 'x'>").find("not closed") != std::string::npos);
     CHECK(error_of("<!DOCTYPE svg [<!ENTITY a 'x'>] [<!ENTITY b 'y'>]><svg/>") ==
           "t.svg:1:33: '>' expected after the DOCTYPE's internal subset");
+    // '<' that begins no markup is a fatal error: an expansion right after it would make a tag
+    // that the next reader sees and this one did not (fuzz_xml_prepare found "<&q;" doing so).
+    CHECK(error_of("<!DOCTYPE svg [<!ENTITY q 'a'>]>\n<svg><&q;\"/></svg>") ==
+          "t.svg:2:6: '<' must begin a tag (write &lt; for the character)");
+    CHECK(error_of("<svg>&amp; 1 < 2</svg>") == "t.svg:1:14: '<' must begin a tag (write &lt; for the character)");
+    CHECK(error_of("<svg>&amp;<!DOCTYPE svg [<!ENTITY q 'a'>]></svg>") ==
+          "t.svg:1:11: a DOCTYPE declaration must come before the root element, once");
+    CHECK(error_of("<svg>&amp;<!ELEMENT svg ANY></svg>").find("'<!' here must begin a comment") != std::string::npos);
     // Deep chains stop at 40 levels (libxml2's own depth).
     std::string chain = "<!DOCTYPE svg [<!ENTITY e0 'x'>";
     for (int i = 1; i <= 50; ++i) chain += "<!ENTITY e" + std::to_string(i) + " '&e" + std::to_string(i - 1) + ";'>";
