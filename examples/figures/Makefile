@@ -11,8 +11,6 @@
 
 SPLICE ?= ../../build/splice
 W      ?= 480
-# The sources are in mathematical coordinates: y grows upwards.
-YUP    := --y-up
 
 FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png catmull-rom-1.5.png \
            bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
@@ -25,29 +23,29 @@ FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png cat
 all: $(FIGURES)
 
 de-casteljau.png: de-casteljau.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show casteljau=0.5,points $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show casteljau=0.5,points
 
 bernstein.png: bernstein.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --stroke-width 0.012 $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) -h 320 --show axes,grid
 
 continuity.png: continuity.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon,joints $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon,joints
 
 catmull-rom-%.png: catmull-rom.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --tension $* --show points $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --tension $* --show points
 
 bspline.png: bspline.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon,hull $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon,hull
 
 closed-loops.png: closed-loops.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show points $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show points
 
 # Flattening: the polyline at each tolerance, written as SVG, then rendered.
 flatness-%.svg: flatness.pts $(SPLICE)
 	$(SPLICE) flatten $< --flatness $* --to svg -o $@
 
 flatness-%.png: flatness-%.svg $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W)
+	$(SPLICE) render $< -o $@ -w $(W)
 
 # The 4-cubic circle (kappa = 0.5523) and its radial error, sampled along the
 # cubics: (r - 1) in units of 1e-4 r against the angle in degrees.
@@ -55,24 +53,24 @@ circle.bez: $(SPLICE)
 	$(SPLICE) convert --circle 0,0,1 --to bezier -o $@
 
 circle.png: circle.bez $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon
 
 circle-error.pts: circle.bez $(SPLICE)
 	$(SPLICE) sample $< --count 721 -o $@.xy
 	awk 'BEGIN { print "# radial error of the 4-cubic circle: angle (deg), (r - 1) / 1e-4"; \
-	    print "basis bezier-spline"; print "degree 1"; pi = atan2(0, -1) } \
+	    print "basis bezier-spline"; print "degree 1"; print "y-up"; pi = atan2(0, -1) } \
 	    { a = atan2($$2, $$1) * 180 / pi; if (a < 0) a += 360; if (NR > 1 && a < last - 180) a += 360; \
 	      last = a; printf "%.6f %.6f\n", a, (sqrt($$1 * $$1 + $$2 * $$2) - 1) * 1e4 }' $@.xy > $@.tmp
 	mv $@.tmp $@ && rm -f $@.xy
 
 circle-error.png: circle-error.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width 600 $(YUP)
+	$(SPLICE) render $< -o $@ -w 600 -h 300 --show axes,grid
 
 nurbs-circle.png: nurbs-circle.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width $(W) --show points,polygon $(YUP)
+	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon
 
 theta.png: theta.pts $(SPLICE)
-	$(SPLICE) render $< -o $@ --width 600 --show points,polygon $(YUP)
+	$(SPLICE) render $< -o $@ -w 600 -h 400 --show axes,grid,points,polygon
 
 clean:
 	rm -f $(FIGURES)

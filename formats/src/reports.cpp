@@ -3,6 +3,7 @@
 #pragma GCC diagnostic ignored "-Wrestrict"
 
 #include <splice/formats/reports.hpp>
+#include <splice/formats/writers.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -252,11 +253,9 @@ void write_polylines(Output& o, const std::vector<PolylineCurve>& curves, Polyli
             for (const auto& pl : c.polylines)
                 for (Vec2 v : pl) r.add(v);
         Frame fr = frame_for(r);
-        o.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
-                fmt(fr.width, 0) + "\" height=\"" + fmt(fr.height, 0) + "\" viewBox=\"" + fmt(fr.x, 0) + ' ' + fmt(fr.y, 0) +
-                ' ' + fmt(fr.width, 0) + ' ' + fmt(fr.height, 0) +
-                "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + fmt(fr.stroke_width, 0) +
-                "\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n");
+        bool y_up = false;
+        for (const auto& c : curves) y_up = y_up || c.y_up;
+        o.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + svg_document_open(fr, y_up) + "\n");
         for (const auto& c : curves)
             for (std::size_t i = 0; i < c.polylines.size(); ++i) {
                 const auto& pl = c.polylines[i];

@@ -120,16 +120,7 @@ public:
         if (!f.is_finite())
             throw Error(kExitData, o.name() + ": arithmetic overflow: the curves span more than the double range, "
                                              "so no SVG frame (viewBox) can hold them");
-        // The picture's size: its larger side kDefaultSide px (what `render`
-        // draws by default), the viewBox in curve units. A `y-up` file flips
-        // y about the frame's middle, as `render --y-up` draws it.
-        double pw = f.width >= f.height ? kDefaultSide : f.width * (kDefaultSide / f.height);
-        double ph = f.width >= f.height ? f.height * (kDefaultSide / f.width) : kDefaultSide;
-        std::string flip = y_up_ ? " transform=\"matrix(1 0 0 -1 0 " + num(2 * f.y + f.height) + ")\"" : "";
-        std::string h = "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(pw) +
-                        "\" height=\"" + num(ph) + "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' +
-                        num(f.width) + ' ' + num(f.height) + "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +
-                        num(f.stroke_width) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">";
+        std::string h = svg_document_open(f, y_up_);
         if (h.size() > kHeaderRoom) throw Error(kExitSoftware, o.name() + ": SVG header too long");
         h.resize(kHeaderRoom, ' ');
         o.patch(header_at_, h);
@@ -278,6 +269,20 @@ void PathDataOut::cubic_to(Vec2 c1, Vec2 c2, Vec2 p) {
 void PathDataOut::close() {
     separate();
     out_.put('Z');
+}
+
+std::string svg_document_open(const Frame& f, bool y_up) {
+    auto num = [](double v) {
+        char buf[kMaxNumberChars];
+        return std::string(buf, format_number(buf, v, 0));
+    };
+    double pw = f.width >= f.height ? kDefaultSide : f.width * (kDefaultSide / f.height);
+    double ph = f.width >= f.height ? f.height * (kDefaultSide / f.width) : kDefaultSide;
+    std::string flip = y_up ? " transform=\"matrix(1 0 0 -1 0 " + num(2 * f.y + f.height) + ")\"" : "";
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(pw) + "\" height=\"" + num(ph) +
+           "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' + num(f.width) + ' ' + num(f.height) +
+           "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + num(f.stroke_width) +
+           "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">";
 }
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options) {

@@ -291,3 +291,22 @@ TEST_CASE("distance: a cusp curve against itself and against a nudged copy") {
     CHECK(over.status == 65);
     CHECK(one_line_error(over));
 }
+
+TEST_CASE("flatten --to svg frames a figure as convert does: 512 px, the viewBox, a y-up flip") {
+    // A polyline (degree 1) has the same bounds as curve and as polyline, so the headers must agree exactly.
+    for (const std::string orientation : {"", "y-up\n"}) {
+        std::string pts = orientation + "basis bezier-spline\ndegree 1\n0 0\n4 3\n6 -1\n";
+        auto flat = test::run({"flatten", "--flatness", "0.1", "--to", "svg", "-"}, pts);
+        auto conv = test::run({"convert", "-"}, pts);
+        REQUIRE(flat.status == 0);
+        REQUIRE(conv.status == 0);
+        auto header = [](const std::string& svg) {  // the <svg …> and <g …> lines, trailing padding dropped
+            std::size_t a = svg.find("<svg"), b = svg.find('>', svg.find("<g", a));
+            return svg.substr(a, b + 1 - a);
+        };
+        CAPTURE(orientation);
+        CHECK(header(flat.out) == header(conv.out));
+        CHECK(header(flat.out).find("width=\"512\"") != std::string::npos);
+        CHECK((header(flat.out).find("matrix(1 0 0 -1") != std::string::npos) == !orientation.empty());
+    }
+}

@@ -91,6 +91,7 @@ struct PolylineCurve {
     std::string name;
     std::vector<std::vector<Vec2>> polylines;
     std::vector<bool> closed;
+    bool y_up = false;  // its document's `y-up` (svg: the figure flipped, as convert's)
 };
 
 void write_polylines(Output& out, const std::vector<PolylineCurve>& curves, PolylineFormat format, int precision = 0);

@@ -17,12 +17,14 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <splice/choices.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/path_data.hpp>
 #include <splice/formats/pts_reader.hpp>
+#include <splice/frame.hpp>
 
 namespace splice::formats {
 
@@ -65,6 +67,14 @@ private:
     int precision_;
     bool any_ = false;
 };
+
+// The opening of splice's SVG documents, up to and with the <g> that holds
+// the drawing: width and height with the larger side kDefaultSide px (what
+// `render` draws by default), the viewBox in curve units (`frame`), the pen,
+// and for a `y-up` figure the flip about the frame's middle (as `render
+// --y-up` draws it). Shared by convert's writer and flatten's polylines, so
+// both frame a figure alike.
+std::string svg_document_open(const Frame& frame, bool y_up);
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options);
 
