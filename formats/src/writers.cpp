@@ -190,7 +190,9 @@ private:
 
 class JsonWriter final : public CurveWriter {
 public:
-    JsonWriter(Output& out, const WriterOptions& o) : n_(out, o.precision) { out.write("{\"curves\": ["); }
+    JsonWriter(Output& out, const WriterOptions& o) : n_(out, o.precision) {
+        out.write("{\"schema\": \"" + std::string(kCurvesSchema) + "\", \"curves\": [");
+    }
     void begin_curve(const CurveInfo& info) override {
         Output& o = n_.out();
         o.write(curves_++ > 0 ? ",\n  {" : "\n  {");

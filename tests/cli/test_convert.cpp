@@ -39,7 +39,7 @@ TEST_CASE("--to from the output's extension; explicit --to wins") {
     test::TempDir dir;
     std::string in = dir.write("c.pts", kCurve);
     CHECK(run({"convert", in, "-o", dir.file("c.json")}).status == 0);
-    CHECK(test::slurp(dir.file("c.json")).rfind("{\"curves\": [", 0) == 0);
+    CHECK(test::slurp(dir.file("c.json")).rfind("{\"schema\": \"splice.curves/1\", \"curves\": [", 0) == 0);
     CHECK(run({"convert", in, "-o", dir.file("c.bezier")}).status == 0);
     CHECK(test::slurp(dir.file("c.bezier")).rfind("0 0 ", 0) == 0);
     CHECK(run({"convert", in, "-o", dir.file("c.svg")}).status == 0);

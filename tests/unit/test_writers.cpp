@@ -72,7 +72,7 @@ TEST_CASE("path data: one line per curve, closed curves end in Z, lines stay lin
 
 TEST_CASE("json: curves with names, bases, closed flags and segments") {
     std::string s = write_as(OutputFormat::json, "curve \"q\"\nbasis bezier\n0 0\n1 1\n2 2\n3 3\n");
-    CHECK(s == "{\"curves\": [\n  {\"name\": \"\\\"q\\\"\", \"basis\": \"bezier\", \"closed\": false, \"segments\": [\n"
+    CHECK(s == "{\"schema\": \"splice.curves/1\", \"curves\": [\n  {\"name\": \"\\\"q\\\"\", \"basis\": \"bezier\", \"closed\": false, \"segments\": [\n"
                "    [0,0,1,1,2,2,3,3]\n  ]}\n]}\n");
 }
 

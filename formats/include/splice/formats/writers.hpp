@@ -68,6 +68,10 @@ private:
     bool any_ = false;
 };
 
+// The JSON of convert, fit and offset (--to json): {"schema", "curves": [{name,
+// basis, closed, segments: [[x0,y0,…,x3,y3]…], tolerance?, max_error?}]}.
+inline constexpr std::string_view kCurvesSchema = "splice.curves/1";
+
 // The opening of splice's SVG documents, up to and with the <g> that holds
 // the drawing: width and height with the larger side kDefaultSide px (what
 // `render` draws by default), the viewBox in curve units (`frame`), the pen,
