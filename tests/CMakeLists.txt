@@ -139,3 +139,6 @@ add_dependencies(cli_fit splice)
 add_splice_test(unit_offset unit/test_offset.cpp)
 add_splice_test(cli_offset cli/test_offset.cpp)
 add_dependencies(cli_offset splice)
+# The gallery of the README (examples/figures): made by make -j, then up to date, pictures as committed.
+add_test(NAME gallery COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/gallery/check-gallery.sh $<TARGET_FILE:splice>
+         ${PROJECT_SOURCE_DIR}/examples/figures)

@@ -15,7 +15,7 @@ W      ?= 480
 FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png catmull-rom-1.5.png \
            bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
            flatness-0.5.png flatness-0.1.png flatness-0.02.png circle.bez circle.png \
-           circle-error.pts circle-error.png nurbs-circle.png theta.png
+           circle-error.data circle-error.png nurbs-circle.png theta.png
 
 .PHONY: all clean
 .DELETE_ON_ERROR:
@@ -55,7 +55,7 @@ circle.bez: $(SPLICE)
 circle.png: circle.bez $(SPLICE)
 	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon
 
-circle-error.pts: circle.bez $(SPLICE)
+circle-error.data: circle.bez $(SPLICE)
 	$(SPLICE) sample $< --count 721 -o $@.xy
 	awk 'BEGIN { print "# radial error of the 4-cubic circle: angle (deg), (r - 1) / 1e-4"; \
 	    print "basis bezier-spline"; print "degree 1"; print "y-up"; pi = atan2(0, -1) } \
@@ -63,7 +63,7 @@ circle-error.pts: circle.bez $(SPLICE)
 	      last = a; printf "%.6f %.6f\n", a, (sqrt($$1 * $$1 + $$2 * $$2) - 1) * 1e4 }' $@.xy > $@.tmp
 	mv $@.tmp $@ && rm -f $@.xy
 
-circle-error.png: circle-error.pts $(SPLICE)
+circle-error.png: circle-error.data $(SPLICE)
 	$(SPLICE) render $< -o $@ -w 600 -h 300 --show axes,grid
 
 nurbs-circle.png: nurbs-circle.pts $(SPLICE)
