@@ -15,7 +15,8 @@ W      ?= 480
 FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png catmull-rom-1.5.png \
            bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
            flatness-0.5.png flatness-0.1.png flatness-0.02.png circle.bez circle.png \
-           circle-error.data circle-error.png nurbs-circle.png theta.png
+           circle-error.data circle-error.png nurbs-circle.png theta.png \
+           fit.data fit.png offsets.svg offsets.png outline.svg outline.png
 
 .PHONY: all clean
 .DELETE_ON_ERROR:
@@ -72,5 +73,42 @@ nurbs-circle.png: nurbs-circle.pts $(SPLICE)
 theta.png: theta.pts $(SPLICE)
 	$(SPLICE) render $< -o $@ -w 600 -h 400 --show axes,grid,points,polygon
 
+# splice fit: the noisy spiral (grey polyline through the 200 samples) and the
+# few cubics within 0.08 of it (red), read back from fit's own .pts output.
+fit.data: spiral.pts $(SPLICE)
+	$(SPLICE) fit $< --tolerance 0.08 --to pts -o $@.fit
+	{ echo "y-up"; echo "curve data"; echo "basis bezier-spline"; echo "degree 1"; echo "stroke #808080"; \
+	  echo "stroke-width 0.03"; grep -E '^[-0-9.]' $<; echo "curve fit"; echo "stroke #d62728"; echo "stroke-width 0.05"; \
+	  grep -vE '^(#|curve|$$)' $@.fit; } > $@.tmp
+	mv $@.tmp $@ && rm -f $@.fit
+
+fit.png: fit.data $(SPLICE)
+	$(SPLICE) render $< -o $@ -w $(W)
+
+# splice offset: the Catmull-Rom curve (black) and its parallel curves at
+# D = +-0.3 and +-0.6 (blue; D > 0 left of travel), as one SVG of path data.
+OFFSET_SVG_OPEN := <svg xmlns="http://www.w3.org/2000/svg" width="480" height="330" viewBox="-1 -1 8 5.5"><g fill="none" stroke-width="0.04" stroke-linecap="round" transform="matrix(1 0 0 -1 0 3.5)">
+
+offsets.svg: catmull-rom.pts $(SPLICE)
+	{ echo '$(OFFSET_SVG_OPEN)'; \
+	  for d in -0.6 -0.3 0.3 0.6; do \
+	    printf '<path stroke="#1f77b4" d="%s"/>\n' "$$($(SPLICE) offset $< --distance $$d --tolerance 0.001 --to path)"; done; \
+	  printf '<path stroke="#000000" stroke-width="0.06" d="%s"/>\n' "$$($(SPLICE) convert $< --to path)"; \
+	  echo '</g></svg>'; } > $@.tmp
+	mv $@.tmp $@
+
+# --outline: the stroke of width 0.8 with round joins and caps as a filled
+# outline (translucent), the curve it outlines on top.
+outline.svg: catmull-rom.pts $(SPLICE)
+	{ echo '$(OFFSET_SVG_OPEN)'; \
+	  printf '<path fill="#ff7f0e" fill-opacity="0.45" stroke="#ff7f0e" stroke-width="0.02" d="%s"/>\n' \
+	    "$$($(SPLICE) offset $< --distance 0.4 --outline --join round --cap round --tolerance 0.001 --to path)"; \
+	  printf '<path stroke="#000000" d="%s"/>\n' "$$($(SPLICE) convert $< --to path)"; \
+	  echo '</g></svg>'; } > $@.tmp
+	mv $@.tmp $@
+
+offsets.png outline.png: %.png: %.svg $(SPLICE)
+	$(SPLICE) render $< -o $@
+
 clean:
-	rm -f $(FIGURES)
+	rm -f $(FIGURES) *.tmp *.fit *.xy

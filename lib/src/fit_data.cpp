@@ -35,19 +35,31 @@ Vec2 point_at(std::span<const Vec2> p, const std::vector<double>& s, bool closed
 }
 
 // Corners: the turn between the chords over `window` before and after each
-// point; kept where above the threshold and largest within the window.
+// point, and again over twice that (at least three samples each way); kept
+// where both are above the threshold and the first is the largest within the
+// window. A true corner turns as much at either scale; a point the noise
+// displaced by e turns about 2·atan(e/w) over a window w, much less over the
+// wider one (so noise of a quarter of the tolerance makes no corner).
 std::vector<std::size_t> find_corners(std::span<const Vec2> p, bool closed, double window, double degrees) {
     std::vector<std::size_t> out;
     if (p.size() < 3 || degrees >= 180) return out;
     auto s = arc_lengths(p, closed);
     const double limit = degrees * std::numbers::pi / 180;
+    auto turn_at = [&](std::size_t i, double w) {
+        Vec2 a = point_at(p, s, closed, s[i] - w), b = point_at(p, s, closed, s[i] + w);
+        Vec2 din = p[i] - a, dout = b - p[i];
+        if (length(din) == 0 || length(dout) == 0) return 0.0;
+        return std::fabs(std::atan2(cross(din, dout), dot(din, dout)));
+    };
     std::vector<double> turn(p.size(), 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!closed && (i == 0 || i + 1 == p.size())) continue;
-        Vec2 a = point_at(p, s, closed, s[i] - window), b = point_at(p, s, closed, s[i] + window);
-        Vec2 din = p[i] - a, dout = b - p[i];
-        if (length(din) == 0 || length(dout) == 0) continue;
-        turn[i] = std::fabs(std::atan2(cross(din, dout), dot(din, dout)));
+        turn[i] = turn_at(i, window);
+        if (!(turn[i] > limit)) continue;
+        // The second scale spans three samples each way where they are sparser than the window.
+        std::size_t prev = i > 0 ? i - 1 : p.size() - 1, next = i + 1 < p.size() ? i + 1 : 0;
+        double gaps = (closed || (i > 0 && i + 1 < p.size())) ? length(p[i] - p[prev]) + length(p[next] - p[i]) : 0;
+        if (!(turn_at(i, std::max(2 * window, 1.5 * gaps)) > limit)) turn[i] = 0;  // noise, not a corner
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!(turn[i] > limit)) continue;

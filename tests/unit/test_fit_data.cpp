@@ -2,6 +2,8 @@
 // independently of the fit's own certificate; corners, seams, continuity.
 #include <doctest/doctest.h>
 
+#include <random>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -157,6 +159,20 @@ TEST_CASE("noisy data: the guarantee holds and noise below the tolerance makes n
     auto wave = walk(400, 0.5);
     for (auto& p : wave) p += Vec2{test::uniform(-0.3, 0.3), test::uniform(-0.3, 0.3)};
     for (double tol : {0.1, 0.4, 1.0}) check_guarantee(wave, fit(wave, tol), tol, false);
+}
+
+TEST_CASE("dense noisy samples (spacing about the noise, noise a quarter of the tolerance) make no corner") {
+    // A spiral of radius 1 to 4: 200 samples over two turns, Gaussian noise sigma = 0.02, tolerance 0.08.
+    // Measured over one window, a displaced sample turns past 60 degrees; over two it does not.
+    std::normal_distribution<double> noise(0, 0.02);
+    std::vector<Vec2> pts;
+    for (int i = 0; i < 200; ++i) {
+        double t = i / 199.0 * 4 * std::numbers::pi, r = 1 + 0.25 * t;
+        pts.push_back(Vec2{r * std::cos(t) + noise(test::rng()), r * std::sin(t) + noise(test::rng())});
+    }
+    auto f = fit(pts, 0.08);
+    check_guarantee(pts, f, 0.08, false);
+    CHECK(f.corners.empty());
 }
 
 TEST_CASE("a spiral and a loop (self-intersecting) fit within the tolerance") {
