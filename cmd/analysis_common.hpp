@@ -83,13 +83,13 @@ private:
 // input as always, several as run_stdout_batch (JSON lines when `json`).
 template <class O, class Run>
 int run_each_input(const O& o, bool json, Run run) {
-    Depfile::require_file_output(o.depfile, o.output);
+    Depfile::require_file_output(o.depfile, o.output, o.inputs);
     Depfile deps(o.depfile, o.inputs.size());
     auto one = [&](std::size_t i, formats::Output* held) {
         O each = o;
         each.input = o.inputs[i];
         each.held = held;
-        each.pts = deps.reader_options(i);
+        each.pts = deps.reader_options(i, o.output);
         naming_input(formats::display_name(each.input), [&] { return run(each); });
         deps.made(i, o.output, {o.inputs[i]});  // several rules for one target: make merges them
     };

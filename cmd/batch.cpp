@@ -55,14 +55,19 @@ public:
         erase();
     }
     void done_one() { done_.fetch_add(1, std::memory_order_relaxed); }
-    void error(const std::string& message) {
+    // A usage error (64) comes from the options, so the same line would
+    // follow for every input: it is printed once (the count of failed
+    // inputs still decides the status). Data errors name their input.
+    void error(const std::string& message, int code) {
         std::lock_guard<std::mutex> lock(m_);
+        if (code == kExitUsage && !usage_said_.insert(message).second) return;
         erase();
         std::fprintf(stderr, "splice: %s\n", one_line(message).c_str());
         std::fflush(stderr);
     }
 
 private:
+    std::set<std::string> usage_said_;
     void erase() {
         if (!drawn_) return;
         std::fputs("\r\033[K", stderr);
@@ -182,7 +187,7 @@ int run_file_batch(const std::vector<std::string>& inputs, const BatchOptions& o
             job(i);
         } catch (...) {
             Failure f = failure_of(std::current_exception());
-            progress.error(f.message);
+            progress.error(f.message, f.code);
             first.note(i, f.code);
         }
         progress.done_one();
@@ -274,7 +279,7 @@ int run_stdout_batch(const std::vector<std::string>& inputs, const BatchOptions&
             cv.notify_all();
             if (r.failure) {
                 std::fflush(stdout);
-                progress.error(r.failure->message);
+                progress.error(r.failure->message, r.failure->code);
                 first.note(i, r.failure->code);
                 continue;
             }
@@ -286,8 +291,10 @@ int run_stdout_batch(const std::vector<std::string>& inputs, const BatchOptions&
             }
             printed_any = true;
         }
-        if (file) file->commit();
-        else if (std::fflush(stdout) != 0) throw Error(kExitIo, "<stdout>: write error");
+        // A file is all or nothing, as for one input: when any input failed
+        // it is not committed (the old file stays, make sees no new target).
+        if (file && first.code() == kExitOk) file->commit();
+        else if (!file && std::fflush(stdout) != 0) throw Error(kExitIo, "<stdout>: write error");
     } catch (...) {
         {
             std::lock_guard<std::mutex> lock(m);
@@ -349,8 +356,9 @@ void add_depfile_option(CLI::App* sub, std::string& path) {
                     "use with -include in a Makefile");
 }
 
-formats::PtsOptions Depfile::reader_options(std::size_t index) {
+formats::PtsOptions Depfile::reader_options(std::size_t index, const std::string& target) {
     formats::PtsOptions o;
+    o.output = target;
     if (active()) o.dependencies = &rules_[index].included;
     return o;
 }
@@ -369,9 +377,17 @@ void Depfile::write() const {
     formats::write_depfile(path_, made);
 }
 
-void Depfile::require_file_output(const std::string& depfile, const std::string& output) {
-    if (!depfile.empty() && output == "-")
-        throw Error(kExitUsage, "--depfile needs an output file (-o FILE or -o DIR/) to name in its rules");
+void Depfile::require_file_output(const std::string& depfile, const std::string& output,
+                                  const std::vector<std::string>& inputs) {
+    if (depfile.empty()) return;
+    if (output == "-") throw Error(kExitUsage, "--depfile needs an output file (-o FILE or -o DIR/) to name in its rules");
+    refuse_overwriting(depfile, inputs);  // 73, through links too
+    struct stat d {}, t {};
+    if (depfile == output || (stat(depfile.c_str(), &d) == 0 && stat(output.c_str(), &t) == 0 && d.st_dev == t.st_dev &&
+                              d.st_ino == t.st_ino))
+        throw Error(kExitUsage, "--depfile " + depfile + " names the output itself (-o); give the rules a file of their own");
+    // Its folder is made now, as -o DIR/ and golden's --junit are (73 if it cannot be).
+    if (auto slash = depfile.find_last_of('/'); slash != std::string::npos && slash > 0) make_dirs(depfile.substr(0, slash));
 }
 
 }  // namespace splice::cmd

@@ -109,13 +109,18 @@ public:
     Depfile(std::string path, std::size_t inputs) : path_(std::move(path)), rules_(path_.empty() ? 0 : inputs) {}
     bool active() const { return !path_.empty(); }
     // Reader options for input `index`: includes recorded into its rule.
-    formats::PtsOptions reader_options(std::size_t index);
+    // `target`: the output being written for that input (includes may not name it).
+    formats::PtsOptions reader_options(std::size_t index, const std::string& target = {});
     // Input `index` made `target` from `inputs` (and what reader_options recorded).
     void made(std::size_t index, const std::string& target, std::vector<std::string> inputs);
     // Writes the rules of the outputs made (a failed input has none); usage
     // error 64 up front when there is no output file to name.
     void write() const;
-    static void require_file_output(const std::string& depfile, const std::string& output);
+    // --depfile needs -o, may not name an input (73) or the output (64), and
+    // its folder is made before any work (so a bad --depfile never leaves
+    // the outputs made without their rules).
+    static void require_file_output(const std::string& depfile, const std::string& output,
+                                    const std::vector<std::string>& inputs);
 
 private:
     std::string path_;

@@ -63,14 +63,14 @@ int run_compare(const CompareOptions& opts) {
     // The diff goes beside the inputs: never over one of them (an input
     // named twice, ACTUAL as EXPECTED, is harmless only without --update).
     refuse_overwriting(o.diff, {o.actual, o.expected});
-    std::string actual_bytes = read_binary(o.actual);
+    std::string actual_bytes = read_png_file(o.actual, o.max_pixels);
     Image actual = decode_png(actual_bytes, display_name(o.actual), o.max_pixels);
     if (o.update && !file_exists(o.expected)) {
         write_atomically(o.expected, actual_bytes, o.actual);
         std::fprintf(text, "created %s from %s\n", o.expected.c_str(), o.actual.c_str());
         return kExitOk;
     }
-    Image expected = decode_png(read_binary(o.expected), display_name(o.expected), o.max_pixels);
+    Image expected = decode_png(read_png_file(o.expected, o.max_pixels), display_name(o.expected), o.max_pixels);
     Image diff;
     DiffResult r = diff_images(actual, expected, d, o.diff.empty() ? nullptr : &diff, *parse_diff_layout(o.diff_layout));
     bool pass = within_limits(r, limits);

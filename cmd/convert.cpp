@@ -130,7 +130,7 @@ int run_convert(const ConvertOptions& o) {
     const char* shape = !o.circle.empty() ? "--circle" : !o.ellipse.empty() ? "--ellipse" : !o.arc.empty() ? "--arc" : nullptr;
     if (shape && (o.inputs.size() != 1 || o.inputs[0] != "-"))
         throw Error(kExitUsage, std::string(shape) + " generates the curve: give no input file");
-    Depfile::require_file_output(o.depfile, o.output);
+    Depfile::require_file_output(o.depfile, o.output, o.inputs);
     Depfile deps(o.depfile, o.inputs.size());
     int status = kExitOk;
     if (is_folder(o.output)) {
@@ -142,7 +142,7 @@ int run_convert(const ConvertOptions& o) {
             ConvertOptions one = each;
             one.output = targets[i];
             std::optional<Output> out;
-            convert_into(one, o.inputs[i], nullptr, out, deps.reader_options(i));
+            convert_into(one, o.inputs[i], nullptr, out, deps.reader_options(i, targets[i]));
             out->commit();
             deps.made(i, targets[i], {o.inputs[i]});
         });
@@ -156,7 +156,7 @@ int run_convert(const ConvertOptions& o) {
                                   });
     } else {
         std::optional<Output> out;
-        convert_into(o, o.inputs[0], nullptr, out, deps.reader_options(0));
+        convert_into(o, o.inputs[0], nullptr, out, deps.reader_options(0, o.output));
         out->commit();
         deps.made(0, o.output, {o.inputs[0]});
     }

@@ -18,6 +18,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_names.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -59,10 +60,7 @@ public:
     void end_curve() override {}
 };
 
-std::string num(double v, int p = 0) {
-    char buf[kMaxNumberChars];
-    return std::string(buf, format_number(buf, v, p));
-}
+std::string num(double v, int p = 0) { return number_string(v, p); }
 
 struct Fitted {
     std::string name;
@@ -176,6 +174,7 @@ int run_fit(const FitCmdOptions& o) {
         else if (auto f = format_for_path(o.output)) to = std::string(choice_name(kOutputFormats, *f));
     }
     if (to.empty()) to = "svg";
+    check_output_name(kFitOutputs, o.output, to);
 
     std::vector<std::string> names;
     std::vector<Source> sources = read_sources(o, names);

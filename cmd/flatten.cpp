@@ -40,10 +40,7 @@ struct Stats {
     double bound = 0, worst = 0;
 };
 
-std::string num(double v, int p = 6) {
-    char buf[kMaxNumberChars];
-    return std::string(buf, format_number(buf, v, p));
-}
+std::string num(double v, int p = 6) { return number_string(v, p); }
 
 int run_flatten(const FlattenCmdOptions& o) {
     if (!(o.flatness > 0) || !std::isfinite(o.flatness)) usage_error("--flatness must be a positive number");

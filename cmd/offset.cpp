@@ -14,7 +14,10 @@
 #include <splice/offset.hpp>
 
 #include "analysis_common.hpp"
+#include <splice/formats/number.hpp>
+
 #include "commands.hpp"
+#include "output_names.hpp"
 #include "render_options.hpp"
 #include "validators.hpp"
 
@@ -93,6 +96,7 @@ int run_offset(const OffsetCmdOptions& o) {
     check_options(o);
     std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
     OutputFormat format = choose_format(o);
+    check_output_name(kOffsetOutputs, o.output, choice_name(kOutputFormats, format));
     Document in = load(o.input, o.curve);
     // As flatten: a tolerance double precision cannot resolve is refused.
     Rect all = in.bounds();
@@ -100,8 +104,8 @@ int run_offset(const OffsetCmdOptions& o) {
     if (!all.empty)
         size = std::max({size, std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.max.x), std::fabs(all.max.y)});
     if (*o.curve.tolerance < 1e-12 * size)
-        usage_error("--tolerance " + std::to_string(*o.curve.tolerance) +
-                    " is below 1e-12 of the coordinates and distance (" + std::to_string(size) +
+        usage_error("--tolerance " + number_string(*o.curve.tolerance, 6) +
+                    " is below 1e-12 of the coordinates and distance (" + number_string(size, 6) +
                     "): too fine for double precision");
     StrokeOptions so;
     so.half_width = std::fabs(o.distance);

@@ -85,6 +85,18 @@ const OutputNameRules kConvertOutputs{
     false,
     "to draw the curves as PNG or PDF: splice render"};
 
+const OutputNameRules kFitOutputs{
+    "fit",
+    {{"svg", {".svg"}}, {"path", {".path", ".d"}}, {"bezier", {".bezier", ".txt"}}, {"json", {".json"}}, {"pts", {".pts"}}},
+    false,
+    "to draw the fit as PNG or PDF: splice render"};
+
+const OutputNameRules kOffsetOutputs{
+    "offset",
+    {{"svg", {".svg"}}, {"path", {".path", ".d"}}, {"bezier", {".bezier", ".txt"}}, {"json", {".json"}}},
+    false,
+    "to draw the offset as PNG or PDF: splice render"};
+
 const OutputNameRules kSampleOutputs{
     "sample", {{"text", {".txt"}}, {"csv", {".csv"}}, {"json", {".json"}}}, false, ""};
 

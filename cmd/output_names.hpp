@@ -49,6 +49,7 @@ std::optional<std::string_view> format_for_name(const OutputNameRules& rules, st
 void check_output_name(const OutputNameRules& rules, const std::string& path, std::string_view chosen);
 
 // The rules of the commands that write text, and compare's diff image.
-extern const OutputNameRules kConvertOutputs, kSampleOutputs, kFlattenOutputs, kInfoOutputs, kCompareDiffOutputs;
+extern const OutputNameRules kConvertOutputs, kFitOutputs, kOffsetOutputs, kSampleOutputs, kFlattenOutputs, kInfoOutputs,
+    kCompareDiffOutputs;
 
 }  // namespace splice::cmd

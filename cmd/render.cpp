@@ -216,7 +216,7 @@ int run_multipage(const RenderOptions& o) {
     int status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
         RenderOptions one = o;
         one.input = o.inputs[i];
-        one.pts = deps.reader_options(i);
+        one.pts = deps.reader_options(i, o.output);
         one.bytes = &pages[i];
         run_render(one);
         deps.made(i, o.output, {o.inputs[i]});
@@ -232,7 +232,7 @@ int run_multipage(const RenderOptions& o) {
 // Several inputs, or -o DIR/: one output per input (batch.hpp), or one
 // multi-page PDF. One input to one file: run_render.
 int run_renders(const RenderOptions& o) {
-    Depfile::require_file_output(o.depfile, o.output);
+    Depfile::require_file_output(o.depfile, o.output, o.inputs);
     std::vector<std::string> targets;
     if (is_folder(o.output)) {
         std::string ext = o.to.empty() ? "png" : lower(o.to);
@@ -250,7 +250,7 @@ int run_renders(const RenderOptions& o) {
         RenderOptions one = o;
         one.input = o.inputs[i];
         one.output = targets[i];
-        one.pts = deps.reader_options(i);
+        one.pts = deps.reader_options(i, targets[i]);
         run_render(one);
         deps.made(i, targets[i], {o.inputs[i]});
     };

@@ -1,5 +1,7 @@
 #include <splice/formats/files.hpp>
 
+#include <string_view>
+
 #include <sys/stat.h>
 
 #include <splice/formats/errors.hpp>
@@ -11,6 +13,22 @@ namespace splice::formats {
 std::string read_binary(const std::string& path, std::size_t limit) {
     LineReader in(path);
     return in.read_all(limit);
+}
+
+std::string read_png_file(const std::string& path, long long max_pixels) {
+    LineReader in(path);
+    std::string_view head = in.peek();
+    if (head.substr(0, 8) != std::string_view("\x89PNG\r\n\x1A\n", 8))
+        throw Error(kExitData, display_name(path) + ": not a PNG file (it does not start with the PNG signature)");
+    double most = 4.1 * static_cast<double>(max_pixels > 0 ? max_pixels : 0) + (1u << 20);
+    std::size_t limit = most >= 4e9 ? std::size_t(4e9) : static_cast<std::size_t>(most);
+    try {
+        return in.read_all(limit);
+    } catch (const Error& e) {
+        if (e.exit_code() != kExitData) throw;
+        throw Error(kExitData, display_name(path) + ": larger than a PNG of --max-pixels pixels can be (" +
+                                   std::to_string(limit) + " bytes)");
+    }
 }
 
 bool file_exists(const std::string& path) {

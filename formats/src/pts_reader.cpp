@@ -400,6 +400,10 @@ private:
         if (!S_ISREG(st.st_mode)) fail(at, "include " + shown + ": not a regular file (a device, FIFO or socket)");
         for (const auto& f : open_files_)
             if (f.first == st.st_dev && f.second == st.st_ino) fail(at, "include " + shown + ": include cycle (the file is already being read)");
+        if (struct stat out {}; !options_.output.empty() && options_.output != "-" && stat(options_.output.c_str(), &out) == 0 &&
+                                out.st_dev == st.st_dev && out.st_ino == st.st_ino)
+            throw Error(kExitCantCreate, located(at.file ? *at.file : in_->name(), at.line, at.column,
+                                                 "include " + shown + ": is the output file (-o); refusing to overwrite an input"));
         std::optional<LineReader> inner;
         try {
             inner.emplace(path);

@@ -315,3 +315,52 @@ TEST_CASE("SIGTERM during a -j render batch: no temporary left, every finished o
     CHECK(whole >= 3);
     CHECK(whole < 300);  // the batch was still running
 }
+
+TEST_CASE("many inputs into one -o FILE: all or nothing, as for one input (the old file stays)") {
+    test::TempDir dir;
+    std::string a = dir.write("a.pts", kCurve), bad = dir.write("bad.pts", "junk\n");
+    std::string out = dir.write("i.txt", "previous\n");
+    for (const char* cmd : {"info", "sample", "flatten"}) {
+        CAPTURE(cmd);
+        std::vector<std::string> args{cmd, a, bad, "-o", out};
+        if (std::string(cmd) == "flatten") args.insert(args.end(), {"--flatness", "0.1"});
+        auto r = run(args);
+        CHECK(r.status == 65);
+        CHECK(test::slurp(out) == "previous\n");
+    }
+    // A refused name (64) creates nothing, and says so once, not once per input.
+    auto png = run({"info", a, a, a, "-o", dir.file("info.png")});
+    CHECK(png.status == 64);
+    CHECK(png.err == "splice: " + dir.file("info.png") + ": info writes text or json, not png\n");
+    for (const auto& name : dir.list()) CHECK(name != "info.png");
+}
+
+TEST_CASE("--depfile never overwrites an input or the output, and makes its folder first") {
+    test::TempDir dir;
+    std::string a = dir.write("a.pts", kCurve);
+    auto input = run({"render", a, "-o", dir.file("a.png"), "--depfile", a});
+    CHECK(input.status == 73);
+    CHECK(test::slurp(a) == kCurve);
+    auto output = run({"render", a, "-o", dir.file("a.png"), "--depfile", dir.file("a.png")});
+    CHECK(output.status == 64);
+    auto made = run({"render", a, "-o", dir.file("a.png"), "--depfile", dir.file("deps/a.d")});
+    CHECK(made.status == 0);
+    CHECK(test::slurp(dir.file("deps/a.d")).rfind(dir.file("a.png") + ": " + a, 0) == 0);
+}
+
+TEST_CASE("-o naming a file the input includes is refused (73), the included file untouched") {
+    test::TempDir dir;
+    std::string st = dir.write("st.pts", kCurve);
+    std::string m = dir.write("m.pts", "include st.pts\n");
+    for (const char* cmd : {"convert", "render", "info"}) {
+        CAPTURE(cmd);
+        std::vector<std::string> args{cmd, m, "-o", st};
+        if (std::string(cmd) != "info") args.insert(args.end(), {"--to", std::string(cmd) == "render" ? "png" : "path"});
+        auto r = run(args);
+        CHECK(r.status == 73);
+        // (render also warns that .pts contradicts --to png, first)
+        CHECK(r.err.find("splice: " + m + ":1:1: include \"st.pts\": is the output file (-o); refusing to overwrite an input\n") !=
+              std::string::npos);
+        CHECK(test::slurp(st) == kCurve);
+    }
+}

@@ -167,3 +167,9 @@ TEST_CASE("compare: PNG colour types and interlacing decode to the same straight
     CHECK(d.status == 1);
     CHECK(d.out.find("max channel diff 1") != std::string::npos);
 }
+
+TEST_CASE("compare checks the PNG signature before reading: /dev/zero is refused at once, not read to 1 GiB") {
+    auto r = test::run({"compare", "/dev/zero", "/dev/zero"});
+    CHECK(r.status == 65);
+    CHECK(r.err == "splice: /dev/zero: not a PNG file (it does not start with the PNG signature)\n");
+}

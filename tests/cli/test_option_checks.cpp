@@ -386,3 +386,19 @@ TEST_CASE("every JSON output starts with its schema name and version") {
     REQUIRE(test::run({"render", c, "-o", png}).status == 0);
     starts(test::run({"compare", png, png, "--json"}), "splice.compare/2");
 }
+
+TEST_CASE("fit and offset follow the output-name rule: SVG text is never written into a .png name") {
+    test::TempDir dir;
+    std::string in = dir.write("c.pts", "0 0\n1 2\n3 1\n4 3\n");
+    auto fit = test::run({"fit", in, "--tolerance", "0.1", "-o", dir.file("f.png")});
+    CHECK(fit.status == 64);
+    CHECK(fit.err.find("fit writes svg, path, bezier, json or pts, not png") != std::string::npos);
+    auto off = test::run({"offset", in, "--distance", "1", "--tolerance", "0.01", "-o", dir.file("o.png")});
+    CHECK(off.status == 64);
+    CHECK(off.err.find("offset writes svg, path, bezier or json, not png") != std::string::npos);
+    CHECK(dir.list().size() == 1);  // the input only
+    // Numbers in messages are written as splice writes them, not as printf's %f.
+    auto tiny = test::run({"offset", in, "--distance", "1e6", "--tolerance", "1e-9"});
+    CHECK(tiny.status == 64);
+    CHECK(tiny.err.find("--tolerance 1e-09 is below 1e-12 of the coordinates and distance (1e+06)") != std::string::npos);
+}

@@ -54,6 +54,10 @@ struct PtsOptions {
     // When set, receives the path of every included file, in reading order
     // (as opened: relative to the current directory unless absolute).
     std::vector<std::string>* dependencies = nullptr;
+    // The file the command is writing (-o), when there is one: an include
+    // naming it is refused (73), as the input itself is, so `-o` can never
+    // overwrite a file the output is made from.
+    std::string output;
 };
 
 // Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
