@@ -9,6 +9,7 @@
 #include <splice/formats/errors.hpp>
 #include <splice/formats/files.hpp>
 
+#include "batch.hpp"
 #include "commands.hpp"
 #include "golden_runner.hpp"
 #include "validators.hpp"
@@ -99,7 +100,9 @@ void add_selection(CLI::App* sub, GoldenCli& g) {
 void add_common(CLI::App* sub, GoldenCli& g) {
     add_selection(sub, g);
     sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
-    sub->add_option("-j,--jobs", g.options.jobs, "cases run in parallel (default 1)")->check(whole_number_between(1, 256));
+    sub->add_option("-j,--jobs", g.options.jobs,
+                    "cases run in parallel (default 1; at most 32, so a signal always reaches every running stage)")
+        ->check(whole_number_between(1, kMaxJobs));
 }
 
 }  // namespace
