@@ -21,6 +21,22 @@ add_executable(splice
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)
+# Start-up (issue 11): libstdc++ linked in statically, so the dynamic linker has
+# no C++ symbols to resolve at every start (two thirds of a small convert's
+# instructions). The graphics module keeps its own libstdc++; nothing C++
+# crosses between them but std::string/std::vector arguments, whose layout is
+# the same, and exceptions never do (the module returns statuses). libgcc stays
+# shared: one unwinder for the whole process (a static one aborted when an
+# exception left std::call_once, whose C frames unwind through libgcc_s).
+option(SPLICE_STATIC_LIBSTDCXX "Link the splice binary with -static-libstdc++ and pugixml's archive (faster start-up)" ON)
+if(SPLICE_STATIC_LIBSTDCXX AND NOT SPLICE_SANITIZE AND NOT SPLICE_FUZZ)
+  # pugixml's static archive too (libpugixml.so would load libstdc++.so anyway);
+  # --as-needed then drops the shared pugixml the formats library names.
+  if(TARGET pugixml::static)
+    target_link_libraries(splice PRIVATE pugixml::static)
+  endif()
+  target_link_options(splice PRIVATE -static-libstdc++ -Wl,--as-needed)
+endif()
 # The version lives once, in the top-level project(); --version prints it.
 target_compile_definitions(splice PRIVATE SPLICE_VERSION="${PROJECT_VERSION}")
 set_target_properties(splice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

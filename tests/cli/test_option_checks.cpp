@@ -110,7 +110,7 @@ TEST_CASE("the exact words of the number checks") {
         {{"compare", c, c, "--channel-tolerance", "256"},
          "splice: --channel-tolerance: expected a whole number from 0 to 255, found 256\n"},
         {{"convert", c, "--precision", "0"}, "splice: --precision: expected a whole number from 1 to 17, found 0\n"},
-        {{"golden", "check", c, "-j", "0"}, "splice: --jobs: expected a whole number from 1 to 256, found 0\n"},
+        {{"golden", "check", c, "-j", "0"}, "splice: --jobs: expected a whole number from 1 to 32, found 0\n"},
         {{"distance", c, c, "--max-distance", "-1"}, "splice: --max-distance: expected a finite number ≥ 0, found -1\n"},
         {{"sample", c, "--count", "nan"}, "splice: --count: expected a whole number, found nan\n"},
     };

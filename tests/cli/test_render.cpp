@@ -140,7 +140,7 @@ TEST_CASE("convert never loads the graphics module, Cairo, GLib or fontconfig") 
     auto g = test::run({"render", kDemo, "-o", "/dev/null"});
     unsetenv("LD_DEBUG");
     REQUIRE(r.status == 0);
-    CHECK(r.err.find("file=libstdc++") != std::string::npos);  // LD_DEBUG did report
+    CHECK(r.err.find("file=libc.so") != std::string::npos);  // LD_DEBUG did report (libstdc++ is linked in)
     for (const char* lib : {"libsplice-graphics", "libcairo", "libglib", "libfontconfig", "librsvg", "libpng"})
         CHECK_MESSAGE(r.err.find(lib) == std::string::npos, lib);
     CHECK(g.err.find("libsplice-graphics") != std::string::npos);  // render does

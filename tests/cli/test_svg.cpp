@@ -158,7 +158,7 @@ TEST_CASE("splice convert does not load librsvg or GLib") {
     char buf[4096];
     while (std::fgets(buf, sizeof buf, p)) out += buf;
     pclose(p);
-    CHECK(out.find("libpugixml") != std::string::npos);  // the check sees the real dependency list
+    CHECK(out.find("libc.so") != std::string::npos);  // the check sees the real dependency list (pugixml and libstdc++ are linked in)
     CHECK(out.find("librsvg") == std::string::npos);
     CHECK(out.find("libglib") == std::string::npos);
     CHECK(out.find("libgobject") == std::string::npos);
