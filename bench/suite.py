@@ -19,6 +19,8 @@ Timing: hyperfine -N (warm-up 1) for medians, /usr/bin/time for peak RSS.
 Needs Debian's python3 (numpy) and hyperfine.
 """
 import json
+import glob
+import random
 import os
 import re
 import shutil
@@ -252,7 +254,25 @@ def main(argv):
     else:
         t.skip("flatten", f"{fb} not built (cmake -DSPLICE_BUILD_BENCH=ON)")
 
-    t.skip("1000 small figures → PNG in one `render -j 2`", "needs the batch mode of the ecosystem issue (12)")
+    # 1000 small figures: one batch `render *.pts -o DIR/ -j 2` against 1000 rsvg-convert runs
+    # on the same figures as SVG (convert's, made beforehand, not timed).
+    name = "1000 small figures → PNG in one `render -j 2`"
+    if have("rsvg-convert"):
+        figs = os.path.join(w, "figs")
+        os.makedirs(figs, exist_ok=True)
+        rng = random.Random(20261217)
+        for i in range(1000):
+            with open(os.path.join(figs, f"f{i:04d}.pts"), "w") as f:
+                f.write("basis catmull-rom\n" + "".join(f"{rng.uniform(0, 6):.3f} {rng.uniform(0, 4):.3f}\n" for _ in range(8)))
+        sh(f"{splice} convert {figs}/*.pts -o {figs}/", stdout=subprocess.DEVNULL)
+        svgs = sorted(glob.glob(os.path.join(figs, "*.svg")))
+        with open(os.path.join(w, "rsvg_loop.sh"), "w") as f:
+            f.write("".join(f"rsvg-convert -o {w}/r.png {x}\n" for x in svgs))
+        a = median_s(f"sh -c '{splice} render {figs}/*.pts -o {w}/batch/ -j 2'", max(2, runs // 2), w)
+        b = median_s(f"sh {w}/rsvg_loop.sh", 2, w)
+        t.add(name, f"{a:.2f} s", f"1000 rsvg-convert runs {b:.2f} s", f"{b / a:.1f}× faster", "≥ 5× faster", b / a >= 5)
+    else:
+        t.skip(name, "rsvg-convert missing (apt-get install librsvg2-bin)")
 
     print()
     print(t.markdown())
