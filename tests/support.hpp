@@ -204,6 +204,27 @@ inline Run run(const std::vector<std::string>& args, const std::string& input = 
 }
 
 // Seeded generator; SPLICE_TEST_SEED overrides the seed (printed by tests on failure).
+// The numbers of each non-empty line of a text output ("x y" rows).
+inline std::vector<std::vector<double>> rows(const std::string& text) {
+    std::vector<std::vector<double>> out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::istringstream ls(line);
+        std::vector<double> r;
+        double v;
+        while (ls >> v) r.push_back(v);
+        out.push_back(r);
+    }
+    return out;
+}
+
+// Failed as the house says: nothing on stdout, one "splice: " line on stderr.
+inline bool one_line_error(const Run& r) {
+    return r.out.empty() && r.err.rfind("splice: ", 0) == 0 && r.err.find('\n') == r.err.size() - 1;
+}
+
 inline std::mt19937_64& rng() {
     static std::mt19937_64 g([] {
         const char* s = std::getenv("SPLICE_TEST_SEED");

@@ -28,33 +28,17 @@
 // versions.cpp: the run-time library versions (also the table's `versions`).
 extern "C" const char* splice_graphics_versions();
 
+#include "guarded.hpp"
 #include "png_codec.hpp"
 
 namespace sf = splice::formats;
 
 namespace {
 
-// A failure with its exit status, turned into a GraphicsStatus at the entry.
-struct Failure {
-    int code;
-    std::string message;
-};
-
-[[noreturn]] void fail(int code, const std::string& m) { throw Failure{code, m}; }
-
-template <class F>
-sf::GraphicsStatus guarded(F&& f) {
-    try {
-        f();
-        return {};
-    } catch (const Failure& e) {
-        return {e.code, e.message};
-    } catch (const std::bad_alloc&) {
-        return {70, "out of memory"};
-    } catch (const std::exception& e) {
-        return {70, std::string("internal error: ") + e.what()};
-    }
-}
+// Failures carry their exit status; guarded() reports them at each entry (guarded.hpp).
+using sf::graphics_module::Failure;
+using sf::graphics_module::fail;
+using sf::graphics_module::guarded;
 
 void check_cairo(cairo_status_t s, const char* what) {
     if (s != CAIRO_STATUS_SUCCESS) fail(70, std::string("Cairo failed (") + what + "): " + cairo_status_to_string(s));

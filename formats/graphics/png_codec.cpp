@@ -1,5 +1,6 @@
 // PNG through libdeflate (writing) and libpng (reading); see png_codec.hpp.
 #include "png_codec.hpp"
+#include "guarded.hpp"
 
 #include <libdeflate.h>
 #include <png.h>
@@ -18,24 +19,8 @@
 namespace splice::formats::png {
 namespace {
 
-struct Failure {
-    int code;
-    std::string message;
-};
-
-template <class F>
-GraphicsStatus guarded(F&& f) {
-    try {
-        f();
-        return {};
-    } catch (const Failure& e) {
-        return {e.code, e.message};
-    } catch (const std::bad_alloc&) {
-        return {70, "out of memory"};
-    } catch (const std::exception& e) {
-        return {70, std::string("internal error: ") + e.what()};
-    }
-}
+using graphics_module::Failure;
+using graphics_module::guarded;
 
 // ------------------------------------------------------------- writing ----
 

@@ -8,25 +8,6 @@
 
 namespace {
 
-std::vector<std::vector<double>> rows(const std::string& text) {
-    std::vector<std::vector<double>> out;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty()) continue;
-        std::istringstream ls(line);
-        std::vector<double> r;
-        double v;
-        while (ls >> v) r.push_back(v);
-        out.push_back(r);
-    }
-    return out;
-}
-
-bool one_line_error(const test::Run& r) {
-    return r.out.empty() && r.err.rfind("splice: ", 0) == 0 && r.err.find('\n') == r.err.size() - 1;
-}
-
 // A straight cubic whose speed is far from uniform: x(u) = 3u(1-u)² + 6u²(1-u) + 10u³.
 const std::string kUneven = "basis bezier\n0 0\n1 0\n2 0\n10 0\n";
 const std::string kTwoPieces = "basis bezier-spline\n0 0\n1 2\n2 2\n3 1\n4 0\n5 1\n6 3\n";
@@ -36,12 +17,12 @@ const std::string kTwoPieces = "basis bezier-spline\n0 0\n1 2\n2 2\n3 1\n4 0\n5 
 TEST_CASE("sample --by parameter and --by arclength") {
     auto p = test::run({"sample", "--count", "3"}, kUneven);
     REQUIRE(p.status == 0);
-    auto r = rows(p.out);
+    auto r = test::rows(p.out);
     REQUIRE(r.size() == 3);
     CHECK(r[1][0] == doctest::Approx(2.375));  // (3·1 + 3·2 + 10)/8
     auto a = test::run({"sample", "--count", "5", "--by", "arclength", "--columns", "x,s"}, kUneven);
     REQUIRE(a.status == 0);
-    r = rows(a.out);
+    r = test::rows(a.out);
     REQUIRE(r.size() == 5);
     for (int i = 0; i < 5; ++i) {
         CHECK(std::fabs(r[i][0] - 2.5 * i) < 1e-9);
@@ -67,11 +48,11 @@ TEST_CASE("sample --function: theta(t) and the non-function error") {
     // Segment 2 runs back in x (4 → 2 → 5 → 6 keeps x turning back after 4).
     auto bad = test::run({"sample", "--function", "1"}, "basis bezier-spline\n0 0\n1 1\n2 1\n3 0\n5 1\n2 2\n6 3\n");
     CHECK(bad.status == 65);
-    CHECK(one_line_error(bad));
+    CHECK(test::one_line_error(bad));
     CHECK(bad.err.find("segment 2") != std::string::npos);
     auto range = test::run({"sample", "--function", "7"}, kTwoPieces);
     CHECK(range.status == 64);
-    CHECK(one_line_error(range));
+    CHECK(test::one_line_error(range));
 }
 
 TEST_CASE("sample usage errors") {
@@ -81,7 +62,7 @@ TEST_CASE("sample usage errors") {
     CHECK(test::run({"sample", "--columns", "x,q"}, kUneven).status == 64);
     auto missing = test::run({"sample", "/nonexistent/x.pts"});
     CHECK(missing.status == 66);
-    CHECK(one_line_error(missing));
+    CHECK(test::one_line_error(missing));
 }
 
 TEST_CASE("info: text table and JSON") {
@@ -104,7 +85,7 @@ TEST_CASE("flatten: text, svg, info and errors") {
     std::string in = dir.write("c.pts", "10 80\n40 20\n90 30\n120 90\n170 100\n200 40\n");
     auto t = test::run({"flatten", in, "--flatness", "0.5"});
     REQUIRE(t.status == 0);
-    auto r = rows(t.out);
+    auto r = test::rows(t.out);
     CHECK(r.size() > 5);
     CHECK(r.front() == std::vector<double>{10, 80});
     CHECK(r.back() == std::vector<double>{200, 40});
@@ -122,7 +103,7 @@ TEST_CASE("flatten: text, svg, info and errors") {
     CHECK(test::run({"flatten", in}).status == 64);  // --flatness is required
     auto zero = test::run({"flatten", in, "--flatness", "0"});
     CHECK(zero.status == 64);
-    CHECK(one_line_error(zero));
+    CHECK(test::one_line_error(zero));
     auto v = test::run({"flatten", in, "--flatness", "0.1", "-v"});
     CHECK(v.err.find("worst measured deviation") != std::string::npos);
 }
@@ -167,7 +148,7 @@ TEST_CASE("distance: a curve against its own Bézier text, and a moved copy") {
     CHECK(test::run({"distance", bez, mv, "--max-distance", "0.03"}).status == 0);
     auto missing = test::run({"distance", bez, dir.file("none.pts")});
     CHECK(missing.status == 66);
-    CHECK(one_line_error(missing));
+    CHECK(test::one_line_error(missing));
 }
 
 TEST_CASE("Bézier text input: errors are located") {
@@ -219,7 +200,7 @@ TEST_CASE("info and sample finish at every scale, with the unit results scaled")
     auto unit = test::run({"info", dir.write("u.pts", scaled_points(""))}, "", "", 20);
     REQUIRE(unit.status == 0);
     const double len = value_after(unit.out, "arc length");
-    auto unit_rows = rows(test::run({"sample", dir.file("u.pts"), "--by", "arclength", "--count", "5", "--columns", "x,y,s,k"}).out);
+    auto unit_rows = test::rows(test::run({"sample", dir.file("u.pts"), "--by", "arclength", "--count", "5", "--columns", "x,y,s,k"}).out);
     REQUIRE(unit_rows.size() == 5);
     for (const char* e : {"e154", "e200", "e-160", "e-300"}) {
         CAPTURE(e);
@@ -231,7 +212,7 @@ TEST_CASE("info and sample finish at every scale, with the unit results scaled")
         CHECK(info.out.find("unbounded") == std::string::npos);
         auto smp = test::run({"sample", in, "--by", "arclength", "--count", "5", "--columns", "x,y,s,k"}, "", "", 20);
         REQUIRE(smp.status == 0);
-        auto r = rows(smp.out);
+        auto r = test::rows(smp.out);
         REQUIRE(r.size() == 5);
         for (std::size_t i = 1; i < 5; ++i) {
             CHECK(std::fabs(r[i][2] / (s * unit_rows[i][2]) - 1) < 1e-12);  // s
@@ -243,11 +224,11 @@ TEST_CASE("info and sample finish at every scale, with the unit results scaled")
     std::string huge = dir.write("huge.pts", "basis bezier-spline\n-1.7e308 0\n-0.6e308 0\n0.6e308 0\n1.7e308 0\n");
     auto over = test::run({"info", huge}, "", "", 20);
     CHECK(over.status == 65);
-    CHECK(one_line_error(over));
+    CHECK(test::one_line_error(over));
     CHECK(over.err.find("arc length is beyond the double range") != std::string::npos);
     auto col = test::run({"sample", huge, "--columns", "x,y,s"}, "", "", 20);
     CHECK(col.status == 65);
-    CHECK(one_line_error(col));
+    CHECK(test::one_line_error(col));
 }
 
 // Regression, review 2026-12-12 finding 3: at 1e-160 flatten gave 24 segments
@@ -289,7 +270,7 @@ TEST_CASE("distance: a cusp curve against itself and against a nudged copy") {
     std::string b = dir.write("b.pts", "basis bezier\n1e308 1e308\n1e308 1e308\n");
     auto over = test::run({"distance", a, b});
     CHECK(over.status == 65);
-    CHECK(one_line_error(over));
+    CHECK(test::one_line_error(over));
 }
 
 TEST_CASE("flatten --to svg frames a figure as convert does: 512 px, the viewBox, a y-up flip") {

@@ -9,10 +9,6 @@
 
 namespace {
 
-bool one_line_error(const test::Run& r) {
-    return r.out.empty() && r.err.rfind("splice: ", 0) == 0 && r.err.find('\n') == r.err.size() - 1;
-}
-
 // A smooth wave with a little deterministic jitter, x y per line.
 std::string wave(int n, double jitter = 0.05) {
     std::ostringstream s;
@@ -158,7 +154,7 @@ TEST_CASE("fit: bad input is one located line, no output file") {
     std::string bad = d.write("bad.txt", "0 0\n1 nan\n2 2\n");
     auto r = test::run({"fit", bad, "--tolerance", "1", "-o", d.file("out.svg")});
     CHECK(r.status == 65);
-    CHECK(one_line_error(r));
+    CHECK(test::one_line_error(r));
     CHECK(r.err.find("bad.txt:2:3") != std::string::npos);
     CHECK(d.list() == std::vector<std::string>{"bad.txt"});
     auto inf = test::run({"fit", "--tolerance", "1"}, "0 0\ninf 1\n");
@@ -166,7 +162,7 @@ TEST_CASE("fit: bad input is one located line, no output file") {
     CHECK(inf.err.find("<stdin>:2:1") != std::string::npos);
     auto none = test::run({"fit", "--tolerance", "1"}, "# nothing\n");
     CHECK(none.status == 65);
-    CHECK(one_line_error(none));
+    CHECK(test::one_line_error(none));
     CHECK(test::run({"fit"}, "0 0\n").status == 64);
     CHECK(test::run({"fit", "--tolerance", "0"}, "0 0\n").status == 64);
     CHECK(test::run({"fit", "--tolerance", "-1"}, "0 0\n").status == 64);

@@ -12,30 +12,11 @@
 
 namespace {
 
-std::vector<std::vector<double>> rows(const std::string& text) {
-    std::vector<std::vector<double>> out;
-    std::istringstream in(text);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty()) continue;
-        std::istringstream ls(line);
-        std::vector<double> r;
-        double v;
-        while (ls >> v) r.push_back(v);
-        out.push_back(r);
-    }
-    return out;
-}
-
-bool one_line_error(const test::Run& r) {
-    return r.out.empty() && r.err.rfind("splice: ", 0) == 0 && r.err.find('\n') == r.err.size() - 1;
-}
-
 const std::string kLine = "basis bezier\n0 0\n10 0\n";
 const std::string kCurve = "basis catmull-rom\n0 60\n30 10\n70 50\n100 0\n140 40\n160 90\n";
 
 bool all_finite(const std::string& bezier) {
-    for (const auto& r : rows(bezier))
+    for (const auto& r : test::rows(bezier))
         for (double v : r)
             if (!std::isfinite(v)) return false;
     return bezier.find("nan") == std::string::npos && bezier.find("inf") == std::string::npos;
@@ -46,7 +27,7 @@ bool all_finite(const std::string& bezier) {
 TEST_CASE("offset: left of travel when y is up, every output format") {
     auto r = test::run({"offset", "--distance", "2", "--tolerance", "0.01", "--to", "bezier"}, kLine);
     REQUIRE(r.status == 0);
-    auto c = rows(r.out);
+    auto c = test::rows(r.out);
     REQUIRE(c.size() == 1);
     CHECK(c[0][1] == 2);
     CHECK(c[0][7] == 2);
@@ -87,7 +68,7 @@ TEST_CASE("offset: loops removed unless --keep-loops, never NaN") {
     auto kept = test::run({"offset", "--distance", "15", "--tolerance", "0.01", "--to", "bezier", "--keep-loops"}, tight);
     REQUIRE(trimmed.status == 0);
     REQUIRE(kept.status == 0);
-    CHECK(rows(trimmed.out).size() < rows(kept.out).size());
+    CHECK(test::rows(trimmed.out).size() < test::rows(kept.out).size());
     CHECK(all_finite(trimmed.out));
     CHECK(all_finite(kept.out));
     // Cusps, repeated points, a single point, huge and tiny coordinates (distance and
@@ -123,13 +104,13 @@ TEST_CASE("offset: loops removed unless --keep-loops, never NaN") {
     // A tolerance finer than doubles resolve at that scale is refused.
     auto fine = test::run({"offset", "--distance", "1", "--tolerance", "0.01"}, "basis bezier\n0 0\n3e150 0\n3e150 1e150\n0 1e150\n");
     CHECK(fine.status == 64);
-    CHECK(one_line_error(fine));
+    CHECK(test::one_line_error(fine));
 }
 
 TEST_CASE("offset --outline: closed loops, filled in its SVG") {
     auto r = test::run({"offset", "--distance", "1", "--tolerance", "0.001", "--outline", "--to", "bezier"}, kLine);
     REQUIRE(r.status == 0);
-    auto c = rows(r.out);
+    auto c = test::rows(r.out);
     REQUIRE(c.size() == 4);  // butt caps: a 10 × 2 rectangle
     CHECK(c.back()[6] == c.front()[0]);
     CHECK(c.back()[7] == c.front()[1]);
@@ -146,21 +127,21 @@ TEST_CASE("offset --outline: closed loops, filled in its SVG") {
 TEST_CASE("offset: usage and data errors are one line with a sysexits status") {
     auto no_tol = test::run({"offset", "--distance", "2"}, kLine);
     CHECK(no_tol.status == 64);
-    CHECK(one_line_error(no_tol));
+    CHECK(test::one_line_error(no_tol));
     auto join = test::run({"offset", "--distance", "2", "--tolerance", "0.1", "--join", "round"}, kLine);
     CHECK(join.status == 64);
-    CHECK(one_line_error(join));
+    CHECK(test::one_line_error(join));
     auto keep = test::run({"offset", "--distance", "2", "--tolerance", "0.1", "--outline", "--keep-loops"}, kLine);
     CHECK(keep.status == 64);
     auto dash = test::run({"offset", "--distance", "2", "--tolerance", "0.1", "--outline", "--dash", "0,0"}, kLine);
     CHECK(dash.status == 64);
-    CHECK(one_line_error(dash));
+    CHECK(test::one_line_error(dash));
     auto nan = test::run({"offset", "--distance", "nan", "--tolerance", "0.1"}, kLine);
     CHECK(nan.status != 0);
     auto missing = test::run({"offset", "/nonexistent/c.pts", "--distance", "2", "--tolerance", "0.1"});
     CHECK(missing.status == 66);
-    CHECK(one_line_error(missing));
+    CHECK(test::one_line_error(missing));
     auto bad = test::run({"offset", "--distance", "2", "--tolerance", "0.1"}, "basis bezier\n0 0\n1 x\n");
     CHECK(bad.status == 65);
-    CHECK(one_line_error(bad));
+    CHECK(test::one_line_error(bad));
 }
