@@ -423,11 +423,12 @@ std::string with_made_with(const std::string& text, const std::string& versions)
     for (std::size_t i = 0; i < lines.size(); ++i) {
         std::size_t ws = lines[i].find_first_not_of(" \t");
         std::string_view t = ws == std::string::npos ? std::string_view{} : std::string_view(lines[i]).substr(ws);
+        const bool comment = !t.empty() && t[0] == '#';  // before lines[i] is replaced (t views it)
         if (t.substr(0, tag.size()) == tag) {
             lines[i] = lines[i].substr(0, ws) + tag + " " + versions;
             replaced = true;
         }
-        if (in_header && !t.empty() && t[0] == '#') header = i + 1;
+        if (in_header && comment) header = i + 1;
         else in_header = false;
     }
     if (!replaced) lines.insert(lines.begin() + static_cast<std::ptrdiff_t>(header), tag + " " + versions);

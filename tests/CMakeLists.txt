@@ -126,8 +126,14 @@ add_dependencies(cli_signals splice)
 add_splice_test(unit_xml_prepare unit/test_xml_prepare.cpp)
 add_fuzz_replay(xml_prepare)
 # Packaging: install into a temporary prefix, build examples/library against it, run it (tests/install/).
+# A sanitizer build installs instrumented libraries: the example is built with the same flags.
+set(splice_install_test_flags "")
+if(SPLICE_SANITIZE)
+  set(splice_install_test_flags "-fsanitize=address,undefined -fno-sanitize-recover=all")
+endif()
 add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/check-install.sh ${PROJECT_BINARY_DIR}
-         ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${CMAKE_INSTALL_LIBDIR} "${CMAKE_CXX_COMPILER_LAUNCHER}")
+         ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${CMAKE_CXX_COMPILER} ${CMAKE_INSTALL_LIBDIR} "${CMAKE_CXX_COMPILER_LAUNCHER}"
+         "${splice_install_test_flags}")
 # The bash completion and the man page (written by `splice --generate` after linking) have every command,
 # option and choice of --help.
 add_test(NAME completions COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/check-completions.sh $<TARGET_FILE:splice>

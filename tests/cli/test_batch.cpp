@@ -5,6 +5,8 @@
 // -j render batch (issue 13: no temporary left, every finished output whole).
 #include <doctest/doctest.h>
 
+#include <cstdlib>
+
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -263,7 +265,14 @@ TEST_CASE("10,000 inputs: memory does not grow with the count") {
         for (int i = 0; i < n; ++i) args.push_back(a);
         return run(args);
     };
+    // Under AddressSanitizer (make test-sanitize) freed memory waits in a quarantine of up to
+    // 256 MiB, which is the sanitizer's, not splice's: the children run without it.
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    std::string before = asan ? asan : "";
+    setenv("ASAN_OPTIONS", (before + (before.empty() ? "" : ":") + "quarantine_size_mb=0").c_str(), 1);
     auto small = many(100), large = many(10000);
+    if (asan) setenv("ASAN_OPTIONS", before.c_str(), 1);
+    else unsetenv("ASAN_OPTIONS");
     REQUIRE(small.status == 0);
     REQUIRE(large.status == 0);
     CHECK(lines(large.out) == 10000);

@@ -4,9 +4,11 @@
 # the installed splice from there (the graphics module found from the binary's
 # own place, the man page and completions in place).
 #
-#   check-install.sh BUILD_DIR SOURCE_DIR CMAKE CXX LIBDIR [LAUNCHER]
+#   check-install.sh BUILD_DIR SOURCE_DIR CMAKE CXX LIBDIR [LAUNCHER [FLAGS]]
+# FLAGS: what the installed libraries need from their users' compile and link
+# (a sanitizer build's -fsanitize=…; empty otherwise).
 set -eu
-build=$1 src=$2 cmake=$3 cxx=$4 libdir=$5 launcher=${6:-}
+build=$1 src=$2 cmake=$3 cxx=$4 libdir=$5 launcher=${6:-} flags_extra=${7:-}
 
 tmp=$(mktemp -d "$build/install-test.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT INT TERM
@@ -36,6 +38,7 @@ printf '0 0\n1 2\n3 1\n4 3\n6 0\n7 2.5\n' >"$tmp/points.txt"
 # find_package(splice) from the prefix; the same compiler (and ccache) as this build.
 set -- -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUILD_TYPE=Release
 [ -n "$launcher" ] && set -- "$@" -DCMAKE_CXX_COMPILER_LAUNCHER="$launcher"
+[ -n "$flags_extra" ] && set -- "$@" -DCMAKE_CXX_FLAGS="$flags_extra" -DCMAKE_EXE_LINKER_FLAGS="$flags_extra"
 "$cmake" -S "$src/examples/library" -B "$tmp/example" "$@" >"$tmp/configure.log" 2>&1 ||
     { cat "$tmp/configure.log" >&2; fail "examples/library does not configure against the install"; }
 "$cmake" --build "$tmp/example" >"$tmp/build.log" 2>&1 || { cat "$tmp/build.log" >&2; fail "examples/library does not build"; }
@@ -47,7 +50,7 @@ cmp -s "$tmp/want.txt" "$tmp/got.txt" ||
 if command -v pkg-config >/dev/null; then
     flags=$(PKG_CONFIG_PATH="$prefix/$libdir/pkgconfig" pkg-config --cflags --libs splice) || fail "pkg-config splice failed"
     # shellcheck disable=SC2086 # the flags are words
-    $launcher "$cxx" "$src/examples/library/main.cpp" -o "$tmp/catmull_rom_pc" $flags || fail "cannot build with: $flags"
+    $launcher "$cxx" $flags_extra "$src/examples/library/main.cpp" -o "$tmp/catmull_rom_pc" $flags || fail "cannot build with: $flags"
     "$tmp/catmull_rom_pc" <"$tmp/points.txt" | cmp -s "$tmp/want.txt" - || fail "the pkg-config build differs"
 fi
 
