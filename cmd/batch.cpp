@@ -178,8 +178,16 @@ Failure failure_of(std::exception_ptr e) {
     }
 }
 
+// Standard input can be read once: "-" twice among the inputs is a usage error
+// (the second would read nothing and fail as an empty input).
+static void refuse_stdin_twice(const std::vector<std::string>& inputs) {
+    if (std::count(inputs.begin(), inputs.end(), std::string("-")) > 1)
+        throw Error(kExitUsage, "standard input (-) is named more than once among the inputs; it can be read only once");
+}
+
 int run_file_batch(const std::vector<std::string>& inputs, const BatchOptions& options,
                    const std::function<void(std::size_t)>& job) {
+    refuse_stdin_twice(inputs);
     Progress progress(inputs.size(), options.quiet);
     FirstFailure first;
     parallel_for(0, inputs.size(), job_count(options.jobs, inputs.size()), [&](std::size_t i) {
@@ -211,6 +219,7 @@ std::string json_line(std::string_view json) {
 
 int run_stdout_batch(const std::vector<std::string>& inputs, const BatchOptions& options, const std::string& output,
                      bool json_lines, const std::function<void(std::size_t, Output&)>& job) {
+    refuse_stdin_twice(inputs);
     if (output != "-") refuse_overwriting(output, inputs);
     const std::size_t n = inputs.size();
     const int jobs = job_count(options.jobs, n);

@@ -373,3 +373,13 @@ TEST_CASE("-o naming a file the input includes is refused (73), the included fil
         CHECK(test::slurp(st) == kCurve);
     }
 }
+
+TEST_CASE("standard input named twice among the inputs is a usage error, before anything is read") {
+    for (const char* cmd : {"info", "sample", "convert"}) {
+        CAPTURE(cmd);
+        auto r = run({cmd, "-", "-"}, "0 0\n1 1\n");
+        CHECK(r.status == 64);
+        CHECK(r.out.empty());
+        CHECK(r.err == "splice: standard input (-) is named more than once among the inputs; it can be read only once\n");
+    }
+}
