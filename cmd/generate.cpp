@@ -138,7 +138,7 @@ std::string join(const std::vector<std::string>& v, std::string_view sep) {
 // ---------------------------------------------------------------- man page
 
 // Text for roff: backslashes, dashes (so options copy as typed), and
-// non-ASCII characters as \[uXXXX] (troff reads bytes; man runs preconv,
+// non-ASCII characters as \[u00E9]-style escapes (troff reads bytes; man runs preconv,
 // groff -man and mandoc alone do not).
 std::string roff(std::string_view s) {
     std::string out;

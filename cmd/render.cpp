@@ -202,7 +202,6 @@ void render_file(const RenderOptions& o, const std::string& input, const std::st
 }
 
 int run_render(const RenderOptions& o) {
-    check_options(o);
     render_file(o, o.input, o.output);
     return kExitOk;
 }
@@ -232,6 +231,7 @@ int run_multipage(const RenderOptions& o) {
 // Several inputs, or -o DIR/: one output per input (batch.hpp), or one
 // multi-page PDF. One input to one file: run_render.
 int run_renders(const RenderOptions& o) {
+    check_options(o);  // once, before any folder is made or input read
     Depfile::require_file_output(o.depfile, o.output, o.inputs);
     std::vector<std::string> targets;
     if (is_folder(o.output)) {

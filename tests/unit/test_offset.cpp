@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include <splice/circle.hpp>
 #include <splice/distance.hpp>
 #include <splice/offset.hpp>
 
@@ -127,6 +128,15 @@ void check_closed_and_connected(const OffsetResult& r) {
 
 }  // namespace
 
+// The 4-cubic circle of radius 10 about the origin, counter-clockwise from (10, 0) (lib's
+// circle_points), closed exactly.
+static std::vector<CubicBezier> circle_of_radius_10() {
+    std::vector<Vec2> p = circle_points({0, 0}, 10);
+    std::vector<CubicBezier> c;
+    for (std::size_t i = 0; i < 4; ++i) c.push_back({p[3 * i], p[3 * i + 1], p[3 * i + 2], p[(3 * i + 3) % 12]});
+    return c;
+}
+
 TEST_CASE("the offset of random cubics is never above TOL, measured independently") {
     int checked = 0;
     for (int k = 0; k < 60; ++k) {
@@ -219,13 +229,7 @@ TEST_CASE("sign convention: D > 0 is left of travel when y is up") {
     offset_cubic(line, -1.5, 1e-6, out);
     CHECK(out[0].p0.y == -1.5);
     // A counter-clockwise circle offset by D > 0 shrinks (its left is inside).
-    std::vector<CubicBezier> circle;
-    for (int i = 0; i < 4; ++i) {
-        double a = i * kPi / 2, b = a + kPi / 2, k = 4.0 / 3 * std::tan(kPi / 8) * 10;
-        Vec2 p0{10 * std::cos(a), 10 * std::sin(a)}, p3{10 * std::cos(b), 10 * std::sin(b)};
-        circle.push_back({p0, p0 + k * Vec2{-std::sin(a), std::cos(a)}, p3 - k * Vec2{-std::sin(b), std::cos(b)}, p3});
-    }
-    circle.back().p3 = circle.front().p0;
+    std::vector<CubicBezier> circle = circle_of_radius_10();
     OffsetResult in = offset_chain(circle, true, {2, 1e-4, false});
     REQUIRE(in.paths.size() == 1);
     CHECK(in.paths[0].closed);
@@ -307,13 +311,7 @@ TEST_CASE("stroke outlines are closed, connected and of the stroke's area") {
         CHECK(std::fabs(std::fabs(signed_area(r)) - area) < 1e-3);
     }
     // A closed circle of radius 10, width 2: two loops, opposite ways, the ring's area.
-    std::vector<CubicBezier> circle;
-    for (int i = 0; i < 4; ++i) {
-        double a = i * kPi / 2, b = a + kPi / 2, k = 4.0 / 3 * std::tan(kPi / 8) * 10;
-        Vec2 p0{10 * std::cos(a), 10 * std::sin(a)}, p3{10 * std::cos(b), 10 * std::sin(b)};
-        circle.push_back({p0, p0 + k * Vec2{-std::sin(a), std::cos(a)}, p3 - k * Vec2{-std::sin(b), std::cos(b)}, p3});
-    }
-    circle.back().p3 = circle.front().p0;
+    std::vector<CubicBezier> circle = circle_of_radius_10();
     OffsetResult ring = stroke_outline(circle, true, so);
     REQUIRE(ring.paths.size() == 2);
     check_closed_and_connected(ring);
