@@ -27,6 +27,13 @@ option(SPLICE_WERROR "Treat warnings as errors" OFF)
 option(SPLICE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SPLICE_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(SPLICE_BUILD_BENCH "Build the benchmarks in bench/ (`make bench` turns it on)" OFF)
+# How the splice binary is linked (cmd/CMakeLists.txt; docs/graphics.md): the
+# same code in every build, these only change its link line, for start-up.
+option(SPLICE_STATIC_GRAPHICS
+  "Link the splice binary with the static archives of Cairo, pixman, fontconfig, FreeType, libpng, zlib, expat, brotli and libdeflate (the shared libraries when one is missing)" ON)
+option(SPLICE_STATIC_LIBSTDCXX
+  "Link the splice binary with -static-libstdc++ and pugixml's archive (not in sanitizer or fuzz builds)" ON)
+option(SPLICE_NO_PIE "Link the splice binary without PIE, with static libstdc++ only" ON)
 
 if(SPLICE_FUZZ)
   # Coverage instrumentation and sanitizers everywhere; fuzz targets add libFuzzer's main.

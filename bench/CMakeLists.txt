@@ -14,7 +14,7 @@ if(FREETYPE_FOUND)
   target_link_libraries(fit_bench PRIVATE Freetype::Freetype)
   target_compile_definitions(fit_bench PRIVATE SPLICE_BENCH_FREETYPE)
 endif()
-# PNG writers and readers side by side (the graphics module's codec linked in, and libspng, libpng).
+# PNG writers and readers side by side (splice::formats' codec, and libspng, libpng).
 pkg_check_modules(PNG_BENCH_DEPS REQUIRED IMPORTED_TARGET spng libpng)
 add_executable(png_bench png_bench.cpp)
-target_link_libraries(png_bench PRIVATE splice_graphics_objects PkgConfig::PNG_BENCH_DEPS splice_warnings)
+target_link_libraries(png_bench PRIVATE splice::formats PkgConfig::PNG_BENCH_DEPS splice_warnings)

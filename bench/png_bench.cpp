@@ -1,5 +1,5 @@
 // PNG encoders and decoders side by side on the same pixels, in one process:
-// splice's writer (row filter "up" + libdeflate, png_codec.cpp) at levels
+// splice's writer (row filter "up" + libdeflate, png_encode.cpp) at levels
 // 0-9, libspng's encoder (zlib, its default adaptive filters and "up" only),
 // and libpng's simplified writer (zlib level 6, adaptive filters: what the
 // module used before); decoding with splice's reader (libpng), libspng and

@@ -5,7 +5,7 @@ peer, the target and whether it holds.  Absolute times on a shared machine
 drift, so every target is a ratio measured here, now.
 
 usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--runs N]
-  BUILD_DIR   holds splice, the graphics modules (libsplice-*.so), bench/flatten_bench
+  BUILD_DIR   holds splice, the graphics modules (libsplice-rsvg.so, libsplice-poppler.so), bench/flatten_bench
   --corpus    corpus directory (made by bench/gen_corpus.py when missing;
               default BUILD_DIR/bench-corpus)
   --work      scratch directory (default: a temporary one)

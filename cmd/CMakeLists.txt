@@ -21,45 +21,43 @@ add_executable(splice
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)
-# Start-up (issue 11): libstdc++ linked in statically, so the dynamic linker has
-# no C++ symbols to resolve at every start (two thirds of a small convert's
-# instructions). The graphics module keeps its own libstdc++; nothing C++
-# crosses between them but std::string/std::vector arguments, whose layout is
-# the same, and exceptions never do (the module returns statuses). libgcc stays
-# shared: one unwinder for the whole process (a static one aborted when an
-# exception left std::call_once, whose C frames unwind through libgcc_s).
-option(SPLICE_STATIC_LIBSTDCXX "Link the splice binary with -static-libstdc++ and pugixml's archive (faster start-up)" ON)
+# Start-up: the link line (the options are declared in the top-level
+# CMakeLists.txt; docs/graphics.md). libstdc++ linked in statically, so the
+# dynamic linker has no C++ symbols to resolve at every start (two thirds of a
+# small convert's instructions). The graphics modules keep their own
+# libstdc++; nothing C++ crosses between them but std::string/std::vector
+# arguments, whose layout is the same, and exceptions never do (the modules
+# return statuses). libgcc stays shared: one unwinder for the whole process (a
+# static one aborted when an exception left std::call_once, whose C frames
+# unwind through libgcc_s).
+set(splice_lean_start OFF)
 if(SPLICE_STATIC_LIBSTDCXX AND NOT SPLICE_SANITIZE AND NOT SPLICE_FUZZ)
   # pugixml's static archive too (libpugixml.so would load libstdc++.so anyway);
   # --as-needed then drops the shared pugixml the formats library names.
   if(TARGET pugixml::static)
     target_link_libraries(splice PRIVATE pugixml::static)
   endif()
-  target_link_options(splice PRIVATE -static-libstdc++ -Wl,--as-needed)
+  target_link_options(splice PRIVATE -static-libstdc++)
   # Not position-independent, and unused sections dropped: a PIE applies some
   # 3,200 relative relocations (vtables, typeinfo, libstdc++'s tables) at every
   # start and faults their pages in; -no-pie has none of them and the binary is
-  # a fifth smaller (4.6 → 3.6 MB). 158 → 136 page faults for a 10-point
-  # convert (bench/RESULTS.md). The graphics module stays PIC, as it must.
-  option(SPLICE_NO_PIE "Link the splice binary without PIE (faster start-up)" ON)
+  # a fifth smaller.
   if(SPLICE_NO_PIE)
     target_link_options(splice PRIVATE -no-pie -Wl,--gc-sections -Wl,-O1)
   endif()
+  set(splice_lean_start ON)
 endif()
-# Start-up of render and compare (issue 11): the Cairo and PNG modules are
-# linked into the binary with their libraries' static archives (Debian's -dev
-# packages ship them), so drawing a curve or comparing PNGs maps no shared
-# library: loading Cairo's 25 (X11 and xcb among them) was 40 % of a small
-# render. Only what the drawing code calls is pulled from the archives (no X11);
-# the archives are not position-independent, hence only with -no-pie. The
-# loader finds the modules built in through weak references
-# (graphics_loader.cpp); librsvg and poppler stay modules, with their own
-# shared Cairo: the binary exports none of the archives' symbols (nothing
-# shared links against them), so the two copies never meet. A missing archive
-# leaves the modules dlopen()ed, as in the sanitizer and fuzz builds.
-option(SPLICE_BUILTIN_GRAPHICS "Link the Cairo and PNG graphics modules into the splice binary (faster start-up)" ON)
-set(SPLICE_GRAPHICS_BUILT_IN OFF)
-if(SPLICE_BUILTIN_GRAPHICS AND SPLICE_STATIC_LIBSTDCXX AND SPLICE_NO_PIE AND NOT SPLICE_SANITIZE AND NOT SPLICE_FUZZ)
+# Cairo, FreeType and libpng from their static archives (Debian's -dev
+# packages ship them), in every build: drawing a curve or comparing PNGs then
+# maps no shared library (loading Cairo's 25, X11 and xcb among them, was 40 %
+# of a small render), and neither does any other command. Only what the
+# drawing code calls is pulled from the archives (no X11). The archives come
+# before the shared libraries splice::formats names, which --as-needed then
+# drops. librsvg and poppler stay modules with their own shared Cairo: the
+# binary exports none of the archives' symbols, so the two copies never meet.
+# A missing archive leaves the shared libraries: the same code, dynamically linked.
+set(SPLICE_GRAPHICS_STATIC OFF)
+if(SPLICE_STATIC_GRAPHICS)
   set(splice_archives)
   set(splice_archives_missing)
   # In link order: Cairo, then what it calls, then what those call.
@@ -72,26 +70,32 @@ if(SPLICE_BUILTIN_GRAPHICS AND SPLICE_STATIC_LIBSTDCXX AND SPLICE_NO_PIE AND NOT
     endif()
   endforeach()
   if(splice_archives_missing)
-    message(STATUS "splice: the Cairo and PNG modules stay dlopen()ed (no ${splice_archives_missing})")
+    message(STATUS "splice: Cairo and libpng linked shared (no ${splice_archives_missing})")
   else()
-    set(SPLICE_GRAPHICS_BUILT_IN ON)
-    target_sources(splice PRIVATE $<TARGET_OBJECTS:splice_cairo_objects> $<TARGET_OBJECTS:splice_cairo_surface>
-                                  $<TARGET_OBJECTS:splice_png_codec> $<TARGET_OBJECTS:splice_graphics_objects>)
+    set(SPLICE_GRAPHICS_STATIC ON)
     target_link_libraries(splice PRIVATE -Wl,--start-group ${splice_archives} -Wl,--end-group m)
   endif()
 endif()
-set(SPLICE_GRAPHICS_BUILT_IN ${SPLICE_GRAPHICS_BUILT_IN} PARENT_SCOPE)  # tests/: what to expect loaded
+target_link_options(splice PRIVATE -Wl,--as-needed)
+# What the tests expect a render of a curve to map (tests/cli/test_graphics_modules.cpp):
+# no graphics library when static, nothing but libc, libm and libgcc_s when lean too.
+set(SPLICE_GRAPHICS_STATIC ${SPLICE_GRAPHICS_STATIC} PARENT_SCOPE)
+if(SPLICE_GRAPHICS_STATIC AND splice_lean_start)
+  set(SPLICE_LEAN_START ON PARENT_SCOPE)
+else()
+  set(SPLICE_LEAN_START OFF PARENT_SCOPE)
+endif()
 
 # The version lives once, in the top-level project(); --version prints it.
 target_compile_definitions(splice PRIVATE SPLICE_VERSION="${PROJECT_VERSION}")
 set_target_properties(splice PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# render/compare/golden load the graphics modules (libsplice-*.so) at run time; build them with the binary.
+# render and golden load the graphics modules (libsplice-rsvg.so, libsplice-poppler.so) at run time; build them with the binary.
 add_dependencies(splice splice_graphics)
 
 # --- Install (GNUInstallDirs) ---------------------------------------------------
-# The module's place (LIBDIR/splice, set in formats/CMakeLists.txt), for the man page's FILES.
+# The modules' place (LIBDIR/splice, set in formats/CMakeLists.txt), for the man page's FILES.
 set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
-# splice links no shared library of its own (the module is dlopen()ed by path);
+# splice links no shared library of its own (the modules are dlopen()ed by path);
 # dependencies outside the system directories stay found through the link path.
 set_target_properties(splice PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 install(TARGETS splice RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -295,7 +295,7 @@ std::string man_page(const Command& root) {
         {kExitUsage, "usage error: an unknown command or option, a value out of range"},
         {kExitData, "the input data is invalid (the message names FILE:LINE:COL)"},
         {kExitNoInput, "an input file is missing or unreadable"},
-        {kExitSoftware, "internal error (also: the graphics module cannot be loaded)"},
+        {kExitSoftware, "internal error (also: a graphics module cannot be loaded)"},
         {kExitCantCreate, "an output file cannot be created"},
         {kExitIo, "an I/O error while reading or writing"},
     };
@@ -307,13 +307,13 @@ std::string man_page(const Command& root) {
     m += ".SH ENVIRONMENT\n";
     m += ".TP\n.B SOURCE_DATE_EPOCH\nThe creation date written into PDF and PostScript output; without it they carry no "
          "date, so output is reproducible.\n";
-    m += ".TP\n.B SPLICE_GRAPHICS_MODULE\nThe directory to load the graphics modules from before the installed ones (a "
-         "file's path means its directory).\n";
+    m += ".TP\n.B SPLICE_GRAPHICS_MODULE\nThe directory to load the two graphics modules (librsvg's and poppler's) "
+         "from before the installed ones (a file's path means its directory).\n";
     m += ".SH FILES\n";
     m += ".TP\n.I " + roff(SPLICE_MODULE_DIR) +
-         "/libsplice\\-*.so\nThe graphics modules, each loaded on first need: libsplice\\-cairo.so (Cairo; render of "
-         "curves), libsplice\\-rsvg.so (librsvg; SVG input), libsplice\\-poppler.so (poppler; PDF input), "
-         "libsplice\\-png.so (libpng; compare and golden). Each is looked for beside the binary, then at \\fI" +
+         "/libsplice\\-*.so\nThe graphics modules, each loaded on first need: libsplice\\-rsvg.so (librsvg; SVG "
+         "input) and libsplice\\-poppler.so (poppler; PDF input). Cairo and libpng are linked into splice itself. "
+         "Each module is looked for beside the binary, then at \\fI" +
          roff(SPLICE_MODULE_RELDIR) + "\\fR relative to the binary's directory, then here. "
          "\\fBsplice \\-\\-version\\fR names the ones found and the library versions in use.\n";
     m += ".SH SEE ALSO\n\\fBrsvg\\-convert\\fR(1), \\fBpkg\\-config\\fR(1)\n";

@@ -531,7 +531,7 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
     std::FILE* text = o.json ? stderr : stdout;
     // The libraries' versions load every graphics module: only when a
     // made-with line is compared or written.
-    std::string versions = !m.made_with.empty() || o.update ? graphics().versions() : std::string();
+    std::string versions = !m.made_with.empty() || o.update ? graphics_versions().libraries : std::string();
     if (!m.made_with.empty() && m.made_with != versions)
         std::fprintf(text, "note: the references were made with %s; this machine has %s\n", m.made_with.c_str(),
                      versions.c_str());

@@ -63,12 +63,14 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
     return "";
 }
 
-// "splice 0.2.0", then the graphics libraries in use and each module with its own, or why there are none.
+// "splice 0.2.0", then the graphics libraries in use, those linked in and each
+// module with its own, or why a module is missing.
 std::string version_text() {
     std::string v = "splice " SPLICE_VERSION;  // CMake project(VERSION)
     try {
         auto g = splice::formats::graphics_versions();
         v += "\ngraphics: " + g.libraries;
+        v += "\nlinked: " + g.linked;
         for (const auto& m : g.modules) v += "\nmodule: " + m.path + " (" + m.libraries + ")";
         return v;
     } catch (const splice::formats::Error& e) {

@@ -1,14 +1,13 @@
-# splice::formats — readers and writers. It links lib/, pugixml (the SVG
-# reader's XML parser) and libfmt's header-only Dragonbox (number.cpp), and no
-# graphics library, so `splice convert` starts
-# without Cairo, librsvg, GLib or fontconfig; those back ends live in the
-# graphics module (graphics/), loaded at run time by render, compare and golden.
+# splice::formats — readers and writers, and the graphics calls (graphics/,
+# which adds its sources here). It links lib/, pugixml (the SVG reader's XML
+# parser), libfmt's header-only Dragonbox (number.cpp), Cairo, FreeType, libpng
+# and libdeflate; librsvg and poppler are never linked: they live in the two
+# graphics modules, loaded at run time for SVG and PDF input only.
 add_library(splice_formats STATIC
   src/color.cpp
   src/curve_driver.cpp
   src/document.cpp
   src/depfile.cpp
-  src/graphics_loader.cpp
   src/image_diff.cpp
   src/scene.cpp
   src/errors.cpp
@@ -46,7 +45,7 @@ target_compile_features(splice_formats PUBLIC cxx_std_20)
 target_link_libraries(splice_formats PUBLIC splice::curves
   PRIVATE pugixml::pugixml $<BUILD_INTERFACE:fmt::fmt-header-only> $<BUILD_INTERFACE:splice_warnings>)
 
-# Where the graphics module is installed, and where the loader looks for it:
+# Where the graphics modules are installed, and where the loader looks for them:
 # SPLICE_MODULE_RELDIR from the binary's own directory (/proc/self/exe), so an
 # installed tree works wherever it is moved or installed to (`cmake --install
 # --prefix`); the configured absolute directory as the last resort (programs
@@ -56,7 +55,7 @@ file(RELATIVE_PATH SPLICE_MODULE_RELDIR ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INS
 set(SPLICE_MODULE_DEFINITIONS
   SPLICE_MODULE_RELDIR="${SPLICE_MODULE_RELDIR}" SPLICE_MODULE_DIR="${CMAKE_INSTALL_FULL_LIBDIR}/splice")
 set(SPLICE_MODULE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS} PARENT_SCOPE)  # cmd/generate.cpp: the man page's FILES
-set_property(SOURCE src/graphics_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
+set_property(SOURCE graphics/module_loader.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
 
 set_target_properties(splice_formats PROPERTIES OUTPUT_NAME splice-formats EXPORT_NAME formats)
 install(TARGETS splice_formats EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

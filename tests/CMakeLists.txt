@@ -41,8 +41,6 @@ add_fuzz_replay(pts)
 add_fuzz_replay(path_data)
 add_fuzz_replay(svg)
 add_fuzz_replay(png)
-# The PNG decoder is the graphics module's: the same objects, linked in.
-target_link_libraries(fuzz_replay_png PRIVATE splice_graphics_objects)
 add_splice_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
 add_dependencies(cli_hostile_svg_png splice splice_graphics)
 add_splice_test(cli_hostile cli/test_hostile.cpp)
@@ -62,24 +60,20 @@ foreach(line IN LISTS splice_golden_lines)
   endif()
 endforeach()
 add_splice_test(unit_image_diff unit/test_image_diff.cpp)
-# The graphics module's PNG codec, its objects linked in (as for fuzz_replay_png).
+# The PNG codec, strokes in tiles, bands and the two-piece deflate: splice::formats' own (formats/graphics/).
 add_splice_test(unit_png_codec unit/test_png_codec.cpp)
-target_link_libraries(unit_png_codec PRIVATE splice_graphics_objects)
 add_splice_test(unit_stroke unit/test_stroke.cpp)  # long strokes in tiles against one stroke
-target_link_libraries(unit_stroke PRIVATE splice_cairo_objects splice_cairo_surface splice_graphics_objects)
 add_splice_test(unit_tiles unit/test_tiles.cpp)
-target_link_libraries(unit_tiles PRIVATE splice_graphics_objects splice_cairo_surface PkgConfig::RSVG_MODULE_DEPS)
+target_link_libraries(unit_tiles PRIVATE PkgConfig::RSVG_MODULE_DEPS)
 add_splice_test(unit_deflate_parts unit/test_deflate_parts.cpp)
-target_link_libraries(unit_deflate_parts PRIVATE splice_graphics_objects)
 add_splice_test(unit_render_model unit/test_render_model.cpp)
 add_splice_test(cli_render cli/test_render.cpp)
 add_dependencies(cli_render splice)
 add_splice_test(cli_graphics_modules cli/test_graphics_modules.cpp)
 add_dependencies(cli_graphics_modules splice splice_graphics)
-# Whether the binary carries the Cairo and PNG modules in itself (cmd/CMakeLists.txt).
-if(SPLICE_GRAPHICS_BUILT_IN)
-  target_compile_definitions(cli_graphics_modules PRIVATE SPLICE_GRAPHICS_BUILT_IN=1)
-endif()
+# How the binary is linked (cmd/CMakeLists.txt): what a render of a curve may map.
+target_compile_definitions(cli_graphics_modules PRIVATE
+  SPLICE_GRAPHICS_STATIC=$<BOOL:${SPLICE_GRAPHICS_STATIC}> SPLICE_LEAN_START=$<BOOL:${SPLICE_LEAN_START}>)
 add_splice_test(cli_rsvg_habits cli/test_rsvg_habits.cpp)
 add_dependencies(cli_rsvg_habits splice)
 add_splice_test(cli_compare cli/test_compare.cpp)

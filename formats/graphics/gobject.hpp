@@ -6,7 +6,7 @@
 
 #include <string>
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 
 struct GObjectDeleter {
     void operator()(gpointer p) const {
@@ -22,4 +22,4 @@ inline std::string take(GError*& e) {
     return m;
 }
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

@@ -1,209 +1,110 @@
-// libsplice-cairo.so: scenes (curves, markers, labels) drawn with Cairo, the
-// module `render` loads for .pts, Bézier and path input (modules.hpp; the
-// contract in graphics.hpp). The surfaces and the PNG output are surface.cpp's
-// (png_codec.cpp's encoder linked in); labels use FreeType directly, never
-// fontconfig. Every entry point catches its own failures and returns a
-// GraphicsStatus; nothing here writes files (the caller writes the returned
-// bytes atomically).
-#include <cairo-ft.h>
-#include <cairo.h>
-#include <ft2build.h>
-#include FT_FREETYPE_H
-
+// The calls of graphics.hpp: scenes and PNG straight into the code linked
+// in (draw_scene.cpp, png_encode.cpp, png_decode.cpp), SVG and PDF through
+// their modules (module_loader.cpp); every failure rethrown as Error.
 #include <cmath>
-#include <mutex>
 #include <string>
 #include <vector>
 
+#include <splice/formats/errors.hpp>
 #include <splice/formats/graphics.hpp>
+#include <splice/formats/number.hpp>
 
+#include "draw_scene.hpp"
 #include "guarded.hpp"
 #include "modules.hpp"
 #include "png_codec.hpp"
-#include "stroke.hpp"
-#include "surface.hpp"
 
-namespace sf = splice::formats;
-
+namespace splice::formats {
 namespace {
 
-// Failures carry their exit status; guarded() reports them at each entry (guarded.hpp).
-using namespace sf::graphics_module;  // the modules' shared pieces (surface.hpp, guarded.hpp)
-
-// ---------------------------------------------------------------- text ----
-
-// Labels use DejaVu Sans from its file, through FreeType, never through
-// fontconfig: the same glyphs on every machine with fonts-dejavu-core.
-struct Font {
-    FT_Library lib = nullptr;
-    FT_Face face = nullptr;
-    cairo_font_face_t* cairo = nullptr;
-};
-
-const char* const kFontFiles[] = {"/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                                  "/usr/share/fonts/dejavu/DejaVuSans.ttf"};
-
-cairo_font_face_t* label_font() {
-    static std::once_flag once;
-    static Font font;
-    static std::string error;
-    std::call_once(once, [] {
-        if (FT_Init_FreeType(&font.lib) != 0) {
-            error = "cannot initialise FreeType";
-            return;
-        }
-        for (const char* f : kFontFiles)
-            if (FT_New_Face(font.lib, f, 0, &font.face) == 0) break;
-        if (!font.face) {
-            error = std::string("labels need DejaVu Sans (Debian package fonts-dejavu-core): cannot open ") + kFontFiles[0];
-            return;
-        }
-        font.cairo = cairo_ft_font_face_create_for_ft_face(font.face, 0);
-    });
-    if (!font.cairo) fail(66, error);
-    return font.cairo;
+void check(const GraphicsStatus& s) {
+    if (s.code != 0) throw Error(s.code, s.message);
 }
 
-// `pen` maps the item's sizes (font, offsets) to device units: the picture's
-// pen scale (sf::pen_scale) times the page unit.
-void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen) {
-    double x = it.at.x, y = it.at.y;
-    cairo_user_to_device(cr, &x, &y);
-    const double k = pen;
-    cairo_save(cr);
-    cairo_identity_matrix(cr);  // upright text, also under --y-up
-    cairo_set_font_face(cr, label_font());
-    cairo_font_options_t* fo = cairo_font_options_create();
-    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
-    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
-    cairo_font_options_set_antialias(fo, CAIRO_ANTIALIAS_GRAY);
-    cairo_set_font_options(cr, fo);
-    cairo_font_options_destroy(fo);
-    cairo_set_font_size(cr, it.font_size * k);
-    cairo_set_source_rgba(cr, it.color.r, it.color.g, it.color.b, it.color.a);
-    double align = 0;
-    if (it.align != 0) {
-        cairo_text_extents_t e;
-        cairo_text_extents(cr, it.text.c_str(), &e);
-        align = it.align * e.x_advance;
-    }
-    cairo_move_to(cr, x + it.dx * k - align, y + it.dy * k);
-    cairo_show_text(cr, it.text.c_str());
-    cairo_restore(cr);
+// The made-with line: each drawing library (the first of each list), then the PNG codec's.
+std::string made_with(const GraphicsVersions& v) {
+    std::string line = v.linked.substr(0, v.linked.find(", "));
+    for (const auto& m : v.modules) line += ", " + m.libraries.substr(0, m.libraries.find(", "));
+    return line + ", " + png::versions();
 }
-
-// --------------------------------------------------------------- scene ----
-
-void add_path(cairo_t* cr, const std::vector<sf::Subpath>& sps) {
-    for (const auto& sp : sps) {
-        if (sp.segments.empty()) continue;
-        const auto& first = sp.segments.front().c.p0;
-        cairo_move_to(cr, first.x, first.y);
-        for (const auto& s : sp.segments) {
-            if (s.line) cairo_line_to(cr, s.c.p3.x, s.c.p3.y);
-            else cairo_curve_to(cr, s.c.p1.x, s.c.p1.y, s.c.p2.x, s.c.p2.y, s.c.p3.x, s.c.p3.y);
-        }
-        if (sp.closed) cairo_close_path(cr);
-    }
-}
-
-// The path is built under `geometry` (user units → device, maybe
-// stretched) and stroked under `pen` (uniform): lines and markers stay round
-// in a stretched picture. A marker's subpaths are in pen units around `at`.
-void draw_path(cairo_t* cr, const sf::SceneItem& it, const cairo_matrix_t& geometry, const cairo_matrix_t& pen,
-               const cairo_matrix_t& upright) {
-    if (sf::graphics_module::stroke_in_tiles(cr, it, geometry, pen)) return;  // a long stroke (stroke.hpp)
-    cairo_new_path(cr);
-    if (it.marker) {  // at the device position of `at`, x right and y down, whatever the geometry's flip
-        double x = it.at.x, y = it.at.y;
-        cairo_matrix_transform_point(&geometry, &x, &y);
-        cairo_matrix_t m = upright;
-        m.x0 = x;
-        m.y0 = y;
-        cairo_set_matrix(cr, &m);
-    } else {
-        cairo_set_matrix(cr, &geometry);
-    }
-    add_path(cr, it.subpaths);
-    cairo_set_matrix(cr, &pen);
-    if (!it.fill.none) {
-        cairo_set_source_rgba(cr, it.fill.color.r, it.fill.color.g, it.fill.color.b, it.fill.color.a);
-        cairo_fill_preserve(cr);
-    }
-    if (!it.stroke.none && it.stroke_width > 0) {
-        cairo_set_source_rgba(cr, it.stroke.color.r, it.stroke.color.g, it.stroke.color.b, it.stroke.color.a);
-        cairo_set_line_width(cr, it.stroke_width);
-        cairo_set_dash(cr, it.dash.data(), static_cast<int>(it.dash.size()), 0);
-        cairo_stroke_preserve(cr);
-    }
-    cairo_new_path(cr);
-}
-
-void render_scene_impl(const sf::Scene& scene, const sf::RenderTarget& t, std::string& out) {
-    Page page(t, out);
-    Context ctx = context_for(page, t);
-    cairo_t* cr = ctx.get();
-    const splice::Frame& f = scene.frame;
-    const double sx = t.canvas.scale, sy = t.canvas.scale_y;
-    // User units → px: scale, then move the frame's corner to the origin
-    // (y-up: the frame's top edge, y flipped).
-    cairo_matrix_t base, geometry, pen;
-    cairo_get_matrix(cr, &base);
-    if (scene.y_up) {
-        cairo_scale(cr, sx, -sy);
-        cairo_translate(cr, -f.x, -(f.y + f.height));
-    } else {
-        cairo_scale(cr, sx, sy);
-        cairo_translate(cr, -f.x, -f.y);
-    }
-    cairo_get_matrix(cr, &geometry);
-    // Pens: the geometry's own matrix when x and y scale alike (as an SVG
-    // renderer strokes convert's output), else a uniform scale.
-    const double k = sf::pen_scale(t.canvas, f.width, f.height);
-    cairo_matrix_t upright = base;
-    cairo_matrix_scale(&upright, k, k);
-    pen = t.canvas.stretched() ? upright : geometry;
-    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    for (const auto& it : scene.items) {
-        if (it.kind == sf::SceneItem::Kind::text) {
-            cairo_set_matrix(cr, &geometry);
-            draw_text(cr, it, k * std::hypot(base.xx, base.yx));
-        } else {
-            draw_path(cr, it, geometry, pen, upright);
-        }
-        check_cairo(cairo_status(cr), "drawing");
-    }
-    ctx.reset();
-    page.finish(t);
-}
-
-const sf::graphics_module::CairoTable kTable = {
-    sf::graphics_module::kCairoTableVersion,
-    sizeof(sf::graphics_module::CairoTable),
-    [](const sf::Scene& s, const sf::RenderTarget& t, std::string& b) {
-        return guarded([&] { render_scene_impl(s, t, b); });
-    },
-};
 
 }  // namespace
 
-const sf::graphics_module::CairoTable* splice_cairo_v1() { return &kTable; }
-
-// The libraries run with (the loaded ones, not the headers'; libdeflate has no
-// run-time version): Cairo, FreeType (labels), and the PNG encoder's.
-const char* splice_cairo_versions() {
-    static const std::string v = [] {
-        std::string s = std::string("cairo ") + cairo_version_string();
-        FT_Library lib = nullptr;
-        if (FT_Init_FreeType(&lib) == 0) {
-            FT_Int major = 0, minor = 0, patch = 0;
-            FT_Library_Version(lib, &major, &minor, &patch);
-            FT_Done_FreeType(lib);
-            s += ", FreeType " + std::to_string(major) + "." + std::to_string(minor) + "." + std::to_string(patch);
-        }
-        return s + ", " + sf::png::versions();
-    }();
-    return v.c_str();
+void check_drawable(const RenderTarget& t, const Frame& view, const std::string& name) {
+    auto shortest = [](double v) {
+        char buf[kMaxNumberChars];
+        return std::string(buf, format_number(buf, v, 0));
+    };
+    auto cannot = [&](const std::string& why) { throw Error(kExitData, name + ": cannot draw: " + why); };
+    // Cairo inverts every transformation it is given: a scale k is usable
+    // when k is finite and k² neither underflows to 0 nor overflows.
+    auto usable = [](double k) { return std::isfinite(k) && k > 0 && std::isfinite(k * k) && k * k > 0; };
+    bool page = t.format == RenderFormat::pdf || t.format == RenderFormat::ps || t.format == RenderFormat::eps;
+    double unit = page ? 72.0 / t.dpi : 1.0;
+    if (!usable(unit))
+        cannot("--dpi " + shortest(t.dpi) + " makes a pixel " + shortest(unit) +
+               " pt on the page, beyond what Cairo can scale (try a dpi near 96)");
+    // A PNG records the resolution as whole pixels per metre in 32 bits.
+    if (t.format == RenderFormat::png && !(t.dpi / 0.0254 < 4294967295.0))
+        cannot("--dpi " + shortest(t.dpi) + " is more than a PNG can record (at most 109 million dpi)");
+    double k = t.canvas.scale * unit;
+    if (!usable(t.canvas.scale) || !usable(t.canvas.scale_y) || !usable(k) || !usable(t.canvas.scale_y * unit))
+        cannot("the picture would be scaled by " + shortest(t.canvas.scale) + " px per unit" +
+               (page ? " (" + shortest(k) + " pt per unit at --dpi " + shortest(t.dpi) + ")" : std::string()) +
+               ", beyond what Cairo can invert (choose another --width, --height or --zoom)");
+    for (double corner : {view.x, view.y, view.y + view.height})
+        if (!std::isfinite(corner * k))
+            cannot("the frame's corner " + shortest(corner) + " lands at an infinite device offset at scale " +
+                   shortest(k));
 }
+
+GraphicsVersions graphics_versions() {
+    GraphicsVersions v;
+    v.linked = graphics::cairo_versions() + ", " + png::versions();
+    v.modules = {graphics::rsvg_versions(), graphics::poppler_versions()};
+    v.libraries = made_with(v);
+    return v;
+}
+
+std::string render_scene(const Scene& scene, const RenderTarget& target) {
+    std::string b;
+    check(graphics::guarded([&] { graphics::draw_scene(scene, target, b); }));
+    return b;
+}
+VectorSize svg_size(const std::string& data, const std::string& name, const RenderTarget& target) {
+    VectorSize v;
+    check(graphics::rsvg_module().svg_size(data, name, target, v));
+    return v;
+}
+std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target) {
+    std::string b;
+    check(graphics::rsvg_module().render_svg(data, name, target, b));
+    return b;
+}
+VectorSize pdf_size(const std::string& data, const std::string& name, double dpi) {
+    VectorSize v;
+    check(graphics::poppler_module().pdf_size(data, name, dpi, v));
+    return v;
+}
+std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target) {
+    std::string b;
+    check(graphics::poppler_module().render_pdf(data, name, target, b));
+    return b;
+}
+Image decode_png(const std::string& data, const std::string& name, long long max_pixels) {
+    Image im;
+    check(png::decode(data, name, max_pixels, im));
+    return im;
+}
+std::string encode_png(const Image& image, double dpi) {
+    std::string b;
+    check(png::encode(image, dpi, kDefaultPngCompression, b));
+    return b;
+}
+std::string join_pdf(const std::vector<std::string>& pdfs, long long source_date_epoch) {
+    std::string b;
+    check(graphics::poppler_module().join_pdf(pdfs, source_date_epoch, b));
+    return b;
+}
+
+}  // namespace splice::formats

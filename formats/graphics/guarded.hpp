@@ -1,8 +1,9 @@
-// How the graphics module's entry points report failure (internal; not
-// installed): inside, a Failure is thrown with its exit status; at the entry,
-// guarded() turns it, an allocation failure or any other exception into a
-// GraphicsStatus, so no exception crosses into the binary (which has its own
-// libstdc++).
+// How the graphics code reports failure (internal; not installed): inside,
+// a Failure is thrown with its exit status; at each entry, guarded() turns it,
+// an allocation failure or any other exception into a GraphicsStatus. A
+// module's entries return that status, so no exception crosses into the
+// binary (a module has its own libstdc++); graphics.cpp's calls rethrow it as
+// Error.
 #pragma once
 
 #include <exception>
@@ -11,7 +12,16 @@
 
 #include <splice/formats/graphics.hpp>
 
-namespace splice::formats::graphics_module {
+namespace splice::formats {
+
+struct GraphicsStatus {
+    int code = 0;  // 0 ok, else an exit status (65, 70, …)
+    std::string message;
+};
+
+}  // namespace splice::formats
+
+namespace splice::formats::graphics {
 
 struct Failure {
     int code;
@@ -34,4 +44,4 @@ GraphicsStatus guarded(F&& f) {
     }
 }
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

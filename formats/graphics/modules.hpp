@@ -1,22 +1,23 @@
-// The tables of the graphics modules (internal: shared by the modules and
-// formats/src/graphics_loader.cpp; not installed). Each module is loaded with
-// dlopen() the first time a call needs it, so a command pays only for the
-// libraries its input needs (issue 11):
+// The two graphics modules and their loader (internal: shared by the modules
+// and module_loader.cpp; not installed). librsvg and poppler bring GLib, GIO,
+// Pango, HarfBuzz and fontconfig (about 50 libraries): they live in shared
+// modules, each loaded with dlopen() the first time a call needs it, so that
+// no other command maps any of them:
 //
-//   libsplice-png.so      decode_png, encode_png (compare, golden)    libpng, libdeflate
-//   libsplice-cairo.so    render_scene (curves, labels)               Cairo, FreeType (+ the PNG encoder)
-//   libsplice-rsvg.so     svg_size, render_svg (SVG input)            librsvg, GIO, Cairo (+ the PNG encoder)
-//   libsplice-poppler.so  pdf_size, render_pdf, join_pdf (PDF)        poppler-glib, Cairo (+ the PNG encoder)
+//   libsplice-rsvg.so     svg_size, render_svg (SVG input)          rsvg.cpp
+//   libsplice-poppler.so  pdf_size, render_pdf, join_pdf (PDF)      poppler.cpp
 //
-// The modules drawing with Cairo each link png_codec.cpp's encoder in (their
-// PNG output), so a .pts → PNG render loads one module and nothing of GLib.
+// Each draws with the shared Cairo its library brings, on the surfaces of
+// surface.cpp, and writes PNG through tiles.cpp and png_encode.cpp: the same
+// code as the splice binary's, compiled into each module.
 //
-// Every module exports two C symbols: splice_<name>_v1, its table (checked
-// for `version` and `size` when loaded), and splice_<name>_versions, the
-// libraries it runs with (own library first: "cairo 1.16.0, libpng 1.6.39,
+// Each module exports two C symbols: splice_<name>_v1, its table (its
+// `version` and `size` checked when loaded), and splice_<name>_versions, the
+// libraries it runs with (own library first: "librsvg 2.54.7, cairo 1.16.0,
 // libdeflate 1.14"), read by `splice --version` even from a module whose
 // table is of another version. Every entry catches its own exceptions and
-// reports failure as a GraphicsStatus.
+// reports failure as a GraphicsStatus (guarded.hpp): a module has its own
+// libstdc++, and no exception crosses into the binary.
 #pragma once
 
 #include <cstddef>
@@ -25,22 +26,9 @@
 
 #include <splice/formats/graphics.hpp>
 
-namespace splice::formats::graphics_module {
+#include "guarded.hpp"
 
-struct PngTable {
-    int version;
-    std::size_t size;
-    GraphicsStatus (*decode_png)(const std::string& data, const std::string& name, long long max_pixels, Image& image);
-    GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
-};
-constexpr int kPngTableVersion = 1;
-
-struct CairoTable {
-    int version;
-    std::size_t size;
-    GraphicsStatus (*render_scene)(const Scene& scene, const RenderTarget& target, std::string& bytes);
-};
-constexpr int kCairoTableVersion = 1;
+namespace splice::formats::graphics {
 
 struct RsvgTable {
     int version;
@@ -62,16 +50,22 @@ struct PopplerTable {
 };
 constexpr int kPopplerTableVersion = 1;
 
-}  // namespace splice::formats::graphics_module
+// The loader (module_loader.cpp). Each module is loaded once per process, on
+// its first call (thread-safe; a failed load throws, and the next call tries
+// again); Error(70) naming every path tried when it cannot be (graphics.hpp
+// says where it looks).
+const RsvgTable& rsvg_module();
+const PopplerTable& poppler_module();
+// A module's file, path and libraries, from its versions symbol (loads it).
+GraphicsModuleVersions rsvg_versions();
+GraphicsModuleVersions poppler_versions();
+
+}  // namespace splice::formats::graphics
 
 #define SPLICE_MODULE_EXPORT extern "C" __attribute__((visibility("default")))
 
-// The entries (defined by each module; linked in directly by the PNG fuzz target and tests).
-SPLICE_MODULE_EXPORT const splice::formats::graphics_module::PngTable* splice_png_v1();
-SPLICE_MODULE_EXPORT const char* splice_png_versions();
-SPLICE_MODULE_EXPORT const splice::formats::graphics_module::CairoTable* splice_cairo_v1();
-SPLICE_MODULE_EXPORT const char* splice_cairo_versions();
-SPLICE_MODULE_EXPORT const splice::formats::graphics_module::RsvgTable* splice_rsvg_v1();
+// The entries (defined by each module).
+SPLICE_MODULE_EXPORT const splice::formats::graphics::RsvgTable* splice_rsvg_v1();
 SPLICE_MODULE_EXPORT const char* splice_rsvg_versions();
-SPLICE_MODULE_EXPORT const splice::formats::graphics_module::PopplerTable* splice_poppler_v1();
+SPLICE_MODULE_EXPORT const splice::formats::graphics::PopplerTable* splice_poppler_v1();
 SPLICE_MODULE_EXPORT const char* splice_poppler_versions();

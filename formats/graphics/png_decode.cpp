@@ -1,4 +1,6 @@
-// The PNG reader's fast path (see png_codec.hpp): 8-bit RGB and RGBA, not
+// The PNG reader (see png_codec.hpp): libpng behind a fast path.
+//
+// The fast path: 8-bit RGB and RGBA, not
 // interlaced — what renderers write — inflated in one piece by libdeflate and
 // unfiltered in place. It only ever says yes or "ask libpng": every file it
 // is not sure of, and every error, goes to libpng, which gives today's
@@ -12,19 +14,24 @@
 //   - a zlib header with the 32 KiB window (a smaller declared window makes
 //     zlib refuse distances that libdeflate would follow), a stream that
 //     fills the scanlines exactly, ends where the IDAT data ends and whose
-//     Adler-32 is right, and that zlib would decode too (StrictInflateCheck:
-//     libdeflate follows a few streams zlib refuses); every row's filter
+//     Adler-32 is right, and that zlib would decode too (walk_deflate by
+//     zlib's rules: libdeflate follows a few streams zlib refuses); every row's filter
 //     type 0 to 4.
-#include "png_codec.hpp"
-
 #include <libdeflate.h>
+#include <png.h>
 
+#include <csetjmp>
 #include <cstdint>
 #include <cstring>
 #include <memory>
 #include <new>
 #include <string_view>
 #include <utility>
+#include <vector>
+
+#include "guarded.hpp"
+#include "inflate_walk.hpp"
+#include "png_codec.hpp"
 
 namespace splice::formats::png {
 namespace {
@@ -46,7 +53,7 @@ bool harmless(std::string_view type) {
 
 // libpng's bound on one IDAT chunk (png_check_chunk_length, 1.6.39): the
 // filtered image plus zlib's worst-case overhead, or its chunk allocation
-// limit (64 MiB, set in png_codec.cpp) when that is larger.
+// limit (64 MiB: kChunkLimit, set below) when that is larger.
 std::uint64_t idat_limit(std::uint64_t w, std::uint64_t h, unsigned channels) {
     constexpr std::uint64_t kMax31 = 0x7fffffff;
     std::uint64_t row = w * channels + 1;
@@ -115,219 +122,39 @@ bool unfilter(int type, const u8* in, u8* out, const u8* up, std::size_t n, std:
     }
 }
 
-// ---- what zlib refuses and libdeflate follows ----
-// libdeflate accepts a few deflate streams that zlib (libpng's inflater)
-// refuses: more than 286 length or 30 distance codes, the reserved length
-// symbols 286/287 and distance symbols 30/31 when used, an incomplete
-// code-length code, a match decoded with an empty or one-code distance code's
-// unused codeword. This walk decodes the stream's symbols (no output; the
-// bytes are libdeflate's) with zlib's rules and says whether zlib would take
-// it; the stream's other checks (block types, stored lengths, distances
-// within the output, the end, Adler-32) are libdeflate's, which already
-// passed. Canonical Huffman decoding a bit at a time (as zlib's puff): a
-// codeword no symbol has is an error, as in zlib's tables.
-class StrictInflateCheck {
-public:
-    StrictInflateCheck(const u8* data, std::size_t size) : at_(data), end_(data + size) {}
-
-    bool run() {
-        for (bool last = false; !last;) {
-            std::uint32_t head;
-            if (!bits(3, head)) return false;
-            last = head & 1;
-            const std::uint32_t type = head >> 1;
-            if (type == 0) {
-                if (!stored()) return false;
-            } else if (type == 1) {
-                if (!fixed()) return false;
-            } else if (type == 2) {
-                if (!dynamic()) return false;
-            } else {
-                return false;
-            }
-        }
-        return true;
-    }
-
-private:
-    struct Code {
-        short count[16];
-        short symbol[320];
-    };
-
-    // false when the input ends.
-    bool bits(int n, std::uint32_t& v) {
-        while (have_ < n) {
-            if (at_ == end_) return false;
-            buf_ |= std::uint64_t{*at_++} << have_;
-            have_ += 8;
-        }
-        v = static_cast<std::uint32_t>(buf_ & ((std::uint64_t{1} << n) - 1));
-        buf_ >>= n;
-        have_ -= n;
-        return true;
-    }
-
-    // zlib's inflate_table checks: over-subscribed never; incomplete only as
-    // allowed (`single`: a lone codeword of length 1 or none at all).
-    static bool build(Code& c, const u8* lens, int n, bool allow_incomplete) {
-        for (auto& k : c.count) k = 0;
-        for (int i = 0; i < n; ++i) ++c.count[lens[i]];
-        int max = 15;
-        while (max >= 1 && c.count[max] == 0) --max;
-        short offs[16];
-        offs[1] = 0;
-        for (int len = 1; len < 15; ++len) offs[len + 1] = static_cast<short>(offs[len] + c.count[len]);
-        for (int i = 0; i < n; ++i)
-            if (lens[i]) c.symbol[offs[lens[i]]++] = static_cast<short>(i);
-        if (max == 0) return allow_incomplete;  // no codes: any use is an error
-        int left = 1;
-        for (int len = 1; len <= 15; ++len) {
-            left = (left << 1) - c.count[len];
-            if (left < 0) return false;
-        }
-        return left == 0 || (allow_incomplete && max == 1);
-    }
-
-    // -1: no symbol has the codeword (or the input ended).
-    int decode(const Code& c) {
-        int code = 0, first = 0, index = 0;
-        for (int len = 1; len <= 15; ++len) {
-            std::uint32_t b;
-            if (!bits(1, b)) return -1;
-            code |= static_cast<int>(b);
-            const int count = c.count[len];
-            if (code - count < first) return c.symbol[index + (code - first)];
-            index += count;
-            first = (first + count) << 1;
-            code <<= 1;
-        }
-        return -1;
-    }
-
-    bool stored() {
-        buf_ >>= have_ % 8;  // to the byte boundary
-        have_ -= have_ % 8;
-        std::uint32_t len, nlen;
-        if (!bits(16, len) || !bits(16, nlen) || (len ^ 0xffff) != nlen) return false;
-        // Whole bytes still buffered come first.
-        while (len > 0 && have_ >= 8) {
-            buf_ >>= 8;
-            have_ -= 8;
-            --len;
-        }
-        if (static_cast<std::size_t>(end_ - at_) < len) return false;
-        at_ += len;
-        return true;
-    }
-
-    bool symbols(const Code& litlen, const Code& dist) {
-        static constexpr u8 kLengthExtra[29] = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2,
-                                                2, 3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0};
-        static constexpr u8 kDistExtra[30] = {0, 0, 0, 0, 1, 1, 2, 2,  3,  3,  4,  4,  5,  5,  6,
-                                              6, 7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13};
-        for (;;) {
-            const int sym = decode(litlen);
-            if (sym < 0 || sym > 285) return false;  // 286, 287: zlib's "invalid literal/length code"
-            if (sym < 256) continue;
-            if (sym == 256) return true;
-            std::uint32_t v;
-            if (!bits(kLengthExtra[sym - 257], v)) return false;
-            const int d = decode(dist);
-            if (d < 0 || d > 29) return false;  // 30, 31: "invalid distance code"
-            if (!bits(kDistExtra[d], v)) return false;
-        }
-    }
-
-    bool fixed() {
-        u8 lens[288];
-        int i = 0;
-        for (; i < 144; ++i) lens[i] = 8;
-        for (; i < 256; ++i) lens[i] = 9;
-        for (; i < 280; ++i) lens[i] = 7;
-        for (; i < 288; ++i) lens[i] = 8;
-        u8 dlens[30];
-        for (auto& l : dlens) l = 5;
-        Code litlen, dist;
-        build(litlen, lens, 288, false);
-        build(dist, dlens, 30, true);  // 30 of 32 five-bit codewords: 30 and 31 have none
-        return symbols(litlen, dist);
-    }
-
-    bool dynamic() {
-        std::uint32_t hlit, hdist, hclen;
-        if (!bits(5, hlit) || !bits(5, hdist) || !bits(4, hclen)) return false;
-        const int nlen = static_cast<int>(hlit) + 257, ndist = static_cast<int>(hdist) + 1;
-        if (nlen > 286 || ndist > 30) return false;  // "too many length or distance symbols"
-        static constexpr u8 kOrder[19] = {16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15};
-        u8 lens[320] = {};
-        for (std::uint32_t i = 0; i < hclen + 4; ++i) {
-            std::uint32_t v;
-            if (!bits(3, v)) return false;
-            lens[kOrder[i]] = static_cast<u8>(v);
-        }
-        Code pre;
-        if (!build(pre, lens, 19, false)) return false;  // "invalid code lengths set"
-        int have = 0;
-        while (have < nlen + ndist) {
-            const int sym = decode(pre);
-            if (sym < 0) return false;
-            if (sym < 16) {
-                lens[have++] = static_cast<u8>(sym);
-                continue;
-            }
-            std::uint32_t extra;
-            int len = 0, copy = 0;
-            if (sym == 16) {
-                if (have == 0 || !bits(2, extra)) return false;  // "invalid bit length repeat"
-                len = lens[have - 1];
-                copy = 3 + static_cast<int>(extra);
-            } else if (sym == 17) {
-                if (!bits(3, extra)) return false;
-                copy = 3 + static_cast<int>(extra);
-            } else {
-                if (!bits(7, extra)) return false;
-                copy = 11 + static_cast<int>(extra);
-            }
-            if (have + copy > nlen + ndist) return false;
-            while (copy--) lens[have++] = static_cast<u8>(len);
-        }
-        if (lens[256] == 0) return false;  // "invalid code -- missing end-of-block"
-        Code litlen, dist;
-        if (!build(litlen, lens, nlen, true) || !build(dist, lens + nlen, ndist, true)) return false;
-        return symbols(litlen, dist);
-    }
-
-    const u8* at_;
-    const u8* end_;
-    std::uint64_t buf_ = 0;
-    int have_ = 0;
-};
-
 struct DecompressorDeleter {
     void operator()(libdeflate_decompressor* d) const { libdeflate_free_decompressor(d); }
 };
 
-}  // namespace
+// What the header and the chunks up to IEND say, when the fast path can take the file.
+struct Layout {
+    std::uint32_t w = 0, h = 0;
+    unsigned channels = 0;
+    std::string joined;          // the IDAT data when it comes in several chunks
+    const u8* z = nullptr;       // the zlib stream: in the file (one chunk) or in `joined`
+    std::size_t z_size = 0;
+};
 
-bool decode_common(const std::string& data, Image& im) {
+// IHDR (8-bit RGB or RGBA, not interlaced, its CRC right), then the chunks up
+// to IEND: every CRC right, the IDAT chunks in one run, only harmless
+// ancillary chunks; false for anything else.
+bool read_layout(const std::string& data, Layout& l) {
     const auto* b = reinterpret_cast<const u8*>(data.data());
     const std::size_t n = data.size();
     // Signature (the caller checked it), IHDR of 13 bytes and its CRC.
     if (n < 8 + 12 + 13 || be32(b + 8) != 13 || std::memcmp(b + 12, "IHDR", 4) != 0) return false;
     if (libdeflate_crc32(0, b + 12, 4 + 13) != be32(b + 12 + 4 + 13)) return false;
-    const std::uint32_t w = be32(b + 16), h = be32(b + 20);
+    l.w = be32(b + 16), l.h = be32(b + 20);
     const u8 depth = b[24], color = b[25];
-    if (w == 0 || h == 0 || w > static_cast<std::uint32_t>(kMaxSide) || h > static_cast<std::uint32_t>(kMaxSide)) return false;
+    if (l.w == 0 || l.h == 0 || l.w > static_cast<std::uint32_t>(kMaxSide) || l.h > static_cast<std::uint32_t>(kMaxSide))
+        return false;
     if (depth != 8 || (color != 2 && color != 6) || b[26] != 0 || b[27] != 0 || b[28] != 0) return false;
-    const unsigned channels = color == 6 ? 4 : 3;
+    l.channels = color == 6 ? 4 : 3;
 
-    // The chunks up to IEND: where the IDAT data is, all CRCs right.
-    std::string idat;
     const u8* single = nullptr;  // the IDAT data when there is one chunk (no copy)
-    std::size_t idat_size = 0, idat_chunks = 0;
+    std::size_t idat_chunks = 0;
     bool idat_done = false, ended = false;
-    const std::uint64_t max_idat = idat_limit(w, h, channels);
+    const std::uint64_t max_idat = idat_limit(l.w, l.h, l.channels);
     std::size_t at = 8 + 12 + 13;
     while (!ended) {
         if (n - at < 12) return false;
@@ -338,10 +165,10 @@ bool decode_common(const std::string& data, Image& im) {
         const u8* body = b + at + 8;
         if (type == "IDAT") {
             if (idat_done || len > max_idat) return false;
-            if (idat_chunks == 1) idat.assign(reinterpret_cast<const char*>(single), idat_size);
-            if (idat_chunks >= 1) idat.append(reinterpret_cast<const char*>(body), len);
+            if (idat_chunks == 1) l.joined.assign(reinterpret_cast<const char*>(single), l.z_size);
+            if (idat_chunks >= 1) l.joined.append(reinterpret_cast<const char*>(body), len);
             else single = body;
-            idat_size += len;
+            l.z_size += len;
             ++idat_chunks;
         } else if (type == "IEND") {
             if (len != 0 || idat_chunks == 0) return false;
@@ -353,57 +180,191 @@ bool decode_common(const std::string& data, Image& im) {
         }
         at += 12 + std::size_t{len};
     }
-    const u8* z = idat_chunks == 1 ? single : reinterpret_cast<const u8*>(idat.data());
+    l.z = idat_chunks == 1 ? single : reinterpret_cast<const u8*>(l.joined.data());
     // zlib header: deflate with the 32 KiB window (libdeflate checks the rest).
-    if (idat_size < 2 || z[0] != 0x78) return false;
+    return l.z_size >= 2 && l.z[0] == 0x78;
+}
 
-    // Inflate where the pixels go: RGBA's scanlines at the start of a buffer
-    // h bytes longer than the image (unfiltered forward in place, each row
-    // moves left by its filter bytes); RGB's at the end of the image's
-    // buffer (expanded forward to RGBA, never over a byte not yet read).
-    const std::size_t row = std::size_t{w} * channels, filtered = (row + 1) * h;
-    const std::size_t pixels = std::size_t{w} * h * 4;
-    const std::size_t offset = channels == 4 ? 0 : pixels - filtered;
-    Image out;
-    allocate_pixels(out, channels == 4 ? filtered : pixels, 0);
-    std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> inflater(libdeflate_alloc_decompressor());
-    if (!inflater) throw std::bad_alloc();
-    std::size_t used = 0, produced = 0;
-    u8* raw = out.rgba.data() + offset;
-    if (libdeflate_zlib_decompress_ex(inflater.get(), z, idat_size, raw, filtered, &used, &produced) !=
-            LIBDEFLATE_SUCCESS ||
-        used != idat_size || produced != filtered)
-        return false;
-    if (!StrictInflateCheck(z + 2, idat_size - 6).run()) return false;  // the deflate data, without zlib's framing
-
+// The scanlines at raw (inflated), unfiltered into straight RGBA at px.
+bool unfilter_rows(const Layout& l, const u8* raw, u8* px) {
+    const std::size_t w = l.w, h = l.h, row = w * l.channels;
     std::unique_ptr<u8[]> zeros(new u8[row]());
-    u8* px = out.rgba.data();
-    if (channels == 4) {
+    if (l.channels == 4) {
         for (std::size_t y = 0; y < h; ++y) {
             const u8* in = raw + y * (row + 1);
             u8* dst = px + y * row;
             if (!unfilter(in[0], in + 1, dst, y ? dst - row : zeros.get(), row, 4)) return false;
         }
-    } else {
-        std::unique_ptr<u8[]> rows(new u8[2 * row]);
-        u8 *cur = rows.get(), *prev = zeros.get();
-        for (std::size_t y = 0; y < h; ++y) {
-            const u8* in = raw + y * (row + 1);
-            if (!unfilter(in[0], in + 1, cur, prev, row, 3)) return false;
-            u8* dst = px + y * std::size_t{w} * 4;
-            for (std::size_t x = 0; x < w; ++x) {
-                dst[4 * x] = cur[3 * x], dst[4 * x + 1] = cur[3 * x + 1], dst[4 * x + 2] = cur[3 * x + 2];
-                dst[4 * x + 3] = 0xff;
-            }
-            prev = cur;
-            cur = cur == rows.get() ? rows.get() + row : rows.get();
-        }
+        return true;
     }
+    std::unique_ptr<u8[]> rows(new u8[2 * row]);
+    u8 *cur = rows.get(), *prev = zeros.get();
+    for (std::size_t y = 0; y < h; ++y) {
+        const u8* in = raw + y * (row + 1);
+        if (!unfilter(in[0], in + 1, cur, prev, row, 3)) return false;
+        u8* dst = px + y * w * 4;
+        for (std::size_t x = 0; x < w; ++x) {
+            dst[4 * x] = cur[3 * x], dst[4 * x + 1] = cur[3 * x + 1], dst[4 * x + 2] = cur[3 * x + 2];
+            dst[4 * x + 3] = 0xff;
+        }
+        prev = cur;
+        cur = cur == rows.get() ? rows.get() + row : rows.get();
+    }
+    return true;
+}
+
+}  // namespace
+
+bool decode_common(const std::string& data, Image& im) {
+    Layout l;
+    if (!read_layout(data, l)) return false;
+    // Inflate where the pixels go: RGBA's scanlines at the start of a buffer
+    // h bytes longer than the image (unfiltered forward in place, each row
+    // moves left by its filter bytes); RGB's at the end of the image's
+    // buffer (expanded forward to RGBA, never over a byte not yet read).
+    const std::size_t row = std::size_t{l.w} * l.channels, filtered = (row + 1) * l.h;
+    const std::size_t pixels = std::size_t{l.w} * l.h * 4;
+    const std::size_t offset = l.channels == 4 ? 0 : pixels - filtered;
+    Image out;
+    allocate_pixels(out, l.channels == 4 ? filtered : pixels, 0);
+    std::unique_ptr<libdeflate_decompressor, DecompressorDeleter> inflater(libdeflate_alloc_decompressor());
+    if (!inflater) throw std::bad_alloc();
+    std::size_t used = 0, produced = 0;
+    u8* raw = out.rgba.data() + offset;
+    if (libdeflate_zlib_decompress_ex(inflater.get(), l.z, l.z_size, raw, filtered, &used, &produced) !=
+            LIBDEFLATE_SUCCESS ||
+        used != l.z_size || produced != filtered)
+        return false;
+    // libdeflate follows a few streams that zlib, libpng's inflater, refuses:
+    // the deflate data (without zlib's framing) walked by zlib's rules.
+    if (!walk_deflate(l.z + 2, l.z_size - 6, Codes::as_zlib).ok) return false;
+    if (!unfilter_rows(l, raw, out.rgba.data())) return false;
     out.rgba.resize(pixels);
-    out.width = static_cast<int>(w);
-    out.height = static_cast<int>(h);
+    out.width = static_cast<int>(l.w);
+    out.height = static_cast<int>(l.h);
     im = std::move(out);
     return true;
 }
+
+namespace {
+
+using graphics::Failure;
+
+// ------------------------------------------------------- libpng reader ----
+
+[[noreturn]] void png_error_cb(png_structp png, png_const_charp msg) {
+    auto* text = static_cast<std::string*>(png_get_error_ptr(png));
+    if (text) *text = msg;
+    png_longjmp(png, 1);
+}
+void png_warning_cb(png_structp, png_const_charp) {}
+
+struct PngReadState {
+    const std::string* data;
+    std::size_t at;
+};
+
+void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
+    auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
+    if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
+    std::memcpy(out, st->data->data() + st->at, n);
+    st->at += n;
+}
+
+// libpng, not libspng, behind the fast path: on 4096² images libspng decoded
+// no faster (both inflate with zlib; bench/png_bench), so the reader of every
+// file the fast path leaves stayed the one the fuzzer and the hostile files
+// have been run against.
+void decode_impl(const std::string& data, const std::string& name, long long max_pixels, Image& im, bool fast) {
+    static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (data.size() < 8 || std::memcmp(data.data(), kSignature, 8) != 0)
+        throw Failure{65, name + ": not a PNG file (bad signature)"};
+    // The header's size first, in plain words, before the decoder sees it.
+    if (data.size() >= 24 && data.compare(12, 4, "IHDR") == 0) {
+        auto be = [&](std::size_t at) {
+            const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
+            return (static_cast<unsigned long long>(b[0]) << 24) | (b[1] << 16) | (b[2] << 8) | b[3];
+        };
+        unsigned long long w = be(16), h = be(20);
+        std::string size = std::to_string(w) + "x" + std::to_string(h);
+        if (w == 0 || h == 0) throw Failure{65, name + ": invalid PNG: the image is " + size + " pixels"};
+        if (w > static_cast<unsigned long long>(kMaxSide) || h > static_cast<unsigned long long>(kMaxSide))
+            throw Failure{65, name + ": the image is " + size + " pixels, more than " + std::to_string(kMaxSide) +
+                                  " per side; nothing was decoded"};
+        if (w * h > static_cast<unsigned long long>(max_pixels))
+            throw Failure{65, name + ": the image is " + size + " pixels, more than the limit of " +
+                                  std::to_string(max_pixels) + " (--max-pixels); nothing was decoded"};
+    }
+    // Every chunk's length against the bytes left, before libpng sees one: it
+    // allocates a chunk's buffer (up to 2 GiB) before reading finds the file
+    // shorter (one 90-byte file made it allocate and zero 256 MiB, 3.5 s).
+    for (std::size_t at = 8; data.size() - at >= 8;) {
+        const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
+        const std::size_t len = (std::size_t{b[0]} << 24) | (std::size_t{b[1]} << 16) | (std::size_t{b[2]} << 8) | b[3];
+        if (len > 0x7fffffff) break;  // libpng refuses that length itself, before allocating
+        if (data.size() - at - 8 < len + 4) throw Failure{65, name + ": invalid PNG: the file ends early (truncated PNG)"};
+        if (data.compare(at + 4, 4, "IEND") == 0) break;  // libpng reads no further
+        at += 12 + len;
+    }
+    if (fast && decode_common(data, im)) return;
+    std::string err;
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
+    if (!png) throw Failure{70, "libpng: cannot create a reader"};
+    png_infop info = png_create_info_struct(png);
+    PngReadState st{&data, 0};
+    std::vector<png_bytep> rows;
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        throw Failure{65, name + ": invalid PNG: " + err};
+    }
+    if (!info) png_error(png, "cannot create info");
+    png_set_read_fn(png, &st, png_read_cb);
+    png_set_crc_action(png, PNG_CRC_ERROR_QUIT, PNG_CRC_ERROR_QUIT);
+    png_set_user_limits(png, kMaxSide, kMaxSide);
+    png_set_chunk_malloc_max(png, kChunkLimit);
+    png_read_info(png, info);
+    png_uint_32 w = 0, h = 0;
+    int depth = 0, color = 0, interlace = 0;
+    png_get_IHDR(png, info, &w, &h, &depth, &color, &interlace, nullptr, nullptr);
+    if (static_cast<long long>(w) * static_cast<long long>(h) > max_pixels) {
+        png_destroy_read_struct(&png, &info, nullptr);
+        throw Failure{65, name + ": PNG of " + std::to_string(w) + "x" + std::to_string(h) +
+                              " px is larger than the limit of " + std::to_string(max_pixels) + " px"};
+    }
+    // Everything to 8-bit straight RGBA.
+    if (color == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (color == PNG_COLOR_TYPE_GRAY && depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+    if (depth == 16) png_set_strip_16(png);
+    if (color == PNG_COLOR_TYPE_GRAY || color == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
+    png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+    png_set_interlace_handling(png);
+    png_read_update_info(png, info);
+    if (png_get_rowbytes(png, info) != static_cast<png_size_t>(w) * 4) png_error(png, "unexpected row layout");
+    im.width = static_cast<int>(w);
+    im.height = static_cast<int>(h);
+    allocate_pixels(im, static_cast<std::size_t>(w) * h * 4, 0);
+    rows.resize(h);
+    for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
+    png_read_image(png, rows.data());
+    png_read_end(png, nullptr);
+    png_destroy_read_struct(&png, &info, nullptr);
+}
+
+}  // namespace
+
+GraphicsStatus decode(const std::string& data, const std::string& name, long long max_pixels, Image& image) {
+    GraphicsStatus st = graphics::guarded([&] { decode_impl(data, name, max_pixels, image, true); });
+    if (st.code != 0) image = Image{};
+    return st;
+}
+
+GraphicsStatus decode_with_libpng(const std::string& data, const std::string& name, long long max_pixels, Image& image) {
+    GraphicsStatus st = graphics::guarded([&] { decode_impl(data, name, max_pixels, image, false); });
+    if (st.code != 0) image = Image{};
+    return st;
+}
+
+std::string versions() { return std::string("libpng ") + png_get_libpng_ver(nullptr) + ", libdeflate " LIBDEFLATE_VERSION_STRING; }
 
 }  // namespace splice::formats::png

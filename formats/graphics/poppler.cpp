@@ -1,7 +1,9 @@
 // libsplice-poppler.so: PDF input (render_pdf, pdf_size) and joining pages
-// (join_pdf) through poppler-glib (graphics_module: modules.hpp), drawn on the
-// surfaces of surface.cpp. Loaded only when a PDF is read.
+// (join_pdf) through poppler-glib (modules.hpp); PNG drawn by tiles.hpp's
+// render_png, the vector formats on surface.hpp's pages. Loaded only when a
+// PDF is read.
 #include <cairo-pdf.h>
+#include <libdeflate.h>
 #include <poppler.h>
 
 #include <memory>
@@ -10,14 +12,14 @@
 
 #include "gobject.hpp"
 #include "modules.hpp"
-#include "png_codec.hpp"
 #include "surface.hpp"
+#include "tiles.hpp"
 
 namespace sf = splice::formats;
 
 namespace {
 
-using namespace sf::graphics_module;  // the modules' shared pieces (surface.hpp, guarded.hpp)
+using namespace sf::graphics;  // the shared pieces (surface.hpp, tiles.hpp, guarded.hpp)
 
 std::unique_ptr<PopplerDocument, GObjectDeleter> load_pdf(const std::string& data, const std::string& name) {
     GBytes* bytes = g_bytes_new(data.data(), data.size());
@@ -41,12 +43,16 @@ void pdf_size_impl(const std::string& data, const std::string& name, double dpi,
 void render_pdf_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, std::string& out) {
     auto doc = load_pdf(data, name);
     std::unique_ptr<PopplerPage, GObjectDeleter> pp(poppler_document_get_page(doc.get(), 0));
+    auto draw = [&](cairo_t* cr) {
+        // pt → px, then the canvas scale
+        cairo_scale(cr, t.canvas.scale * t.dpi / 72, t.canvas.scale_y * t.dpi / 72);
+        poppler_page_render(pp.get(), cr);
+        check_cairo(cairo_status(cr), "drawing");
+    };
+    if (t.format == sf::RenderFormat::png) return render_png(t, draw, out);
     Page page(t, out);
     Context ctx = context_for(page, t);
-    // pt → px, then the canvas scale
-    cairo_scale(ctx.get(), t.canvas.scale * t.dpi / 72, t.canvas.scale_y * t.dpi / 72);
-    poppler_page_render(pp.get(), ctx.get());
-    check_cairo(cairo_status(ctx.get()), "drawing");
+    draw(ctx.get());
     ctx.reset();
     page.finish(t);
 }
@@ -77,9 +83,9 @@ void join_pdf_impl(const std::vector<std::string>& pdfs, long long epoch, std::s
     page->finish(t);
 }
 
-const sf::graphics_module::PopplerTable kTable = {
-    sf::graphics_module::kPopplerTableVersion,
-    sizeof(sf::graphics_module::PopplerTable),
+const sf::graphics::PopplerTable kTable = {
+    sf::graphics::kPopplerTableVersion,
+    sizeof(sf::graphics::PopplerTable),
     [](const std::string& d, const std::string& n, double dpi, sf::VectorSize& v) {
         return guarded([&] { pdf_size_impl(d, n, dpi, v); });
     },
@@ -93,11 +99,11 @@ const sf::graphics_module::PopplerTable kTable = {
 
 }  // namespace
 
-const sf::graphics_module::PopplerTable* splice_poppler_v1() { return &kTable; }
+const sf::graphics::PopplerTable* splice_poppler_v1() { return &kTable; }
 
-// The libraries run with: poppler, Cairo, and the PNG encoder's.
+// The libraries run with: poppler, Cairo, and the PNG writer's libdeflate.
 const char* splice_poppler_versions() {
     static const std::string v = std::string("poppler ") + poppler_get_version() + ", cairo " + cairo_version_string() +
-                                 ", " + sf::png::versions();
+                                 ", libdeflate " LIBDEFLATE_VERSION_STRING;
     return v.c_str();
 }

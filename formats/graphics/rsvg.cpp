@@ -1,14 +1,15 @@
-// libsplice-rsvg.so: SVG input through librsvg (graphics_module: modules.hpp),
-// drawn on the surfaces of surface.cpp. Loaded only for SVG input: librsvg
-// brings GLib, GIO, Pango, HarfBuzz and fontconfig (about 50 libraries).
+// libsplice-rsvg.so: SVG input through librsvg (modules.hpp), PNG drawn by
+// tiles.hpp (in bands where exact), the vector formats on surface.hpp's pages.
+// Loaded only for SVG input: librsvg brings GLib, GIO, Pango, HarfBuzz and
+// fontconfig (about 50 libraries).
 #include <librsvg/rsvg.h>
+#include <libdeflate.h>
 
 #include <memory>
 #include <string>
 
 #include "gobject.hpp"
 #include "modules.hpp"
-#include "png_codec.hpp"
 #include "surface.hpp"
 #include "tiles.hpp"
 
@@ -16,7 +17,7 @@ namespace sf = splice::formats;
 
 namespace {
 
-using namespace sf::graphics_module;  // the modules' shared pieces (surface.hpp, guarded.hpp)
+using namespace sf::graphics;  // the shared pieces (surface.hpp, tiles.hpp, guarded.hpp)
 
 // Unlimited (rsvg-convert -u): RSVG_HANDLE_FLAG_UNLIMITED, which lets
 // libxml2 read huge documents (XML_PARSE_HUGE: text nodes and attribute
@@ -63,7 +64,7 @@ void render_svg_impl(const std::string& data, const std::string& name, const sf:
         check_cairo(cairo_status(cr), "drawing");
     };
     if (t.format == sf::RenderFormat::png) {  // in bands, each worker its own handle (tiles.hpp)
-        namespace gm = sf::graphics_module;
+        namespace gm = sf::graphics;
         const int w = t.canvas.px_width, ht = t.canvas.px_height;
         const int rows = gm::svg_needs_one_surface(data) ? ht : gm::band_rows(w, ht);
         gm::render_png_banded(
@@ -87,9 +88,9 @@ void render_svg_impl(const std::string& data, const std::string& name, const sf:
     page.finish(t);
 }
 
-const sf::graphics_module::RsvgTable kTable = {
-    sf::graphics_module::kRsvgTableVersion,
-    sizeof(sf::graphics_module::RsvgTable),
+const sf::graphics::RsvgTable kTable = {
+    sf::graphics::kRsvgTableVersion,
+    sizeof(sf::graphics::RsvgTable),
     [](const std::string& d, const std::string& n, const sf::RenderTarget& t, sf::VectorSize& v) {
         return guarded([&] { svg_size_impl(d, n, t, v); });
     },
@@ -100,13 +101,14 @@ const sf::graphics_module::RsvgTable kTable = {
 
 }  // namespace
 
-const sf::graphics_module::RsvgTable* splice_rsvg_v1() { return &kTable; }
+const sf::graphics::RsvgTable* splice_rsvg_v1() { return &kTable; }
 
 // The libraries run with (the loaded ones, not the headers'; libdeflate has no
-// run-time version): librsvg, Cairo, and the PNG encoder's.
+// run-time version): librsvg, Cairo, and the PNG writer's libdeflate.
 const char* splice_rsvg_versions() {
     static const std::string v = "librsvg " + std::to_string(rsvg_major_version) + "." +
                                  std::to_string(rsvg_minor_version) + "." + std::to_string(rsvg_micro_version) +
-                                 ", cairo " + cairo_version_string() + ", " + sf::png::versions();
+                                 ", cairo " + cairo_version_string() +
+                                 ", libdeflate " LIBDEFLATE_VERSION_STRING;
     return v.c_str();
 }

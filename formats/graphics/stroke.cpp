@@ -29,7 +29,7 @@
 #include <utility>
 #include <vector>
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 
 namespace {
 
@@ -309,4 +309,4 @@ bool stroke_in_tiles(cairo_t* cr, const SceneItem& it, const cairo_matrix_t& geo
     return true;
 }
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

@@ -1,4 +1,4 @@
-// Long strokes on raster pages, in tiles (internal to the graphics module).
+// Long strokes on raster pages, in tiles (internal; not installed).
 //
 // Cairo 1.16 strokes one long path in time and memory that grow faster than
 // its length (1e6 cubics in one stroke: over a minute of CPU and 900 MiB
@@ -16,7 +16,7 @@
 
 #include <splice/formats/scene.hpp>
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 
 // Strokes `it` (a plain path item: no marker, no fill, no dash) in tiles when
 // the page is an image surface and the path has at least stroke_tile_threshold()
@@ -36,4 +36,4 @@ inline constexpr std::size_t kStrokeTileThreshold = 16384;
 // wide): kStrokeTileThreshold by default; tests make it small to cut often.
 std::size_t& stroke_tile_segments();
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

@@ -1,20 +1,15 @@
-// Cairo surfaces for every output format (surface.hpp).
+// Cairo surfaces for the vector formats (surface.hpp).
 #include "surface.hpp"
 
 #include <cairo-pdf.h>
 #include <cairo-ps.h>
 #include <cairo-svg.h>
 
-#include <algorithm>
-#include <cstdint>
 #include <ctime>
-
-#include "png_codec.hpp"
-#include "tiles.hpp"
 
 namespace sf = splice::formats;
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 
 void check_cairo(cairo_status_t s, const char* what) {
     if (s != CAIRO_STATUS_SUCCESS) fail(70, std::string("Cairo failed (") + what + "): " + cairo_status_to_string(s));
@@ -31,21 +26,6 @@ cairo_status_t append(void* closure, const unsigned char* data, unsigned int len
     }
 }
 
-// Premultiplied native-endian ARGB32 → straight RGBA.
-sf::Image image_of(cairo_surface_t* s) {
-    cairo_surface_flush(s);
-    sf::Image im;
-    im.width = cairo_image_surface_get_width(s);
-    im.height = cairo_image_surface_get_height(s);
-    int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* data = cairo_image_surface_get_data(s);
-    im.rgba.resize(static_cast<std::size_t>(im.width) * im.height * 4);
-    for (int y = 0; y < im.height; ++y)
-        unpremultiply(reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y) * stride),
-                      im.rgba.data() + static_cast<std::size_t>(y) * im.width * 4, static_cast<std::size_t>(im.width));
-    return im;
-}
-
 // ------------------------------------------------------------ surfaces ----
 
 // "D:YYYYMMDDHHMMSS" pieces of SOURCE_DATE_EPOCH in UTC.
@@ -60,8 +40,7 @@ Page::Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.
     const sf::Canvas& c = t.canvas;
     switch (t.format) {
     case sf::RenderFormat::png:
-        surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, c.px_width, c.px_height));
-        break;
+        fail(70, "internal error: a PNG is drawn by render_png, not on a page");
     case sf::RenderFormat::pdf:
         unit = 72.0 / t.dpi;
         unit_y = 72.0 / t.y_dpi();
@@ -85,7 +64,7 @@ Page::Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.
         break;
     }
     check_cairo(cairo_surface_status(surface.get()), "surface");
-    if (t.format != sf::RenderFormat::png) cairo_surface_set_fallback_resolution(surface.get(), t.dpi, t.y_dpi());
+    cairo_surface_set_fallback_resolution(surface.get(), t.dpi, t.y_dpi());
 }
 
 void Page::set_pdf_dates(long long epoch) {
@@ -105,11 +84,6 @@ void Page::set_pdf_dates(long long epoch) {
 void Page::finish(const sf::RenderTarget& t) {
     cairo_surface_flush(surface.get());
     check_cairo(cairo_surface_status(surface.get()), "drawing");
-    if (format == sf::RenderFormat::png) {
-        sf::GraphicsStatus st = sf::png::encode(image_of(surface.get()), t.dpi, t.png_compression, *bytes);
-        if (st.code != 0) fail(st.code, st.message);
-        return;
-    }
     cairo_surface_finish(surface.get());
     check_cairo(cairo_surface_status(surface.get()), "writing");
     if (format == sf::RenderFormat::ps || format == sf::RenderFormat::eps) fix_ps_date(t.source_date_epoch);
@@ -144,9 +118,8 @@ Context context_for(Page& page, const sf::RenderTarget& t) {
     Context cr(cairo_create(page.surface.get()));
     check_cairo(cairo_status(cr.get()), "context");
     cairo_scale(cr.get(), page.unit, page.unit_y);
-    if (page.format == sf::RenderFormat::png) paint_background(cr.get(), t, t.canvas.px_width, t.canvas.px_height);
-    else paint_background(cr.get(), t, t.canvas.width, t.canvas.height);
+    paint_background(cr.get(), t, t.canvas.width, t.canvas.height);
     return cr;
 }
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

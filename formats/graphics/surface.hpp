@@ -1,8 +1,8 @@
-// Cairo surfaces and contexts for every output format, shared by the modules
-// that draw with Cairo (graphics.cpp: scenes; rsvg.cpp: SVG; poppler.cpp:
-// PDF). Internal; not installed. PNG pixels leave through png_codec's
-// encoder (linked into each of those modules); vector surfaces write into the
-// caller's bytes.
+// Cairo surfaces and contexts for the vector formats (PDF, PS, EPS, SVG),
+// shared by everything that draws with Cairo (draw_scene.cpp: scenes;
+// rsvg.cpp: SVG; poppler.cpp: PDF). Internal; not installed. Vector surfaces
+// write into the caller's bytes; PNG is drawn on image surfaces by
+// render_png (tiles.hpp), never here.
 #pragma once
 
 #include <cairo.h>
@@ -14,7 +14,7 @@
 
 #include "guarded.hpp"
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 
 // Failure(70) "Cairo failed (WHAT): …" unless s is success.
 void check_cairo(cairo_status_t s, const char* what);
@@ -28,7 +28,7 @@ struct ContextDeleter {
 using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
 using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
-// One output surface for a target; vector surfaces write into `bytes`.
+// One vector page for a target (not PNG), writing into `bytes`.
 struct Page {
     Surface surface;
     std::string* bytes = nullptr;
@@ -37,7 +37,7 @@ struct Page {
 
     Page(const RenderTarget& t, std::string& out);
     void set_pdf_dates(long long epoch);
-    // Finishes the surface; PNG pixels go through our encoder.
+    // Finishes the surface: its last bytes are written.
     void finish(const RenderTarget& t);
     // Cairo 1.16 stamps PostScript with the current time; make it
     // SOURCE_DATE_EPOCH's, or drop the comment when that is unset.
@@ -48,6 +48,7 @@ struct Page {
 void paint_background(cairo_t* cr, const RenderTarget& t, double width, double height);
 
 // A context on the page, scaled to px, the background painted.
+// (PNG: render_png's painter paints the background over px_width × px_height.)
 Context context_for(Page& page, const RenderTarget& t);
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

@@ -1,8 +1,6 @@
 // PNG output drawn in horizontal bands; see tiles.hpp.
 #include "tiles.hpp"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,7 +16,7 @@
 #include "png_codec.hpp"
 #include "surface.hpp"
 
-namespace splice::formats::graphics_module {
+namespace splice::formats::graphics {
 namespace {
 
 // (c·255 + a/2) / a, capped at 255, for every alpha a > 0 and channel c (the
@@ -39,31 +37,10 @@ const Unpremultiply& unpremultiply_table() {
     return t;
 }
 
-// Zeroed pixel memory from the kernel, in 2 MiB pages where offered (a
-// 4096² surface then faults 32 times, not 16,000; on this project's VMs 4 KiB
-// faults cost more than drawing the figure).
-class Pixels {
-public:
-    explicit Pixels(std::size_t n) : size_(std::max<std::size_t>(n, 1)) {
-        void* p = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (p == MAP_FAILED) throw std::bad_alloc();
-        madvise(p, size_, MADV_HUGEPAGE);  // advice only: nothing to check
-        data_ = static_cast<unsigned char*>(p);
-    }
-    Pixels(const Pixels&) = delete;
-    Pixels& operator=(const Pixels&) = delete;
-    ~Pixels() { munmap(data_, size_); }
-    unsigned char* data() const { return data_; }
-
-private:
-    std::size_t size_;
-    unsigned char* data_;
-};
-
 // One worker: its own band surface (reused, cleared per band) and painter.
 struct Worker {
     int width, rows;
-    std::unique_ptr<Pixels> pixels;
+    HugeBuffer pixels;  // zero from the kernel (huge_pages.hpp)
     Surface surface;
     bool fresh = false;  // the surface is still the kernel's zeros
     std::vector<std::uint8_t> straight;  // two rows of straight RGBA: this one and the one above
@@ -73,8 +50,8 @@ struct Worker {
     void make_surface(int h) {
         surface.reset();
         const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
-        pixels = std::make_unique<Pixels>(static_cast<std::size_t>(stride) * h);
-        surface.reset(cairo_image_surface_create_for_data(pixels->data(), CAIRO_FORMAT_ARGB32, width, h, stride));
+        pixels = HugeBuffer(static_cast<std::size_t>(stride) * h);
+        surface.reset(cairo_image_surface_create_for_data(pixels.get(), CAIRO_FORMAT_ARGB32, width, h, stride));
         check_cairo(cairo_surface_status(surface.get()), "band surface");
         fresh = true;
     }
@@ -157,10 +134,10 @@ void render_png_whole(int width, int height, const BandPainter& paint, double dp
     const std::size_t row = static_cast<std::size_t>(width) * 4;
     const int stride = cairo_format_stride_for_width(CAIRO_FORMAT_ARGB32, width);
     if (stride < 0 || static_cast<std::size_t>(stride) != row) fail(70, "PNG writer: the image is too wide");
-    Pixels pixels(row * height + height);  // a scanline is one byte longer than a row
+    HugeBuffer pixels(row * height + height);  // a scanline is one byte longer than a row
     {
         Surface s(
-            cairo_image_surface_create_for_data(pixels.data(), CAIRO_FORMAT_ARGB32, width, height, stride));
+            cairo_image_surface_create_for_data(pixels.get(), CAIRO_FORMAT_ARGB32, width, height, stride));
         check_cairo(cairo_surface_status(s.get()), "surface");
         {
             Context cr(cairo_create(s.get()));
@@ -171,13 +148,15 @@ void render_png_whole(int width, int height, const BandPainter& paint, double dp
         cairo_surface_flush(s.get());
         check_cairo(cairo_surface_status(s.get()), "drawing");
     }
-    unsigned char* data = pixels.data();
+    unsigned char* data = pixels.get();
     // Two halves: the top half's last scanline reaches `mid` bytes into row
     // mid, so the bottom half works from copies of rows mid − 1 and mid (and
-    // only where that reach stays within one row).
+    // only where that reach stays within one row). Below a megapixel, one
+    // thread: starting another costs more than it saves.
     const int mid = height / 2;
     std::thread helper;
-    if (band_workers(2) > 1 && mid >= 1 && static_cast<std::size_t>(mid) < row) {
+    const bool large = static_cast<double>(width) * height >= (1 << 20);
+    if (large && band_workers(2) > 1 && mid >= 1 && static_cast<std::size_t>(mid) < row) {
         const auto* rows_at = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(mid - 1) * row);
         std::vector<std::uint32_t> copy(rows_at, rows_at + 2 * static_cast<std::size_t>(width));
         try {
@@ -255,7 +234,7 @@ void render_png_banded(int width, int height, int rows, int workers, const Paint
     const int bands = (height + rows - 1) / rows;
     if (bands == 1) return render_png_whole(width, height, painter(0), dpi, level, out);
     workers = std::clamp(workers, 1, bands);
-    png::Buffer raw = png::big_buffer((static_cast<std::size_t>(width) * 4 + 1) * static_cast<std::size_t>(height));
+    HugeBuffer raw((static_cast<std::size_t>(width) * 4 + 1) * static_cast<std::size_t>(height));
 
     std::atomic<int> next{0};
     std::atomic<bool> stop{false};
@@ -295,4 +274,17 @@ void render_png_banded(int width, int height, int rows, int workers, const Paint
     png::write_filtered(width, height, raw.get(), dpi, level, out);
 }
 
-}  // namespace splice::formats::graphics_module
+void render_png(const RenderTarget& t, const BandPainter& paint, std::string& out) {
+    const int w = t.canvas.px_width, h = t.canvas.px_height;
+    render_png_banded(
+        w, h, h, 1,
+        [&](int) -> BandPainter {
+            return [&](cairo_t* cr) {
+                paint_background(cr, t, w, h);
+                paint(cr);
+            };
+        },
+        t.dpi, t.png_compression, out);
+}
+
+}  // namespace splice::formats::graphics

@@ -1,4 +1,7 @@
-// PNG output drawn in horizontal bands (internal to the graphics module).
+// PNG output: every PNG that Cairo draws (scenes, SVG, PDF pages) is drawn
+// here and written by png_encode.cpp (internal; not installed).
+//
+// Drawn in horizontal bands where that is exact (SVG), else on one surface.
 //
 // A 4096² render through one Cairo surface streams 64 MiB through memory
 // several times (the surface, every full-canvas group librsvg pushes for an
@@ -25,7 +28,9 @@
 #include <functional>
 #include <string>
 
-namespace splice::formats::graphics_module {
+#include <splice/formats/graphics.hpp>
+
+namespace splice::formats::graphics {
 
 // What a band cannot draw exactly: filter effects read the pixels around each
 // pixel, which a band lacks; Cairo fits the transformation of a gradient,
@@ -53,6 +58,11 @@ using PainterFactory = std::function<BandPainter(int worker)>;
 void render_png_banded(int width, int height, int rows, int workers, const PainterFactory& painter, double dpi,
                        int level, std::string& out);
 
+// The PNG of the whole target (its px size, dpi and compression) drawn on one
+// surface: the background, then `paint` (scenes, PDF pages). The same bytes
+// as render_png_banded with one band.
+void render_png(const RenderTarget& t, const BandPainter& paint, std::string& out);
+
 // How many threads render_png_banded should use on this machine for a
 // picture of `bands` bands: at most 2, at most the cores.
 int band_workers(int bands);
@@ -61,4 +71,4 @@ int band_workers(int bands);
 // nearest (what image_of has always done).
 void unpremultiply(const std::uint32_t* in, std::uint8_t* out, std::size_t n);
 
-}  // namespace splice::formats::graphics_module
+}  // namespace splice::formats::graphics

@@ -10,7 +10,18 @@
 
 #include <splice/formats/number.hpp>
 
+#include "huge_pages.hpp"
+
 namespace splice::formats {
+
+void allocate_pixels(Image& im, std::size_t bytes, std::uint8_t fill) {
+    std::vector<std::uint8_t> v;
+    v.reserve(bytes);
+    advise_huge_pages(v.data(), bytes);  // before the first touch
+    v.assign(bytes, fill);
+    im.rgba = std::move(v);
+}
+
 namespace {
 
 using Px = const std::uint8_t*;

@@ -11,8 +11,9 @@
 
 #include <splice/formats/bezier_reader.hpp>
 #include <splice/formats/errors.hpp>
-#include <splice/formats/huge_pages.hpp>
 #include <splice/formats/path_data.hpp>
+
+#include "huge_pages.hpp"
 
 namespace splice::formats {
 

@@ -1,10 +1,13 @@
-// The graphics modules (formats/graphics/modules.hpp) through the real
-// binary: each command loads only the module its input needs (seen through
-// the dynamic linker's LD_DEBUG=files), SPLICE_GRAPHICS_MODULE names a
-// directory, a missing module fails with 70 naming every path tried while
-// the others still work, and --version lists every module with its libraries.
-// With SPLICE_GRAPHICS_BUILT_IN the binary carries the Cairo and PNG modules
-// in itself: drawing a curve and comparing PNGs then load no library at all.
+// How the binary reaches the graphics libraries (docs/graphics.md), through
+// the real binary and the dynamic linker's LD_DEBUG=files: Cairo and libpng
+// are linked in, so a render of a curve, a compare and a convert load no
+// module and never GLib, librsvg or poppler; built with their static
+// archives (SPLICE_GRAPHICS_STATIC) they map no graphics library at all, and
+// with static libstdc++ too (SPLICE_LEAN_START) nothing beyond libc, libm and
+// libgcc_s. SVG input loads librsvg's module and PDF input poppler's, each
+// found beside the binary or where SPLICE_GRAPHICS_MODULE says; a missing
+// module fails with 70 naming every path tried while the rest still works,
+// and --version lists the libraries linked in and each module with its own.
 #include <doctest/doctest.h>
 
 #include <sys/wait.h>
@@ -23,18 +26,15 @@ const std::string kSvg = kSrc + "/golden/inputs/figure.svg";
 // The modules live beside the binary in the build tree.
 const std::string kBin = SPLICE_BINARY;
 const std::string kBuild = kBin.substr(0, kBin.rfind('/'));
-#ifdef SPLICE_GRAPHICS_BUILT_IN
-constexpr bool kBuiltIn = true;
-#else
-constexpr bool kBuiltIn = false;
-#endif
+constexpr bool kStatic = SPLICE_GRAPHICS_STATIC;
+constexpr bool kLean = SPLICE_LEAN_START;
 
 bool has(const std::string& s, const std::string& what) { return s.find(what) != std::string::npos; }
 
 // The run's stderr with the dynamic linker's list of the files it loaded.
-test::Run traced(const std::vector<std::string>& args) {
+test::Run traced(const std::vector<std::string>& args, const std::string& input = "") {
     setenv("LD_DEBUG", "files", 1);
-    auto r = test::run(args);
+    auto r = test::run(args, input);
     unsetenv("LD_DEBUG");
     return r;
 }
@@ -45,6 +45,20 @@ void check_loads(const test::Run& r, std::initializer_list<const char*> loaded, 
     for (const char* lib : absent) CHECK_MESSAGE(!has(r.err, lib), lib);
 }
 
+// Never a module, GLib, librsvg or poppler.
+const auto kNoModule = {"libsplice-", "librsvg", "libpoppler", "libglib", "libgio", "libgobject", "libpango"};
+// No graphics library: what the static archives provide.
+const auto kNoGraphics = {"libcairo", "libpixman", "libX11", "libxcb", "libpng", "libdeflate", "libfreetype", "libfontconfig"};
+
+// Lean: every library the run loaded is the C runtime's, the binary's own three.
+void check_lean(const test::Run& r) {
+    CHECK(has(r.err, "file=libc.so"));  // LD_DEBUG did report
+    for (std::size_t at = r.err.find("file="); at != std::string::npos; at = r.err.find("file=", at + 1)) {
+        std::string lib = r.err.substr(at + 5, r.err.find_first_of(" \n", at) - at - 5);
+        CHECK_MESSAGE((lib == "libc.so.6" || lib == "libm.so.6" || lib == "libgcc_s.so.1"), lib);
+    }
+}
+
 // The copy of the binary in `dir` run with `args` (no SPLICE_GRAPHICS_MODULE),
 // its stderr in dir/err.txt; the shell's status.
 int run_copy(const test::TempDir& dir, const std::string& args) {
@@ -53,27 +67,35 @@ int run_copy(const test::TempDir& dir, const std::string& args) {
 
 }  // namespace
 
-TEST_CASE("render of a curve loads the Cairo module only: no GLib, librsvg or poppler") {
+TEST_CASE("render of a curve calls Cairo linked in: no module, no GLib, librsvg or poppler") {
     test::TempDir dir;
     auto r = traced({"render", kDemo, "-o", dir.file("d.png")});
     REQUIRE(r.status == 0);
-    const auto others = {"libsplice-rsvg", "libsplice-poppler", "libsplice-png", "librsvg", "libpoppler", "libglib",
-                         "libgio", "libgobject", "libpango", "libsplice-graphics"};
-    check_loads(r, {}, others);
-    if (kBuiltIn) {
-        // Built in: not even Cairo's libraries; with labels (FreeType, fontconfig) neither.
-        check_loads(r, {}, {"libsplice-cairo", "libcairo", "libpixman", "libX11", "libxcb", "libpng", "libdeflate"});
-        auto l = traced({"render", kDemo, "-o", dir.file("l.png"), "--show", "points,labels,axes"});
-        REQUIRE(l.status == 0);
-        check_loads(l, {}, {"libsplice-cairo", "libcairo", "libfreetype", "libfontconfig"});
-        // No library but the C runtime's, the binary's own three.
-        for (std::size_t at = l.err.find("file="); at != std::string::npos; at = l.err.find("file=", at + 1)) {
-            std::string lib = l.err.substr(at + 5, l.err.find_first_of(" \n", at) - at - 5);
-            CHECK_MESSAGE((lib == "libc.so.6" || lib == "libm.so.6" || lib == "libgcc_s.so.1"), lib);
-        }
+    check_loads(r, {}, kNoModule);
+    // With labels: FreeType, never fontconfig's start-up.
+    auto l = traced({"render", kDemo, "-o", dir.file("l.png"), "--show", "points,labels,axes"});
+    REQUIRE(l.status == 0);
+    check_loads(l, {}, kNoModule);
+    check_loads(l, {}, {"libfontconfig"});
+    if (kStatic) {
+        check_loads(r, {}, kNoGraphics);
+        check_loads(l, {}, kNoGraphics);
     } else {
-        check_loads(r, {"libsplice-cairo.so", "libcairo.so"}, {});
+        check_loads(r, {"libcairo.so"}, {});
     }
+    if (kLean) {
+        check_lean(r);
+        check_lean(l);
+    }
+}
+
+TEST_CASE("convert loads no module, GLib or librsvg; with the archives no graphics library either") {
+    auto r = traced({"convert", "--to", "path"}, "0 0\n1 2\n3 1\n4 3\n");
+    REQUIRE(r.status == 0);
+    CHECK(has(r.err, "file=libc.so"));  // LD_DEBUG did report
+    check_loads(r, {}, kNoModule);
+    if (kStatic) check_loads(r, {}, kNoGraphics);
+    if (kLean) check_lean(r);
 }
 
 TEST_CASE("render of an SVG loads the librsvg module, not poppler's") {
@@ -83,17 +105,15 @@ TEST_CASE("render of an SVG loads the librsvg module, not poppler's") {
     check_loads(r, {"libsplice-rsvg.so", "librsvg-2.so"}, {"libsplice-poppler", "libpoppler"});
 }
 
-TEST_CASE("compare loads the PNG module alone: no Cairo") {
+TEST_CASE("compare decodes with libpng linked in: no module, no Cairo's start-up beyond the binary") {
     test::TempDir dir;
     auto a = dir.file("a.png");
     REQUIRE(test::run({"render", kDemo, "-o", a}).status == 0);
     auto r = traced({"compare", a, a});
     CHECK(r.status == 0);
-    check_loads(r, {}, {"libsplice-cairo", "libcairo", "libsplice-rsvg", "librsvg", "libglib", "libsplice-poppler"});
-    if (kBuiltIn)
-        check_loads(r, {}, {"libsplice-png", "libpng16", "libdeflate"});
-    else
-        check_loads(r, {"libsplice-png.so", "libpng16.so"}, {});
+    check_loads(r, {}, kNoModule);
+    if (kStatic) check_loads(r, {}, kNoGraphics);
+    if (kLean) check_lean(r);
 }
 
 TEST_CASE("SPLICE_GRAPHICS_MODULE names the directory the modules are loaded from first") {
@@ -111,11 +131,12 @@ TEST_CASE("SPLICE_GRAPHICS_MODULE names the directory the modules are loaded fro
     CHECK(has(f.err, "file=" + dir.path() + "/libsplice-rsvg.so"));
 }
 
-TEST_CASE("a missing module: 70 naming every path tried, no output; the other modules still work") {
+TEST_CASE("a missing module: 70 naming every path tried, no output; curves and PNGs still work") {
     test::TempDir dir;
-    // A copy of the binary with only the Cairo module beside it.
-    REQUIRE(test::sh("cp '" + kBin + "' '" + kBuild + "/libsplice-cairo.so' '" + dir.path() + "/'") == 0);
+    // A copy of the binary alone, no module beside it.
+    REQUIRE(test::sh("cp '" + kBin + "' '" + dir.path() + "/'") == 0);
     CHECK(run_copy(dir, "render '" + kDemo + "' -o '" + dir.file("d.png") + "'") == 0);
+    CHECK(run_copy(dir, "compare '" + dir.file("d.png") + "' '" + dir.file("d.png") + "' > /dev/null") == 0);
     int svg = run_copy(dir, "render '" + kSvg + "' -o '" + dir.file("f.png") + "'");
     std::string err = test::slurp(dir.file("err.txt"));
     // (When the configured install directory holds the modules, the copy finds them there.)
@@ -129,24 +150,25 @@ TEST_CASE("a missing module: 70 naming every path tried, no output; the other mo
     }
 }
 
-TEST_CASE("--version lists every module with its own libraries, and the made-with line") {
+TEST_CASE("--version lists the libraries linked in, each module with its own, and the made-with line") {
     auto r = test::run({"--version"});
     REQUIRE(r.status == 0);
     CHECK(has(r.out, "\ngraphics: cairo "));
     CHECK(has(r.out, ", librsvg "));
     CHECK(has(r.out, ", poppler "));
     CHECK(has(r.out, ", libpng "));
-    const std::string in = kBuiltIn ? "built into " + kBin + " (" : "";
-    CHECK(has(r.out, "\nmodule: " + (kBuiltIn ? in : kBuild + "/libsplice-cairo.so (") + "cairo "));
+    CHECK(has(r.out, "\nlinked: cairo "));
+    CHECK(has(r.out, ", FreeType "));
     CHECK(has(r.out, "\nmodule: " + kBuild + "/libsplice-rsvg.so (librsvg "));
     CHECK(has(r.out, "\nmodule: " + kBuild + "/libsplice-poppler.so (poppler "));
-    CHECK(has(r.out, "\nmodule: " + (kBuiltIn ? in : kBuild + "/libsplice-png.so (") + "libpng "));
+    CHECK(!has(r.out, "libsplice-cairo"));
+    CHECK(!has(r.out, "libsplice-png"));
 }
 
 TEST_CASE("the modules bind their own symbols at load: a module lacking one fails with 70, not mid-drawing") {
     // The loader opens modules RTLD_LAZY (the libraries below them bind on first
     // call, as in any program); the modules themselves are linked with -z now.
-    for (const char* m : {"libsplice-cairo.so", "libsplice-rsvg.so", "libsplice-poppler.so", "libsplice-png.so"}) {
+    for (const char* m : {"libsplice-rsvg.so", "libsplice-poppler.so"}) {
         test::TempDir dir;
         REQUIRE(test::sh("readelf -d '" + kBuild + "/" + m + "' > '" + dir.file("d.txt") + "'") == 0);
         CHECK_MESSAGE(has(test::slurp(dir.file("d.txt")), "BIND_NOW"), m);

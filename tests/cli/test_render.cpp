@@ -1,6 +1,6 @@
 // render through the real binary: sizes, equality with rsvg-convert,
-// limits, determinism, atomic output, and that `convert` never loads the
-// graphics module (compare and golden: test_compare.cpp, test_golden.cpp).
+// limits, determinism, atomic output (what each command loads:
+// test_graphics_modules.cpp; compare and golden: test_compare.cpp, test_golden.cpp).
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -132,17 +132,4 @@ TEST_CASE("render: output is deterministic; PDF/PS dates only from SOURCE_DATE_E
     REQUIRE(r2.status == 0);
     CHECK(test::slurp(pdf).find("/CreationDate (20231114221320Z)") != std::string::npos);
     CHECK(test::slurp(ps).find("%%CreationDate: Tue Nov 14 22:13:20 2023") != std::string::npos);
-}
-
-TEST_CASE("convert never loads the graphics module, Cairo, GLib or fontconfig") {
-    setenv("LD_DEBUG", "files", 1);
-    auto r = test::run({"convert", "--to", "path"}, "0 0\n1 2\n3 1\n4 3\n");
-    // (An SVG: the Cairo module may be built into the binary, librsvg's never is.)
-    auto g = test::run({"render", kSrc + "/golden/inputs/figure.svg", "-o", "/dev/null"});
-    unsetenv("LD_DEBUG");
-    REQUIRE(r.status == 0);
-    CHECK(r.err.find("file=libc.so") != std::string::npos);  // LD_DEBUG did report (libstdc++ is linked in)
-    for (const char* lib : {"libsplice-", "libcairo", "libglib", "libfontconfig", "librsvg", "libpng"})
-        CHECK_MESSAGE(r.err.find(lib) == std::string::npos, lib);
-    CHECK(g.err.find("libsplice-rsvg") != std::string::npos);  // render does (test_graphics_modules.cpp: which)
 }

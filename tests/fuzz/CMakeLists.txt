@@ -10,8 +10,5 @@ endfunction()
 add_splice_fuzzer(pts)
 add_splice_fuzzer(path_data)
 add_splice_fuzzer(svg)
-# The PNG decoder lives in the graphics module: link its objects in directly
-# (the OBJECT library brings the graphics libraries with it).
-add_splice_fuzzer(png)
-target_link_libraries(fuzz_png PRIVATE splice_graphics_objects)
+add_splice_fuzzer(png)  # the PNG decoder is splice::formats' own (formats/graphics/png_decode.cpp)
 add_splice_fuzzer(xml_prepare)

@@ -1,6 +1,5 @@
-// libFuzzer target: the defensive PNG decoder of the PNG module (linked
-// in directly). Invariants: no crash, no allocation beyond the pixel limit
-// (libFuzzer's -rss_limit_mb catches that), failures are status 65 with a
+// libFuzzer target: the defensive PNG decoder (formats/graphics/png_decode.cpp).
+// Invariants: no crash, no allocation beyond the pixel limit (libFuzzer's -rss_limit_mb catches that), failures are status 65 with a
 // one-line message, a decoded image has exactly width × height × 4 bytes —
 // and the decoder (its libdeflate fast path where it vouches for a file)
 // agrees with libpng alone: the same status, message and pixels. Each input
@@ -12,15 +11,13 @@
 
 #include <libdeflate.h>
 
-#include "../../formats/graphics/modules.hpp"
 #include "../../formats/graphics/png_codec.hpp"
 
 namespace {
 
 void check(const std::string& bytes) {
-    static const splice::formats::graphics_module::PngTable* api = splice_png_v1();
     splice::formats::Image image;
-    splice::formats::GraphicsStatus st = api->decode_png(bytes, "fuzz.png", 4'000'000, image);
+    splice::formats::GraphicsStatus st = splice::formats::png::decode(bytes, "fuzz.png", 4'000'000, image);
     if (st.code == 0) {
         if (image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) std::abort();
     } else {

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Packaging cannot rot: install the built tree into a temporary prefix, build
 # examples/library against it (find_package, then pkg-config), run it, and run
-# the installed splice from there (the graphics module found from the binary's
+# the installed splice from there (the graphics modules found from the binary's
 # own place, the man page and completions in place).
 #
 #   check-install.sh BUILD_DIR SOURCE_DIR CMAKE CXX LIBDIR [LAUNCHER [FLAGS]]
@@ -17,7 +17,7 @@ fail() { echo "install test: $*" >&2; exit 1; }
 
 "$cmake" --install "$build" --prefix "$prefix" >"$tmp/install.log" || { cat "$tmp/install.log" >&2; fail "cmake --install failed"; }
 
-for f in bin/splice "$libdir/splice/libsplice-png.so" "$libdir/splice/libsplice-cairo.so" \
+for f in bin/splice \
          "$libdir/splice/libsplice-rsvg.so" "$libdir/splice/libsplice-poppler.so" "$libdir/libsplice-curves.a" "$libdir/libsplice-formats.a" \
          include/splice/basis.hpp include/splice/formats/number.hpp \
          "$libdir/cmake/splice/spliceConfig.cmake" "$libdir/cmake/splice/spliceConfigVersion.cmake" \
@@ -59,12 +59,13 @@ fi
 env -u SPLICE_GRAPHICS_MODULE "$prefix/bin/splice" --version >"$tmp/version.txt" || fail "splice --version failed"
 head -n 1 "$tmp/version.txt" | grep -q '^splice [0-9][0-9.]*$' || fail "--version's first line: $(head -n 1 "$tmp/version.txt")"
 grep -q "^graphics: cairo .*, librsvg .*, poppler .*, libpng " "$tmp/version.txt" || fail "--version: $(cat "$tmp/version.txt")"
-# (The Cairo and PNG modules may be built into the binary: cmd/CMakeLists.txt.)
-for m in png cairo rsvg poppler; do
-    case $m in png) own=libpng ;; cairo) own=cairo ;; *) own=lib ;; esac
+grep -q "^linked: cairo .*, libpng " "$tmp/version.txt" || fail "--version: no linked libraries: $(cat "$tmp/version.txt")"
+for m in rsvg poppler; do
     grep -q "^module: $prefix/bin/.*/libsplice-$m\.so (" "$tmp/version.txt" ||
-        { [ $own != lib ] && grep -q "^module: built into $prefix/bin/splice ($own " "$tmp/version.txt"; } ||
         fail "--version: the $m module is not the installed one: $(cat "$tmp/version.txt")"
+done
+for m in png cairo; do  # linked in, never modules
+    [ ! -e "$prefix/$libdir/splice/libsplice-$m.so" ] || fail "a $m module is installed"
 done
 env -u SPLICE_GRAPHICS_MODULE "$prefix/bin/splice" render "$tmp/points.txt" -o "$tmp/points.png" || fail "installed splice render failed"
 [ "$(od -An -c -N4 "$tmp/points.png" | tr -d ' ')" = '211PNG' ] || fail "render did not write a PNG"
@@ -72,8 +73,7 @@ env -u SPLICE_GRAPHICS_MODULE "$prefix/bin/splice" compare "$tmp/points.png" "$t
     fail "installed splice compare failed"
 
 # A copy with no module near it: --version still names splice's version and says
-# a module is missing; render of an SVG (librsvg's module is never built in)
-# fails with 70 naming the paths tried. (Skipped when the configured install
+# a module is missing; render of an SVG fails with 70 naming the paths tried. (Skipped when the configured install
 # directory holds the modules: the copy then finds those.)
 mkdir "$tmp/lonely" && cp "$prefix/bin/splice" "$tmp/lonely/"
 env -u SPLICE_GRAPHICS_MODULE "$tmp/lonely/splice" --version >"$tmp/lonely.txt" || fail "--version without the module failed"

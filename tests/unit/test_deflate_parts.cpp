@@ -1,5 +1,5 @@
-// One zlib stream compressed in two halves (formats/graphics/deflate_parts.cpp),
-// linked in: the walk over a deflate stream's blocks finds where libdeflate's
+// One zlib stream compressed in two halves (formats/graphics/deflate_parts.cpp):
+// the walk over a deflate stream's blocks (inflate_walk.cpp) finds where libdeflate's
 // stream ends (stored, fixed and dynamic blocks), and the joined stream
 // inflates (zlib framing, Adler-32 and all) to exactly the input at every level.
 #include <doctest/doctest.h>
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "../formats/graphics/deflate_parts.hpp"
+#include "../formats/graphics/inflate_walk.hpp"
 #include "support.hpp"
 
 using namespace splice::formats;
@@ -49,12 +50,14 @@ TEST_CASE("the walk over a deflate stream finds its end, whatever its blocks") {
                 const std::size_t m = libdeflate_deflate_compress(z, in.data(), n, out.data(), out.size());
                 libdeflate_free_compressor(z);
                 REQUIRE(m > 0);
-                std::size_t header = 0, end = 0;
-                REQUIRE(png::deflate_final_block(out.data(), m, header, end));
+                const png::InflateWalk w = png::walk_deflate(out.data(), m, png::Codes::any);
+                REQUIRE(w.ok);
+                const std::size_t header = w.final_header_bit, end = w.end_bit;
                 CHECK((end + 7) / 8 == m);
                 CHECK(header < end);
                 CHECK(((out[header / 8] >> (header % 8)) & 1) == 1);  // BFINAL
-                CHECK_FALSE(png::deflate_final_block(out.data(), m - 1, header, end));  // cut short
+                CHECK_FALSE(png::walk_deflate(out.data(), m - 1, png::Codes::any).ok);  // cut short
+                CHECK(png::walk_deflate(out.data(), m, png::Codes::as_zlib).ok);  // zlib would take it too
             }
 }
 
@@ -71,7 +74,7 @@ TEST_CASE("two halves joined inflate to the input, at every level") {
             CAPTURE(noise);
             const std::size_t n = png::kSplitFrom + 12345;
             const auto in = data(n, noise);
-            png::Buffer z;
+            HugeBuffer z;
             const std::size_t m = png::zlib_compress_parts(in.data(), n, level, z);
             std::vector<std::uint8_t> back(n);
             std::size_t got = 0;
@@ -83,7 +86,7 @@ TEST_CASE("two halves joined inflate to the input, at every level") {
             CHECK(got == n);
             CHECK(back == in);
             // The same bytes again (the split depends on the size only).
-            png::Buffer again;
+            HugeBuffer again;
             const std::size_t m2 = png::zlib_compress_parts(in.data(), n, level, again);
             REQUIRE(m2 == m);
             CHECK(std::equal(z.get(), z.get() + m, again.get()));

@@ -1,6 +1,5 @@
-// The graphics module's PNG codec (formats/graphics/png_codec.cpp), linked in
-// directly: encode → decode gives the same pixels at every level; the reader
-// expands every colour type and depth (checked against pixels computed here,
+// The PNG codec (formats/graphics/png_encode.cpp, png_decode.cpp): encode →
+// decode gives the same pixels at every level; the reader expands every colour type and depth (checked against pixels computed here,
 // from PNGs assembled here chunk by chunk), reads Adam7 and APNG's default
 // image, and refuses bad CRCs, truncation and oversized headers before
 // allocating. The hostile files and the fuzz corpus: cli_hostile_svg_png,

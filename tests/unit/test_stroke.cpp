@@ -1,7 +1,7 @@
 // Long strokes drawn in tiles (formats/graphics/stroke.cpp) against the same
-// scene stroked as one path: the graphics module's objects linked in, the
-// tile threshold set to 0 (tile every path) and to SIZE_MAX (never), the two
-// PNGs decoded and compared pixel by pixel. The promise (README "Long
+// scene stroked as one path, both through render_scene: the tile threshold
+// set to 0 (tile every path) and to SIZE_MAX (never), the two PNGs decoded
+// and compared pixel by pixel. The promise (README "Long
 // strokes"): the same pixels, opaque or translucent, on a clear page or over
 // what is already drawn, and so a translucent stroke that crosses itself
 // blends once (its alpha nowhere exceeds the stroke's own).
@@ -15,13 +15,12 @@
 
 #include <splice/formats/graphics.hpp>
 
-#include "../formats/graphics/modules.hpp"
 #include "../formats/graphics/png_codec.hpp"
 #include "../formats/graphics/stroke.hpp"
 #include "support.hpp"
 
 using namespace splice::formats;
-namespace gm = splice::formats::graphics_module;
+namespace gm = splice::formats::graphics;
 
 namespace {
 
@@ -79,11 +78,9 @@ RenderTarget target(int w = kPx, int h = kPx) {
 Image draw(const Scene& s, const RenderTarget& t, std::size_t threshold) {
     gm::stroke_tile_threshold() = threshold;
     gm::stroke_tile_segments() = 300;  // many tiles, also on these small pages
-    std::string png;
-    GraphicsStatus st = splice_cairo_v1()->render_scene(s, t, png);
+    std::string png = render_scene(s, t);
     gm::stroke_tile_threshold() = gm::kStrokeTileThreshold;
     gm::stroke_tile_segments() = gm::kStrokeTileThreshold;
-    REQUIRE(st.code == 0);
     Image im;
     REQUIRE(png::decode(png, "render", 1 << 26, im).code == 0);
     return im;
@@ -194,11 +191,10 @@ TEST_CASE("what is not tiled is drawn as before: dashes, fills, vector pages, sh
     SUBCASE("an SVG page: one path, not tiles") {
         RenderTarget t = target();
         t.format = RenderFormat::svg;
-        std::string a, b;
         gm::stroke_tile_threshold() = 0;
-        REQUIRE(splice_cairo_v1()->render_scene(s, t, a).code == 0);
+        const std::string a = render_scene(s, t);
         gm::stroke_tile_threshold() = std::numeric_limits<std::size_t>::max();
-        REQUIRE(splice_cairo_v1()->render_scene(s, t, b).code == 0);
+        const std::string b = render_scene(s, t);
         gm::stroke_tile_threshold() = gm::kStrokeTileThreshold;
         auto no_ids = [](std::string x) {  // Cairo numbers its surfaces per process
             for (auto at = x.find("id=\"surface"); at != std::string::npos; at = x.find("id=\"surface", at + 1))

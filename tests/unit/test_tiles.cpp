@@ -21,7 +21,7 @@
 #include "support.hpp"
 
 using namespace splice::formats;
-namespace gm = splice::formats::graphics_module;
+namespace gm = splice::formats::graphics;
 
 namespace {
 

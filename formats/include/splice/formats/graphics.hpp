@@ -1,31 +1,26 @@
-// The graphics boundary: Cairo, librsvg, poppler, libpng and libdeflate live
-// in separate shared modules built next to the splice binary, each loaded
-// with dlopen() the first time a call needs it, so a command pays only for
-// what its input needs:
+// The graphics calls: drawing scenes, SVG and PDF into PNG, PDF, PS, EPS or
+// SVG bytes, and reading and writing PNG. Two ways behind one set of calls:
 //
-//   libsplice-png.so      decode_png, encode_png (compare, golden)     libpng, libdeflate
-//   libsplice-cairo.so    render_scene (.pts, Bézier, path input)      Cairo, FreeType, the PNG encoder
-//   libsplice-rsvg.so     svg_size, render_svg (SVG input)             librsvg (GLib, GIO), Cairo, …
-//   libsplice-poppler.so  pdf_size, render_pdf, join_pdf (PDF)         poppler-glib, Cairo, …
+//   render_scene, decode_png, encode_png   called directly: Cairo, FreeType,
+//                                           libpng and libdeflate are linked
+//                                           into every program that links
+//                                           splice::formats (formats/graphics/)
+//   svg_size, render_svg                    libsplice-rsvg.so (librsvg, GLib, GIO)
+//   pdf_size, render_pdf, join_pdf          libsplice-poppler.so (poppler-glib)
 //
-// `splice convert` loads none of them, so it starts like a bare C++ process;
-// rendering a curve to PNG loads Cairo's libraries but no GLib, librsvg,
-// poppler or fontconfig start-up.
+// The two modules are loaded with dlopen() on their first call (thread-safe,
+// once per process), so only SVG or PDF input maps GLib, librsvg, poppler or
+// fontconfig; a failed load is Error(70) naming every path tried. Each module
+// is looked for, in order, in: $SPLICE_GRAPHICS_MODULE (a directory, or the
+// path of a file in it; tests, moved installs), the directory of
+// /proc/self/exe (the build tree), LIBDIR/splice/ relative to it
+// (../lib/splice/ by default, so an installed tree can move), and the
+// configured install directory (CMAKE_INSTALL_FULL_LIBDIR/splice, for other
+// programs linking splice::formats). docs/graphics.md says what each build
+// links and how.
 //
-// graphics() is a table of function pointers whose entries load their module
-// on first use (throwing Error(70) naming every path tried when it cannot)
-// and forward to the module's own table (formats/graphics/modules.hpp). Every
-// module entry catches its own exceptions and reports failure as a Status
-// (exit code + one-line message), so no exception crosses the boundary; the
-// calls below rethrow it as Error on this side. Each module's table has its
-// own `version` and `size`, checked when it is loaded.
-//
-// Each module is looked for, in order, in: $SPLICE_GRAPHICS_MODULE (a
-// directory, or the path of a file in it; tests, odd installs), the
-// directory of /proc/self/exe (the build tree), the installed LIBDIR/splice/
-// relative to it (../lib/splice/ by default, so an installed tree can move),
-// and the configured install directory (CMAKE_INSTALL_FULL_LIBDIR/splice, for
-// other programs linking splice::formats).
+// Every call throws Error: 65 for data the library refuses (with its
+// message), 70 for internal failures.
 #pragma once
 
 #include <cstddef>
@@ -58,43 +53,9 @@ struct RenderTarget {
     int png_compression = kDefaultPngCompression;  // 0 stored, 1 … 9 smallest (libdeflate's levels)
 };
 
-struct GraphicsStatus {
-    int code = 0;  // 0 ok, else an exit status (65, 70, …)
-    std::string message;
-};
-
 struct VectorSize {
     double width = 0, height = 0;  // px at the given dpi
 };
-
-struct GraphicsApi {
-    int version;
-    std::size_t size;
-    // Draws a scene; `bytes` receives the whole file (PNG, PDF, PS, EPS or SVG).
-    GraphicsStatus (*render_scene)(const Scene& scene, const RenderTarget& target, std::string& bytes);
-    // The natural size of an SVG (librsvg's intrinsic size in px at the target's dpi).
-    GraphicsStatus (*svg_size)(const std::string& data, const std::string& name, const RenderTarget& target,
-                               VectorSize& size);
-    // Renders an SVG document with rsvg_handle_render_document into the canvas.
-    GraphicsStatus (*render_svg)(const std::string& data, const std::string& name, const RenderTarget& target,
-                                 std::string& bytes);
-    // The first page's size of a PDF (poppler), in px at dpi.
-    GraphicsStatus (*pdf_size)(const std::string& data, const std::string& name, double dpi, VectorSize& size);
-    GraphicsStatus (*render_pdf)(const std::string& data, const std::string& name, const RenderTarget& target,
-                                 std::string& bytes);
-    // Decodes a PNG defensively (signature, CRCs, header and size limits
-    // before any pixel memory). Invalid data: 65.
-    GraphicsStatus (*decode_png)(const std::string& data, const std::string& name, long long max_pixels, Image& image);
-    GraphicsStatus (*encode_png)(const Image& image, double dpi, std::string& bytes);
-    // "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39, libdeflate 1.14"
-    // (graphics_versions().libraries: loads every module).
-    const char* (*versions)();
-    // One PDF of the first pages of `pdfs`, in order, each at its own size
-    // (poppler draws each page onto a Cairo PDF page: vectors stay vectors).
-    GraphicsStatus (*join_pdf)(const std::vector<std::string>& pdfs, long long source_date_epoch, std::string& bytes);
-};
-
-constexpr int kGraphicsApiVersion = 2;  // 2: RenderTarget::png_compression
 
 // Refuses, with Error(65) "NAME: cannot draw: …", a target whose
 // user-to-device transform Cairo cannot use: a scale (px per user unit,
@@ -105,34 +66,38 @@ constexpr int kGraphicsApiVersion = 2;  // 2: RenderTarget::png_compression
 // that 70 is left to real internal errors.
 void check_drawable(const RenderTarget& target, const Frame& view, const std::string& name);
 
-// The table of the calls below; each entry loads its module once (thread-safe)
-// on first use, and throws Error(70) when it cannot.
-const GraphicsApi& graphics();
-
-// The graphics libraries in use, read from each module's own
-// splice_<name>_versions symbol (formats/graphics/modules.hpp), and the
-// modules' paths; for `splice --version` (which loads every module). Throws
-// Error(70) naming every path tried when a module cannot be loaded.
+// The graphics libraries in use, for `splice --version` and the golden
+// reports' made-with line (loads both modules: Error(70) naming every path
+// tried when one cannot be loaded).
 struct GraphicsModuleVersions {
-    std::string file;       // "libsplice-cairo.so"
+    std::string file;       // "libsplice-rsvg.so"
     std::string path;       // the path it was loaded from
-    std::string libraries;  // its own library first: "cairo 1.16.0, FreeType 2.12.1, libpng 1.6.39, libdeflate 1.14"
+    std::string libraries;  // its own library first: "librsvg 2.54.7, cairo 1.16.0, libdeflate 1.14"
 };
 struct GraphicsVersions {
     // The made-with line: "cairo 1.16.0, librsvg 2.54.7, poppler 22.12.0, libpng 1.6.39, libdeflate 1.14"
     std::string libraries;
-    std::vector<GraphicsModuleVersions> modules;  // cairo, rsvg, poppler, png
+    // The libraries linked in: "cairo 1.16.0, FreeType 2.12.1, libpng 1.6.39, libdeflate 1.14"
+    std::string linked;
+    std::vector<GraphicsModuleVersions> modules;  // rsvg, poppler
 };
 GraphicsVersions graphics_versions();
 
-// The calls, with a failed Status rethrown as Error.
+// A scene drawn into the whole file (PNG, PDF, PS, EPS or SVG).
 std::string render_scene(const Scene& scene, const RenderTarget& target);
+// The natural size of an SVG (librsvg's intrinsic size in px at the target's dpi).
 VectorSize svg_size(const std::string& data, const std::string& name, const RenderTarget& target);
+// An SVG document rendered with rsvg_handle_render_document into the canvas.
 std::string render_svg(const std::string& data, const std::string& name, const RenderTarget& target);
+// The first page's size of a PDF (poppler), in px at dpi.
 VectorSize pdf_size(const std::string& data, const std::string& name, double dpi);
 std::string render_pdf(const std::string& data, const std::string& name, const RenderTarget& target);
+// A PNG decoded defensively (signature, CRCs, header and size limits before
+// any pixel memory). Invalid data: 65.
 Image decode_png(const std::string& data, const std::string& name, long long max_pixels = 100'000'000);
 std::string encode_png(const Image& image, double dpi = 96);
+// One PDF of the first pages of `pdfs`, in order, each at its own size
+// (poppler draws each page onto a Cairo PDF page: vectors stay vectors).
 std::string join_pdf(const std::vector<std::string>& pdfs, long long source_date_epoch = -1);
 
 }  // namespace splice::formats

@@ -31,7 +31,6 @@
 #include <vector>
 
 #include <splice/choices.hpp>
-#include <splice/formats/huge_pages.hpp>
 
 namespace splice::formats {
 
@@ -42,15 +41,9 @@ struct Image {
 };
 
 // Sizes im.rgba to `bytes` (≥ its width × height × 4: a decoder may ask for
-// room to work in place), every byte `fill`. The buffer is reserved first and
-// advised as huge pages before it is touched (huge_pages.hpp).
-inline void allocate_pixels(Image& im, std::size_t bytes, std::uint8_t fill) {
-    std::vector<std::uint8_t> v;
-    v.reserve(bytes);
-    advise_huge_pages(v.data(), bytes);
-    v.assign(bytes, fill);
-    im.rgba = std::move(v);
-}
+// room to work in place), every byte `fill`; large buffers in huge pages
+// where the kernel offers them.
+void allocate_pixels(Image& im, std::size_t bytes, std::uint8_t fill);
 
 struct IgnoreRect {
     long long x = 0, y = 0, width = 0, height = 0;

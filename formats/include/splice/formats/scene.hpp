@@ -1,7 +1,7 @@
 // Scene: what `splice render` draws, as plain data: the frame, the canvas
 // size, and a list of filled/stroked paths and text labels in the input's
-// own coordinates. Built here without any graphics library, drawn by the
-// graphics module (graphics.hpp), so the decisions (framing, sizes, limits,
+// own coordinates. Built here without any graphics library, drawn by
+// render_scene (graphics.hpp), so the decisions (framing, sizes, limits,
 // styles, the --show constructions) are testable without Cairo.
 //
 // Framing is frame_for()'s, exactly as `splice convert` writes its SVG, so a
@@ -126,7 +126,6 @@ struct Canvas {
 // unit along the frame's larger side (= scale when x and y scale alike), so
 // the default stroke stays 1 % of that side's length in px. Stroke widths are drawn round with it, never
 // stretched: the stretch applies to the geometry, not to the pen.
-// Inline: the graphics module uses it without linking splice_formats.
 inline double pen_scale(const Canvas& canvas, double frame_width, double frame_height) {
     if (!canvas.stretched()) return canvas.scale;
     return frame_width >= frame_height ? canvas.scale : canvas.scale_y;
