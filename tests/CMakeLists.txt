@@ -64,8 +64,11 @@ add_splice_test(unit_image_diff unit/test_image_diff.cpp)
 add_splice_test(unit_png_codec unit/test_png_codec.cpp)
 add_splice_test(unit_stroke unit/test_stroke.cpp)  # long strokes in tiles against one stroke
 add_splice_test(unit_tiles unit/test_tiles.cpp)
-target_link_libraries(unit_tiles PRIVATE PkgConfig::RSVG_MODULE_DEPS)
 add_splice_test(unit_deflate_parts unit/test_deflate_parts.cpp)
+foreach(t unit_png_codec unit_stroke unit_tiles unit_deflate_parts)
+  target_link_libraries(${t} PRIVATE PkgConfig::SPLICE_GRAPHICS_LIBS)  # their internal headers include Cairo's
+endforeach()
+target_link_libraries(unit_tiles PRIVATE PkgConfig::RSVG_MODULE_DEPS)
 add_splice_test(unit_render_model unit/test_render_model.cpp)
 add_splice_test(cli_render cli/test_render.cpp)
 add_dependencies(cli_render splice)

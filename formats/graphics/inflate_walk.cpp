@@ -41,9 +41,12 @@ bool build(Code& c, const u8* lens, int n, Codes codes, bool lone_ok) {
 }
 
 // Bits least significant first, as deflate packs them (RFC 1951 §3.1.1).
+// The strictness is a template argument: the symbol loop is the PNG reader's
+// hottest, and stays as tight as with one rule.
+template <Codes codes_>
 class Walker {
 public:
-    Walker(const u8* data, std::size_t size, Codes codes) : begin_(data), at_(data), end_(data + size), codes_(codes) {}
+    Walker(const u8* data, std::size_t size) : begin_(data), at_(data), end_(data + size) {}
 
     InflateWalk run() {
         InflateWalk w;
@@ -190,13 +193,14 @@ private:
     const u8* begin_;
     const u8* at_;
     const u8* end_;
-    Codes codes_;
     std::uint64_t buf_ = 0;
     int have_ = 0;
 };
 
 }  // namespace
 
-InflateWalk walk_deflate(const std::uint8_t* p, std::size_t n, Codes codes) { return Walker(p, n, codes).run(); }
+InflateWalk walk_deflate(const std::uint8_t* p, std::size_t n, Codes codes) {
+    return codes == Codes::any ? Walker<Codes::any>(p, n).run() : Walker<Codes::as_zlib>(p, n).run();
+}
 
 }  // namespace splice::formats::png

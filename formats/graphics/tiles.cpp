@@ -37,6 +37,31 @@ const Unpremultiply& unpremultiply_table() {
     return t;
 }
 
+// Surface rows [y0, y1) (premultiplied ARGB32, `stride` bytes apart, row y0
+// at `data`) as PNG scanlines at raw + y·(1 + width·4): the first filtered
+// "none" (the row above is another band's), the others "up"; all "none" at
+// level 0. `straight`: room for two rows of straight RGBA.
+void scanlines(const unsigned char* data, int stride, int width, int y0, int y1, int level, std::uint8_t* straight,
+               std::uint8_t* raw) {
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    std::uint8_t* cur = straight;
+    std::uint8_t* up = cur + row;
+    for (int y = y0; y < y1; ++y) {
+        std::uint8_t* o = raw + static_cast<std::size_t>(y) * (row + 1);
+        const auto* px = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y - y0) * stride);
+        if (level == 0 || y == y0) {
+            o[0] = 0;
+            unpremultiply(px, o + 1, static_cast<std::size_t>(width));
+            if (level != 0) std::memcpy(up, o + 1, row);
+            continue;
+        }
+        o[0] = 2;
+        unpremultiply(px, cur, static_cast<std::size_t>(width));
+        png::subtract_row(o + 1, cur, up, row);
+        std::swap(cur, up);
+    }
+}
+
 // One worker: its own band surface (reused, cleared per band) and painter.
 struct Worker {
     int width, rows;
@@ -76,23 +101,7 @@ struct Worker {
         }
         cairo_surface_flush(s);
         check_cairo(cairo_surface_status(s), "drawing");
-        const std::size_t row = static_cast<std::size_t>(width) * 4;
-        std::uint8_t* cur = straight.data();
-        std::uint8_t* up = cur + row;
-        for (int y = y0; y < y1; ++y) {
-            std::uint8_t* o = raw + static_cast<std::size_t>(y) * (row + 1);
-            const auto* px = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(y - y0) * stride);
-            if (level == 0 || y == y0) {  // none: the row above is another band's
-                o[0] = 0;
-                unpremultiply(px, o + 1, static_cast<std::size_t>(width));
-                if (level != 0) std::memcpy(up, o + 1, row);
-                continue;
-            }
-            o[0] = 2;
-            unpremultiply(px, cur, static_cast<std::size_t>(width));
-            png::subtract_row(o + 1, cur, up, row);
-            std::swap(cur, up);
-        }
+        scanlines(data, stride, width, y0, y1, level, straight.data(), raw);
     }
 };
 
@@ -151,12 +160,10 @@ void render_png_whole(int width, int height, const BandPainter& paint, double dp
     unsigned char* data = pixels.get();
     // Two halves: the top half's last scanline reaches `mid` bytes into row
     // mid, so the bottom half works from copies of rows mid − 1 and mid (and
-    // only where that reach stays within one row). Below a megapixel, one
-    // thread: starting another costs more than it saves.
+    // only where that reach stays within one row).
     const int mid = height / 2;
     std::thread helper;
-    const bool large = static_cast<double>(width) * height >= (1 << 20);
-    if (large && band_workers(2) > 1 && mid >= 1 && static_cast<std::size_t>(mid) < row) {
+    if (band_workers(2) > 1 && mid >= 1 && static_cast<std::size_t>(mid) < row) {
         const auto* rows_at = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(mid - 1) * row);
         std::vector<std::uint32_t> copy(rows_at, rows_at + 2 * static_cast<std::size_t>(width));
         try {
@@ -276,15 +283,27 @@ void render_png_banded(int width, int height, int rows, int workers, const Paint
 
 void render_png(const RenderTarget& t, const BandPainter& paint, std::string& out) {
     const int w = t.canvas.px_width, h = t.canvas.px_height;
-    render_png_banded(
-        w, h, h, 1,
-        [&](int) -> BandPainter {
-            return [&](cairo_t* cr) {
-                paint_background(cr, t, w, h);
-                paint(cr);
-            };
-        },
-        t.dpi, t.png_compression, out);
+    const int level = t.png_compression;
+    if (level < 0 || level > 9) fail(70, "PNG writer: compression level " + std::to_string(level) + " is not 0 to 9");
+    // Cairo's own surface, which it knows to be clear: on it a translucent
+    // stroke is a span fill (on memory handed to Cairo, its OVER: ±1 apart),
+    // and stroke_in_tiles (stroke.hpp) matches that arithmetic.
+    Surface s(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
+    check_cairo(cairo_surface_status(s.get()), "surface");
+    {
+        Context cr(cairo_create(s.get()));
+        check_cairo(cairo_status(cr.get()), "context");
+        paint_background(cr.get(), t, w, h);
+        paint(cr.get());
+        check_cairo(cairo_status(cr.get()), "drawing");
+    }
+    cairo_surface_flush(s.get());
+    check_cairo(cairo_surface_status(s.get()), "drawing");
+    HugeBuffer raw((static_cast<std::size_t>(w) * 4 + 1) * static_cast<std::size_t>(h));
+    std::vector<std::uint8_t> straight(static_cast<std::size_t>(w) * 8);
+    scanlines(cairo_image_surface_get_data(s.get()), cairo_image_surface_get_stride(s.get()), w, 0, h, level,
+              straight.data(), raw.get());
+    png::write_filtered(w, h, raw.get(), t.dpi, level, out);
 }
 
 }  // namespace splice::formats::graphics

@@ -59,8 +59,9 @@ void render_png_banded(int width, int height, int rows, int workers, const Paint
                        int level, std::string& out);
 
 // The PNG of the whole target (its px size, dpi and compression) drawn on one
-// surface: the background, then `paint` (scenes, PDF pages). The same bytes
-// as render_png_banded with one band.
+// surface of Cairo's own: the background, then `paint` (scenes, PDF pages).
+// Scanlines filtered as render_png_banded's one band, and written by the same
+// writer (png::write_filtered).
 void render_png(const RenderTarget& t, const BandPainter& paint, std::string& out);
 
 // How many threads render_png_banded should use on this machine for a
