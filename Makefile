@@ -77,7 +77,7 @@ golden-update: deps
 	$(BUILD)/splice golden update golden/MANIFEST --out $(BUILD)/golden-out -j $(JOBS)
 
 # The prefix is configured too: it is the graphics module's last-resort path
-# compiled into the loader (and the man page's FILES); see the README's "Install".
+# compiled into the loader (and the man page's FILES); see docs/install.md.
 install: $(BUILD)/CMakeCache.txt
 	cmake -S . -B $(BUILD) -DCMAKE_INSTALL_PREFIX=$(PREFIX)
 	cmake --build $(BUILD) -j $(JOBS)
