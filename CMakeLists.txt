@@ -74,7 +74,7 @@ endif()
 # --- Install: the CMake package and pkg-config ---------------------------------
 # The targets install themselves (lib/, formats/, formats/graphics/, cmd/);
 # here the package users find them with: find_package(splice) giving
-# splice::curves and splice::formats, and splice.pc. See the README's "Install".
+# splice::curves and splice::formats, and splice.pc. See docs/install.md.
 include(CMakePackageConfigHelpers)
 set(SPLICE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/splice)
 install(EXPORT spliceTargets NAMESPACE splice:: DESTINATION ${SPLICE_CMAKE_DIR})
@@ -90,3 +90,8 @@ install(FILES ${PROJECT_BINARY_DIR}/spliceConfig.cmake ${PROJECT_BINARY_DIR}/spl
 file(RELATIVE_PATH SPLICE_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 configure_file(cmake/splice.pc.in ${PROJECT_BINARY_DIR}/splice.pc @ONLY)
 install(FILES ${PROJECT_BINARY_DIR}/splice.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The reference (docs/, linked from the README and named by the man page) in
+# share/doc/splice, laid out as in the repository so the README's links hold.
+install(FILES README.md CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")

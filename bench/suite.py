@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The rows of issue 11's table: splice against its peers (or a floor) in the
+"""The benchmark table (bench/RESULTS.md): splice against its peers (or a floor) in the
 same run, on the corpus of gen_corpus.py; prints medians, the ratio to the
 peer, the target and whether it holds.  Absolute times on a shared machine
 drift, so every target is a ratio measured here, now.
@@ -184,7 +184,7 @@ def main(argv):
     svg6 = f"{corpus}/cubic_1e6.svg"
     a = median_s(f"{splice} convert {svg6} --to path -o {w}/c6.path", max(1, runs // 2), w)
     rate = os.path.getsize(svg6) / a / 1e6
-    t.add("1e6 cubics SVG (48 MB) → `--to path`", f"{rate:.0f} MB/s ({ms(a)})", "in-process parser ≈ 600 MB/s (README)", "-",
+    t.add("1e6 cubics SVG (48 MB) → `--to path`", f"{rate:.0f} MB/s ({ms(a)})", "in-process parser ≈ 600 MB/s (path_data_bench)", "-",
           "≥ 150 MB/s end to end", rate >= 150)
 
     mods = npm_peers(build)

@@ -21,9 +21,9 @@ add_executable(splice
 )
 target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)
-# Start-up (issue 11): libstdc++ linked in statically, so the dynamic linker has
-# no C++ symbols to resolve at every start (two thirds of a small convert's
-# instructions). The graphics module keeps its own libstdc++; nothing C++
+# Start-up: libstdc++ linked in statically, so the dynamic linker has
+# no C++ symbols to resolve at every start (most of a small convert's work;
+# bench/RESULTS.md). The graphics module keeps its own libstdc++; nothing C++
 # crosses between them but std::string/std::vector arguments, whose layout is
 # the same, and exceptions never do (the module returns statuses). libgcc stays
 # shared: one unwinder for the whole process (a static one aborted when an
@@ -46,7 +46,7 @@ if(SPLICE_STATIC_LIBSTDCXX AND NOT SPLICE_SANITIZE AND NOT SPLICE_FUZZ)
     target_link_options(splice PRIVATE -no-pie -Wl,--gc-sections -Wl,-O1)
   endif()
 endif()
-# Start-up of render and compare (issue 11): the Cairo and PNG modules are
+# Start-up of render and compare: the Cairo and PNG modules are
 # linked into the binary with their libraries' static archives (Debian's -dev
 # packages ship them), so drawing a curve or comparing PNGs maps no shared
 # library: loading Cairo's 25 (X11 and xcb among them) was 40 % of a small
@@ -91,6 +91,8 @@ add_dependencies(splice splice_graphics)
 # --- Install (GNUInstallDirs) ---------------------------------------------------
 # The module's place (LIBDIR/splice, set in formats/CMakeLists.txt), for the man page's FILES.
 set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
+# The man page points to the documents installed from docs/ (CMakeLists.txt at the top).
+set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS SPLICE_DOC_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
 # splice links no shared library of its own (the module is dlopen()ed by path);
 # dependencies outside the system directories stay found through the link path.
 set_target_properties(splice PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)

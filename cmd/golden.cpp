@@ -91,10 +91,10 @@ int list(GoldenCli& g) {
 
 // The options of check, update and list: which cases, and JSON.
 void add_selection(CLI::App* sub, GoldenCli& g) {
-    sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
+    sub->add_option("manifest", g.manifest, "the manifest (its format: splice golden --help, man splice, docs/golden.md in the installed documentation)")->required();
     sub->add_option("--case", g.options.only, "only this case (repeatable)")->allow_extra_args(false);
     sub->add_option("--shard", g.shard, "K/N: the K-th of N stable slices (for CI matrices)");
-    sub->add_flag("--json", g.options.json, "one JSON document on stdout (README \"JSON schemas\"); the lines go to stderr");
+    sub->add_flag("--json", g.options.json, "one JSON document on stdout (splice.golden/1, docs/json.md); the lines go to stderr");
 }
 
 void add_common(CLI::App* sub, GoldenCli& g) {
@@ -113,7 +113,13 @@ void setup_golden(CLI::App& app) {
         "golden",
         "Golden-image suites: render every case of a manifest and compare it with its reference PNG.\n\n"
         "A manifest line is NAME INPUT COMMAND ARGS… [| COMMAND ARGS…] [[threshold=T max-diff-pixels=N …]];\n"
-        "the reference is NAME.png beside the manifest (NAME.xfail.png: today's known-wrong picture).\n\n"
+        "the reference is NAME.png beside the manifest (NAME.xfail.png: today's known-wrong picture).\n"
+        "INPUT is relative to the manifest; the runner appends each stage's input and -o FILE; `|` feeds\n"
+        "one stage's output to the next; the last stage must give PNG. The options in [...]:\n"
+        "threshold=T channel-tolerance=C max-diff-pixels=N max-diff-ratio=R ignore-antialiasing\n"
+        "ignore=X,Y,W,H expect=OTHER (compare with OTHER's reference). `# ` starts a comment;\n"
+        "\"double quotes\" keep blanks; a `# made-with:` line records the references' library versions.\n"
+        "The whole format: docs/golden.md in the installed documentation (see man splice).\n\n"
         "Examples:\n"
         "  splice golden check golden/MANIFEST --report out/report --junit out/golden.xml -j 2\n"
         "  splice golden check golden/MANIFEST --case show-casteljau-0.5\n"

@@ -18,6 +18,7 @@ add_library(splice_formats STATIC
   src/output.cpp
   src/path_data.cpp
   src/pts_reader.cpp
+  src/pts_directives.cpp
   src/svg_document.cpp
   src/svg_reader.cpp
   src/svg_rewrite.cpp

@@ -92,6 +92,13 @@ public:
         if (curves_ == 0) throw Error(kExitData, in_->name() + ": no control points");
     }
 
+    // The directive table's names, in its order (pts_directive_names()).
+    static std::vector<std::string_view> directive_names() {
+        std::vector<std::string_view> names;
+        for (const Directive& d : directives()) names.push_back(d.name);
+        return names;
+    }
+
 private:
     [[noreturn]] void fail(Pos p, const std::string& message) {
         throw Error(kExitData, located(p.file ? *p.file : in_->name(), p.line, p.column, message));
@@ -650,5 +657,7 @@ std::optional<double> parse_number(std::string_view s) {
 void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options) {
     Reader(in, overrides, options, handler).run();
 }
+
+std::vector<std::string_view> pts_directive_names() { return Reader::directive_names(); }
 
 }  // namespace splice::formats

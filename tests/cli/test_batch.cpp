@@ -2,7 +2,7 @@
 // (order, headers, JSON lines, -j, one bad input among many, the exit
 // status), render and convert into a folder, several inputs into one
 // multi-page PDF, --depfile rules with included files, and SIGTERM during a
-// -j render batch (issue 13: no temporary left, every finished output whole).
+// -j render batch (no temporary left, every finished output whole).
 #include <doctest/doctest.h>
 
 #include <cstdlib>

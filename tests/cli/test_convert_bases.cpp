@@ -1,6 +1,7 @@
-// Issue 3 end to end through the real binary: every example of README's
-// "Bases" section converts with every output format; --tolerance, --verbose,
-// the accuracy in JSON; the circle / ellipse / arc generators; usage errors.
+// The bases end to end through the real binary: every example of
+// docs/bases.md (the files in examples/bases/) converts with every output
+// format; --tolerance, --verbose, the accuracy in JSON; the circle / ellipse /
+// arc generators; usage errors.
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -144,7 +144,7 @@ TEST_CASE("a line longer than the 64 MiB limit is refused with a message") {
     CHECK(r.out.empty());
 }
 
-// ---- include (issue 13): every refusal is a located error, never a hang ----
+// ---- include: every refusal is a located error, never a hang ----
 
 namespace {
 

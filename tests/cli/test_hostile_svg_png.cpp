@@ -1,4 +1,4 @@
-// Hostile SVG and PNG inputs through the real binary (issue 7): entity
+// Hostile SVG and PNG inputs through the real binary: entity
 // bombs, external entities and references, XInclude, <use> cycles, deep
 // nesting, huge attribute counts, PNG bombs, bad CRCs and odd headers. For
 // each: no crash or hang, exit 0 / 1 / 65 as promised, one "splice: " line
@@ -71,7 +71,7 @@ TEST_CASE("hostile SVGs: the expected decisions") {
     CHECK(conv("not-xml.svg").status == 65);
     CHECK(conv("empty.svg").status == 65);
     CHECK(conv("truncated.svg").status == 65);
-    // Entities are expanded within a bound now (issue 13), as librsvg would: the bomb is refused.
+    // Entities are expanded within a bound, as librsvg would: the bomb is refused.
     auto laughs = conv("billion-laughs.svg");
     CHECK(laughs.status == 65);
     CHECK(laughs.err.find("billion-laughs.svg:12:13: entity &g; would grow the document past 1048576 bytes") !=
@@ -194,7 +194,7 @@ TEST_CASE("hostile PNGs: compare fails cleanly and allocates nothing for huge he
     CHECK(sizes.status == 1);  // different sizes are a difference, not an error
 }
 
-// Issue 13: one reading of entities and broken XML in every command, from a
+// One reading of entities and broken XML in every command, from a
 // file and from stdin: exit 65, one located line naming the input, nothing left.
 TEST_CASE("entity bombs, entity loops and invalid UTF-8 are refused alike by convert and render, file or stdin") {
     struct Case {

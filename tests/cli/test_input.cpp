@@ -1,5 +1,5 @@
 // The input sniffer through the binary: `convert -` and `render -` read every
-// kind on stdin the same way (issue 10: an SVG starting with <!DOCTYPE svg>
+// kind on stdin the same way (an SVG starting with <!DOCTYPE svg> once
 // converted but `render -` read it as .pts and failed with exit 65).
 #include <doctest/doctest.h>
 

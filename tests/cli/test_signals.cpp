@@ -1,4 +1,4 @@
-// Cleanup on any death (issue 13): a fatal signal raised inside a library
+// Cleanup on any death: a fatal signal raised inside a library
 // (SIGABRT from a failed allocation, SIGSEGV, SIGBUS, SIGFPE, SIGILL) removes
 // the temporary output like SIGTERM and SIGINT do, and the process dies of
 // that same signal. Each signal is sent to the real binary while it waits on

@@ -131,7 +131,7 @@ TEST_CASE("a 100 MB d attribute converts in bounded time and memory") {
         pid_t pid = fork();
         if (pid == 0) {
             if (std::FILE* null = std::fopen("/dev/null", "w")) dup2(fileno(null), 2);
-            // Past the default 64 MiB input limit (issue 7), so it is raised here.
+            // Past the default 64 MiB input limit, so it is raised here.
             execl(SPLICE_BINARY, SPLICE_BINARY, "convert", path.c_str(), "--to", to.c_str(), "-o", out.c_str(),
                   "--max-input-size", "200000000", (char*)nullptr);
             _exit(127);

@@ -1,4 +1,4 @@
-// libFuzzer target: the XML preparation every SVG reader shares (issue 13).
+// libFuzzer target: the XML preparation every SVG reader shares.
 // Invariants: no crash or hang; failures are formats::Error with a one-line
 // message and exit status 65; at most one warning per entity declared; a
 // prepared document is valid UTF-8, holds no entity declaration, is within

@@ -276,7 +276,7 @@ TEST_CASE("too few points, wrong counts and bad parameters are diagnostics") {
     REQUIRE(d);
     CHECK(d->message == "catmull-rom (closed) needs at least 3 points, got 2");
     d.reset();
-    // Issue 3: bezier takes any degree up to 64; the 66th point is the first too many.
+    // bezier takes any degree up to 64; the 66th point is the first too many.
     convert("bezier", random_points(66), BasisParams{}, &d);
     REQUIRE(d);
     CHECK(d->field == "point");
@@ -336,7 +336,7 @@ TEST_CASE("points near the double range convert when the curve itself is represe
     CHECK(l.size() == 1);
 }
 
-// Validation of the bases of issue 3, through the record-level runner of
+// Validation of every basis, through the record-level runner of
 // unit/bases_support.hpp (random_points is this file's, the same distribution).
 using test::bases::Record;
 using test::bases::records;

@@ -1,4 +1,4 @@
-// The .pts reader's directives for issue 3's bases, and every validation
+// The .pts reader's directives for the bases (docs/bases.md), and every validation
 // error with its exact FILE:LINE:COL message.
 #include <doctest/doctest.h>
 

@@ -199,3 +199,15 @@ TEST_CASE("parse_number is exactly the reader's number grammar") {
     CHECK(!parse_number("1e"));
     CHECK(!parse_number("."));
 }
+
+TEST_CASE("the directives' help (the man page's list) names the reader's own directives, in its order") {
+    auto help = splice::formats::pts_directive_help();
+    auto names = splice::formats::pts_directive_names();
+    REQUIRE(help.size() == names.size());
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        CAPTURE(names[i]);
+        CHECK(help[i].name == names[i]);
+        CHECK(!help[i].values.empty());
+        CHECK(!help[i].meaning.empty());
+    }
+}

@@ -1,8 +1,8 @@
 // Long strokes drawn in tiles (formats/graphics/stroke.cpp) against the same
 // scene stroked as one path: the graphics module's objects linked in, the
 // tile threshold set to 0 (tile every path) and to SIZE_MAX (never), the two
-// PNGs decoded and compared pixel by pixel. The promise (README "Long
-// strokes"): the same pixels, opaque or translucent, on a clear page or over
+// PNGs decoded and compared pixel by pixel. The promise (docs/render.md,
+// "Long strokes"): the same pixels, opaque or translucent, on a clear page or over
 // what is already drawn, and so a translucent stroke that crosses itself
 // blends once (its alpha nowhere exceeds the stroke's own).
 #include <doctest/doctest.h>

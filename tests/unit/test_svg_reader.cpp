@@ -281,7 +281,7 @@ TEST_CASE("XML: errors located, internal entities expanded, not SVG") {
     CHECK(error_of("<svg>\n  <rect></svg>", {}, &status).rfind("t.svg:2:", 0) == 0);
     CHECK(status == 65);
     CHECK(error_of("<html/>", {}, &status) == "t.svg: not an SVG document (the root element is <html>)");
-    // Internal entities are expanded as XML says (issue 13: as librsvg reads them);
+    // Internal entities are expanded as XML says (as librsvg reads them);
     // an external one is declared but never fetched (and not referenced here).
     std::string svg = "<?xml version='1.0'?>\n<!DOCTYPE svg [<!ENTITY e SYSTEM 'file:///etc/passwd'>"
                       "<!ENTITY d 'M0 0 L5 5'>]>\n<svg xmlns='http://www.w3.org/2000/svg'><path d='&d;'/>"

@@ -1,8 +1,8 @@
 // ByteBuffer: a std::vector<char> whose resize() does not zero the new bytes.
 //
 // The I/O buffers (Output's 1 MiB, LineReader's 256 KiB) are written before
-// they are read; zeroing them cost a quarter of a small `convert`'s
-// instructions and a page fault per 4 KiB touched for nothing (issue 11).
+// they are read; zeroing them was a large share of a small `convert`'s work
+// and a page fault per 4 KiB touched for nothing (bench/RESULTS.md).
 // With this allocator a large buffer stays untouched, unmapped memory until
 // bytes are written into it.
 #pragma once

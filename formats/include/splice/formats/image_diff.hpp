@@ -108,7 +108,7 @@ bool within_limits(const DiffResult& r, const DiffLimits& limits);
 // tolerances: a pass under --threshold is not identical).
 bool identical(const DiffResult& r);
 
-// The JSON schema of describe_json (README "JSON schemas"): version 2
+// The JSON schema of describe_json (docs/json.md): version 2
 // renamed 1's "equal" to "pass" and added "identical", "compared_pixels"
 // and "limits".
 inline constexpr std::string_view kCompareSchema = "splice.compare/2";

@@ -40,6 +40,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,16 @@ struct PtsOptions {
 
 // Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
 void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options = {});
+
+// The directives the reader knows, in the order of its table, each with the
+// values it takes and what it means in one line (the man page lists them;
+// docs/pts.md says more). unit_pts_reader checks that the names are the
+// reader's own, in the same order.
+struct PtsDirectiveHelp {
+    std::string_view name, values, meaning;
+};
+std::span<const PtsDirectiveHelp> pts_directive_help();
+std::vector<std::string_view> pts_directive_names();
 
 // Parses one .pts number token exactly as the reader does: a finite decimal
 // (`.5`, `5.`, `+1e1`); nullopt for anything else (NaN, inf, hex, junk, 1e400).

@@ -1,7 +1,7 @@
 // Writers for the analysis commands: sample tables, info reports, flattened
 // polylines and distance reports. Numbers go through format_number; an
-// infinite value (the curvature at a cusp) is written "inf" in text and CSV
-// and null in JSON.
+// infinite value (the curvature at a cusp) is written "unbounded" in text and
+// CSV (NaN "undefined"), and null in JSON: no output contains "inf" or "nan".
 //
 //   table text   one row per line, numbers separated by spaces; a blank line
 //                between curves
@@ -14,7 +14,7 @@
 //                json: {"schema": "splice.flatten/1", "curves": [{"name", "polylines": [{"closed", "points": [[x,y], ...]}]}]}
 //
 // Every JSON document starts with its "schema": NAME/VERSION, the version
-// bumped when a field changes meaning or goes (README "JSON schemas").
+// bumped when a field changes meaning or goes (docs/json.md).
 #pragma once
 
 #include <optional>

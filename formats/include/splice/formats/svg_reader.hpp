@@ -3,7 +3,7 @@
 // XML is parsed by pugixml after prepare_xml (xml_prepare.hpp), which render
 // shares: UTF-8 checked, the internal subset's entities expanded within a
 // bound, external entities never loaded; no external DTD, no XInclude, no
-// file or network access. Supported (see the README's "SVG input" section):
+// file or network access. Supported (see docs/svg-input.md):
 //   path (the whole path grammar, see path_data.hpp), rect (rx/ry rounding
 //   with SVG 2's auto and clamping rules), circle, ellipse, line, polyline,
 //   polygon; transform lists (matrix, translate, scale, rotate with centre,

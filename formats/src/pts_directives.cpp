@@ -1,0 +1,32 @@
+// The .pts directives as the man page lists them: one row per entry of the
+// reader's directive table (pts_reader.cpp), in its order.
+#include <splice/formats/pts_reader.hpp>
+
+namespace splice::formats {
+
+std::span<const PtsDirectiveHelp> pts_directive_help() {
+    static constexpr PtsDirectiveHelp rows[] = {
+        {"curve", "[NAME]", "ends the current curve and starts one named NAME, with the file's defaults"},
+        {"include", "FILE", "reads FILE's lines here (relative to the including file; at most 16 deep, no cycles)"},
+        {"basis", "NAME", "how the points become a curve (default catmull-rom; see splice convert --help)"},
+        {"tension", "T", "Catmull-Rom's and cardinal's tension, Kochanek-Bartels' too (default 0.5)"},
+        {"degree", "N", "the degree of a bezier-spline's pieces (1-3), of a bspline or nurbs (1-64; default 3)"},
+        {"closed", "[BOOL]", "a closed loop (true, yes, on, 1 or none; false, no, off, 0)"},
+        {"ends", "E", "interpolate or free; for interpolating natural, clamped or not-a-knot"},
+        {"stroke", "COLOR", "the pen's color (#rgb, #rgba, #rrggbb, #rrggbbaa, a CSS name, none)"},
+        {"fill", "COLOR", "the fill color (as stroke; default none)"},
+        {"stroke-width", "W", "the pen's width in input units (> 0)"},
+        {"dash", "L [L ...]", "the dash pattern in input units, or none"},
+        {"y-up", "[BOOL]", "y grows upwards for the whole figure (before the first curve and point)"},
+        {"continuity", "C", "Kochanek-Bartels' continuity (default 0)"},
+        {"bias", "B", "Kochanek-Bartels' bias (default 0)"},
+        {"alpha", "A", "knot spacing of catmull-rom and cardinal: 0 uniform, 0.5 centripetal, 1 chordal"},
+        {"tolerance", "TOL", "how far the cubics may be from a curve that is not cubic (> 0)"},
+        {"knots", "T0 T1 ...", "the knot vector of a bspline or nurbs: points + degree + 1 non-decreasing numbers"},
+        {"start-tangent", "DX DY", "the start derivative of an interpolating spline with ends clamped"},
+        {"end-tangent", "DX DY", "the end derivative of an interpolating spline with ends clamped"},
+    };
+    return rows;
+}
+
+}  // namespace splice::formats
