@@ -23,7 +23,7 @@ for f in bin/splice "$libdir/splice/libsplice-png.so" "$libdir/splice/libsplice-
          "$libdir/cmake/splice/spliceConfig.cmake" "$libdir/cmake/splice/spliceConfigVersion.cmake" \
          "$libdir/cmake/splice/spliceTargets.cmake" "$libdir/pkgconfig/splice.pc" \
          share/man/man1/splice.1 share/bash-completion/completions/splice \
-         share/fish/vendor_completions.d/splice.fish; do
+         share/fish/vendor_completions.d/splice.fish share/doc/splice/README.md share/doc/splice/docs/pts.md; do
     [ -f "$prefix/$f" ] || fail "not installed: $f"
 done
 
