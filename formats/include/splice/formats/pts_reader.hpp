@@ -20,8 +20,8 @@
 // they apply to that curve; a directive after a curve's first point is an
 // error. Errors are Error(65) with "FILE:LINE:COL: message".
 //
-// Style directives (used by `splice render`, which lets them override its
-// command-line defaults; `convert` accepts and ignores them):
+// Style directives (`splice render` draws with them, over its command-line
+// defaults; `convert` writes them into its SVG as presentation attributes):
 //   stroke COLOR|none   stroke-width W (> 0)   fill COLOR|none
 //   dash L [L …] | dash none   (dash lengths ≥ 0, not all 0, in input units)
 //   y-up [true|false]   (the whole figure's y grows upwards; before the first curve;
