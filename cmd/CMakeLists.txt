@@ -23,8 +23,8 @@ target_compile_features(splice PRIVATE cxx_std_20)
 target_link_libraries(splice PRIVATE splice::formats CLI11::CLI11 splice_warnings)
 # Start-up: the link line (the options are declared in the top-level
 # CMakeLists.txt; docs/graphics.md). libstdc++ linked in statically, so the
-# dynamic linker has no C++ symbols to resolve at every start (two thirds of a
-# small convert's instructions). The graphics modules keep their own
+# dynamic linker has no C++ symbols to resolve at every start (most of a small
+# convert's work; bench/RESULTS.md). The graphics modules keep their own
 # libstdc++; nothing C++ crosses between them but std::string/std::vector
 # arguments, whose layout is the same, and exceptions never do (the modules
 # return statuses). libgcc stays shared: one unwinder for the whole process (a
@@ -41,7 +41,7 @@ if(SPLICE_STATIC_LIBSTDCXX AND NOT SPLICE_SANITIZE AND NOT SPLICE_FUZZ)
   # Not position-independent, and unused sections dropped: a PIE applies some
   # 3,200 relative relocations (vtables, typeinfo, libstdc++'s tables) at every
   # start and faults their pages in; -no-pie has none of them and the binary is
-  # a fifth smaller.
+  # a fifth smaller (bench/RESULTS.md).
   if(SPLICE_NO_PIE)
     target_link_options(splice PRIVATE -no-pie -Wl,--gc-sections -Wl,-O1)
   endif()
@@ -95,6 +95,8 @@ add_dependencies(splice splice_graphics)
 # --- Install (GNUInstallDirs) ---------------------------------------------------
 # The modules' place (LIBDIR/splice, set in formats/CMakeLists.txt), for the man page's FILES.
 set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${SPLICE_MODULE_DEFINITIONS})
+# The man page points to the documents installed from docs/ (CMakeLists.txt at the top).
+set_property(SOURCE generate.cpp APPEND PROPERTY COMPILE_DEFINITIONS SPLICE_DOC_DIR="${CMAKE_INSTALL_FULL_DOCDIR}")
 # splice links no shared library of its own (the modules are dlopen()ed by path);
 # dependencies outside the system directories stay found through the link path.
 set_target_properties(splice PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)

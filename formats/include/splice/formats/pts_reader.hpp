@@ -20,8 +20,8 @@
 // they apply to that curve; a directive after a curve's first point is an
 // error. Errors are Error(65) with "FILE:LINE:COL: message".
 //
-// Style directives (used by `splice render`, which lets them override its
-// command-line defaults; `convert` accepts and ignores them):
+// Style directives (`splice render` draws with them, over its command-line
+// defaults; `convert` writes them into its SVG as presentation attributes):
 //   stroke COLOR|none   stroke-width W (> 0)   fill COLOR|none
 //   dash L [L …] | dash none   (dash lengths ≥ 0, not all 0, in input units)
 //   y-up [true|false]   (the whole figure's y grows upwards; before the first curve;
@@ -40,6 +40,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,16 @@ struct PtsOptions {
 
 // Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
 void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options = {});
+
+// The directives the reader knows, in the order of its table, each with the
+// values it takes and what it means in one line (the man page lists them;
+// docs/pts.md says more). unit_pts_reader checks that the names are the
+// reader's own, in the same order.
+struct PtsDirectiveHelp {
+    std::string_view name, values, meaning;
+};
+std::span<const PtsDirectiveHelp> pts_directive_help();
+std::vector<std::string_view> pts_directive_names();
 
 // Parses one .pts number token exactly as the reader does: a finite decimal
 // (`.5`, `5.`, `+1e1`); nullopt for anything else (NaN, inf, hex, junk, 1e400).
