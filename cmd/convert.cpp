@@ -44,8 +44,6 @@ struct ConvertOptions {
     bool keep_transforms = false;
 };
 
-std::string shortest(double v) { return number_string(v); }
-
 // A --margin that is finite but makes the SVG frame overflow (--margin 1e308)
 // is refused (65) before the header would say width="inf".
 void check_margin(const Rect& b, double m) {
@@ -53,7 +51,7 @@ void check_margin(const Rect& b, double m) {
                 std::isfinite(b.height() + 2 * m);
     bool curves_fit = std::isfinite(b.width()) && std::isfinite(b.height());
     if (!fits && curves_fit)
-        throw Error(kExitData, "--margin " + shortest(m) +
+        throw Error(kExitData, "--margin " + number_string(m) +
                                    ": the SVG frame would be larger than the largest double (1.8e308); "
                                    "choose a smaller margin");
 }

@@ -60,8 +60,6 @@ public:
     void end_curve() override {}
 };
 
-std::string num(double v, int p = 0) { return number_string(v, p); }
-
 struct Fitted {
     std::string name;
     std::vector<FitData> parts;  // one per subpath
@@ -128,9 +126,9 @@ std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string
 }
 
 void write_pts(Output& out, const std::vector<Fitted>& curves, const FitCmdOptions& o, bool c2) {
-    out.write("# splice fit --tolerance " + num(o.tolerance) + " --continuity " + o.continuity +
+    out.write("# splice fit --tolerance " + number_string(o.tolerance) + " --continuity " + o.continuity +
               ": convert this file to get the fitted curve\n");
-    auto point = [&](Vec2 v) { out.write(num(v.x, o.precision) + " " + num(v.y, o.precision) + "\n"); };
+    auto point = [&](Vec2 v) { out.write(number_string(v.x, o.precision) + " " + number_string(v.y, o.precision) + "\n"); };
     std::size_t index = 0;
     for (const auto& c : curves) {
         for (const auto& f : c.parts) {
@@ -142,7 +140,7 @@ void write_pts(Output& out, const std::vector<Fitted>& curves, const FitCmdOptio
                 if (f.closed && f.knots.empty()) out.write("closed\n");
                 if (!f.knots.empty()) {
                     out.write("knots");
-                    for (double t : f.knots) out.write(" " + num(t, o.precision));
+                    for (double t : f.knots) out.write(" " + number_string(t, o.precision));
                     out.write("\n");
                 }
                 for (Vec2 v : f.control) point(v);
@@ -190,8 +188,8 @@ int run_fit(const FitCmdOptions& o) {
         }
         FitData f = fit_source(s, fo);
         if (!f.met)
-            throw Error(kExitData, "could not fit within --tolerance " + num(o.tolerance) +
-                                       " (worst measured " + num(f.max_error, 6) + "); try a larger tolerance" +
+            throw Error(kExitData, "could not fit within --tolerance " + number_string(o.tolerance) +
+                                       " (worst measured " + number_string(f.max_error, 6) + "); try a larger tolerance" +
                                        (fo.continuity != FitContinuity::g1 ? " or --continuity g1" : ""));
         curves[s.owner].parts.push_back(std::move(f));
     }
@@ -237,7 +235,7 @@ int run_fit(const FitCmdOptions& o) {
     }
     if (o.verbose)
         std::fprintf(stderr, "splice: fit: %zu segments, worst measured distance %s, tolerance %s, continuity %s\n",
-                     segments, num(worst, 6).c_str(), num(o.tolerance).c_str(), o.continuity.c_str());
+                     segments, number_string(worst, 6).c_str(), number_string(o.tolerance).c_str(), o.continuity.c_str());
     return kExitOk;
 }
 

@@ -40,8 +40,6 @@ struct Stats {
     double bound = 0, worst = 0;
 };
 
-std::string num(double v, int p = 6) { return number_string(v, p); }
-
 int run_flatten(const FlattenCmdOptions& o) {
     if (!(o.flatness > 0) || !std::isfinite(o.flatness)) usage_error("--flatness must be a positive number");
     if (o.epsilon && o.method != "flatness") usage_error("--epsilon applies to --method flatness only");
@@ -53,8 +51,8 @@ int run_flatten(const FlattenCmdOptions& o) {
     // Half the extent never overflows, even for curves spanning ±1.8e308.
     double half = all.empty ? 0 : std::max(all.max.x / 2 - all.min.x / 2, all.max.y / 2 - all.min.y / 2);
     if (o.flatness < 2e-12 * half) {
-        std::string extent = std::isfinite(2 * half) ? num(2 * half) : "more than the double range, 1.8e308";
-        usage_error("--flatness " + num(o.flatness) + " is below 1e-12 of the curves' extent (" + extent +
+        std::string extent = std::isfinite(2 * half) ? number_string(2 * half, 6) : "more than the double range, 1.8e308";
+        usage_error("--flatness " + number_string(o.flatness, 6) + " is below 1e-12 of the curves' extent (" + extent +
                     "): too fine for double precision");
     }
 
@@ -93,8 +91,8 @@ int run_flatten(const FlattenCmdOptions& o) {
     if (report) {
         for (std::size_t i = 0; i < curves.size(); ++i)
             out.write("curve " + std::to_string(i + 1) + (curves[i].name.empty() ? "" : " \"" + curves[i].name + "\"") +
-                      ": " + std::to_string(stats[i].segments) + " segments (lower bound " + num(stats[i].bound) +
-                      "), worst measured deviation " + num(stats[i].worst) + ", tolerance " + num(o.flatness) +
+                      ": " + std::to_string(stats[i].segments) + " segments (lower bound " + number_string(stats[i].bound, 6) +
+                      "), worst measured deviation " + number_string(stats[i].worst, 6) + ", tolerance " + number_string(o.flatness, 6) +
                       ", method " + o.method + "\n");
     } else {
         write_polylines(out, curves, *parse_polyline_format(o.to), o.precision);
@@ -108,7 +106,7 @@ int run_flatten(const FlattenCmdOptions& o) {
             total.worst = std::max(total.worst, s.worst);
         }
         std::fprintf(stderr, "splice: flatten: %zu segments (lower bound %s), worst measured deviation %s, tolerance %s, method %s\n",
-                     total.segments, num(total.bound).c_str(), num(total.worst).c_str(), num(o.flatness).c_str(),
+                     total.segments, number_string(total.bound, 6).c_str(), number_string(total.worst, 6).c_str(), number_string(o.flatness, 6).c_str(),
                      o.method.c_str());
     }
     return kExitOk;

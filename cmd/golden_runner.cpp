@@ -86,8 +86,7 @@ void apply_option(GoldenCase& c, const Word& w, const std::string& file, long lo
     }
     auto number = [&](double lo, double hi) {
         auto v = parse_number(value);
-        auto text = [](double b) { return number_string(b); };
-        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + text(lo) + ", " + text(hi) + "], found " + quote(value));
+        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + number_string(lo) + ", " + number_string(hi) + "], found " + quote(value));
         return *v;
     };
     if (key == "threshold") c.diff.threshold = number(0, 1);

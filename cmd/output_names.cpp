@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include <splice/ascii.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
 
@@ -42,10 +43,7 @@ std::string output_extension(std::string_view path) {
     std::string_view base = slash == std::string_view::npos ? path : path.substr(slash + 1);
     std::size_t dot = base.rfind('.');
     if (dot == std::string_view::npos || dot == 0) return "";
-    std::string ext(base.substr(dot));
-    for (char& c : ext)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return ext;
+    return ascii_lower(base.substr(dot));
 }
 
 std::optional<std::string_view> format_for_name(const OutputNameRules& rules, std::string_view path) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <splice/ascii.hpp>
 #include <splice/basis.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/errors.hpp>
@@ -51,19 +52,13 @@ struct RenderOptions {
     std::string* bytes = nullptr;  // set: the rendered file goes here, not to `output` (a page of a joined PDF)
 };
 
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return s;
-}
-
 // The output's extension, lower-cased, without the dot ("" when none).
 std::string extension_of(const std::string& path) {
     auto slash = path.find_last_of('/');
     std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
     auto dot = base.find_last_of('.');
     if (dot == std::string::npos || dot == 0) return "";
-    return lower(base.substr(dot + 1));
+    return ascii_lower(base.substr(dot + 1));
 }
 
 std::string format_list() {
@@ -80,10 +75,10 @@ RenderFormat choose_format(const std::string& to, const std::string& output) {
     std::string ext = output == "-" ? "" : extension_of(output);
     auto by_ext = ext.empty() ? std::nullopt : parse_choice(kRenderFormats, ext);
     if (!to.empty()) {
-        RenderFormat f = *parse_choice(kRenderFormats, lower(to));
+        RenderFormat f = *parse_choice(kRenderFormats, ascii_lower(to));
         if (!ext.empty() && (!by_ext || *by_ext != f))
             std::fprintf(stderr, "splice: warning: %s: the extension .%s contradicts --to %s; writing %s\n",
-                         output.c_str(), ext.c_str(), lower(to).c_str(), lower(to).c_str());
+                         output.c_str(), ext.c_str(), ascii_lower(to).c_str(), ascii_lower(to).c_str());
         return f;
     }
     if (by_ext) return *by_ext;
@@ -235,7 +230,7 @@ int run_renders(const RenderOptions& o) {
     Depfile::require_file_output(o.depfile, o.output, o.inputs);
     std::vector<std::string> targets;
     if (is_folder(o.output)) {
-        std::string ext = o.to.empty() ? "png" : lower(o.to);
+        std::string ext = o.to.empty() ? "png" : ascii_lower(o.to);
         targets = folder_targets(o.inputs, o.output, ext);
     } else if (o.inputs.size() > 1 && choose_format(o.to, o.output) == RenderFormat::pdf && o.output != "-") {
         return run_multipage(o);

@@ -14,6 +14,8 @@
 #include <thread>
 #include <vector>
 
+#include <splice/ascii.hpp>
+
 #include "guarded.hpp"
 #include "png_codec.hpp"
 #include "surface.hpp"
@@ -198,9 +200,8 @@ void render_png_whole(int width, int height, const BandPainter& paint, double dp
 }  // namespace
 
 bool svg_needs_one_surface(const std::string& svg) {
-    auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
     for (const std::string key : {"filter", "gradient", "pattern", "image", "text"})
-        if (std::search(svg.begin(), svg.end(), key.begin(), key.end(), [&](char a, char b) { return lower(a) == b; }) !=
+        if (std::search(svg.begin(), svg.end(), key.begin(), key.end(), [](char a, char b) { return ascii_lower(a) == b; }) !=
             svg.end())
             return true;
     return false;

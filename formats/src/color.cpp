@@ -6,6 +6,8 @@
 #include <cstdlib>
 #include <string>
 
+#include <splice/ascii.hpp>
+
 namespace splice::formats {
 namespace {
 
@@ -61,13 +63,6 @@ int hex_digit(char c) {
     if (c >= 'a' && c <= 'f') return c - 'a' + 10;
     if (c >= 'A' && c <= 'F') return c - 'A' + 10;
     return -1;
-}
-
-std::string lower(std::string_view s) {
-    std::string r(s);
-    for (char& c : r)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return r;
 }
 
 Color from_rgb(std::uint32_t rgb) {
@@ -174,11 +169,11 @@ std::optional<Color> parse_color(std::string_view text) {
     if (text.empty()) return std::nullopt;
     if (text[0] == '#') return parse_hex(text.substr(1));
     if (text.back() == ')') {
-        std::string head = lower(text.substr(0, std::min<std::size_t>(text.find('('), text.size())));
+        std::string head = ascii_lower(text.substr(0, std::min<std::size_t>(text.find('('), text.size())));
         if (head == "rgb" || head == "rgba") return parse_rgb_function(text.substr(head.size() + 1, text.size() - head.size() - 2));
         return std::nullopt;
     }
-    std::string name = lower(text);
+    std::string name = ascii_lower(text);
     if (name == "transparent") return Color{0, 0, 0, 0};
     std::size_t lo = 0, hi = sizeof kNamed / sizeof kNamed[0];
     while (lo < hi) {
@@ -192,7 +187,7 @@ std::optional<Color> parse_color(std::string_view text) {
 }
 
 std::optional<Paint> parse_paint(std::string_view text) {
-    if (lower(text) == "none") return Paint{true, {}};
+    if (ascii_lower(text) == "none") return Paint{true, {}};
     auto c = parse_color(text);
     if (!c) return std::nullopt;
     return Paint{c->a == 0, *c};

@@ -136,8 +136,6 @@ Image make_canvas(const Image& actual, const Image& expected, DiffLayout layout,
     return d;
 }
 
-std::string fmt(double v, int precision = 6) { return number_string(v, precision); }
-
 // The figures of two images of one size, and the overlay drawn into
 // `canvas` (null: none), whose rows are `stride` pixels and start at column
 // `ox`. The canvas may be actual's own pixels when no neighbour is read (not
@@ -263,12 +261,12 @@ std::string describe(const DiffResult& r, bool pass, const Image& a, const Image
         return s + ": sizes differ (actual " + std::to_string(a.width) + "x" + std::to_string(a.height) +
                ", expected " + std::to_string(e.width) + "x" + std::to_string(e.height) + ")";
     s += ": " + std::to_string(r.different) + " pixel" + (r.different == 1 ? "" : "s") + " differ (" +
-         fmt(100 * r.ratio, 4) + "%)";
+         number_string(100 * r.ratio, 4) + "%)";
     if (r.antialiased > 0) s += ", " + std::to_string(r.antialiased) + " anti-aliased ignored";
     // Identical pixels have no finite PSNR; say so in words (no output of
     // splice ever contains "inf" or "nan").
-    s += ", max channel diff " + std::to_string(r.max_channel_diff) + ", RMSE " + fmt(r.rmse, 4) + ", PSNR " +
-         (std::isinf(r.psnr) ? std::string("unbounded (identical pixels)") : fmt(r.psnr, 4) + " dB");
+    s += ", max channel diff " + std::to_string(r.max_channel_diff) + ", RMSE " + number_string(r.rmse, 4) + ", PSNR " +
+         (std::isinf(r.psnr) ? std::string("unbounded (identical pixels)") : number_string(r.psnr, 4) + " dB");
     return s;
 }
 
@@ -293,15 +291,15 @@ std::string describe_json(const DiffResult& r, bool pass, const Image& a, const 
     std::string s = "{\"schema\": \"" + std::string(kCompareSchema) + "\", \"pass\": " + b(pass) +
                     ", \"identical\": " + b(identical(r)) + ", \"same_size\": " + b(r.same_size) +
                     ", \"actual_size\": " + size(a) + ", \"expected_size\": " + size(e) +
-                    ", \"different_pixels\": " + std::to_string(r.different) + ", \"ratio\": " + fmt(r.ratio) +
+                    ", \"different_pixels\": " + std::to_string(r.different) + ", \"ratio\": " + number_string(r.ratio, 6) +
                     ", \"antialiased_ignored\": " + std::to_string(r.antialiased) +
                     ", \"compared_pixels\": " + std::to_string(r.compared) +
-                    ", \"max_channel_diff\": " + std::to_string(r.max_channel_diff) + ", \"rmse\": " + fmt(r.rmse) +
-                    ", \"psnr\": " + (std::isinf(r.psnr) ? std::string("null") : fmt(r.psnr)) +
-                    ", \"limits\": {\"threshold\": " + fmt(o.threshold) +
+                    ", \"max_channel_diff\": " + std::to_string(r.max_channel_diff) + ", \"rmse\": " + number_string(r.rmse, 6) +
+                    ", \"psnr\": " + (std::isinf(r.psnr) ? std::string("null") : number_string(r.psnr, 6)) +
+                    ", \"limits\": {\"threshold\": " + number_string(o.threshold, 6) +
                     ", \"channel_tolerance\": " + std::to_string(o.channel_tolerance) +
                     ", \"max_diff_pixels\": " + (l.max_diff_pixels >= 0 ? std::to_string(l.max_diff_pixels) : "null") +
-                    ", \"max_diff_ratio\": " + (l.max_diff_ratio >= 0 ? fmt(l.max_diff_ratio) : std::string("null")) +
+                    ", \"max_diff_ratio\": " + (l.max_diff_ratio >= 0 ? number_string(l.max_diff_ratio, 6) : std::string("null")) +
                     ", \"ignore_antialiasing\": " + b(o.ignore_antialiasing) + ", \"ignore\": " + ignore + "}}";
     return s;
 }

@@ -9,10 +9,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <splice/ascii.hpp>
 #include <splice/formats/bezier_reader.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/huge_pages.hpp>
 #include <splice/formats/path_data.hpp>
+
+#include "byte_buffer.hpp"
 
 namespace splice::formats {
 
@@ -21,9 +24,7 @@ std::string display_name(const std::string& path) { return path == "-" ? "<stdin
 bool has_extension(std::string_view path, std::string_view ext) {
     if (path.size() < ext.size()) return false;
     for (std::size_t i = 0; i < ext.size(); ++i) {
-        char c = path[path.size() - ext.size() + i];
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-        if (c != ext[i]) return false;
+        if (ascii_lower(path[path.size() - ext.size() + i]) != ext[i]) return false;
     }
     return true;
 }
@@ -87,22 +88,23 @@ LineReader::LineReader(const std::string& path) : name_(display_name(path)) {
         // A small regular file gets a buffer of its size (plus the byte that
         // sees end of file): a figure's input then never costs a 256 KiB mmap.
         if (S_ISREG(st.st_mode) && st.st_size >= 0 && st.st_size < (256 << 10)) {
-            buf_.resize(std::max<std::size_t>(static_cast<std::size_t>(st.st_size) + 1, 4u << 10));
+            resize_buffer(buf_, buf_size_, std::max<std::size_t>(static_cast<std::size_t>(st.st_size) + 1, 4u << 10), 0);
             return;
         }
     }
-    buf_.resize(256u << 10);
+    resize_buffer(buf_, buf_size_, 256u << 10, 0);
 }
 
 LineReader::LineReader(std::string name, std::string_view data) : name_(std::move(name)), eof_(true) {
-    buf_.assign(data.begin(), data.end());
-    end_ = buf_.size();
-    if (buf_.size() > kMaxLine) {
+    resize_buffer(buf_, buf_size_, data.size(), 0);
+    if (!data.empty()) std::memcpy(buf_.get(), data.data(), data.size());
+    end_ = buf_size_;
+    if (buf_size_ > kMaxLine) {
         // Keep the line-length rule of file inputs: find a line longer than the limit.
         std::size_t start = 0;
         long long line = 1;
-        for (std::size_t i = 0; i <= buf_.size(); ++i) {
-            if (i == buf_.size() || buf_[i] == '\n') {
+        for (std::size_t i = 0; i <= buf_size_; ++i) {
+            if (i == buf_size_ || buf_[i] == '\n') {
                 if (i - start > kMaxLine) throw Error(kExitData, located(name_, line, 1, "line longer than 64 MiB"));
                 start = i + 1;
                 ++line;
@@ -125,19 +127,19 @@ LineReader::~LineReader() {
 bool LineReader::fill() {
     if (eof_) return false;
     if (begin_ > 0 && begin_ == end_) begin_ = end_ = 0;
-    if (end_ == buf_.size()) {
+    if (end_ == buf_size_) {
         if (begin_ > 0) {
-            std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+            std::memmove(buf_.get(), buf_.get() + begin_, end_ - begin_);
             end_ -= begin_;
             begin_ = 0;
         } else {
-            if (buf_.size() >= kMaxLine)
+            if (buf_size_ >= kMaxLine)
                 throw Error(kExitData, located(name_, line_no_ + 1, 1, "line longer than 64 MiB"));
-            buf_.resize(buf_.size() * 2);
+            resize_buffer(buf_, buf_size_, buf_size_ * 2, end_);
         }
     }
     for (;;) {
-        ssize_t n = read(fd_, buf_.data() + end_, buf_.size() - end_);
+        ssize_t n = read(fd_, buf_.get() + end_, buf_size_ - end_);
         if (n < 0) {
             if (errno == EINTR) continue;
             int e = errno;
@@ -160,25 +162,25 @@ std::string_view LineReader::peek() {
     auto enough = [this] {
         if (end_ - begin_ >= 512) return true;
         std::size_t i = begin_;
-        if (end_ - i >= 3 && std::memcmp(buf_.data() + i, "\xEF\xBB\xBF", 3) == 0) i += 3;
+        if (end_ - i >= 3 && std::memcmp(buf_.get() + i, "\xEF\xBB\xBF", 3) == 0) i += 3;
         for (;;) {
             while (i < end_ && (buf_[i] == ' ' || buf_[i] == '\t' || buf_[i] == '\r')) ++i;
             if (i >= end_) return false;
-            const void* nl = std::memchr(buf_.data() + i, '\n', end_ - i);
+            const void* nl = std::memchr(buf_.get() + i, '\n', end_ - i);
             if (!nl) return false;
-            std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.data());
+            std::size_t stop = static_cast<std::size_t>(static_cast<const char*>(nl) - buf_.get());
             if (stop > i && buf_[i] != '#') return true;  // a data line, complete
             i = stop + 1;
         }
     };
     while (!enough() && fill()) {}
-    return {buf_.data() + begin_, end_ - begin_};
+    return {buf_.get() + begin_, end_ - begin_};
 }
 
 bool LineReader::next(std::string_view& line) {
     std::size_t searched = 0;  // bytes after begin_ known to hold no newline
     for (;;) {
-        const char* base = buf_.data() + begin_;
+        const char* base = buf_.get() + begin_;
         std::size_t avail = end_ - begin_;
         const char* nl = avail > searched
                              ? static_cast<const char*>(std::memchr(base + searched, '\n', avail - searched))
@@ -197,10 +199,10 @@ bool LineReader::next(std::string_view& line) {
         if (e > b && buf_[e - 1] == '\r') --e;
         if (!started_) {
             started_ = true;
-            if (e - b >= 3 && std::memcmp(buf_.data() + b, "\xEF\xBB\xBF", 3) == 0) b += 3;
+            if (e - b >= 3 && std::memcmp(buf_.get() + b, "\xEF\xBB\xBF", 3) == 0) b += 3;
         }
         ++line_no_;
-        line = std::string_view(buf_.data() + b, e - b);
+        line = std::string_view(buf_.get() + b, e - b);
         return true;
     }
 }
@@ -220,7 +222,7 @@ std::string LineReader::read_all(std::size_t limit) {
         all.reserve(want + 1);
         advise_huge_pages(all.data(), all.capacity());  // a 48 MB SVG: 24 faults, not 12,000
         all.resize(want);
-        std::memcpy(all.data(), buf_.data() + begin_, std::min(held, want));
+        std::memcpy(all.data(), buf_.get() + begin_, std::min(held, want));
         std::size_t got = std::min(held, want);
         while (got < want && !eof_) {
             ssize_t n = read(fd_, all.data() + got, want - got);
@@ -235,13 +237,13 @@ std::string LineReader::read_all(std::size_t limit) {
         all.resize(got);
         begin_ = end_ = 0;
     } else {
-        all.append(buf_.data() + begin_, held);
+        all.append(buf_.get() + begin_, held);
         begin_ = end_ = 0;
     }
     while (!eof_) {
         if (all.size() > limit) break;
         if (!fill()) break;
-        all.append(buf_.data(), end_);
+        all.append(buf_.get(), end_);
         begin_ = end_ = 0;
     }
     if (all.size() > limit)

@@ -16,6 +16,8 @@
 
 #include <fmt/format.h>
 
+#include "number_internal.hpp"
+
 namespace splice::formats {
 namespace {
 

@@ -17,6 +17,8 @@
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
 
+#include "byte_buffer.hpp"
+
 namespace splice::formats {
 namespace {
 
@@ -175,7 +177,7 @@ Output::Output(const std::string& path, bool streamable, const std::string& inpu
     : path_(path), display_(path == "-" ? "<stdout>" : path), to_stdout_(path == "-"), streamable_(streamable) {
     // Small first: a figure's few KiB stay in malloc's heap (no mmap, munmap
     // or page faults for a 1 MiB block); make_room grows it to kWriteChunk.
-    buf_.resize(kFirstBuffer);
+    resize_buffer(buf_, buf_size_, kFirstBuffer, 0);
     if (to_stdout_) {
         fd_ = STDOUT_FILENO;
         return;
@@ -249,7 +251,7 @@ void Output::write_all(const char* p, std::size_t n) {
 }
 
 void Output::flush_buffer() {
-    write_all(buf_.data(), len_);
+    write_all(buf_.get(), len_);
     flushed_ += len_;
     len_ = 0;
 }
@@ -258,19 +260,19 @@ void Output::make_room(std::size_t n) {
     // Files flush whenever the buffer fills; stdout only once past kHoldBytes
     // and only when the format allows it.
     // A file's buffer first grows to kWriteChunk, so writes stay large.
-    bool may_flush = !to_stdout_ ? buf_.size() >= kWriteChunk : (streamable_ && (flushed_ > 0 || len_ >= kHoldBytes));
+    bool may_flush = !to_stdout_ ? buf_size_ >= kWriteChunk : (streamable_ && (flushed_ > 0 || len_ >= kHoldBytes));
     if (may_flush && len_ > 0) flush_buffer();
-    if (len_ + n > buf_.size()) {
+    if (len_ + n > buf_size_) {
         // Grow geometrically, but a streamable stdout never past the hold size.
-        std::size_t want = std::max(buf_.size() * 2, len_ + n);
+        std::size_t want = std::max(buf_size_ * 2, len_ + n);
         if (to_stdout_ && streamable_) want = std::max(std::min(want, kHoldBytes + (1u << 20)), len_ + n);
-        buf_.resize(want);
+        resize_buffer(buf_, buf_size_, want, len_);
     }
 }
 
 void Output::patch(std::size_t at, std::string_view bytes) {
     if (at >= flushed_) {
-        bytes.copy(buf_.data() + (at - flushed_), bytes.size());
+        bytes.copy(buf_.get() + (at - flushed_), bytes.size());
         return;
     }
     // Only files flush before commit when patching is needed (stdout SVG is held).

@@ -16,6 +16,7 @@
 
 #include <sys/stat.h>
 
+#include <splice/ascii.hpp>
 #include <splice/ends.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
@@ -26,13 +27,6 @@ namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 bool is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
 
-char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
-bool iequals(std::string_view a, std::string_view b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (lower(a[i]) != lower(b[i])) return false;
-    return true;
-}
 
 // Where a comment starts: the first '#', except the '#' that starts the
 // color of a `stroke` or `fill` directive (`stroke #1f77b4  # blue`).
@@ -42,7 +36,7 @@ std::size_t comment_start(std::string_view line) {
     std::size_t w = i;
     while (i < n && !is_space(line[i]) && line[i] != '#') ++i;
     std::string_view word = line.substr(w, i - w);
-    if (iequals(word, "stroke") || iequals(word, "fill")) {
+    if (ascii_iequals(word, "stroke") || ascii_iequals(word, "fill")) {
         std::size_t j = i;
         while (j < n && is_space(line[j])) ++j;
         if (j > i && j < n && line[j] == '#') {
@@ -130,7 +124,7 @@ private:
         if (tokens_.empty()) return;
         const Token& first = tokens_[0];
         std::string_view w = first.text;
-        bool word = is_alpha(w[0]) && !iequals(w, "nan") && !iequals(w, "inf") && !iequals(w, "infinity");
+        bool word = is_alpha(w[0]) && !ascii_iequals(w, "nan") && !ascii_iequals(w, "inf") && !ascii_iequals(w, "infinity");
         if (word) directive(hash == std::string_view::npos ? line : line.substr(0, hash));
         else point();
     }
@@ -139,9 +133,9 @@ private:
         auto v = parse_number(t.text);
         if (!v) {
             std::string_view s = t.text;
-            bool nonfinite = iequals(s, "nan") || iequals(s, "inf") || iequals(s, "infinity") ||
-                             iequals(s, "+inf") || iequals(s, "-inf") || iequals(s, "-nan") || iequals(s, "+nan") ||
-                             iequals(s, "-infinity") || iequals(s, "+infinity");
+            bool nonfinite = ascii_iequals(s, "nan") || ascii_iequals(s, "inf") || ascii_iequals(s, "infinity") ||
+                             ascii_iequals(s, "+inf") || ascii_iequals(s, "-inf") || ascii_iequals(s, "-nan") || ascii_iequals(s, "+nan") ||
+                             ascii_iequals(s, "-infinity") || ascii_iequals(s, "+infinity");
             double big;
             auto r = std::from_chars(s.data() + (s[0] == '+'), s.data() + s.size(), big);
             if (!nonfinite && r.ec == std::errc::result_out_of_range && r.ptr == s.data() + s.size())
@@ -230,7 +224,7 @@ private:
         const Token& d = tokens_[0];
         directive_line_ = line;
         const auto table = directives();
-        auto row = std::find_if(table.begin(), table.end(), [&](const Directive& r) { return iequals(d.text, r.name); });
+        auto row = std::find_if(table.begin(), table.end(), [&](const Directive& r) { return ascii_iequals(d.text, r.name); });
         if (row == table.end()) fail(pos_of(d), "unknown directive " + quote(d.text));
         if (row->where == Where::anywhere) return (this->*row->parse)(*row, defaults_);
         // The tangents have always checked their place before their values.
@@ -290,8 +284,8 @@ private:
     bool flag_value() {
         if (tokens_.size() != 2) return true;
         std::string_view a = tokens_[1].text;
-        if (iequals(a, "true") || iequals(a, "yes") || iequals(a, "on") || a == "1") return true;
-        if (iequals(a, "false") || iequals(a, "no") || iequals(a, "off") || a == "0") return false;
+        if (ascii_iequals(a, "true") || ascii_iequals(a, "yes") || ascii_iequals(a, "on") || a == "1") return true;
+        if (ascii_iequals(a, "false") || ascii_iequals(a, "no") || ascii_iequals(a, "off") || a == "0") return false;
         fail(pos_of(tokens_[1]), "expected true or false, found " + quote(a));
     }
 
@@ -313,7 +307,7 @@ private:
         std::optional<Ends> e = parse_choice(kEndsChoices, a, true);
         if (!e) {
             // The words this curve's basis takes (validate() says the same of a known word it refuses).
-            if (iequals(s.basis, "interpolating"))
+            if (ascii_iequals(s.basis, "interpolating"))
                 fail(pos_of(tokens_[1]), "expected natural, clamped or not-a-knot, found " + quote(a));
             fail(pos_of(tokens_[1]), "expected interpolate or free, found " + quote(a));
         }
@@ -336,7 +330,7 @@ private:
 
     void dash(const Directive&, Settings& s) {
         std::vector<double> dash;
-        if (tokens_.size() == 2 && iequals(tokens_[1].text, "none")) {
+        if (tokens_.size() == 2 && ascii_iequals(tokens_[1].text, "none")) {
             s.style.dash = dash;
             return;
         }

@@ -6,12 +6,6 @@
 #include <splice/formats/number.hpp>
 
 namespace splice::formats {
-namespace {
-
-std::string num(double v) { return number_string(v, 6); }
-
-}  // namespace
-
 void ReportingHandler::begin_curve(const CurveInfo& info) {
     info_ = info;
     segments_ = 0;
@@ -34,9 +28,9 @@ void ReportingHandler::end_curve() {
     line += " segments, ";
     if (accuracy_) {
         line += "tolerance ";
-        line += num(accuracy_->tolerance);
+        line += number_string(accuracy_->tolerance, 6);
         line += ", worst error ";
-        line += num(accuracy_->max_error);
+        line += number_string(accuracy_->max_error, 6);
         line += " (";
         line += std::to_string(accuracy_->fitted);
         line += " approximated)";

@@ -135,24 +135,22 @@ private:
             if (!p) return;
             std::string hex = p->none ? "none" : to_hex(Color{p->color.r, p->color.g, p->color.b, 1});
             o.write(std::string(" ") + name + "=\"" + hex + "\"");
-            if (!p->none && p->color.a < 1) o.write(std::string(" ") + name + "-opacity=\"" + num(p->color.a) + "\"");
+            if (!p->none && p->color.a < 1) o.write(std::string(" ") + name + "-opacity=\"" + number_string(p->color.a) + "\"");
         };
         paint("stroke", st.stroke);
         paint("fill", st.fill);
-        if (st.stroke_width) o.write(" stroke-width=\"" + num(*st.stroke_width) + "\"");
+        if (st.stroke_width) o.write(" stroke-width=\"" + number_string(*st.stroke_width) + "\"");
         if (st.dash) {
             std::string d;
             for (double v : *st.dash) {
                 if (!d.empty()) d += ' ';
-                d += num(v);
+                d += number_string(v);
             }
             o.write(" stroke-dasharray=\"" + (d.empty() ? std::string("none") : d) + "\"");
         }
     }
 
     bool y_up_ = false;
-
-    static std::string num(double v) { return number_string(v); }
 
     PathDataOut n_;
     PathData d_;
@@ -278,13 +276,12 @@ void PathDataOut::close() {
 }
 
 std::string svg_document_open(const Frame& f, bool y_up) {
-    auto num = [](double v) { return number_string(v); };
     double pw = f.width >= f.height ? kDefaultSide : f.width * (kDefaultSide / f.height);
     double ph = f.width >= f.height ? f.height * (kDefaultSide / f.width) : kDefaultSide;
-    std::string flip = y_up ? " transform=\"matrix(1 0 0 -1 0 " + num(2 * f.y + f.height) + ")\"" : "";
-    return "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + num(pw) + "\" height=\"" + num(ph) +
-           "\" viewBox=\"" + num(f.x) + ' ' + num(f.y) + ' ' + num(f.width) + ' ' + num(f.height) +
-           "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + num(f.stroke_width) +
+    std::string flip = y_up ? " transform=\"matrix(1 0 0 -1 0 " + number_string(2 * f.y + f.height) + ")\"" : "";
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + number_string(pw) + "\" height=\"" + number_string(ph) +
+           "\" viewBox=\"" + number_string(f.x) + ' ' + number_string(f.y) + ' ' + number_string(f.width) + ' ' + number_string(f.height) +
+           "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + number_string(f.stroke_width) +
            "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">";
 }
 

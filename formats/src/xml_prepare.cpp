@@ -13,6 +13,7 @@
 #include <emmintrin.h>
 #endif
 
+#include <splice/ascii.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/path_data.hpp>
@@ -85,13 +86,6 @@ std::size_t decode_utf8(std::string_view s, std::size_t i, char32_t& cp, const c
     if (cp >= 0xD800 && cp <= 0xDFFF) return why = "an encoded surrogate", 0;
     if (cp > 0x10FFFF) return why = "a code point beyond U+10FFFF", 0;
     return n;
-}
-
-std::string lower(std::string_view s) {
-    std::string r(s);
-    for (char& c : r)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return r;
 }
 
 bool starts(std::string_view s, std::size_t i, std::string_view p) { return s.substr(i, p.size()) == p; }
@@ -650,7 +644,7 @@ bool settle_encoding(std::string& t, const std::string& name) {
     if (p >= end || (t[p] != '"' && t[p] != '\'')) return false;
     std::size_t q = t.find(t[p], p + 1);
     if (q == std::string::npos || q > end) return false;
-    std::string enc = t.substr(p + 1, q - p - 1), low = lower(enc);
+    std::string enc = t.substr(p + 1, q - p - 1), low = ascii_lower(enc);
     if (low == "utf-8") return false;
     auto location = [&] {
         return located(name, 1, column_of(std::string_view(t).substr(0, end), p + 1), "");

@@ -1,5 +1,6 @@
 #include <splice/basis.hpp>
 
+#include <splice/ascii.hpp>
 #include <splice/ends.hpp>
 
 #include <splice/nurbs.hpp>
@@ -7,7 +8,6 @@
 #include "basis_internal.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -406,13 +406,8 @@ CubicBezier apply_window(const WindowMatrix& m, const Vec2* w) {
 std::span<const BasisSpec> bases() { return kBases; }
 
 const BasisSpec* find_basis(std::string_view name) {
-    for (const auto& b : kBases) {
-        if (b.name.size() != name.size()) continue;
-        bool same = true;
-        for (size_t i = 0; i < name.size() && same; ++i)
-            same = std::tolower(static_cast<unsigned char>(name[i])) == b.name[i];
-        if (same) return &b;
-    }
+    for (const auto& b : kBases)
+        if (ascii_iequals(b.name, name)) return &b;
     return nullptr;
 }
 

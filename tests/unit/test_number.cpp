@@ -13,6 +13,8 @@
 
 #include <splice/formats/number.hpp>
 
+#include "../formats/src/number_internal.hpp"
+
 using splice::formats::format_number;
 using splice::formats::kMaxNumberChars;
 using splice::formats::parse_plain_decimal;

@@ -11,6 +11,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <splice/ascii.hpp>
+
 namespace splice {
 
 template <class E>
@@ -19,25 +21,12 @@ struct Choice {
     E value;
 };
 
-namespace detail {
-inline bool same_word(std::string_view a, std::string_view b, bool ignore_case) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i) {
-        char x = a[i], y = b[i];
-        if (ignore_case && x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-        if (ignore_case && y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-        if (x != y) return false;
-    }
-    return true;
-}
-}  // namespace detail
-
 // The value named `name` in `table`, or nullopt.
 template <class Table>
 auto parse_choice(const Table& table, std::string_view name, bool ignore_case = false)
     -> std::optional<std::remove_cvref_t<decltype(std::begin(table)->value)>> {
     for (const auto& c : table)
-        if (detail::same_word(c.name, name, ignore_case)) return c.value;
+        if (ignore_case ? ascii_iequals(c.name, name) : c.name == name) return c.value;
     return std::nullopt;
 }
 

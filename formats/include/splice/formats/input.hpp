@@ -9,11 +9,11 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <splice/formats/byte_buffer.hpp>
 
 namespace splice::formats {
 
@@ -53,7 +53,8 @@ private:
     std::FILE* file_ = nullptr;
     bool eof_ = false;
     bool started_ = false;
-    ByteBuffer buf_;
+    std::unique_ptr<char[]> buf_;  // buf_size_ bytes, grown without zeroing (input.cpp)
+    std::size_t buf_size_ = 0;
     std::size_t begin_ = 0, end_ = 0;
     long long line_no_ = 0;
 };

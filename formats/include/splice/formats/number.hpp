@@ -7,7 +7,6 @@
 // output).
 #pragma once
 
-#include <cstdint>
 #include <string>
 
 namespace splice::formats {
@@ -24,11 +23,6 @@ char* format_number(char* out, double value, int precision = 0);
 // bit. Returns the end of the number (the first byte that cannot continue it),
 // or nullptr when the text at p is not such a number: read it with from_chars.
 const char* parse_plain_decimal(const char* p, const char* end, double& value);
-
-namespace detail {
-// The eight digits of x < 10^8, leading zeros kept (format_number's digits).
-void write8_digits(char* out, std::uint32_t x);
-}  // namespace detail
 
 // The same as a string (for messages): "0.0001", "1e+300", never "0.000000".
 inline std::string number_string(double value, int precision = 0) {

@@ -23,11 +23,11 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <splice/formats/byte_buffer.hpp>
 
 namespace splice::formats {
 
@@ -56,20 +56,20 @@ public:
     Output& operator=(const Output&) = delete;
 
     void write(std::string_view s) {
-        if (len_ + s.size() > buf_.size()) make_room(s.size());
-        s.copy(buf_.data() + len_, s.size());
+        if (len_ + s.size() > buf_size_) make_room(s.size());
+        s.copy(buf_.get() + len_, s.size());
         len_ += s.size();
     }
     void put(char c) {
-        if (len_ + 1 > buf_.size()) make_room(1);
+        if (len_ + 1 > buf_size_) make_room(1);
         buf_[len_++] = c;
     }
     // Room for `n` bytes at the end; advance with `advance(end)`.
     char* reserve(std::size_t n) {
-        if (len_ + n > buf_.size()) make_room(n);
-        return buf_.data() + len_;
+        if (len_ + n > buf_size_) make_room(n);
+        return buf_.get() + len_;
     }
-    void advance(char* end) { len_ = static_cast<std::size_t>(end - buf_.data()); }
+    void advance(char* end) { len_ = static_cast<std::size_t>(end - buf_.get()); }
 
     // Bytes written so far (the offset of the next byte).
     std::size_t offset() const { return flushed_ + len_; }
@@ -78,7 +78,7 @@ public:
 
     // What was written, for a standard output that is held whole (not
     // streamable) and not committed: batches collect each input's result so.
-    std::string_view held() const { return {buf_.data(), len_}; }
+    std::string_view held() const { return {buf_.get(), len_}; }
 
     // Makes the output final: renames the file into place, or writes stdout.
     void commit();
@@ -97,7 +97,8 @@ private:
     bool streamable_;
     bool committed_ = false;
     std::size_t signal_slot_ = static_cast<std::size_t>(-1);  // where a signal finds temp_ (output.cpp)
-    ByteBuffer buf_;
+    std::unique_ptr<char[]> buf_;  // buf_size_ bytes, grown without zeroing (output.cpp)
+    std::size_t buf_size_ = 0;
     std::size_t len_ = 0;
     std::size_t flushed_ = 0;
 };
