@@ -12,7 +12,7 @@
 #include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
-#include <splice/formats/report.hpp>
+#include <splice/formats/verbose_report.hpp>
 #include <splice/formats/shapes.hpp>
 #include <splice/formats/svg_reader.hpp>
 #include <splice/formats/writers.hpp>

@@ -9,7 +9,7 @@
 #include <splice/flatten.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
-#include <splice/formats/reports.hpp>
+#include <splice/formats/analysis_writers.hpp>
 
 #include "analysis_common.hpp"
 #include "commands.hpp"

@@ -9,7 +9,7 @@
 
 #include <splice/formats/document.hpp>
 #include <splice/formats/output.hpp>
-#include <splice/formats/report.hpp>
+#include <splice/formats/verbose_report.hpp>
 #include <splice/formats/writers.hpp>
 #include <splice/offset.hpp>
 

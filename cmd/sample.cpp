@@ -8,7 +8,7 @@
 
 #include <splice/analysis.hpp>
 #include <splice/formats/output.hpp>
-#include <splice/formats/reports.hpp>
+#include <splice/formats/analysis_writers.hpp>
 
 #include "analysis_common.hpp"
 #include "commands.hpp"

@@ -25,14 +25,16 @@ add_library(splice_formats STATIC
   src/svg_sinks.cpp
   src/handler_thread.cpp
   src/svg_values.cpp
-  src/svg_walk.cpp
+  src/svg_geometry.cpp
   src/text.cpp
-  src/report.cpp
+  src/verbose_report.cpp
   src/shapes.cpp
   src/writers.cpp
   src/bezier_reader.cpp
-  src/reports.cpp
+  src/analysis_writers.cpp
   src/xml_prepare.cpp  # one reading of XML for pugixml and librsvg
+  src/line_index.cpp
+  src/utf8.cpp
 )
 add_library(splice::formats ALIAS splice_formats)
 # Dragonbox's full power-of-ten table: fewer instructions per number than the compressed one.

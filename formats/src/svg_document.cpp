@@ -1,4 +1,4 @@
-#include "svg_walker.hpp"
+#include "svg_internal.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -37,7 +37,9 @@ void Walker::check_structure() const {
 Walker::Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
     // With the newlines' offsets, for lines in messages (pugixml parses in
     // place, turning the newlines of attribute values into spaces).
-    text_ = prepare_xml(in.read_all(o.max_input_size), file_, {o.strict, o.warn, &source_map_, &newlines_});
+    std::vector<std::size_t> newlines;
+    text_ = prepare_xml(in.read_all(o.max_input_size), file_, {o.strict, o.warn, &source_map_, &newlines});
+    lines_ = source_map_.expansions.empty() ? LineIndex(text_, std::move(newlines)) : LineIndex(source_map_.source);
     unsigned flags = pugi::parse_escapes | pugi::parse_eol | pugi::parse_wconv_attribute | pugi::parse_cdata |
                      pugi::parse_comments | pugi::parse_pi | pugi::parse_ws_pcdata;
     pugi::xml_parse_result r = doc_.load_buffer_inplace(text_.data(), text_.size(), flags, pugi::encoding_auto);
@@ -55,11 +57,7 @@ Walker::Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
 }
 
 std::pair<long long, long long> Walker::line_col(std::size_t offset) const {
-    if (!source_map_.pieces.empty()) return source_map_.line_col(offset);  // after entity expansion
-    auto it = std::lower_bound(newlines_.begin(), newlines_.end(), offset);
-    long long line = static_cast<long long>(it - newlines_.begin()) + 1;
-    std::size_t start = it == newlines_.begin() ? 0 : *(it - 1) + 1;
-    return {line, column_of(std::string_view(text_).substr(start), offset - start)};
+    return lines_.line_col(source_map_.expansions.empty() ? offset : source_map_.source_offset(offset));
 }
 
 std::size_t Walker::offset_of(const pugi::xml_node& e) const {

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string_view>
 
-#include "svg_walker.hpp"
+#include "svg_internal.hpp"
 
 namespace splice::formats {
 

@@ -1,4 +1,4 @@
-#include "svg_walker.hpp"
+#include "svg_internal.hpp"
 
 #include <algorithm>
 

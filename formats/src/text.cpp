@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "utf8.hpp"
+
 namespace splice::formats {
 
 std::string valid_utf8(std::string_view t) {
@@ -9,19 +11,9 @@ std::string valid_utf8(std::string_view t) {
     out.reserve(t.size());
     std::size_t i = 0;
     while (i < t.size()) {
-        unsigned char c = static_cast<unsigned char>(t[i]);
-        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool ok = len > 0 && i + len <= t.size();
-        unsigned long cp = len == 1 ? c : len == 2 ? (c & 0x1F) : len == 3 ? (c & 0x0F) : (c & 0x07);
-        for (std::size_t k = 1; ok && k < len; ++k) {
-            unsigned char d = static_cast<unsigned char>(t[i + k]);
-            ok = (d & 0xC0) == 0x80;
-            cp = (cp << 6) | (d & 0x3F);
-        }
-        // Shortest form only, no surrogates, nothing past U+10FFFF.
-        static constexpr unsigned long kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
-        if (ok && (cp < kMin[len] || (cp >= 0xD800 && cp <= 0xDFFF) || cp > 0x10FFFF)) ok = false;
-        if (ok) {
+        char32_t cp;
+        const char* why;
+        if (std::size_t len = decode_utf8(t, i, cp, why)) {
             out.append(t.substr(i, len));
             i += len;
         } else {

@@ -18,6 +18,9 @@
 #include <splice/formats/input.hpp>
 #include <splice/formats/path_data.hpp>
 
+#include "line_index.hpp"
+#include "utf8.hpp"
+
 namespace splice::formats {
 namespace {
 
@@ -45,47 +48,6 @@ std::string hex(char32_t c) {
     char buf[16];
     std::snprintf(buf, sizeof buf, "U+%04X", static_cast<unsigned>(c));
     return buf;
-}
-
-void append_utf8(std::string& s, char32_t c) {
-    if (c < 0x80) {
-        s += static_cast<char>(c);
-    } else if (c < 0x800) {
-        s += static_cast<char>(0xC0 | (c >> 6));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else if (c < 0x10000) {
-        s += static_cast<char>(0xE0 | (c >> 12));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    } else {
-        s += static_cast<char>(0xF0 | (c >> 18));
-        s += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-        s += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-        s += static_cast<char>(0x80 | (c & 0x3F));
-    }
-}
-
-// One UTF-8 character at s[i]: its length, or 0 with `why` set.
-std::size_t decode_utf8(std::string_view s, std::size_t i, char32_t& cp, const char*& why) {
-    auto b0 = static_cast<unsigned char>(s[i]);
-    if (b0 < 0x80) {
-        cp = b0;
-        return 1;
-    }
-    if (b0 < 0xC0) return why = "a continuation byte with no lead byte", 0;
-    if (b0 < 0xC2) return why = "an overlong encoding", 0;
-    std::size_t n = b0 < 0xE0 ? 2 : b0 < 0xF0 ? 3 : b0 < 0xF5 ? 4 : 0;
-    if (n == 0) return why = "a byte that never occurs in UTF-8", 0;
-    cp = b0 & (0x7F >> n);
-    for (std::size_t k = 1; k < n; ++k) {
-        if (i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80)
-            return why = "a truncated sequence", 0;
-        cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
-    }
-    if ((n == 3 && cp < 0x800) || (n == 4 && cp < 0x10000)) return why = "an overlong encoding", 0;
-    if (cp >= 0xD800 && cp <= 0xDFFF) return why = "an encoded surrogate", 0;
-    if (cp > 0x10FFFF) return why = "a code point beyond U+10FFFF", 0;
-    return n;
 }
 
 bool starts(std::string_view s, std::size_t i, std::string_view p) { return s.substr(i, p.size()) == p; }
@@ -144,13 +106,9 @@ public:
         Sink s{&out_};
         out_.reserve(t.size());
         walk(t, kContent, s, nullptr, 0);
-        if (o_.source_map && !o_.source_map->pieces.empty()) o_.source_map->source = text_;
+        if (o_.source_map && !o_.source_map->expansions.empty()) o_.source_map->source = text_;
         if (!changed_ && !transcoded) return std::move(text_);
-        if (o_.newlines) {  // the prepared text's own (rare: a DOCTYPE, entities)
-            o_.newlines->clear();
-            for (std::size_t i = out_.find('\n'); i != std::string::npos; i = out_.find('\n', i + 1))
-                o_.newlines->push_back(i);
-        }
+        if (o_.newlines) *o_.newlines = newline_offsets(out_);  // the prepared text's own (rare: a DOCTYPE, entities)
         return std::move(out_);
     }
 
@@ -169,32 +127,10 @@ private:
     std::string out_;
 
     // ---- messages ----
-    // Lines by binary search over the newlines' offsets (found once); columns
-    // counted on from the last location asked for when it is on the same line
-    // and not after it (warnings come in document order), so many messages
-    // cost no more than one pass over the text.
-    mutable std::vector<std::size_t> newlines_;
-    mutable bool indexed_ = false;
-    mutable std::size_t col_start_ = std::string_view::npos, col_off_ = 0;
-    mutable long long col_ = 1;
+    LineIndex lines_{text_};  // warnings come in document order: one pass for all
     std::string where(std::size_t off) const {
-        std::string_view t = text_;
-        off = std::min(off, t.size());
-        if (!indexed_) {
-            for (std::size_t i = t.find('\n'); i != std::string_view::npos; i = t.find('\n', i + 1))
-                newlines_.push_back(i);
-            indexed_ = true;
-        }
-        auto before = std::lower_bound(newlines_.begin(), newlines_.end(), off);  // newlines before off
-        long long line = 1 + (before - newlines_.begin());
-        std::size_t start = before == newlines_.begin() ? 0 : *(before - 1) + 1;
-        if (start != col_start_ || off < col_off_) {
-            col_start_ = col_off_ = start;
-            col_ = 1;
-        }
-        col_ += column_of(t.substr(col_off_), off - col_off_) - 1;
-        col_off_ = off;
-        return located(name_, line, col_, "");
+        auto [line, col] = lines_.line_col(off);
+        return located(name_, line, col, "");
     }
     [[noreturn]] void fail(std::size_t off, const std::string& m) const { throw Error(kExitData, where(off) + m); }
     void warn(std::size_t off, const std::string& m) const {
@@ -387,7 +323,7 @@ private:
         if (!owner) {
             at_ = j;
             at_name_ = name;
-            std::size_t piece_begin = sink.out ? sink.out->size() : 0;
+            std::size_t expansion_begin = sink.out ? sink.out->size() : 0;
             measure(e, name, ctx, 1);  // refuses a loop or a chain deeper than kMaxEntityDepth
             std::size_t grown = sat_add(total_ - (after - j), e.size[ctx]);
             if (grown > limit_)
@@ -398,7 +334,7 @@ private:
             changed_ = true;
             walk(e.value, ctx, sink, &e, 1, name);
             if (sink.out == &out_ && o_.source_map)
-                o_.source_map->pieces.push_back({piece_begin, out_.size(), j, after});
+                o_.source_map->expansions.push_back({expansion_begin, out_.size(), j, after});
         } else if (sink.out) {
             // Measured already (with its owner): at most kMaxEntityDepth levels below the document.
             walk(e.value, ctx, sink, &e, depth + 1, name);
@@ -685,23 +621,12 @@ std::size_t entity_expansion_limit(std::size_t input_size) {
 std::size_t entity_work_limit(std::size_t input_size) { return entity_expansion_limit(input_size); }
 
 std::size_t XmlSourceMap::source_offset(std::size_t off) const {
-    auto after = std::upper_bound(pieces.begin(), pieces.end(), off, [](std::size_t o, const Piece& p) { return o < p.begin; });
-    if (after == pieces.begin()) return off;
-    const Piece& p = *(after - 1);
-    if (off < p.end) return p.source_begin;
-    return p.source_end + (off - p.end);
-}
-
-std::pair<long long, long long> XmlSourceMap::line_col(std::size_t off) const {
-    std::string_view t = source;
-    std::size_t at = std::min(source_offset(off), t.size());
-    long long line = 1;
-    std::size_t start = 0;
-    for (std::size_t i = t.find('\n'); i != std::string_view::npos && i < at; i = t.find('\n', i + 1)) {
-        ++line;
-        start = i + 1;
-    }
-    return {line, column_of(t.substr(start), at - start)};
+    auto after = std::upper_bound(expansions.begin(), expansions.end(), off,
+                                  [](std::size_t o, const Expansion& e) { return o < e.begin; });
+    if (after == expansions.begin()) return off;
+    const Expansion& e = *(after - 1);
+    if (off < e.end) return e.source_begin;
+    return e.source_end + (off - e.end);
 }
 
 std::string prepare_xml(std::string bytes, const std::string& name, const XmlPrepareOptions& options) {

@@ -1,6 +1,6 @@
 // Text for other formats: valid UTF-8, XML attribute values, JSON strings.
 // Every writer that puts a name, message or copied text into XML, HTML or
-// JSON (formats/: writers.cpp, reports.cpp, the SVG rewrite; cmd/: the golden
+// JSON (formats/: writers.cpp, analysis_writers.cpp, the SVG rewrite; cmd/: the golden
 // runner's report) goes through these, so each format's escaping lives in one
 // place.
 #pragma once

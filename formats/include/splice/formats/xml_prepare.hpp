@@ -69,25 +69,23 @@
 #include <cstddef>
 #include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace splice::formats {
 
 // Where the prepared text's bytes came from. Each top-level entity reference
-// that was expanded is a piece: prepared bytes [begin, end) replaced source
-// bytes [source_begin, source_end) (the reference, '&' to ';'). Bytes
-// outside every piece are the source's own, shifted by the pieces before.
+// that was expanded is an expansion: prepared bytes [begin, end) replaced
+// source bytes [source_begin, source_end) (the reference, '&' to ';'). Bytes
+// outside every expansion are the source's own, shifted by the expansions
+// before.
 struct XmlSourceMap {
-    struct Piece {
+    struct Expansion {
         std::size_t begin, end, source_begin, source_end;
     };
-    std::string source;         // the text before expansion (UTF-8); set only when a piece exists
-    std::vector<Piece> pieces;  // in order
-    // The source offset of prepared offset `off` (inside a piece: its reference).
+    std::string source;                // the text before expansion (UTF-8); set only when an expansion exists
+    std::vector<Expansion> expansions;  // in order
+    // The source offset of prepared offset `off` (inside an expansion: its reference).
     std::size_t source_offset(std::size_t off) const;
-    // 1-based line and column (in characters) of prepared offset `off`, in the source.
-    std::pair<long long, long long> line_col(std::size_t off) const;
 };
 
 struct XmlPrepareOptions {

@@ -5,7 +5,7 @@
 //                     per-element properties (viewport, font size, stroke)
 //   svg_values.cpp    attribute values: lengths, transform lists, viewBox,
 //                     style properties
-//   svg_walk.cpp      geometry mode: the tree walk, transforms, <use>, nested <svg>
+//   svg_geometry.cpp      geometry mode: the tree walk, transforms, <use>, nested <svg>
 //   svg_shapes.cpp    path, rect, circle, ellipse, line, polyline, polygon as M/L/C/Z
 //   svg_sinks.cpp     PathSink adapters: transform, overflow check, into a CurveHandler
 //   svg_rewrite.cpp   document mode: the SVG written again with shapes as <path>
@@ -24,6 +24,7 @@
 #include <pugixml.hpp>
 
 #include "handler_thread.hpp"
+#include "line_index.hpp"
 
 #include <splice/affine.hpp>
 #include <splice/formats/xml_prepare.hpp>
@@ -180,7 +181,7 @@ struct Rewrite;  // svg_rewrite.cpp
 class Walker {
 public:
     Walker(LineReader& in, const SvgOptions& o);
-    void geometry(CurveHandler& h);  // svg_walk.cpp
+    void geometry(CurveHandler& h);  // svg_geometry.cpp
     void document(Output& out);      // svg_rewrite.cpp
 
 private:
@@ -221,7 +222,7 @@ private:
     void poly(const pugi::xml_node& e, PathSink& s, bool polygon);
     bool poly_basis(const pugi::xml_node& e, const std::vector<Vec2>& pts, PathSink& s, bool polygon);
 
-    // svg_walk.cpp: geometry mode.
+    // svg_geometry.cpp: geometry mode.
     bool displayed(const pugi::xml_node& e);
     void walk_geometry(const pugi::xml_node& e, const Context& ctx);
     void visit_geometry(const pugi::xml_node& c, Context ctx);
@@ -249,8 +250,8 @@ private:
     const SvgOptions& o_;
     std::string file_;
     std::string text_;
-    std::vector<std::size_t> newlines_;
     XmlSourceMap source_map_;  // prepared offsets to the input's (entities expanded)
+    LineIndex lines_;          // of the input: source_map_.source after expansion, else text_
     pugi::xml_document doc_;
     pugi::xml_node root_;
     CurveHandler* handler_ = nullptr;

@@ -1,4 +1,4 @@
-#include <splice/formats/report.hpp>
+#include <splice/formats/verbose_report.hpp>
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // (GCC bug 105329); the string building here is plain concatenation.
 #pragma GCC diagnostic ignored "-Wrestrict"
 
-#include <splice/formats/reports.hpp>
+#include <splice/formats/analysis_writers.hpp>
 #include <splice/formats/writers.hpp>
 
 #include <cmath>

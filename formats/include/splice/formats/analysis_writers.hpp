@@ -1,7 +1,7 @@
 // Writers for the analysis commands: sample tables, info reports, flattened
-// polylines and distance reports. Numbers go through format_number; an
-// infinite value (the curvature at a cusp) is written "inf" in text and CSV
-// and null in JSON.
+// polylines and distance reports. Numbers go through format_number; no
+// output holds "inf" or "nan": an infinite value (the curvature at a cusp) is
+// written "unbounded" and a NaN "undefined" in text and CSV, both null in JSON.
 //
 //   table text   one row per line, numbers separated by spaces; a blank line
 //                between curves

@@ -1,4 +1,4 @@
-// Report: --verbose, a CurveHandler that forwards everything to another
+// The verbose report (--verbose): a CurveHandler that forwards everything to another
 // handler and prints one line per curve to a stream (stderr):
 //   splice: curve 1 "name" (nurbs): 14 segments, tolerance 0.00141, worst error 0.000873 (14 fitted)
 //   splice: curve 2 (catmull-rom): 11 segments, exact
