@@ -6,6 +6,7 @@ add_executable(splice
   convert.cpp
   golden.cpp
   golden_runner.cpp
+  messages.cpp
   output_names.cpp
   spawn.cpp
   child_registry.cpp

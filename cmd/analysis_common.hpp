@@ -13,6 +13,7 @@
 
 #include "batch.hpp"
 #include "curve_options.hpp"
+#include "messages.hpp"
 
 namespace splice::cmd {
 
@@ -36,7 +37,7 @@ int naming_input(const std::string& name, F&& run) {
     try {
         return run();
     } catch (const formats::Error& e) {
-        std::string m = e.what();
+        std::string m = message_of(e);
         // An error in an included file is located there already.
         bool included = m.find(" (included from ") != std::string::npos;
         if (e.exit_code() == formats::kExitData && m.rfind(name, 0) != 0 && !included)

@@ -19,6 +19,7 @@
 #include <splice/formats/files.hpp>
 #include <splice/formats/input.hpp>
 
+#include "messages.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -168,7 +169,7 @@ Failure failure_of(std::exception_ptr e) {
     try {
         std::rethrow_exception(e);
     } catch (const Error& x) {
-        return {x.exit_code(), x.what()};
+        return {x.exit_code(), message_of(x)};
     } catch (const std::bad_alloc&) {
         return {kExitSoftware, "out of memory"};
     } catch (const std::exception& x) {

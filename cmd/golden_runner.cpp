@@ -19,6 +19,7 @@
 #include <splice/formats/text.hpp>
 
 #include "batch.hpp"
+#include "messages.hpp"
 #include "spawn.hpp"
 
 namespace splice::cmd {
@@ -199,7 +200,7 @@ public:
             out = run_case(c);
         } catch (const Error& e) {
             out.status = Status::fail;
-            out.message = e.what();
+            out.message = message_of(e);
         }
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return out;

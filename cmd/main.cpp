@@ -18,6 +18,7 @@
 #include "batch.hpp"
 #include "commands.hpp"
 #include "generate.hpp"
+#include "messages.hpp"
 
 namespace splice::cmd {
 int g_status = 0;
@@ -264,7 +265,7 @@ int main(int argc, char** argv) {
         return splice::cmd::g_status;
     } catch (const Error& e) {
         std::fflush(stdout);
-        std::fprintf(stderr, "splice: %s\n", splice::cmd::one_line(e.what()).c_str());
+        std::fprintf(stderr, "splice: %s\n", splice::cmd::one_line(splice::cmd::message_of(e)).c_str());
         return e.exit_code();
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "splice: out of memory\n");

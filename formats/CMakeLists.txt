@@ -34,7 +34,6 @@ add_library(splice_formats STATIC
   src/analysis_writers.cpp
   src/xml_prepare.cpp  # one reading of XML for pugixml and librsvg
   src/line_index.cpp
-  src/utf8.cpp
 )
 add_library(splice::formats ALIAS splice_formats)
 # Dragonbox's full power-of-ten table: fewer instructions per number than the compressed one.

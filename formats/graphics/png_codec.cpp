@@ -174,8 +174,10 @@ void decode_impl(const std::string& data, const std::string& name, long long max
             throw Failure{65, name + ": the image is " + size + " pixels, more than " + std::to_string(kMaxSide) +
                                   " per side; nothing was decoded"};
         if (w * h > static_cast<unsigned long long>(max_pixels))
-            throw Failure{65, name + ": the image is " + size + " pixels, more than the limit of " +
-                                  std::to_string(max_pixels) + " (--max-pixels); nothing was decoded"};
+            graphics_module::fail(65, Setting::max_pixels, std::to_string(max_pixels),
+                                  {name + ": the image is " + size + " pixels, more than the limit of " +
+                                       std::to_string(max_pixels) + " (",
+                                   Setting::max_pixels, "); nothing was decoded"});
     }
     // Every chunk's length against the bytes left, before libpng sees one: it
     // allocates a chunk's buffer (up to 2 GiB) before reading finds the file

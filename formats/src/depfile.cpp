@@ -9,7 +9,8 @@ namespace splice::formats {
 
 std::string make_escape(std::string_view path) {
     if (path.find('\n') != std::string_view::npos || path.find('\r') != std::string_view::npos)
-        throw Error(kExitUsage, "--depfile: a make rule cannot name " + quote(path) + " (it holds a line break)");
+        throw SettingError(kExitUsage, Setting::depfile, std::string(path),
+                           {Setting::depfile, ": a make rule cannot name " + quote(path) + " (it holds a line break)"});
     std::string out;
     out.reserve(path.size() + 8);
     for (std::size_t i = 0; i < path.size(); ++i) {

@@ -26,8 +26,9 @@ std::string read_png_file(const std::string& path, long long max_pixels) {
         return in.read_all(limit);
     } catch (const Error& e) {
         if (e.exit_code() != kExitData) throw;
-        throw Error(kExitData, display_name(path) + ": larger than a PNG of --max-pixels pixels can be (" +
-                                   std::to_string(limit) + " bytes)");
+        throw SettingError(kExitData, Setting::max_pixels, std::to_string(max_pixels),
+                           {display_name(path) + ": larger than a PNG of ", Setting::max_pixels,
+                            " pixels can be (" + std::to_string(limit) + " bytes)"});
     }
 }
 

@@ -256,37 +256,42 @@ constexpr GraphicsApi kFacade = {
 };
 
 void check(const GraphicsStatus& s) {
+    if (s.code != 0 && s.setting) throw SettingError(s.code, s.message, *s.setting);
     if (s.code != 0) throw Error(s.code, s.message);
 }
 
 }  // namespace
 
 void check_drawable(const RenderTarget& t, const Frame& view, const std::string& name) {
-    auto shortest = [](double v) {
-        char buf[kMaxNumberChars];
-        return std::string(buf, format_number(buf, v, 0));
-    };
-    auto cannot = [&](const std::string& why) { throw Error(kExitData, name + ": cannot draw: " + why); };
+    const std::string cannot = name + ": cannot draw: ";
+    const std::string dpi = number_string(t.dpi);
     // Cairo inverts every transformation it is given: a scale k is usable
     // when k is finite and k² neither underflows to 0 nor overflows.
     auto usable = [](double k) { return std::isfinite(k) && k > 0 && std::isfinite(k * k) && k * k > 0; };
     bool page = t.format == RenderFormat::pdf || t.format == RenderFormat::ps || t.format == RenderFormat::eps;
     double unit = page ? 72.0 / t.dpi : 1.0;
     if (!usable(unit))
-        cannot("--dpi " + shortest(t.dpi) + " makes a pixel " + shortest(unit) +
-               " pt on the page, beyond what Cairo can scale (try a dpi near 96)");
+        throw SettingError(kExitData, Setting::dpi, dpi,
+                           {cannot, Setting::dpi, " " + dpi + " makes a pixel " + number_string(unit) +
+                                                      " pt on the page, beyond what Cairo can scale (try a dpi near 96)"});
     // A PNG records the resolution as whole pixels per metre in 32 bits.
     if (t.format == RenderFormat::png && !(t.dpi / 0.0254 < 4294967295.0))
-        cannot("--dpi " + shortest(t.dpi) + " is more than a PNG can record (at most 109 million dpi)");
+        throw SettingError(kExitData, Setting::dpi, dpi,
+                           {cannot, Setting::dpi, " " + dpi + " is more than a PNG can record (at most 109 million dpi)"});
     double k = t.canvas.scale * unit;
-    if (!usable(t.canvas.scale) || !usable(t.canvas.scale_y) || !usable(k) || !usable(t.canvas.scale_y * unit))
-        cannot("the picture would be scaled by " + shortest(t.canvas.scale) + " px per unit" +
-               (page ? " (" + shortest(k) + " pt per unit at --dpi " + shortest(t.dpi) + ")" : std::string()) +
-               ", beyond what Cairo can invert (choose another --width, --height or --zoom)");
+    if (!usable(t.canvas.scale) || !usable(t.canvas.scale_y) || !usable(k) || !usable(t.canvas.scale_y * unit)) {
+        std::string scaled = cannot + "the picture would be scaled by " + number_string(t.canvas.scale) + " px per unit";
+        std::string beyond = ", beyond what Cairo can invert (choose another ";
+        if (page)
+            throw SettingError(kExitData, Setting::size, number_string(t.canvas.scale),
+                               {scaled + " (" + number_string(k) + " pt per unit at ", Setting::dpi, " " + dpi + ")" + beyond,
+                                Setting::size, ")"});
+        throw SettingError(kExitData, Setting::size, number_string(t.canvas.scale), {scaled + beyond, Setting::size, ")"});
+    }
     for (double corner : {view.x, view.y, view.y + view.height})
         if (!std::isfinite(corner * k))
-            cannot("the frame's corner " + shortest(corner) + " lands at an infinite device offset at scale " +
-                   shortest(k));
+            throw Error(kExitData, cannot + "the frame's corner " + number_string(corner) +
+                                       " lands at an infinite device offset at scale " + number_string(k));
 }
 
 const GraphicsApi& graphics() { return kFacade; }

@@ -247,8 +247,9 @@ std::string LineReader::read_all(std::size_t limit) {
         begin_ = end_ = 0;
     }
     if (all.size() > limit)
-        throw Error(kExitData, name_ + ": input larger than the limit of " + std::to_string(limit) +
-                                   " bytes (raise it with --max-input-size)");
+        throw SettingError(kExitData, Setting::max_input_size, std::to_string(limit),
+                           {name_ + ": input larger than the limit of " + std::to_string(limit) + " bytes (raise it with ",
+                            Setting::max_input_size, ")"});
     return all;
 }
 

@@ -445,7 +445,9 @@ private:
         apply_overrides(overrides_, s.basis, s.params);
         driver_ = std::make_unique<CurveDriver>(s.basis, s.params);
         const BasisSpec* spec = driver_->spec();
-        if (!spec) throw Error(kExitUsage, "--basis: unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")");
+        if (!spec)
+            throw SettingError(kExitUsage, Setting::basis, s.basis,
+                               {Setting::basis, ": unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")"});
         if (auto diag = driver_->check(); diag && !overrides_.points_only) report_setting(*diag, s);
         info_.name = declared_ ? name_ : std::string();
         info_.basis = spec;

@@ -506,17 +506,24 @@ Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string
     double pw = std::max(whole(c.width), 1.0);
     double ph = std::max(whole(c.height), 1.0);
     if (!std::isfinite(nw) || !std::isfinite(nh))
-        throw Error(kExitData, name + ": cannot draw: the frame around the curves is larger than the largest double "
-                                      "(1.8e308); choose a smaller --margin");
+        throw SettingError(kExitData, Setting::margin, "",
+                           {name + ": cannot draw: the frame around the curves is larger than the largest double "
+                                   "(1.8e308); choose a smaller ",
+                            Setting::margin});
     if (!std::isfinite(c.scale) || !std::isfinite(c.scale_y) || !std::isfinite(pw) || !std::isfinite(ph))
-        throw Error(kExitData, name + ": cannot draw: the picture's size overflows at " + size_text(s) +
-                                   " px per unit (choose another --width, --height or --zoom)");
+        throw SettingError(kExitData, Setting::size, size_text(s),
+                           {name + ": cannot draw: the picture's size overflows at " + size_text(s) +
+                                " px per unit (choose another ",
+                            Setting::size, ")"});
+    std::string size = size_text(pw) + "x" + size_text(ph);
     if (!(pw <= kMaxSide && ph <= kMaxSide))
-        throw Error(kExitData, name + ": the picture would be " + size_text(pw) + "x" + size_text(ph) +
-                                   " px, more than Cairo's limit of 32767 px per side (use --width, --height or --zoom)");
+        throw SettingError(kExitData, Setting::size, size,
+                           {name + ": the picture would be " + size + " px, more than Cairo's limit of 32767 px per side (use ",
+                            Setting::size, ")"});
     if (o.raster && pw * ph > static_cast<double>(o.max_pixels))
-        throw Error(kExitData, name + ": the picture would be " + size_text(pw) + "x" + size_text(ph) + " = " +
-                                   size_text(pw * ph) + " px, more than --max-pixels " + std::to_string(o.max_pixels));
+        throw SettingError(kExitData, Setting::max_pixels, std::to_string(o.max_pixels),
+                           {name + ": the picture would be " + size + " = " + size_text(pw * ph) + " px, more than ",
+                            Setting::max_pixels, " " + std::to_string(o.max_pixels)});
     c.px_width = static_cast<int>(pw);
     c.px_height = static_cast<int>(ph);
     return c;

@@ -266,7 +266,16 @@ TEST_CASE("the reader refuses bad CRCs, truncation, trailing garbage in chunks a
     std::string big = kSig;
     chunk(big, "IHDR", ihdr(2000, 2000, 8, 2));
     CHECK(decode_status(big, &msg) == 65);
-    CHECK(msg.find("(--max-pixels); nothing was decoded") != std::string::npos);
+    CHECK(msg == "t.png: the image is 2000x2000 pixels, more than the limit of 1000000 (max_pixels); nothing was decoded");
+    // The limit is named as data, so that the CLI can say --max-pixels.
+    Image im;
+    GraphicsStatus st = png::decode(big, "t.png", 1'000'000, im);
+    REQUIRE(st.setting);
+    CHECK(st.setting->setting == splice::formats::Setting::max_pixels);
+    CHECK(st.setting->value == "1000000");
+    splice::formats::SettingError e(st.code, st.message, *st.setting);
+    CHECK(e.worded([](splice::formats::Setting) -> std::string_view { return "--max-pixels"; }) ==
+          "t.png: the image is 2000x2000 pixels, more than the limit of 1000000 (--max-pixels); nothing was decoded");
     CHECK(decode_status("GIF89a") == 65);
 }
 

@@ -29,10 +29,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <splice/choices.hpp>
+#include <splice/formats/errors.hpp>
 #include <splice/formats/image_diff.hpp>
 #include <splice/formats/scene.hpp>
 
@@ -61,6 +63,7 @@ struct RenderTarget {
 struct GraphicsStatus {
     int code = 0;  // 0 ok, else an exit status (65, 70, …)
     std::string message;
+    std::optional<SettingNote> setting;  // set: the message is a SettingError's
 };
 
 struct VectorSize {
