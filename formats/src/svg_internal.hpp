@@ -5,10 +5,12 @@
 //                     per-element properties (viewport, font size, stroke)
 //   svg_values.cpp    attribute values: lengths, transform lists, viewBox,
 //                     style properties
-//   svg_geometry.cpp      geometry mode: the tree walk, transforms, <use>, nested <svg>
+//   svg_geometry.cpp  geometry mode: the tree walk, transforms, <use>, nested <svg>
 //   svg_shapes.cpp    path, rect, circle, ellipse, line, polyline, polygon as M/L/C/Z
 //   svg_sinks.cpp     PathSink adapters: transform, overflow check, into a CurveHandler
 //   svg_rewrite.cpp   document mode: the SVG written again with shapes as <path>
+// Before them, xml_prepare.cpp prepares the bytes (xml_prepare.hpp) and
+// line_index.hpp turns offsets into the lines and columns of messages.
 #pragma once
 
 #include <cmath>

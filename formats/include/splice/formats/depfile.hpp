@@ -25,7 +25,8 @@ struct DepRule {
     std::vector<std::string> included;  // files they included
 };
 
-// `path` escaped for a make rule.
+// `path` escaped for a make rule; a path holding a line break cannot be one
+// (a SettingError, 64, depfile).
 std::string make_escape(std::string_view path);
 
 // The depfile text for `rules` (see above).

@@ -12,7 +12,8 @@ bool file_exists(const std::string& path);
 // A PNG file's bytes for decode_png: the signature is checked on the first
 // bytes (65 at once for anything else, /dev/zero included), and at most as
 // many bytes are read as a PNG of `max_pixels` pixels can take stored
-// uncompressed (4.1 bytes a pixel and 1 MiB), never the whole of a huge file.
+// uncompressed (4.1 bytes a pixel and 1 MiB), never the whole of a huge file
+// (more: a SettingError, 65, max_pixels).
 std::string read_png_file(const std::string& path, long long max_pixels);
 // Through Output: a temporary beside the target, renamed into place.
 // `input` (may be empty) is refused as the target.

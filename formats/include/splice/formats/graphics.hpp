@@ -99,7 +99,8 @@ struct GraphicsApi {
 
 constexpr int kGraphicsApiVersion = 2;  // 2: RenderTarget::png_compression
 
-// Refuses, with Error(65) "NAME: cannot draw: …", a target whose
+// Refuses, with Error(65) "NAME: cannot draw: …" (a SettingError for dpi or
+// size when one of them is the cause), a target whose
 // user-to-device transform Cairo cannot use: a scale (px per user unit,
 // times 72/dpi pt per px on PDF/PS pages) that is not finite or whose square
 // is 0 or infinite (not invertible), or a frame corner that lands at an

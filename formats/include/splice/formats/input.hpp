@@ -20,7 +20,7 @@ namespace splice::formats {
 class LineReader {
 public:
     static constexpr std::size_t kMaxLine = 64u << 20;
-    // The default limit for inputs read whole (SVG, PDF): --max-input-size.
+    // The default limit for inputs read whole (SVG, PDF): max_input_size.
     static constexpr std::size_t kDefaultMaxInput = 64u << 20;
 
     explicit LineReader(const std::string& path);
@@ -40,7 +40,8 @@ public:
     // than needed for that.
     std::string_view peek();
     // The whole remaining input (for formats that need it all, e.g. SVG).
-    // More than `limit` bytes is Error 65, found before reading much past it.
+    // More than `limit` bytes is a SettingError (65, max_input_size), found
+    // before reading much past it.
     std::string read_all(std::size_t limit);
     // The size of a regular file being read; 0 for anything else (stdin, pipes, memory).
     std::size_t file_size() const;

@@ -60,7 +60,8 @@ struct PtsOptions {
     std::string output;
 };
 
-// Throws Error: 65 for bad data, 64 for a bad override, 66/74 for reading.
+// Throws Error: 65 for bad data, 64 for a bad override (an unknown basis: a
+// SettingError for basis), 66/74 for reading.
 void read_pts(LineReader& in, const Overrides& overrides, CurveHandler& handler, const PtsOptions& options = {});
 
 // Parses one .pts number token exactly as the reader does: a finite decimal

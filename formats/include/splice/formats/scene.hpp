@@ -143,8 +143,9 @@ constexpr double kDefaultSide = 512;
 // axes or grid.
 void add_axes(Scene& scene, Canvas& canvas);
 constexpr int kMaxSide = 32767;  // Cairo's image surface limit
-// Throws Error(65) "NAME: …" when a side exceeds kMaxSide or the pixel count
-// max_pixels, before anything is allocated.
+// Throws a SettingError(65) "NAME: …", before anything is allocated, when a
+// side exceeds kMaxSide or the pixel count max_pixels (size, max_pixels), or
+// when the frame or the scale overflows (margin, size).
 Canvas plan_canvas(double natural_width, double natural_height, const SizeOptions& options, const std::string& name);
 
 }  // namespace splice::formats
