@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "utf8.hpp"
+
 namespace splice::formats {
 
 std::string quote(std::string_view token) {
@@ -14,12 +16,11 @@ std::string quote(std::string_view token) {
             break;
         }
         unsigned char c = static_cast<unsigned char>(token[i]);
-        std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
-        bool valid = len > 0 && i + len <= token.size();
-        for (std::size_t k = 1; valid && k < len; ++k)
-            valid = (static_cast<unsigned char>(token[i + k]) & 0xC0) == 0x80;
+        char32_t cp;
+        const char* why;
+        std::size_t len = decode_utf8(token, i, cp, why);
         char esc[8];
-        if (!valid || c < 0x20 || c == 0x7F) {
+        if (len == 0 || c < 0x20 || c == 0x7F) {
             if (c == '\t') out += "\\t";
             else {
                 std::snprintf(esc, sizeof esc, "\\x%02X", c);

@@ -101,3 +101,10 @@ TEST_CASE("SettingError: which setting, its value, and the message in either wor
     splice::formats::SettingError copy(e.exit_code(), e.what(), e.note());  // as it crosses a module
     CHECK(copy.worded(option) == e.worded(option));
 }
+
+TEST_CASE("quote escapes what decode_utf8 refuses, so a message stays valid UTF-8") {
+    CHECK(splice::formats::quote("caf\xC3\xA9") == "\"caf\xC3\xA9\"");
+    CHECK(splice::formats::quote("a\xC0\xAF") == "\"a\\xC0\\xAF\"");          // overlong '/'
+    CHECK(splice::formats::quote("\xED\xA0\x80") == "\"\\xED\\xA0\\x80\"");  // a surrogate
+    CHECK(splice::formats::quote("t\tq\"") == "\"t\\tq\\\"\"");
+}
