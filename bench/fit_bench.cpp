@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include <splice/fit_data.hpp>
+#include <splice/fit_points.hpp>
 #include <splice/flatten.hpp>
 
 #ifdef SPLICE_BENCH_FREETYPE

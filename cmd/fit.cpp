@@ -9,7 +9,7 @@
 #include <vector>
 
 #include <splice/distance.hpp>
-#include <splice/fit_data.hpp>
+#include <splice/fit_points.hpp>
 #include <splice/flatten.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/number.hpp>

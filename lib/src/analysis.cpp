@@ -1,11 +1,11 @@
 #include <splice/analysis.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
-#include "poly.hpp"
+#include "format_short.hpp"
+#include "numeric.hpp"
 #include "scale.hpp"
 
 namespace splice {
@@ -98,13 +98,6 @@ double scale_of(const CubicBezier& a, const CubicBezier& b) {
     r.add(control_bounds(b));
     double d = std::hypot(r.width(), r.height());
     return d > 1e-300 ? d : 1e-300;
-}
-
-// Shortest round-trip decimal, for messages.
-std::string text(double v) {
-    char buf[32];
-    auto r = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, r.ptr);
 }
 
 double angle_between(Vec2 a, Vec2 b) { return std::atan2(std::fabs(cross(a, b)), dot(a, b)); }
@@ -213,7 +206,7 @@ SampleValues sample_values(const SampleSpec& spec, double total) {
             double v = spec.at[i];
             double slack = 1e-12 * std::max(1.0, end);
             if (!(v >= -slack && v <= end + slack)) {
-                r.problem = Diagnostic{std::string(unit) + " " + text(v) + " is outside [0, " + text(end) + "]",
+                r.problem = Diagnostic{std::string(unit) + " " + detail::format_short(v) + " is outside [0, " + detail::format_short(end) + "]",
                                        "at", static_cast<std::ptrdiff_t>(i)};
                 return r;
             }
@@ -432,8 +425,8 @@ ThetaValues solve_theta(std::span<const CubicBezier> chain, const FunctionCheck&
         double t = ts[i];
         double slack = 1e-12 * std::max(1.0, hi_x - lo_x);
         if (!(t >= lo_x - slack && t <= hi_x + slack)) {
-            r.problem = Diagnostic{"t = " + text(t) + " is outside the curve's x range [" + text(lo_x) + ", " +
-                                       text(hi_x) + "]",
+            r.problem = Diagnostic{"t = " + detail::format_short(t) + " is outside the curve's x range [" + detail::format_short(lo_x) + ", " +
+                                       detail::format_short(hi_x) + "]",
                                    "at", static_cast<std::ptrdiff_t>(i)};
             return r;
         }

@@ -233,7 +233,7 @@ MaybeDiagnostic check_catmull_rom(const BasisParams& p) {
 
 // A chain of pieces sharing end points and nothing else.
 Continuity c0(const BasisParams&) { return Continuity::C0; }
-// One curve, cut into fitted cubics (fit.hpp: the pieces keep the curve's
+// One curve, cut into fitted cubics (fit_curve.hpp: the pieces keep the curve's
 // tangent directions at every cut).
 Continuity fitted(const BasisParams&) { return Continuity::G1; }
 // Points with their tangents: both sides of a joint use the same tangent.

@@ -57,6 +57,4 @@ MaybeDiagnostic check_knot_params(const BasisParams&);
 Continuity knot_continuity(const BasisParams&, bool rational);
 MaybeDiagnostic check_interpolating(const BasisParams&);
 
-std::string format_short(double v);
-
 }  // namespace splice::detail

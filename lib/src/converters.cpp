@@ -3,7 +3,6 @@
 // and Hermite input. Each holds its points (these are global constructions)
 // and emits in finish().
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,26 +12,14 @@
 #include <splice/nurbs.hpp>
 
 #include "basis_internal.hpp"
+#include "format_short.hpp"
 
 namespace splice::detail {
-
-std::string format_short(double v) {
-    // Shortest round-trip form for messages, without I/O headers (lib has none).
-    char buf[32];
-    for (int prec = 1; prec <= 17; ++prec) {
-        // to_chars with precision is locale-free; try increasing precision until exact.
-        auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, prec);
-        double back = 0;
-        std::from_chars(buf, r.ptr, back);
-        if (back == v) return std::string(buf, r.ptr);
-    }
-    return std::to_string(v);
-}
 
 namespace {
 
 // Emits approximated or exact cubics for a list of exact pieces, with the
-// tolerance rule of fit.hpp, and reports the accuracy when anything was fitted.
+// tolerance rule of fit_curve.hpp, and reports the accuracy when anything was fitted.
 MaybeDiagnostic emit_pieces(const std::vector<RationalBezier>& pieces, const BasisParams& p, SegmentSink& sink,
                             bool closed, bool lines) {
     Rect box;
@@ -280,7 +267,7 @@ MaybeDiagnostic check_knot_params(const BasisParams& p) { return check_knots(p.k
 // (positive weights). Each emitted cubic runs over u ∈ [0, 1], one knot span:
 // where spans differ in length the derivatives scale by the span, so C1 and C2
 // become G1 and G2. Fitted pieces (degree above 3, or weights) keep only the
-// tangent direction (fit.hpp): G1 where the curve is at least C1.
+// tangent direction (fit_curve.hpp): G1 where the curve is at least C1.
 Continuity knot_continuity(const BasisParams& p, bool rational) {
     const std::vector<double>& t = p.knots;
     const auto deg = static_cast<std::size_t>(p.degree);

@@ -2,31 +2,15 @@
 
 #include <cmath>
 
+#include "numeric.hpp"
+
 namespace splice {
 namespace {
 
-// Roots in (0, 1) of a·u² + b·u + c, the derivative of one coordinate:
+// Roots in (0, 1) of one coordinate's derivative:
 // Q'(u)/3 = (1-u)²d0 + 2u(1-u)d1 + u²d2 = (d0 - 2d1 + d2)u² + 2(d1 - d0)u + d0.
 int derivative_roots(double d0, double d1, double d2, double out[2]) {
-    double a = d0 - 2 * d1 + d2, b = 2 * (d1 - d0), c = d0;
-    int n = 0;
-    auto keep = [&](double u) {
-        if (u > 0 && u < 1) out[n++] = u;
-    };
-    double scale = std::fabs(a) + std::fabs(b) + std::fabs(c);
-    if (scale == 0) return 0;
-    if (std::fabs(a) <= 1e-12 * scale) {
-        if (b != 0) keep(-c / b);
-        return n;
-    }
-    double disc = b * b - 4 * a * c;
-    if (disc < 0) return 0;
-    double s = std::sqrt(disc);
-    // Numerically stable pair (no cancellation between -b and ±s).
-    double q = -0.5 * (b + std::copysign(s, b));
-    keep(q / a);
-    if (q != 0) keep(c / q);
-    return n;
+    return detail::quadratic_roots(d0 - 2 * d1 + d2, 2 * (d1 - d0), d0, 0.0, 1.0, out);
 }
 
 }  // namespace

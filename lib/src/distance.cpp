@@ -19,6 +19,57 @@ double box_distance(const Rect& r, Vec2 p) {
     return std::hypot(dx, dy);
 }
 
+// The one root in [0, 1] of the quintic with Bernstein coefficients b (whose
+// signs change exactly once): the Illinois method.
+double single_root(const double (&b)[6]) {
+    auto eval = [&](double t) {
+        double c[6];
+        std::copy(b, b + 6, c);
+        for (int r = 1; r < 6; ++r)
+            for (int i = 0; i < 6 - r; ++i) c[i] = (1 - t) * c[i] + t * c[i + 1];
+        return c[0];
+    };
+    // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
+    // Estimates 1e-15 apart are taken for convergence only once the bracket confirms it
+    // (the sign changes within 1e-15 on the open side): an end value near 0 (the root of
+    // Q' at a cusp sits on the split point u = ½) makes the estimates creep from that end
+    // by tiny steps, which the old unconfirmed rule (1e-13) took for the root, answering
+    // the end instead (a cusp curve was 1.64 from itself). Unconfirmed, the next step bisects.
+    constexpr double kConverged = 1e-15;  // in u of this piece: the distance to ~1e-15 of the size
+    double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
+    int side = 0;
+    bool bisect = false;
+    for (int it = 0; it < 200 && z - a > 1e-16; ++it) {
+        double m = (a * fz - z * fa) / (fz - fa);
+        if (bisect || !(m > a && m < z)) m = 0.5 * (a + z);
+        bisect = false;
+        double fm = eval(m);
+        if (fm == 0) { a = z = m; break; }
+        if ((fm < 0) == (fa < 0)) {
+            a = m;
+            fa = fm;
+            if (side == -1) fz *= 0.5;
+            side = -1;
+        } else {
+            z = m;
+            fz = fm;
+            if (side == 1) fa *= 0.5;
+            side = 1;
+        }
+        if (std::fabs(m - prev) < kConverged) {
+            if (z - a <= 2 * kConverged) break;
+            double t = m == a ? std::min(z, m + kConverged) : std::max(a, m - kConverged), ft = eval(t);
+            bool t_like_a = (ft < 0) == (fa < 0) && ft != 0;
+            // Confirmed: m itself (the secant's estimate, far nearer than 1e-13 as a rule).
+            if (m == a) { if (t_like_a) a = t, fa = ft; else { z = a; break; } }
+            else { if (t_like_a) { a = z; break; } z = t, fz = ft; }
+            bisect = true;
+        }
+        prev = m;
+    }
+    return 0.5 * (a + z);
+}
+
 // Branch and bound over [lo, hi]: q is the cubic restricted to it and b the
 // quintic (Q - p)·Q' there (Bernstein coefficients). An interval whose
 // control box is no nearer than the best point so far is dropped; one with
@@ -40,52 +91,7 @@ void nearest_search(const CubicBezier& q, const double (&b)[6], double lo, doubl
     if (all_zero) { consider(0.5 * (lo + hi)); return; }
     if (changes == 0) return;
     if (changes == 1) {
-        auto eval = [&](double t) {
-            double c[6];
-            std::copy(b, b + 6, c);
-            for (int r = 1; r < 6; ++r)
-                for (int i = 0; i < 6 - r; ++i) c[i] = (1 - t) * c[i] + t * c[i + 1];
-            return c[0];
-        };
-        // Illinois (modified regula falsi): bracketing like bisection, superlinear like the secant.
-        // Estimates 1e-15 apart are taken for convergence only once the bracket confirms it
-        // (the sign changes within 1e-15 on the open side): an end value near 0 (the root of
-        // Q' at a cusp sits on the split point u = ½) makes the estimates creep from that end
-        // by tiny steps, which the old unconfirmed rule (1e-13) took for the root, answering
-        // the end instead (a cusp curve was 1.64 from itself). Unconfirmed, the next step bisects.
-        constexpr double kConverged = 1e-15;  // in u of this piece: the distance to ~1e-15 of the size
-        double a = 0, z = 1, fa = b[0], fz = b[5], prev = -1;
-        int side = 0;
-        bool bisect = false;
-        for (int it = 0; it < 200 && z - a > 1e-16; ++it) {
-            double m = (a * fz - z * fa) / (fz - fa);
-            if (bisect || !(m > a && m < z)) m = 0.5 * (a + z);
-            bisect = false;
-            double fm = eval(m);
-            if (fm == 0) { a = z = m; break; }
-            if ((fm < 0) == (fa < 0)) {
-                a = m;
-                fa = fm;
-                if (side == -1) fz *= 0.5;
-                side = -1;
-            } else {
-                z = m;
-                fz = fm;
-                if (side == 1) fa *= 0.5;
-                side = 1;
-            }
-            if (std::fabs(m - prev) < kConverged) {
-                if (z - a <= 2 * kConverged) break;
-                double t = m == a ? std::min(z, m + kConverged) : std::max(a, m - kConverged), ft = eval(t);
-                bool t_like_a = (ft < 0) == (fa < 0) && ft != 0;
-                // Confirmed: m itself (the secant's estimate, far nearer than 1e-13 as a rule).
-                if (m == a) { if (t_like_a) a = t, fa = ft; else { z = a; break; } }
-                else { if (t_like_a) { a = z; break; } z = t, fz = ft; }
-                bisect = true;
-            }
-            prev = m;
-        }
-        consider(lo + (hi - lo) * 0.5 * (a + z));
+        consider(lo + (hi - lo) * single_root(b));
         return;
     }
     if (depth >= 40 || hi - lo < 1e-15) { consider(0.5 * (lo + hi)); return; }
@@ -344,6 +350,15 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
         if (v > best) { best = v; r = {v, at, near}; }
     }
     return r;
+}
+
+double points_to_curves(std::span<const Vec2> points, std::span<const CubicBezier> b) {
+    if (points.empty()) return 0;
+    if (b.empty()) return kInf;
+    NearestIndex index(b);
+    double worst = 0;
+    for (Vec2 p : points) worst = std::max(worst, index.query(p).distance);
+    return worst;
 }
 
 HausdorffDistance hausdorff(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {

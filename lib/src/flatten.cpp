@@ -5,7 +5,7 @@
 
 #include <splice/distance.hpp>
 
-#include "poly.hpp"
+#include "numeric.hpp"
 #include "scale.hpp"
 
 namespace splice {
@@ -101,12 +101,16 @@ DensityTable density_table(const CubicBezier& c) {
     return t;
 }
 
+struct Range {
+    double min, max;
+};
+
 // Range over [u0, u1] of f(u) = f0 + f1·u + f2·u² + f3·u³: the ends and the
 // zeros of f' inside.
-detail::Range power_range(double f0, double f1, double f2, double f3, double u0, double u1) {
+Range power_range(double f0, double f1, double f2, double f3, double u0, double u1) {
     auto f = [&](double u) { return f0 + u * (f1 + u * (f2 + u * f3)); };
     double e0 = f(u0), e1 = f(u1);
-    detail::Range r{std::min(e0, e1), std::max(e0, e1)};
+    Range r{std::min(e0, e1), std::max(e0, e1)};
     double roots[2];
     int n = detail::quadratic_roots(3 * f3, 2 * f2, f1, u0, u1, roots);
     for (int i = 0; i < n; ++i) {
@@ -137,8 +141,8 @@ double chord_error(const UnitChain& chain, ChainPosition a, Vec2 pa, ChainPositi
         // Q(u) − a = C0 + C1·u + C2·u² + C3·u³
         Vec2 c0 = c.p0 - pa, c1 = 3.0 * (c.p1 - c.p0), c2 = 3.0 * (c.p0 - 2.0 * c.p1 + c.p2),
              c3 = c.p3 - c.p0 + 3.0 * (c.p1 - c.p2);
-        detail::Range off = power_range(cross(d, c0), cross(d, c1), cross(d, c2), cross(d, c3), u0, u1);
-        detail::Range along = power_range(dot(d, c0), dot(d, c1), dot(d, c2), dot(d, c3), u0, u1);
+        Range off = power_range(cross(d, c0), cross(d, c1), cross(d, c2), cross(d, c3), u0, u1);
+        Range along = power_range(dot(d, c0), dot(d, c1), dot(d, c2), dot(d, c3), u0, u1);
         h = std::max(h, std::max(-off.min, off.max));
         lo = std::min(lo, along.min);
         hi = std::max(hi, along.max);
@@ -212,16 +216,13 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
             const double x1 = cross(d, l1), x2 = cross(d, l2), x3 = cross(d, l3), h0 = cross(d, c->p0 - pa);
             const double qb = x2 - x1, qa = x3 - x2 - qb;  // h'/3 = x1 + 2·qb·u + qa·u²
             if (!last) hmax = std::max(hmax, std::fabs(h0 + x1 + x2 + x3));  // h(1), the joint
-            // The zeros of h', clamped into [u0, u1] (NaN to u0): every candidate is
-            // then a point of the piece, where |h| is at most its maximum, and the
-            // maximum itself is among them (at an end, or at a zero inside). When
-            // disc < 0 the two are just other points of the piece. No branches:
-            // whether a zero lies inside is data, not a pattern to predict.
-            // (The argument order is the NaN rule: std::min(NaN, u1) is NaN and
-            // std::max(u0, NaN) is u0. Do not swap them.)
-            const double disc = qb * qb - qa * x1;
-            const double q = -(qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
-            const double r1 = std::max(u0, std::min(q / qa, u1)), r2 = std::max(u0, std::min(x1 / q, u1));
+            // The zeros of h', clamped into [u0, u1]: every candidate is then a
+            // point of the piece, where |h| is at most its maximum, and the maximum
+            // itself is among them (at an end, or at a zero inside). No branches:
+            // whether a zero lies inside is data, not a pattern to predict. This
+            // is detail::quadratic_roots in its branch-free form (numeric.hpp;
+            // test_numeric.cpp checks that the two agree).
+            const auto [r1, r2] = detail::clamped_quadratic_roots(qa, qb, x1, u0, u1);
             const double h1 = std::fabs(h0 + r1 * (3 * x1 + r1 * (3 * qb + r1 * qa)));
             const double h2 = std::fabs(h0 + r2 * (3 * x1 + r2 * (3 * qb + r2 * qa)));
             hmax = std::max(hmax, std::max(h1, h2));

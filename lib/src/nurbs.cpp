@@ -1,17 +1,12 @@
 #include <splice/nurbs.hpp>
 
 #include "basis_internal.hpp"
+#include "format_short.hpp"
 
 #include <cmath>
 #include <string>
 
 namespace splice {
-namespace {
-
-std::string num(double v) { return detail::format_short(v); }
-
-}  // namespace
-
 std::vector<double> clamped_uniform_knots(int n, int p) {
     std::vector<double> k;
     int inner = n - p;  // number of spans
@@ -32,7 +27,7 @@ MaybeDiagnostic check_knots(std::span<const double> t, int p) {
     for (std::ptrdiff_t i = 0; i < m; ++i) {
         if (!std::isfinite(t[i])) return Diagnostic{"knots must be finite numbers", "knots", i};
         if (i > 0 && t[i] < t[i - 1])
-            return Diagnostic{"knots must be non-decreasing, found " + num(t[i]) + " after " + num(t[i - 1]), "knots",
+            return Diagnostic{"knots must be non-decreasing, found " + detail::format_short(t[i]) + " after " + detail::format_short(t[i - 1]), "knots",
                               i};
     }
     std::ptrdiff_t run = 1;
@@ -41,7 +36,7 @@ MaybeDiagnostic check_knots(std::span<const double> t, int p) {
         std::ptrdiff_t first = i - run;
         bool interior = first > p && i - 1 < m - p - 1;
         if (run > p + 1 || (interior && run > p))
-            return Diagnostic{"knot " + num(t[first]) + " is repeated " + std::to_string(run) + " times; degree " +
+            return Diagnostic{"knot " + detail::format_short(t[first]) + " is repeated " + std::to_string(run) + " times; degree " +
                                   std::to_string(p) + " allows at most " + std::to_string(interior ? p : p + 1) +
                                   (interior ? " inside the curve (more would break it apart)" : " at an end"),
                               "knots", first + (interior ? p : p + 1)};
@@ -71,8 +66,8 @@ MaybeDiagnostic check_nurbs(const Nurbs& c, std::string_view what) {
     if (auto d = check_knots(c.knots, c.degree)) return d;
     if (!(c.knots[static_cast<std::size_t>(c.degree)] < c.knots[static_cast<std::size_t>(n)]))
         return Diagnostic{"the knots leave the curve empty: knot " + std::to_string(c.degree + 1) + " (" +
-                              num(c.knots[static_cast<std::size_t>(c.degree)]) + ") must be less than knot " +
-                              std::to_string(n + 1) + " (" + num(c.knots[static_cast<std::size_t>(n)]) + ")",
+                              detail::format_short(c.knots[static_cast<std::size_t>(c.degree)]) + ") must be less than knot " +
+                              std::to_string(n + 1) + " (" + detail::format_short(c.knots[static_cast<std::size_t>(n)]) + ")",
                           "knots", c.degree};
     return std::nullopt;
 }

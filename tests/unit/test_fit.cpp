@@ -1,4 +1,4 @@
-// Fit (fit.hpp) through the bases it serves: a Bézier of any degree, a
+// Fit (fit_curve.hpp) through the bases it serves: a Bézier of any degree, a
 // rational Bézier and NURBS pieces become cubics within the tolerance,
 // measured against the Bernstein sum and Cox–de Boor evaluation written here
 // (two-sided distance on dense samples), the default tolerance, and how the

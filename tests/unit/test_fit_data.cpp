@@ -10,7 +10,7 @@
 
 #include <splice/analysis.hpp>
 #include <splice/distance.hpp>
-#include <splice/fit_data.hpp>
+#include <splice/fit_points.hpp>
 
 #include "support.hpp"
 

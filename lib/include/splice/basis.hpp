@@ -43,7 +43,7 @@
 #include <splice/analysis.hpp>
 #include <splice/cubic_bezier.hpp>
 #include <splice/diagnostic.hpp>
-#include <splice/fit.hpp>
+#include <splice/fit_curve.hpp>
 
 namespace splice {
 

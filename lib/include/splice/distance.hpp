@@ -32,6 +32,8 @@
 //                outward until no unvisited cell can be nearer; a cubic whose
 //                control box is no nearer than the best so far is skipped
 //                (the box contains the curve).
+// points_to_curves  h(P → B) for a set of points P: each point's nearest point
+//                on B, through the same grid (exact, no sampling).
 // hausdorff      max(h(A → B), h(B → A)), with the points where it is attained.
 #pragma once
 
@@ -55,6 +57,11 @@ struct DirectedDistance {
 };
 // Empty B: infinite distance; empty A: 0.
 DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b);
+
+// h(points → B): the largest distance from any of the points to B, each
+// point's nearest point on B exact (nearest_point), found through the grid
+// that directed_distance uses. No points: 0; empty B: +infinity.
+double points_to_curves(std::span<const Vec2> points, std::span<const CubicBezier> b);
 
 struct HausdorffDistance {
     double distance = 0;

@@ -1,5 +1,5 @@
 // Fitting data: few cubic Béziers through a sequence of points, within a
-// measured tolerance (the way back from points to curves; fit.hpp is the
+// measured tolerance (the way back from points to curves; fit_curve.hpp is the
 // way from exact curves to cubics and lends its Accuracy record).
 //
 // The guarantee (what fit_points returns when `met`): every input point is
@@ -90,8 +90,8 @@ MaybeDiagnostic check_fit_input(std::span<const Vec2> points, const FitDataOptio
 FitData fit_points(std::span<const Vec2> points, const FitDataOptions& options);
 
 // The two one-sided distances of the guarantee, measured independently of
-// the fit: every point against every segment (nearest_point, pruned by control
-// boxes) and the curve against the polyline (directed_distance, distance.hpp).
+// the fit: every point against the curve (points_to_curves, exact nearest
+// points) and the curve against the polyline (directed_distance, distance.hpp).
 struct FitError {
     double points_to_curve = 0, curve_to_polyline = 0;
     double worst() const { return points_to_curve > curve_to_polyline ? points_to_curve : curve_to_polyline; }

@@ -1,4 +1,4 @@
-#include <splice/fit.hpp>
+#include <splice/fit_curve.hpp>
 
 #include <algorithm>
 #include <cmath>
