@@ -108,6 +108,8 @@ add_dependencies(render_svg_conformance splice)
 add_splice_test(unit_analysis unit/test_analysis.cpp)
 add_splice_test(unit_flatten unit/test_flatten.cpp)
 add_splice_test(unit_distance unit/test_distance.cpp)
+add_splice_test(unit_numeric unit/test_numeric.cpp)  # lib/src/numeric.hpp, an internal header
+target_include_directories(unit_numeric PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 add_splice_test(cli_analysis cli/test_analysis_cli.cpp)
 add_dependencies(cli_analysis splice)
 add_splice_test(unit_bezier_reader unit/test_bezier_reader.cpp)

@@ -275,12 +275,11 @@ public:
         ChainPosition a{first, 0};
         Vec2 pa = chain_[first].p0;  // the run's start (not on any hot path)
         double ga = 0;  // G at a, within a's cubic
-        double bias = 1, pending = 1;  // the step's bias on cubic bias_segment; the next one
-        std::size_t bias_segment = SIZE_MAX, pending_segment = SIZE_MAX;
+        Bias bias;
         for (;;) {
             ensure(a.segment + kMaxHops + 1);
             // The density step for an error of kTarget·TOL, then corrections on it.
-            double step = a.segment == bias_segment ? step_ * bias : step_;
+            double step = a.segment == bias.segment ? step_ * bias.now : step_;
             double lo = 0, hi = 0, glo = 0;
             Err elo2{0, 1}, ehi2{0, 1};  // their err², as n / d (divided only where needed)
             ChainPosition good{};
@@ -318,36 +317,10 @@ public:
                 }
             }
             if (!(lo > 0)) {  // no step passed (a cusp, a backtracking line): halve in parameter
-                bool at_end = false;
-                double gb = 0;
-                good = walk(a, ga, step, gb, at_end);
-                if (!(a.segment < good.segment || (a.segment == good.segment && a.u < good.u))) {
-                    // No progress at all: to the end of a's cubic (or the next), inside the set-up window.
-                    good = a.u < 1 || a.segment == last ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
-                    at_end = good.segment == last;
-                }
-                pgood = point(good);
-                good_at_end = at_end;
-                halve(a, pa, good, pgood, 0);
-                glo = g_at(good);
+                good = halve_stuck(a, pa, ga, step, good_at_end, pgood, glo);
             } else {
                 out_.push_back({pgood, good});
-                // The step that would have hit the aim, when this chord stayed on its
-                // cubic, for the chord after the next: one chord later than it could
-                // be, so that no chord's step waits for the check of the one before
-                // (a data dependency the processor cannot run ahead of, as it runs
-                // ahead of the branches). Selects, not branches: it is data, not a pattern.
-                // The branch on the segment is known as soon as the walk is (cheap to
-                // mispredict); the bias itself, which waits for the check, is selected.
-                bias = pending;
-                bias_segment = pending_segment;
-                pending_segment = SIZE_MAX;
-                if (good.segment == a.segment) {
-                    const double ideal = lo * bias_scale_ * std::sqrt(std::sqrt(elo2.d / elo2.n));  // err = 0: ∞
-                    const bool keep = (ideal > 0.5) & (ideal < 2);
-                    pending = keep ? ideal : pending;
-                    pending_segment = keep ? a.segment : SIZE_MAX;
-                }
+                learn(bias, a, good, lo, elo2);
             }
             if (good_at_end) return;
             a = good;
@@ -365,6 +338,56 @@ private:
     static constexpr std::size_t kChunk = 128;  // cubics set up at a time (well inside the ring)
     static constexpr int kTries = 12;
     static constexpr int kBracketTries = 3;
+
+    // The chord's err² as the quotient n / d (d > 0).
+    struct Err {
+        double n, d;
+    };
+
+    // The step's bias on cubic `segment` (1: none learnt), and the one learnt
+    // last, waiting for its turn.
+    struct Bias {
+        double now = 1, pending = 1;
+        std::size_t segment = SIZE_MAX, pending_segment = SIZE_MAX;
+    };
+
+    // After the chord a → good (the longest passing step lo, its err² elo2):
+    // the step that would have hit the aim, when this chord stayed on its
+    // cubic, for the chord after the next: one chord later than it could
+    // be, so that no chord's step waits for the check of the one before
+    // (a data dependency the processor cannot run ahead of, as it runs
+    // ahead of the branches). Selects, not branches: it is data, not a pattern.
+    // The branch on the segment is known as soon as the walk is (cheap to
+    // mispredict); the bias itself, which waits for the check, is selected.
+    void learn(Bias& bias, ChainPosition a, ChainPosition good, double lo, Err elo2) const {
+        bias.now = bias.pending;
+        bias.segment = bias.pending_segment;
+        bias.pending_segment = SIZE_MAX;
+        if (good.segment == a.segment) {
+            const double ideal = lo * bias_scale_ * std::sqrt(std::sqrt(elo2.d / elo2.n));  // err = 0: ∞
+            const bool keep = (ideal > 0.5) & (ideal < 2);
+            bias.pending = keep ? ideal : bias.pending;
+            bias.pending_segment = keep ? a.segment : SIZE_MAX;
+        }
+    }
+
+    // No step passed from a: halving in parameter up to where the walk with
+    // `step` got (without progress at all: the end of a's cubic, or of the
+    // next, inside the set-up window). Returns that end, with its point, its
+    // G and whether it is the run's end.
+    ChainPosition halve_stuck(ChainPosition a, Vec2 pa, double ga, double step, bool& at_end, Vec2& pb, double& gb) {
+        double g = 0;
+        at_end = false;
+        ChainPosition b = walk(a, ga, step, g, at_end);
+        if (!(a.segment < b.segment || (a.segment == b.segment && a.u < b.u))) {
+            b = a.u < 1 || a.segment == last_ ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
+            at_end = b.segment == last_;
+        }
+        pb = point(b);
+        halve(a, pa, b, pb, 0);
+        gb = g_at(b);
+        return b;
+    }
 
     // Per cubic: start, legs, and the density table G(u) = ∫₀^u g, g = √|k|,
     // k = |Q' × Q''| / |Q'| taken at the pieces' midpoints (piecewise constant).
@@ -455,10 +478,6 @@ private:
         return c.p0 + u * (c1 + u * (c2 + u * c3));
     }
 
-    // The chord's err² as the quotient n / d (d > 0).
-    struct Err {
-        double n, d;
-    };
     bool passes(Err e) const { return e.n <= tol2_ * e.d; }
     Err error2(ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb) const {
         double len2 = 0;
