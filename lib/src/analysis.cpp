@@ -9,6 +9,8 @@
 #include "scale.hpp"
 
 namespace splice {
+
+using detail::format_short;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -206,7 +208,8 @@ SampleValues sample_values(const SampleSpec& spec, double total) {
             double v = spec.at[i];
             double slack = 1e-12 * std::max(1.0, end);
             if (!(v >= -slack && v <= end + slack)) {
-                r.problem = Diagnostic{std::string(unit) + " " + detail::format_short(v) + " is outside [0, " + detail::format_short(end) + "]",
+                r.problem = Diagnostic{std::string(unit) + " " + format_short(v) + " is outside [0, " +
+                                           format_short(end) + "]",
                                        "at", static_cast<std::ptrdiff_t>(i)};
                 return r;
             }
@@ -425,8 +428,8 @@ ThetaValues solve_theta(std::span<const CubicBezier> chain, const FunctionCheck&
         double t = ts[i];
         double slack = 1e-12 * std::max(1.0, hi_x - lo_x);
         if (!(t >= lo_x - slack && t <= hi_x + slack)) {
-            r.problem = Diagnostic{"t = " + detail::format_short(t) + " is outside the curve's x range [" + detail::format_short(lo_x) + ", " +
-                                       detail::format_short(hi_x) + "]",
+            r.problem = Diagnostic{"t = " + format_short(t) + " is outside the curve's x range [" +
+                                       format_short(lo_x) + ", " + format_short(hi_x) + "]",
                                    "at", static_cast<std::ptrdiff_t>(i)};
             return r;
         }

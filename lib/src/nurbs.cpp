@@ -7,6 +7,9 @@
 #include <string>
 
 namespace splice {
+
+using detail::format_short;
+
 std::vector<double> clamped_uniform_knots(int n, int p) {
     std::vector<double> k;
     int inner = n - p;  // number of spans
@@ -27,8 +30,9 @@ MaybeDiagnostic check_knots(std::span<const double> t, int p) {
     for (std::ptrdiff_t i = 0; i < m; ++i) {
         if (!std::isfinite(t[i])) return Diagnostic{"knots must be finite numbers", "knots", i};
         if (i > 0 && t[i] < t[i - 1])
-            return Diagnostic{"knots must be non-decreasing, found " + detail::format_short(t[i]) + " after " + detail::format_short(t[i - 1]), "knots",
-                              i};
+            return Diagnostic{"knots must be non-decreasing, found " + format_short(t[i]) + " after " +
+                                  format_short(t[i - 1]),
+                              "knots", i};
     }
     std::ptrdiff_t run = 1;
     for (std::ptrdiff_t i = 1; i <= m; ++i) {
@@ -36,8 +40,9 @@ MaybeDiagnostic check_knots(std::span<const double> t, int p) {
         std::ptrdiff_t first = i - run;
         bool interior = first > p && i - 1 < m - p - 1;
         if (run > p + 1 || (interior && run > p))
-            return Diagnostic{"knot " + detail::format_short(t[first]) + " is repeated " + std::to_string(run) + " times; degree " +
-                                  std::to_string(p) + " allows at most " + std::to_string(interior ? p : p + 1) +
+            return Diagnostic{"knot " + format_short(t[first]) + " is repeated " + std::to_string(run) +
+                                  " times; degree " + std::to_string(p) + " allows at most " +
+                                  std::to_string(interior ? p : p + 1) +
                                   (interior ? " inside the curve (more would break it apart)" : " at an end"),
                               "knots", first + (interior ? p : p + 1)};
         run = 1;
@@ -66,8 +71,8 @@ MaybeDiagnostic check_nurbs(const Nurbs& c, std::string_view what) {
     if (auto d = check_knots(c.knots, c.degree)) return d;
     if (!(c.knots[static_cast<std::size_t>(c.degree)] < c.knots[static_cast<std::size_t>(n)]))
         return Diagnostic{"the knots leave the curve empty: knot " + std::to_string(c.degree + 1) + " (" +
-                              detail::format_short(c.knots[static_cast<std::size_t>(c.degree)]) + ") must be less than knot " +
-                              std::to_string(n + 1) + " (" + detail::format_short(c.knots[static_cast<std::size_t>(n)]) + ")",
+                              format_short(c.knots[static_cast<std::size_t>(c.degree)]) + ") must be less than knot " +
+                              std::to_string(n + 1) + " (" + format_short(c.knots[static_cast<std::size_t>(n)]) + ")",
                           "knots", c.degree};
     return std::nullopt;
 }

@@ -14,7 +14,9 @@ using namespace splice::detail;
 
 namespace {
 
-int roots(double a, double b, double c, double lo, double hi, double out[2]) { return quadratic_roots(a, b, c, lo, hi, out); }
+int roots(double a, double b, double c, double lo, double hi, double out[2]) {
+    return quadratic_roots(a, b, c, lo, hi, out);
+}
 
 }  // namespace
 

@@ -1,5 +1,6 @@
-// Fit: cubic Bézier approximation of an exact curve within a tolerance, with
-// the error measured, not estimated.
+// Fitting an exact curve: cubic Bézier approximation of an exact curve within
+// a tolerance, with the error measured, not estimated (fit_points.hpp fits
+// cubics to a sequence of points instead).
 //
 // The exact curve is a RationalBezier f on [0, 1] (a high-degree Bézier, a
 // rational Bézier, or one NURBS piece). A piece [a, b] of it is replaced by

@@ -3,7 +3,7 @@
 // The exact offset of a cubic Q at signed distance D is O(u) = Q(u) + D·N(u),
 // N the unit normal (−dy, dx)/|Q'| of the direction of travel: left of travel
 // when y grows upwards. O'(u) = Q'(u)·(1 − D·κ(u)) with κ signed, > 0 turning
-// left (the 1 + D·κ with κ measured the other way round): where the
+// left (written 1 + D·κ elsewhere, with κ measured the other way round): where the
 // curvature radius equals |D| on the offset's side, 1 − D·κ = 0 and O has a
 // cusp; where it is smaller O runs backwards (a "reversed" stretch) and makes
 // a swallowtail loop.

@@ -31,8 +31,8 @@ EndBinding next_start(const CubicBezier& c, FitContinuity k) {
 
 // The greedy reach (internal.hpp): doubling until the first miss after a
 // fit, then bisection between the reach and the miss.
-bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding start, bool seam, const CubicBezier* seam_with,
-             std::vector<FittedPiece>& out) {
+bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding start, bool seam,
+             const CubicBezier* seam_with, std::vector<FittedPiece>& out) {
     const std::size_t last = q.size() - 1;
     const std::size_t first = out.size();
     std::size_t s = 0, prev_s = 0;

@@ -108,13 +108,15 @@ namespace {
 // Least squares for the unbound control values of the cubic from q[0] to
 // q.back() through q at parameters u. A small pull towards the chord's
 // thirds keeps the system regular when there are few points.
-CubicBezier least_squares(std::span<const Vec2> q, std::span<const double> u, const EndBinding& s, const EndBinding& e) {
+CubicBezier least_squares(std::span<const Vec2> q, std::span<const double> u, const EndBinding& s,
+                          const EndBinding& e) {
     const Vec2 p0 = q.front(), p3 = q.back();
     const double chord = distance(p0, p3);
     const Vec2 dir = chord > 0 ? (p3 - p0) / chord : Vec2{1, 0};
     // Default controls (the pull's target) and the unknowns' generators.
     Vec2 d1 = s.kind == EndBinding::fixed ? s.v : p0 + (chord / 3) * (s.kind == EndBinding::direction ? s.v : dir);
-    Vec2 d2 = e.kind == EndBinding::fixed ? e.v : p3 + (chord / 3) * (e.kind == EndBinding::direction ? e.v : -1.0 * dir);
+    Vec2 d2 =
+        e.kind == EndBinding::fixed ? e.v : p3 + (chord / 3) * (e.kind == EndBinding::direction ? e.v : -1.0 * dir);
     // Unknown k: control 1 or 2 moves by z_k · g_k.
     struct Unknown {
         int control;
@@ -196,7 +198,8 @@ bool certify(const CubicBezier& c, std::span<const Vec2> q, std::vector<double>&
 }  // namespace
 
 // One cubic through q (q.front() and q.back() are its ends), or nothing.
-std::optional<FittedPiece> fit_one_cubic(std::span<const Vec2> q, const EndBinding& s, const EndBinding& e, double tol) {
+std::optional<FittedPiece> fit_one_cubic(std::span<const Vec2> q, const EndBinding& s, const EndBinding& e,
+                                         double tol) {
     const std::size_t n = q.size();
     std::vector<double> u(n, 0.0);
     double total = 0;

@@ -198,7 +198,8 @@ struct Domain {
     void make_uniform(std::size_t count) {
         spans = count;
         interior.clear();
-        for (std::size_t i = 1; i < spans; ++i) interior.push_back(static_cast<double>(i) * total / static_cast<double>(spans));
+        for (std::size_t i = 1; i < spans; ++i)
+            interior.push_back(static_cast<double>(i) * total / static_cast<double>(spans));
     }
     // The pieces' boundaries in the parameter t.
     std::vector<double> bounds() const {
@@ -236,8 +237,8 @@ std::size_t piece_of(const std::vector<double>& bounds, std::size_t pieces, doub
 
 // One Newton step on each point's parameter, within its piece (the ends of
 // an open spline stay where they are; a closed one's first point stays at 0).
-void newton_parameters(std::span<const Vec2> p, const std::vector<CubicBezier>& pieces, const std::vector<double>& bounds,
-                       bool closed, std::vector<double>& t) {
+void newton_parameters(std::span<const Vec2> p, const std::vector<CubicBezier>& pieces,
+                       const std::vector<double>& bounds, bool closed, std::vector<double>& t) {
     const std::size_t n = p.size();
     for (std::size_t i = closed ? 0 : 1; i + (closed ? 0 : 1) < n; ++i) {
         std::size_t j = piece_of(bounds, pieces.size(), t[i]);
@@ -312,7 +313,8 @@ PieceCheck check_pieces(std::span<const Vec2> p, const std::vector<double>& t, c
     }
     for (std::size_t j = 0; j < pieces.size(); ++j) {
         double w = 0;
-        if (!piece_passes(p, t, dom, pieces[j], bounds[j], bounds[j + 1], members[j], tol, w)) r.bad[j] = true, r.all = false;
+        if (!piece_passes(p, t, dom, pieces[j], bounds[j], bounds[j + 1], members[j], tol, w))
+            r.bad[j] = true, r.all = false;
         r.worst = std::max(r.worst, w);
     }
     return r;

@@ -207,8 +207,8 @@ namespace detail {
 namespace {
 
 // Fits O over [u0, u1], halving until within tolerance.
-void fit_range(const ExactOffset& o, double u0, double u1, double tol, int depth, bool reversed, std::vector<OffsetPiece>& out,
-               double& worst) {
+void fit_range(const ExactOffset& o, double u0, double u1, double tol, int depth, bool reversed,
+               std::vector<OffsetPiece>& out, double& worst) {
     CubicBezier q = fit_piece(o, u0, u1);
     double e = offset_error(o.c, u0, u1, o.d, q);
     bool finite = is_finite(q.p1) && is_finite(q.p2);

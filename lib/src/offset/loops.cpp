@@ -193,7 +193,8 @@ double chain_scale(std::span<const CubicBezier> chain) {
 }
 
 // The raw offset of a chain with arcs at its corners.
-double raw_offset(std::span<const CubicBezier> chain, bool closed, double d, double tol, std::vector<OffsetPiece>& out) {
+double raw_offset(std::span<const CubicBezier> chain, bool closed, double d, double tol,
+                  std::vector<OffsetPiece>& out) {
     double worst = 0;
     std::vector<const CubicBezier*> segs;
     for (const auto& c : chain)
