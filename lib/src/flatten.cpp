@@ -5,7 +5,7 @@
 
 #include <splice/distance.hpp>
 
-#include "poly.hpp"
+#include "numeric.hpp"
 #include "scale.hpp"
 
 namespace splice {
@@ -101,12 +101,16 @@ DensityTable density_table(const CubicBezier& c) {
     return t;
 }
 
+struct Range {
+    double min, max;
+};
+
 // Range over [u0, u1] of f(u) = f0 + f1·u + f2·u² + f3·u³: the ends and the
 // zeros of f' inside.
-detail::Range power_range(double f0, double f1, double f2, double f3, double u0, double u1) {
+Range power_range(double f0, double f1, double f2, double f3, double u0, double u1) {
     auto f = [&](double u) { return f0 + u * (f1 + u * (f2 + u * f3)); };
     double e0 = f(u0), e1 = f(u1);
-    detail::Range r{std::min(e0, e1), std::max(e0, e1)};
+    Range r{std::min(e0, e1), std::max(e0, e1)};
     double roots[2];
     int n = detail::quadratic_roots(3 * f3, 2 * f2, f1, u0, u1, roots);
     for (int i = 0; i < n; ++i) {
@@ -137,8 +141,8 @@ double chord_error(const UnitChain& chain, ChainPosition a, Vec2 pa, ChainPositi
         // Q(u) − a = C0 + C1·u + C2·u² + C3·u³
         Vec2 c0 = c.p0 - pa, c1 = 3.0 * (c.p1 - c.p0), c2 = 3.0 * (c.p0 - 2.0 * c.p1 + c.p2),
              c3 = c.p3 - c.p0 + 3.0 * (c.p1 - c.p2);
-        detail::Range off = power_range(cross(d, c0), cross(d, c1), cross(d, c2), cross(d, c3), u0, u1);
-        detail::Range along = power_range(dot(d, c0), dot(d, c1), dot(d, c2), dot(d, c3), u0, u1);
+        Range off = power_range(cross(d, c0), cross(d, c1), cross(d, c2), cross(d, c3), u0, u1);
+        Range along = power_range(dot(d, c0), dot(d, c1), dot(d, c2), dot(d, c3), u0, u1);
         h = std::max(h, std::max(-off.min, off.max));
         lo = std::min(lo, along.min);
         hi = std::max(hi, along.max);
@@ -212,16 +216,13 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
             const double x1 = cross(d, l1), x2 = cross(d, l2), x3 = cross(d, l3), h0 = cross(d, c->p0 - pa);
             const double qb = x2 - x1, qa = x3 - x2 - qb;  // h'/3 = x1 + 2·qb·u + qa·u²
             if (!last) hmax = std::max(hmax, std::fabs(h0 + x1 + x2 + x3));  // h(1), the joint
-            // The zeros of h', clamped into [u0, u1] (NaN to u0): every candidate is
-            // then a point of the piece, where |h| is at most its maximum, and the
-            // maximum itself is among them (at an end, or at a zero inside). When
-            // disc < 0 the two are just other points of the piece. No branches:
-            // whether a zero lies inside is data, not a pattern to predict.
-            // (The argument order is the NaN rule: std::min(NaN, u1) is NaN and
-            // std::max(u0, NaN) is u0. Do not swap them.)
-            const double disc = qb * qb - qa * x1;
-            const double q = -(qb + std::copysign(std::sqrt(std::max(disc, 0.0)), qb));
-            const double r1 = std::max(u0, std::min(q / qa, u1)), r2 = std::max(u0, std::min(x1 / q, u1));
+            // The zeros of h', clamped into [u0, u1]: every candidate is then a
+            // point of the piece, where |h| is at most its maximum, and the maximum
+            // itself is among them (at an end, or at a zero inside). No branches:
+            // whether a zero lies inside is data, not a pattern to predict. This
+            // is detail::quadratic_roots in its branch-free form (numeric.hpp;
+            // test_numeric.cpp checks that the two agree).
+            const auto [r1, r2] = detail::clamped_quadratic_roots(qa, qb, x1, u0, u1);
             const double h1 = std::fabs(h0 + r1 * (3 * x1 + r1 * (3 * qb + r1 * qa)));
             const double h2 = std::fabs(h0 + r2 * (3 * x1 + r2 * (3 * qb + r2 * qa)));
             hmax = std::max(hmax, std::max(h1, h2));
@@ -274,12 +275,11 @@ public:
         ChainPosition a{first, 0};
         Vec2 pa = chain_[first].p0;  // the run's start (not on any hot path)
         double ga = 0;  // G at a, within a's cubic
-        double bias = 1, pending = 1;  // the step's bias on cubic bias_segment; the next one
-        std::size_t bias_segment = SIZE_MAX, pending_segment = SIZE_MAX;
+        Bias bias;
         for (;;) {
             ensure(a.segment + kMaxHops + 1);
             // The density step for an error of kTarget·TOL, then corrections on it.
-            double step = a.segment == bias_segment ? step_ * bias : step_;
+            double step = a.segment == bias.segment ? step_ * bias.now : step_;
             double lo = 0, hi = 0, glo = 0;
             Err elo2{0, 1}, ehi2{0, 1};  // their err², as n / d (divided only where needed)
             ChainPosition good{};
@@ -317,36 +317,10 @@ public:
                 }
             }
             if (!(lo > 0)) {  // no step passed (a cusp, a backtracking line): halve in parameter
-                bool at_end = false;
-                double gb = 0;
-                good = walk(a, ga, step, gb, at_end);
-                if (!(a.segment < good.segment || (a.segment == good.segment && a.u < good.u))) {
-                    // No progress at all: to the end of a's cubic (or the next), inside the set-up window.
-                    good = a.u < 1 || a.segment == last ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
-                    at_end = good.segment == last;
-                }
-                pgood = point(good);
-                good_at_end = at_end;
-                halve(a, pa, good, pgood, 0);
-                glo = g_at(good);
+                good = halve_stuck(a, pa, ga, step, good_at_end, pgood, glo);
             } else {
                 out_.push_back({pgood, good});
-                // The step that would have hit the aim, when this chord stayed on its
-                // cubic, for the chord after the next: one chord later than it could
-                // be, so that no chord's step waits for the check of the one before
-                // (a data dependency the processor cannot run ahead of, as it runs
-                // ahead of the branches). Selects, not branches: it is data, not a pattern.
-                // The branch on the segment is known as soon as the walk is (cheap to
-                // mispredict); the bias itself, which waits for the check, is selected.
-                bias = pending;
-                bias_segment = pending_segment;
-                pending_segment = SIZE_MAX;
-                if (good.segment == a.segment) {
-                    const double ideal = lo * bias_scale_ * std::sqrt(std::sqrt(elo2.d / elo2.n));  // err = 0: ∞
-                    const bool keep = (ideal > 0.5) & (ideal < 2);
-                    pending = keep ? ideal : pending;
-                    pending_segment = keep ? a.segment : SIZE_MAX;
-                }
+                learn(bias, a, good, lo, elo2);
             }
             if (good_at_end) return;
             a = good;
@@ -364,6 +338,56 @@ private:
     static constexpr std::size_t kChunk = 128;  // cubics set up at a time (well inside the ring)
     static constexpr int kTries = 12;
     static constexpr int kBracketTries = 3;
+
+    // The chord's err² as the quotient n / d (d > 0).
+    struct Err {
+        double n, d;
+    };
+
+    // The step's bias on cubic `segment` (1: none learnt), and the one learnt
+    // last, waiting for its turn.
+    struct Bias {
+        double now = 1, pending = 1;
+        std::size_t segment = SIZE_MAX, pending_segment = SIZE_MAX;
+    };
+
+    // After the chord a → good (the longest passing step lo, its err² elo2):
+    // the step that would have hit the aim, when this chord stayed on its
+    // cubic, for the chord after the next: one chord later than it could
+    // be, so that no chord's step waits for the check of the one before
+    // (a data dependency the processor cannot run ahead of, as it runs
+    // ahead of the branches). Selects, not branches: it is data, not a pattern.
+    // The branch on the segment is known as soon as the walk is (cheap to
+    // mispredict); the bias itself, which waits for the check, is selected.
+    void learn(Bias& bias, ChainPosition a, ChainPosition good, double lo, Err elo2) const {
+        bias.now = bias.pending;
+        bias.segment = bias.pending_segment;
+        bias.pending_segment = SIZE_MAX;
+        if (good.segment == a.segment) {
+            const double ideal = lo * bias_scale_ * std::sqrt(std::sqrt(elo2.d / elo2.n));  // err = 0: ∞
+            const bool keep = (ideal > 0.5) & (ideal < 2);
+            bias.pending = keep ? ideal : bias.pending;
+            bias.pending_segment = keep ? a.segment : SIZE_MAX;
+        }
+    }
+
+    // No step passed from a: halving in parameter up to where the walk with
+    // `step` got (without progress at all: the end of a's cubic, or of the
+    // next, inside the set-up window). Returns that end, with its point, its
+    // G and whether it is the run's end.
+    ChainPosition halve_stuck(ChainPosition a, Vec2 pa, double ga, double step, bool& at_end, Vec2& pb, double& gb) {
+        double g = 0;
+        at_end = false;
+        ChainPosition b = walk(a, ga, step, g, at_end);
+        if (!(a.segment < b.segment || (a.segment == b.segment && a.u < b.u))) {
+            b = a.u < 1 || a.segment == last_ ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
+            at_end = b.segment == last_;
+        }
+        pb = point(b);
+        halve(a, pa, b, pb, 0);
+        gb = g_at(b);
+        return b;
+    }
 
     // Per cubic: start, legs, and the density table G(u) = ∫₀^u g, g = √|k|,
     // k = |Q' × Q''| / |Q'| taken at the pieces' midpoints (piecewise constant).
@@ -454,10 +478,6 @@ private:
         return c.p0 + u * (c1 + u * (c2 + u * c3));
     }
 
-    // The chord's err² as the quotient n / d (d > 0).
-    struct Err {
-        double n, d;
-    };
     bool passes(Err e) const { return e.n <= tol2_ * e.d; }
     Err error2(ChainPosition a, Vec2 pa, ChainPosition b, Vec2 pb) const {
         double len2 = 0;
