@@ -19,6 +19,7 @@
 #include <splice/formats/text.hpp>
 
 #include "batch.hpp"
+#include "messages.hpp"
 #include "spawn.hpp"
 
 namespace splice::cmd {
@@ -86,8 +87,7 @@ void apply_option(GoldenCase& c, const Word& w, const std::string& file, long lo
     }
     auto number = [&](double lo, double hi) {
         auto v = parse_number(value);
-        auto text = [](double b) { return number_string(b); };
-        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + text(lo) + ", " + text(hi) + "], found " + quote(value));
+        if (!v || *v < lo || *v > hi) bad(key + " needs a number in [" + number_string(lo) + ", " + number_string(hi) + "], found " + quote(value));
         return *v;
     };
     if (key == "threshold") c.diff.threshold = number(0, 1);
@@ -200,7 +200,7 @@ public:
             out = run_case(c);
         } catch (const Error& e) {
             out.status = Status::fail;
-            out.message = e.what();
+            out.message = message_of(e);
         }
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return out;

@@ -8,8 +8,10 @@
 
 #include <exception>
 #include <new>
+#include <optional>
 #include <string>
 
+#include <splice/formats/errors.hpp>
 #include <splice/formats/graphics.hpp>
 
 namespace splice::formats {
@@ -17,6 +19,7 @@ namespace splice::formats {
 struct GraphicsStatus {
     int code = 0;  // 0 ok, else an exit status (65, 70, …)
     std::string message;
+    std::optional<SettingNote> setting;  // set: the message is a SettingError's
 };
 
 }  // namespace splice::formats
@@ -26,9 +29,17 @@ namespace splice::formats::graphics {
 struct Failure {
     int code;
     std::string message;
+    std::optional<SettingNote> setting = std::nullopt;  // set: the message names settings (a SettingError's)
 };
 
 [[noreturn]] inline void fail(int code, const std::string& message) { throw Failure{code, message}; }
+
+// A SettingError's Failure: what `setting` (at `value`) caused, said in `parts`.
+[[noreturn]] inline void fail(int code, Setting setting, std::string value, std::initializer_list<SettingPart> parts) {
+    SettingNote note{setting, std::move(value), {}};
+    std::string message = setting_message(parts, note.names);
+    throw Failure{code, std::move(message), std::move(note)};
+}
 
 template <class F>
 GraphicsStatus guarded(F&& f) {
@@ -36,7 +47,7 @@ GraphicsStatus guarded(F&& f) {
         f();
         return {};
     } catch (const Failure& e) {
-        return {e.code, e.message};
+        return {e.code, e.message, e.setting};
     } catch (const std::bad_alloc&) {
         return {70, "out of memory"};
     } catch (const std::exception& e) {

@@ -1,5 +1,6 @@
 #include <splice/basis.hpp>
 
+#include <splice/ascii.hpp>
 #include <splice/ends.hpp>
 
 #include <splice/nurbs.hpp>
@@ -7,7 +8,6 @@
 #include "basis_internal.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -233,7 +233,7 @@ MaybeDiagnostic check_catmull_rom(const BasisParams& p) {
 
 // A chain of pieces sharing end points and nothing else.
 Continuity c0(const BasisParams&) { return Continuity::C0; }
-// One curve, cut into fitted cubics (fit.hpp: the pieces keep the curve's
+// One curve, cut into fitted cubics (fit_curve.hpp: the pieces keep the curve's
 // tangent directions at every cut).
 Continuity fitted(const BasisParams&) { return Continuity::G1; }
 // Points with their tangents: both sides of a joint use the same tangent.
@@ -406,13 +406,8 @@ CubicBezier apply_window(const WindowMatrix& m, const Vec2* w) {
 std::span<const BasisSpec> bases() { return kBases; }
 
 const BasisSpec* find_basis(std::string_view name) {
-    for (const auto& b : kBases) {
-        if (b.name.size() != name.size()) continue;
-        bool same = true;
-        for (size_t i = 0; i < name.size() && same; ++i)
-            same = std::tolower(static_cast<unsigned char>(name[i])) == b.name[i];
-        if (same) return &b;
-    }
+    for (const auto& b : kBases)
+        if (ascii_iequals(b.name, name)) return &b;
     return nullptr;
 }
 

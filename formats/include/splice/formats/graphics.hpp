@@ -24,10 +24,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <splice/choices.hpp>
+#include <splice/formats/errors.hpp>
 #include <splice/formats/image_diff.hpp>
 #include <splice/formats/scene.hpp>
 
@@ -57,7 +59,8 @@ struct VectorSize {
     double width = 0, height = 0;  // px at the given dpi
 };
 
-// Refuses, with Error(65) "NAME: cannot draw: …", a target whose
+// Refuses, with Error(65) "NAME: cannot draw: …" (a SettingError for dpi or
+// size when one of them is the cause), a target whose
 // user-to-device transform Cairo cannot use: a scale (px per user unit,
 // times 72/dpi pt per px on PDF/PS pages) that is not finite or whose square
 // is 0 or infinite (not invertible), or a frame corner that lands at an

@@ -9,18 +9,18 @@
 
 #include <cstddef>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include <splice/formats/byte_buffer.hpp>
 
 namespace splice::formats {
 
 class LineReader {
 public:
     static constexpr std::size_t kMaxLine = 64u << 20;
-    // The default limit for inputs read whole (SVG, PDF): --max-input-size.
+    // The default limit for inputs read whole (SVG, PDF): max_input_size.
     static constexpr std::size_t kDefaultMaxInput = 64u << 20;
 
     explicit LineReader(const std::string& path);
@@ -40,7 +40,8 @@ public:
     // than needed for that.
     std::string_view peek();
     // The whole remaining input (for formats that need it all, e.g. SVG).
-    // More than `limit` bytes is Error 65, found before reading much past it.
+    // More than `limit` bytes is a SettingError (65, max_input_size), found
+    // before reading much past it.
     std::string read_all(std::size_t limit);
     // The size of a regular file being read; 0 for anything else (stdin, pipes, memory).
     std::size_t file_size() const;
@@ -53,7 +54,8 @@ private:
     std::FILE* file_ = nullptr;
     bool eof_ = false;
     bool started_ = false;
-    ByteBuffer buf_;
+    std::unique_ptr<char[]> buf_;  // buf_size_ bytes, grown without zeroing (input.cpp)
+    std::size_t buf_size_ = 0;
     std::size_t begin_ = 0, end_ = 0;
     long long line_no_ = 0;
 };
