@@ -5,8 +5,11 @@ add_executable(splice
   compare.cpp
   convert.cpp
   golden.cpp
+  golden_manifest.cpp
+  golden_report.cpp
   golden_runner.cpp
   output_names.cpp
+  output_options.cpp
   spawn.cpp
   child_registry.cpp
   render.cpp

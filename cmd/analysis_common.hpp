@@ -46,19 +46,18 @@ int naming_input(const std::string& name, F&& run) {
 }
 
 // The inputs of a command that writes one result per input to standard
-// output (or -o FILE), and the per-input fields a batch sets on a copy of the
-// command's options: `input`, `held` (the batch's in-memory result) and `pts`.
+// output (or -o FILE), and the per-input fields set on a copy of the
+// command's options for each input: `input`, `held` (where the result goes
+// when the batch driver collects it) and `pts`.
 struct Inputs {
     std::vector<std::string> inputs{"-"};
     BatchOptions batch;
-    std::string depfile;
 };
 
 // Declares the positional inputs, -j, -q and --depfile.
 inline void add_inputs(CLI::App* sub, Inputs& in, const std::string& help) {
     sub->add_option("input", in.inputs, help + "; several: each result under a ==> NAME <== header (JSON: one line each)");
     add_batch_options(sub, in.batch);
-    add_depfile_option(sub, in.depfile);
 }
 
 // Where one input's result goes: the batch's held output, or `path` opened
@@ -79,25 +78,19 @@ private:
 };
 
 // Runs `run(options)` once per input of `o` (options with .inputs, .input,
-// .output, .held, .pts, .batch, .depfile), each under naming_input: one
-// input as always, several as run_stdout_batch (JSON lines when `json`).
+// .output, .held, .pts, .batch), each under naming_input, through the batch
+// driver (JSON lines when `json`).
 template <class O, class Run>
 int run_each_input(const O& o, bool json, Run run) {
-    Depfile::require_file_output(o.depfile, o.output, o.inputs);
-    Depfile deps(o.depfile, o.inputs.size());
-    auto one = [&](std::size_t i, formats::Output* held) {
+    BatchPlan plan;
+    plan.json_lines = json;
+    return run_inputs(o.inputs, o.output, o.batch, plan, [&](const BatchItem& item) {
         O each = o;
-        each.input = o.inputs[i];
-        each.held = held;
-        each.pts = deps.reader_options(i, o.output);
+        each.input = item.input;
+        each.held = item.held;
+        each.pts = item.pts;
         naming_input(formats::display_name(each.input), [&] { return run(each); });
-        deps.made(i, o.output, {o.inputs[i]});  // several rules for one target: make merges them
-    };
-    int status = formats::kExitOk;
-    if (o.inputs.size() == 1) one(0, nullptr);
-    else status = run_stdout_batch(o.inputs, o.batch, o.output, json, [&](std::size_t i, formats::Output& held) { one(i, &held); });
-    deps.write();
-    return status;
+    });
 }
 
 }  // namespace splice::cmd

@@ -1,11 +1,20 @@
-// Batch work: one job per input, run on a pool of threads, with the failure
-// of one input reported and the rest completed.
+// The batch driver: every command that reads one input takes many, and hands
+// run_inputs() what it does with one input; the driver decides the rest (the
+// output of each input, the threads, the depfile, standard input read once).
+// One input to one output runs on this thread with errors as always; otherwise
+// one job per input runs on a pool of threads, the failure of one input is
+// reported and the rest completed.
 //
-// Every command that reads one input takes many. Commands that write files
-// (render, convert -o DIR/) run the jobs in any order; commands that write
-// to standard output (info, sample, flatten, convert) print the results in
-// input order, each under a `==> NAME <==` header as head(1) does when there
-// is more than one input (JSON: one document per line instead, JSON lines).
+// Outputs: -o DIR/ (a command that names its folder extension) gives one file
+// per input, DIR/STEM.EXT, jobs in any order. Several inputs into one output
+// (standard output or -o FILE) are, unless the command joins them itself (one
+// PDF of pages), printed in input order, each under a `==> NAME <==` header as
+// head(1) does (JSON: one document per line instead, JSON lines), the file
+// written atomically at the end and only when every input succeeded.
+//
+// Standard input can be read once: "-" twice among the inputs is a usage
+// error. --depfile (it needs -o): one make rule per output made, written at
+// the end in input order (formats/depfile.hpp).
 //
 // Threads: -j N (default: the cores, at most kMaxJobs). Memory: a job's
 // result is held only until it is printed, and a job starts only when fewer
@@ -33,7 +42,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <splice/formats/depfile.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
 
@@ -45,14 +53,39 @@ inline constexpr int kMaxJobs = 32;
 struct BatchOptions {
     int jobs = 0;  // 0: the number of cores
     bool quiet = false;
+    std::string depfile;  // --depfile: make rules for the outputs made ("": none)
 };
 
-// Declares -j/--jobs and -q/--quiet on `sub`.
+// Declares -j/--jobs, -q/--quiet and --depfile on `sub`.
 void add_batch_options(CLI::App* sub, BatchOptions& o);
 
-// The threads for `count` jobs: `requested` (0: the cores), at most kMaxJobs
-// and `count`, at least 1.
-int job_count(int requested, std::size_t count);
+// One input's work, as the driver hands it to the command.
+struct BatchItem {
+    const std::string& input;
+    const std::string& output;     // where its result goes: -o, or DIR/STEM.EXT
+    formats::Output* held;         // set: write the result here (collected by the driver), not to `output`
+    const formats::PtsOptions& pts;  // reader options: the includes read go into the input's depfile rule
+};
+using PerInput = std::function<void(const BatchItem&)>;
+
+// Several inputs' results made into one file (render: one PDF of pages).
+using Joiner = std::function<std::string(const std::vector<std::string>& results)>;
+
+// What the command says of its outputs.
+struct BatchPlan {
+    std::string folder_extension;  // -o DIR/ gives DIR/STEM.EXT ("": -o DIR/ is no folder target)
+    bool json_lines = false;       // several results on one stream: JSON lines, not headers
+    // Called when several inputs go into one output (-o FILE or -): returns a
+    // Joiner, or an empty one to print them in order, or throws the command's
+    // usage error. Unset: printed in order.
+    std::function<Joiner()> several;
+};
+
+// Runs `each` for every input (`output`: -o) as the plan says; returns the
+// status of the first failed input in input order, 0 when none failed. One
+// input into one output: its error is thrown as it is.
+int run_inputs(const std::vector<std::string>& inputs, const std::string& output, const BatchOptions& options,
+               const BatchPlan& plan, const PerInput& each);
 
 // Runs task(i) for every i in [begin, end), each once, on `jobs` threads (the
 // calling thread is one of them). An exception escaping a task is a bug in
@@ -63,72 +96,7 @@ void parallel_for(std::size_t begin, std::size_t end, int jobs, const std::funct
 // hold newlines; they become "; ". The single rule for main and batches.
 std::string one_line(std::string message);
 
-// An exception as splice reports it: the sysexits status and the line
-// without "splice: " (Error: its own; bad_alloc: out of memory, 70; others:
-// internal error, 70).
-struct Failure {
-    int code = 0;
-    std::string message;
-};
-Failure failure_of(std::exception_ptr e);
-
-// Runs job(i) for each input (writing its own files). Returns the first
-// failed input's status, or 0.
-int run_file_batch(const std::vector<std::string>& inputs, const BatchOptions& options,
-                   const std::function<void(std::size_t)>& job);
-
-// Runs job(i, out) for each input with `out` held in memory, then writes
-// the results to `output` ("-" or a file, written atomically at the end) in
-// input order: with head(1)'s headers when there are several inputs, or,
-// with `json_lines`, each document on one line. Returns as run_file_batch.
-int run_stdout_batch(const std::vector<std::string>& inputs, const BatchOptions& options, const std::string& output,
-                     bool json_lines, const std::function<void(std::size_t, formats::Output&)>& job);
-
-// ---- outputs named after inputs, and depfiles ----
-
-// Whether -o names a folder: it ends in '/' or is an existing directory.
-bool is_folder(const std::string& output);
-
 // Creates `path` and its parents (mkdir -p); Error 73 when it cannot.
 void make_dirs(const std::string& path);
-
-// The output for each input in folder `dir`: DIR/STEM.EXT (`a/b.pts` →
-// DIR/b.EXT). Creates the folder. Error 64 for standard input (no name to
-// derive one from) and for two inputs that would write the same file.
-std::vector<std::string> folder_targets(const std::vector<std::string>& inputs, const std::string& dir,
-                                        const std::string& ext);
-
-// Declares --depfile on `sub`.
-void add_depfile_option(CLI::App* sub, std::string& path);
-
-// One make rule per output, collected from the jobs (thread-safe) and
-// written in input order; see formats/depfile.hpp. Inactive (no rules kept)
-// when no --depfile was given.
-class Depfile {
-public:
-    Depfile(std::string path, std::size_t inputs) : path_(std::move(path)), rules_(path_.empty() ? 0 : inputs) {}
-    bool active() const { return !path_.empty(); }
-    // Reader options for input `index`: includes recorded into its rule.
-    // `target`: the output being written for that input (includes may not name it).
-    formats::PtsOptions reader_options(std::size_t index, const std::string& target = {});
-    // Input `index` made `target` from `inputs` (and what reader_options recorded).
-    void made(std::size_t index, const std::string& target, std::vector<std::string> inputs);
-    // Writes the rules of the outputs made (a failed input has none); usage
-    // error 64 up front when there is no output file to name.
-    void write() const;
-    // --depfile needs -o, may not name an input (73) or the output (64), and
-    // its folder is made before any work (so a bad --depfile never leaves
-    // the outputs made without their rules).
-    static void require_file_output(const std::string& depfile, const std::string& output,
-                                    const std::vector<std::string>& inputs);
-
-private:
-    std::string path_;
-    std::vector<formats::DepRule> rules_;
-};
-
-// JSON text on one line: the newlines between tokens and the indentation
-// after them removed (JSON strings hold no raw newline), one '\n' at the end.
-std::string json_line(std::string_view json);
 
 }  // namespace splice::cmd

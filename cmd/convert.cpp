@@ -19,6 +19,7 @@
 
 #include "batch.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "curve_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
@@ -33,7 +34,6 @@ struct ConvertOptions {
     std::vector<std::string> inputs{"-"};
     std::string output = "-";
     BatchOptions batch;
-    std::string depfile;
     std::string to;
     CurveOptions curve;
     int precision = 0;
@@ -58,13 +58,6 @@ void check_margin(const Rect& b, double m) {
                                    "choose a smaller margin");
 }
 
-OutputFormat choose_format(const ConvertOptions& o) {
-    if (!o.to.empty()) return *parse_format(o.to);
-    if (o.output != "-")
-        if (auto f = format_for_path(o.output)) return *f;
-    return OutputFormat::svg;
-}
-
 // Converts `input` into `given` (a batch's held result) or, when that is
 // null, into `own`, opened here as o.output once the input is open and its
 // kind known. The caller commits.
@@ -84,8 +77,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     if (!o.arc.empty()) shape = Shape{Shape::arc, o.arc}, shape_option = "--arc";
     // (run_convert refused an input file beside a generated shape.)
 
-    OutputFormat format = choose_format(o);
-    check_output_name(kConvertOutputs, o.output, choice_name(kOutputFormats, format));
+    OutputFormat format = *parse_format(choose_output_format(kConvertOutputs, o.to, o.output, "svg"));
     std::optional<LineReader> in;
     InputKind kind = InputKind::pts;
     if (!shape) in.emplace(input), kind = sniff_input(input, *in);
@@ -121,44 +113,27 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     writer->finish();
 }
 
-// One input to one output as always; several inputs (or -o DIR/) as a
-// batch: one file each in the folder, or results in input order on stdout.
+// Each input converted into its output; many inputs as batch.hpp says
+// (-o DIR/: DIR/NAME.svg, or NAME.FORMAT with --to).
 int run_convert(const ConvertOptions& o) {
     const char* shape = !o.circle.empty() ? "--circle" : !o.ellipse.empty() ? "--ellipse" : !o.arc.empty() ? "--arc" : nullptr;
     if (shape && (o.inputs.size() != 1 || o.inputs[0] != "-"))
         throw Error(kExitUsage, std::string(shape) + " generates the curve: give no input file");
-    Depfile::require_file_output(o.depfile, o.output, o.inputs);
-    Depfile deps(o.depfile, o.inputs.size());
-    int status = kExitOk;
-    if (is_folder(o.output)) {
-        std::string ext = o.to.empty() ? "svg" : o.to;  // the format names are their extensions
-        std::vector<std::string> targets = folder_targets(o.inputs, o.output, ext);
-        ConvertOptions each = o;
-        each.to = ext;
-        status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
-            ConvertOptions one = each;
-            one.output = targets[i];
-            std::optional<Output> out;
-            convert_into(one, o.inputs[i], nullptr, out, deps.reader_options(i, targets[i]));
-            out->commit();
-            deps.made(i, targets[i], {o.inputs[i]});
-        });
-    } else if (o.inputs.size() > 1) {
+    BatchPlan plan;
+    plan.folder_extension = o.to.empty() ? "svg" : o.to;  // the format names are their extensions
+    plan.json_lines = chosen_output_format(kConvertOutputs, o.to, o.output, "svg") == "json";
+    plan.several = [&]() -> Joiner {
         if (o.output != "-")
             throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or standard output, not -o " + o.output);
-        status = run_stdout_batch(o.inputs, o.batch, "-", choose_format(o) == OutputFormat::json,
-                                  [&](std::size_t i, Output& held) {
-                                      std::optional<Output> unused;
-                                      convert_into(o, o.inputs[i], &held, unused, {});
-                                  });
-    } else {
-        std::optional<Output> out;
-        convert_into(o, o.inputs[0], nullptr, out, deps.reader_options(0, o.output));
-        out->commit();
-        deps.made(0, o.output, {o.inputs[0]});
-    }
-    deps.write();
-    return status;
+        return {};
+    };
+    return run_inputs(o.inputs, o.output, o.batch, plan, [&](const BatchItem& item) {
+        ConvertOptions one = o;
+        one.output = item.output;
+        std::optional<Output> own;
+        convert_into(one, item.input, item.held, own, item.pts);
+        if (own) own->commit();
+    });
 }
 
 }  // namespace
@@ -191,9 +166,7 @@ void setup_convert(CLI::App& app) {
         "  splice convert --basis catmull-rom --to path sketch.svg\n"
         "  splice convert *.pts -o svg/ -j 4                 # a batch: svg/NAME.svg each");
     sub->add_option("input", opts->inputs, "control-point files (.pts) or SVG documents, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output,
-                    "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
-                    "per input; written atomically");
+    add_output_option(sub, opts->output, true);
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
         ->check(CLI::IsMember(choice_names(kOutputFormats)));
     add_curve_options(sub, opts->curve);
@@ -217,9 +190,7 @@ void setup_convert(CLI::App& app) {
         ->check(finite_number())
         ->excludes(circle)
         ->excludes(ellipse);
-    sub->add_option("--precision", opts->precision,
-                    "significant digits (1-17); default: shortest form that reads back exactly")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
     sub->add_option("--max-input-size", opts->max_input_size,
@@ -230,7 +201,6 @@ void setup_convert(CLI::App& app) {
     sub->add_flag("--keep-transforms", opts->keep_transforms,
                   "SVG output from SVG input: keep transform attributes instead of applying them to coordinates");
     add_batch_options(sub, opts->batch);
-    add_depfile_option(sub, opts->depfile);
     sub->callback([opts] { g_status = run_convert(*opts); });
 }
 

@@ -11,6 +11,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -77,9 +78,8 @@ void setup_distance(CLI::App& app) {
     sub->add_option("--max-distance", opts->max_distance, "exit 1 when the distance is above this")
         ->check(non_negative_number());
     add_curve_options(sub, opts->curve);
-    sub->add_flag("--json", opts->json, "JSON instead of text");
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
-        ->check(whole_number_between(1, 17));
+    add_json_flag(sub, opts->json, kDistanceSchema);
+    add_precision_option(sub, opts->precision, PrecisionDefault::eight_in_text);
     sub->callback([opts] {
         std::string names = formats::display_name(opts->a) + " and " + formats::display_name(opts->b);
         g_status = naming_input(names, [&] { return run_distance(*opts); });

@@ -18,6 +18,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
 
@@ -168,13 +169,7 @@ int run_fit(const FitCmdOptions& o) {
     fo.continuity = *parse_choice(kFitContinuities, o.continuity);
     fo.corner_degrees = o.corner;
     fo.closed = o.closed;
-    std::string to = o.json ? "json" : o.to;
-    if (to.empty() && o.output != "-") {
-        if (has_extension(o.output, ".pts")) to = "pts";
-        else if (auto f = format_for_path(o.output)) to = std::string(choice_name(kOutputFormats, *f));
-    }
-    if (to.empty()) to = "svg";
-    check_output_name(kFitOutputs, o.output, to);
+    std::string to = choose_output_format(kFitOutputs, o.json ? "json" : o.to, o.output, "svg");
 
     std::vector<std::string> names;
     std::vector<Source> sources = read_sources(o, names);
@@ -263,7 +258,7 @@ void setup_fit(CLI::App& app) {
         "  splice fit stroke.pts --tolerance 0.2 --continuity c2 --to pts -o smooth.pts\n"
         "  splice fit ring.txt --tolerance 0.01 --closed --to json");
     sub->add_option("input", opts->input, "input file, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    add_output_option(sub, opts->output);
     sub->add_option("--tolerance", opts->tolerance, "the largest distance between the fit and the input (input units)")
         ->required()
         ->check(positive_number());
@@ -276,10 +271,9 @@ void setup_fit(CLI::App& app) {
     to.emplace_back("pts");
     sub->add_option("--to", opts->to, "svg, path, bezier, json or pts (default: from -o's extension, else svg)")
         ->check(CLI::IsMember(to));
-    sub->add_flag("--json", opts->json, "the same as --to json");
+    add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });
 }
 

@@ -13,6 +13,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
 
@@ -136,7 +137,7 @@ void setup_flatten(CLI::App& app) {
         "  splice flatten curve.pts --flatness 0.05 --method subdivide --to svg -o curve-lines.svg\n"
         "  splice flatten curve.pts --flatness 0.01 --to info");
     add_inputs(sub, *opts, "input files, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    add_output_option(sub, opts->output);
     sub->add_option("--flatness", opts->flatness, "maximum distance between curve and polyline (curve units)")
         ->required()
         ->check(positive_number());
@@ -150,8 +151,7 @@ void setup_flatten(CLI::App& app) {
         ->check(positive_number());
     sub->add_flag("-v,--verbose", opts->verbose, "report count, lower bound and worst measured deviation on stderr");
     add_curve_options(sub, opts->curve);
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->callback(
         [opts] { g_status = run_each_input(*opts, opts->to == "json", run_flatten); });
 }

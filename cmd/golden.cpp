@@ -11,6 +11,7 @@
 
 #include "batch.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "golden_runner.hpp"
 #include "validators.hpp"
 
@@ -94,7 +95,8 @@ void add_selection(CLI::App* sub, GoldenCli& g) {
     sub->add_option("manifest", g.manifest, "the manifest (cases, see golden/README.md)")->required();
     sub->add_option("--case", g.options.only, "only this case (repeatable)")->allow_extra_args(false);
     sub->add_option("--shard", g.shard, "K/N: the K-th of N stable slices (for CI matrices)");
-    sub->add_flag("--json", g.options.json, "one JSON document on stdout (README \"JSON schemas\"); the lines go to stderr");
+    add_json_flag(sub, g.options.json, std::string(kGoldenSchema) + "; list: " + std::string(kGoldenListSchema),
+                  "the lines go to stderr");
 }
 
 void add_common(CLI::App* sub, GoldenCli& g) {

@@ -89,4 +89,20 @@ formats::IgnoreRect parse_ignore_rect(const std::string& text, const std::string
 // case keeps its shard when others are added or removed.
 int shard_of(const std::string& name, int count);
 
+// ---- The manifest's paths and selection (golden_manifest.cpp) ----
+
+// The folder of `path` ("." when it names none, "/" for a file at the root).
+std::string directory_of(const std::string& path);
+// `rel` under `dir` ("." leaves it as it is); an absolute `rel` as it is.
+std::string join_path(const std::string& dir, const std::string& rel);
+// A case's input and the reference it is compared with (expect='s when set).
+std::string case_input(const Manifest& m, const GoldenCase& c);
+std::string case_reference(const Manifest& m, const GoldenCase& c);
+// The cases of --case and --shard in manifest order; Error(64) for a --case
+// that names none.
+std::vector<const GoldenCase*> select_cases(const Manifest& m, const GoldenOptions& o);
+// The manifest text with its `# made-with:` line set to `versions`: replaced
+// in place, or added after the comment lines that open the file.
+std::string with_made_with(const std::string& text, const std::string& versions);
+
 }  // namespace splice::cmd

@@ -9,6 +9,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
 
@@ -82,11 +83,10 @@ void setup_info(CLI::App& app) {
         "  splice info --json curve.bezier | jq '.curves[0].arc_length'\n"
         "  splice info --json *.pts > all.jsonl             # many inputs: one JSON document per line");
     add_inputs(sub, *opts, "input files, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default)");
-    sub->add_flag("--json", opts->json, "JSON for scripts instead of the table");
+    add_output_option(sub, opts->output);
+    add_json_flag(sub, opts->json, kInfoSchema);
     add_curve_options(sub, opts->curve);
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); text default 8, JSON shortest exact")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision, PrecisionDefault::eight_in_text);
     sub->callback([opts] { g_status = run_each_input(*opts, opts->json, run_info); });
 }
 

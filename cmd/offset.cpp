@@ -8,15 +8,15 @@
 #include <vector>
 
 #include <splice/formats/document.hpp>
+#include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/report.hpp>
 #include <splice/formats/writers.hpp>
 #include <splice/offset.hpp>
 
 #include "analysis_common.hpp"
-#include <splice/formats/number.hpp>
-
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "render_options.hpp"
 #include "validators.hpp"
@@ -37,13 +37,6 @@ struct OffsetCmdOptions {
     std::optional<double> miter_limit;
     int precision = 0;
 };
-
-OutputFormat choose_format(const OffsetCmdOptions& o) {
-    if (!o.to.empty()) return *parse_format(o.to);
-    if (o.output != "-")
-        if (auto f = format_for_path(o.output)) return *f;
-    return OutputFormat::svg;
-}
 
 void check_options(const OffsetCmdOptions& o) {
     if (!o.curve.tolerance) usage_error("--tolerance is required: the largest distance allowed from the exact offset");
@@ -95,8 +88,7 @@ CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, cons
 int run_offset(const OffsetCmdOptions& o) {
     check_options(o);
     std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
-    OutputFormat format = choose_format(o);
-    check_output_name(kOffsetOutputs, o.output, choice_name(kOutputFormats, format));
+    OutputFormat format = *parse_format(choose_output_format(kOffsetOutputs, o.to, o.output, "svg"));
     Document in = load(o.input, o.curve);
     // As flatten: a tolerance double precision cannot resolve is refused.
     Rect all = in.bounds();
@@ -159,7 +151,7 @@ void setup_offset(CLI::App& app) {
         "  splice offset path.svg --distance 4 --tolerance 0.01 --outline --join round --cap round\n"
         "  splice offset curve.pts --distance 3 --tolerance 0.01 --outline --dash 10,5 --to path");
     sub->add_option("input", opts->input, "input file (.pts, .svg, Bézier text), - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    add_output_option(sub, opts->output);
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
         ->check(CLI::IsMember(choice_names(kOutputFormats)));
     sub->add_option("--distance", opts->distance, "signed offset distance D (> 0: left of travel, y up)")
@@ -176,8 +168,7 @@ void setup_offset(CLI::App& app) {
         ->check(CLI::IsMember(choice_names(kCaps)));
     sub->add_option("--dash", opts->dash, "dash pattern applied first, lengths in input units, e.g. 6,3 (as render)");
     sub->add_flag("-v,--verbose", opts->verbose, "print one line per curve to stderr: segments, tolerance, measured worst error");
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->callback(
         [opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_offset(*opts); }); });
 }

@@ -57,7 +57,7 @@ std::optional<std::string_view> format_for_name(const OutputNameRules& rules, st
     return std::nullopt;
 }
 
-void check_output_name(const OutputNameRules& rules, const std::string& path, std::string_view chosen) {
+void check_output_name(const OutputNameRules& rules, const std::string& path, std::string_view chosen, bool named) {
     std::string ext = output_extension(path);
     if (ext.empty() || path.rfind("/dev/", 0) == 0) return;
     for (const auto& f : rules.formats)
@@ -74,9 +74,21 @@ void check_output_name(const OutputNameRules& rules, const std::string& path, st
                              std::string(f.name).c_str());
                 return;
             }
-    if (!known(ext) && !rules.binary) return;
+    if (!known(ext) && (!rules.binary || named)) return;
     throw Error(kExitUsage, display_name(path) + ": " + std::string(rules.command) + " writes " + names(rules) +
                                 ", not " + ext.substr(1) + (rules.hint.empty() ? "" : "; " + std::string(rules.hint)));
+}
+
+std::string chosen_output_format(const OutputNameRules& rules, const std::string& to, const std::string& path,
+                                 std::string_view fallback) {
+    return !to.empty() ? to : std::string(format_for_name(rules, path).value_or(fallback));
+}
+
+std::string choose_output_format(const OutputNameRules& rules, const std::string& to, const std::string& path,
+                                 std::string_view fallback) {
+    std::string chosen = chosen_output_format(rules, to, path, fallback);
+    check_output_name(rules, path, chosen, !to.empty());
+    return chosen;
 }
 
 const OutputNameRules kConvertOutputs{
@@ -107,6 +119,9 @@ const OutputNameRules kFlattenOutputs{
     "to draw the polylines: --to svg, then splice render"};
 
 const OutputNameRules kInfoOutputs{"info", {{"text", {".txt"}}, {"json", {".json"}}}, false, ""};
+
+const OutputNameRules kRenderOutputs{
+    "render", {{"png", {".png"}}, {"pdf", {".pdf"}}, {"ps", {".ps"}}, {"eps", {".eps"}}, {"svg", {".svg"}}}, true, ""};
 
 const OutputNameRules kCompareDiffOutputs{"compare --diff", {{"png", {".png"}}}, true, ""};
 

@@ -1,8 +1,10 @@
-// Output names against the formats a command writes: one check for every
-// command that takes -o (and compare's diff image), so that `convert -o x.png`
+// Output formats and names: every command that takes -o chooses what it
+// writes here, and checks the name against it, so that `convert -o x.png`
 // (SVG text in a .png name) or `render -o x.jpg` is refused in the same words
-// everywhere, and `--to csv -o x.json` warns. Extensions compare
-// case-insensitively (x.SVG is SVG).
+// everywhere, and `--to csv -o x.json` warns. Commands with one fixed format
+// or a --to default (sample, flatten, info) check only; convert, fit, offset
+// and render choose with choose_output_format; compare checks its diff image.
+// Extensions compare case-insensitively (x.SVG is SVG).
 //
 // The rule, for an output NAME that is not "-" and has an extension:
 //   - an extension of the format about to be written: fine;
@@ -13,8 +15,9 @@
 //     of a common picture format (jpg, gif, webp, tiff, …) that the command
 //     does not write: usage error (64) naming what the command writes, and the
 //     rules' hint (e.g. "to draw it as PNG or PDF: splice render");
-//   - any other extension: fine for text commands (a table in data.dat), a
-//     usage error for binary ones (`binary`).
+//   - any other extension: fine for text commands (a table in data.dat), and
+//     for binary ones (`binary`) when --to named the format; otherwise a
+//     usage error.
 #pragma once
 
 #include <initializer_list>
@@ -45,11 +48,23 @@ std::string output_extension(std::string_view path);
 std::optional<std::string_view> format_for_name(const OutputNameRules& rules, std::string_view path);
 
 // Applies the rule above: throws Error(64), or prints "splice: warning: …" on
-// stderr, or returns. `chosen` is the format about to be written.
-void check_output_name(const OutputNameRules& rules, const std::string& path, std::string_view chosen);
+// stderr, or returns. `chosen` is the format about to be written; `named`:
+// the user named it (--to).
+void check_output_name(const OutputNameRules& rules, const std::string& path, std::string_view chosen,
+                       bool named = false);
 
-// The rules of the commands that write text, and compare's diff image.
+// The format a command writes: `to` (its --to, "" when not given), else the
+// one `path`'s extension names among the command's, else `fallback`; then
+// checked with check_output_name. The one choice of convert, fit, offset and
+// render.
+std::string choose_output_format(const OutputNameRules& rules, const std::string& to, const std::string& path,
+                                 std::string_view fallback);
+// The same choice, unchecked (no warning, no error).
+std::string chosen_output_format(const OutputNameRules& rules, const std::string& to, const std::string& path,
+                                 std::string_view fallback);
+
+// The rules of every command that takes -o, and of compare's diff image.
 extern const OutputNameRules kConvertOutputs, kFitOutputs, kOffsetOutputs, kSampleOutputs, kFlattenOutputs, kInfoOutputs,
-    kCompareDiffOutputs;
+    kRenderOutputs, kCompareDiffOutputs;
 
 }  // namespace splice::cmd

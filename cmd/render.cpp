@@ -2,6 +2,7 @@
 // (poppler) → png | pdf | ps | eps | svg.
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <iterator>
 #include <limits>
 #include <memory>
@@ -21,7 +22,9 @@
 
 #include "batch.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "curve_options.hpp"
+#include "output_names.hpp"
 #include "render_options.hpp"
 #include "validators.hpp"
 
@@ -46,52 +49,9 @@ struct RenderOptions {
     CurveOptions curve;
     std::vector<std::string> inputs{"-"};  // the positional inputs; `input` is the one being rendered
     BatchOptions batch;
-    std::string depfile;
     PtsOptions pts;  // per input: where its includes are recorded
-    std::string* bytes = nullptr;  // set: the rendered file goes here, not to `output` (a page of a joined PDF)
+    Output* held = nullptr;  // set: the rendered file goes here, not to `output` (a page of a joined PDF)
 };
-
-std::string lower(std::string s) {
-    for (char& c : s)
-        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-    return s;
-}
-
-// The output's extension, lower-cased, without the dot ("" when none).
-std::string extension_of(const std::string& path) {
-    auto slash = path.find_last_of('/');
-    std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-    auto dot = base.find_last_of('.');
-    if (dot == std::string::npos || dot == 0) return "";
-    return lower(base.substr(dot + 1));
-}
-
-std::string format_list() {
-    std::string s;
-    for (std::size_t i = 0; i < std::size(kRenderFormats); ++i)
-        s += std::string(i == 0 ? "" : i + 1 == std::size(kRenderFormats) ? " or " : ", ") + std::string(kRenderFormats[i].name);
-    return s;
-}
-
-// --to (or -f), else the output's extension (any case), else png. An
-// extension splice does not write is an error unless --to says the format;
-// --to against a contradicting extension warns.
-RenderFormat choose_format(const std::string& to, const std::string& output) {
-    std::string ext = output == "-" ? "" : extension_of(output);
-    auto by_ext = ext.empty() ? std::nullopt : parse_choice(kRenderFormats, ext);
-    if (!to.empty()) {
-        RenderFormat f = *parse_choice(kRenderFormats, lower(to));
-        if (!ext.empty() && (!by_ext || *by_ext != f))
-            std::fprintf(stderr, "splice: warning: %s: the extension .%s contradicts --to %s; writing %s\n",
-                         output.c_str(), ext.c_str(), lower(to).c_str(), lower(to).c_str());
-        return f;
-    }
-    if (by_ext) return *by_ext;
-    if (!ext.empty())
-        throw Error(kExitUsage, output + ": splice render does not write ." + ext + " files; it writes " + format_list() +
-                                    " (name the output so, or choose one with --to)");
-    return RenderFormat::png;
-}
 
 Paint paint_option(const std::string& text, const char* option) {
     auto p = parse_paint(text);
@@ -116,11 +76,11 @@ void check_options(const RenderOptions& o) {
         throw Error(kExitUsage, "--zoom cannot be used with --x-zoom or --y-zoom (as in rsvg-convert)");
 }
 
-// Renders one input into one output file ("-": stdout). The batch driver
-// calls this once per input.
-void render_file(const RenderOptions& o, const std::string& input, const std::string& output) {
+// The target's format (--to, else the output's extension, else png), dpi,
+// background and PNG settings.
+RenderTarget target_of(const RenderOptions& o, const std::string& output) {
     RenderTarget t;
-    t.format = choose_format(o.to, output);
+    t.format = *parse_choice(kRenderFormats, choose_output_format(kRenderOutputs, o.to, output, "png"));
     t.dpi = o.dpi_x.value_or(o.dpi.value_or(96));
     t.dpi_y = o.dpi_y.value_or(o.dpi.value_or(96));
     t.unlimited = o.unlimited;
@@ -130,6 +90,10 @@ void render_file(const RenderOptions& o, const std::string& input, const std::st
         Paint p = paint_option(o.background, "--background");
         t.background = p.none ? Color{0, 0, 0, 0} : p.color;
     }
+    return t;
+}
+
+SizeOptions size_of(const RenderOptions& o, const RenderTarget& t) {
     SizeOptions size;
     size.width = o.width;
     size.height = o.height;
@@ -138,45 +102,54 @@ void render_file(const RenderOptions& o, const std::string& input, const std::st
     size.keep_aspect = o.keep_aspect;
     size.max_pixels = o.max_pixels;
     size.raster = t.format == RenderFormat::png;
-    std::size_t max_input = o.unlimited ? std::numeric_limits<std::size_t>::max() : o.max_input_size;
+    return size;
+}
 
-    LineReader in(input);
-    InputKind kind = sniff_input(input, in);
-    std::string name = display_name(input);
-    std::string bytes;
-    if (kind != InputKind::svg && kind != InputKind::pdf) {  // curves (PNG: refused by the reader)
-        Overrides ov = o.curve.overrides();
-        SceneOptions so;
-        so.margin = o.margin;
-        so.y_up = o.y_up;
-        if (!o.stroke.empty()) so.style.stroke = paint_option(o.stroke, "--stroke");
-        if (!o.fill.empty()) so.style.fill = paint_option(o.fill, "--fill");
-        so.style.stroke_width = o.stroke_width;
-        if (!o.dash.empty()) so.style.dash = parse_dash(o.dash, "--dash");
-        std::string show;
-        for (const auto& s : o.show) show += s + ",";
-        so.show = parse_show(show);
-        Document doc = read_document(in, kind, ov, max_input, o.pts, so.show.uses_control_points());
-        Scene scene = build_scene(std::move(doc), so);
-        size.default_side = kDefaultSide;  // the width and height convert's SVG says
-        // A plot with no size asked for: 512 x 384, x and y scaled separately.
-        if ((so.show.axes || so.show.grid) && !o.width && !o.height && size.zoom_x == 1 && size.zoom_y == 1) {
-            size.width = kDefaultSide;
-            size.height = 0.75 * kDefaultSide;
-        }
-        t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, name);
-        add_axes(scene, t.canvas);
-        check_drawable(t, scene.frame, name);
-        if (o.bytes) {  // a page of a joined PDF
-            *o.bytes = render_scene(scene, t);
-            return;
-        }
-        Output out(output, false, input);  // refuses to overwrite the input before any work
-        bytes = render_scene(scene, t);
-        out.write(bytes);
-        out.commit();
+// The drawn file into the held result, or into `output` (opened before
+// drawing: it refuses to overwrite the input before any work).
+void deliver(const RenderOptions& o, const std::string& output, const std::function<std::string()>& draw) {
+    if (o.held) {
+        o.held->write(draw());
         return;
     }
+    Output out(output, false, o.input);
+    out.write(draw());
+    out.commit();
+}
+
+// Control points, converted and drawn with Cairo (PNG input is refused by the reader).
+void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, RenderTarget& t, SizeOptions& size,
+                   const std::string& output, std::size_t max_input) {
+    std::string name = display_name(o.input);
+    SceneOptions so;
+    so.margin = o.margin;
+    so.y_up = o.y_up;
+    if (!o.stroke.empty()) so.style.stroke = paint_option(o.stroke, "--stroke");
+    if (!o.fill.empty()) so.style.fill = paint_option(o.fill, "--fill");
+    so.style.stroke_width = o.stroke_width;
+    if (!o.dash.empty()) so.style.dash = parse_dash(o.dash, "--dash");
+    std::string show;
+    for (const auto& s : o.show) show += s + ",";
+    so.show = parse_show(show);
+    Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.pts, so.show.uses_control_points());
+    Scene scene = build_scene(std::move(doc), so);
+    size.default_side = kDefaultSide;  // the width and height convert's SVG says
+    // A plot with no size asked for: 512 x 384, x and y scaled separately.
+    if ((so.show.axes || so.show.grid) && !o.width && !o.height && size.zoom_x == 1 && size.zoom_y == 1) {
+        size.width = kDefaultSide;
+        size.height = 0.75 * kDefaultSide;
+    }
+    t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, name);
+    add_axes(scene, t.canvas);
+    check_drawable(t, scene.frame, name);
+    deliver(o, output, [&] { return render_scene(scene, t); });
+}
+
+// An SVG (librsvg) or PDF (poppler, first page); the options for control
+// points are refused.
+void render_document(const RenderOptions& o, LineReader& in, InputKind kind, RenderTarget& t, const SizeOptions& size,
+                     const std::string& output, std::size_t max_input) {
+    std::string name = display_name(o.input);
     const char* only_pts = nullptr;
     if (!o.show.empty()) only_pts = "--show";
     else if (o.y_up) only_pts = "--y-up";
@@ -191,74 +164,40 @@ void render_file(const RenderOptions& o, const std::string& input, const std::st
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, t) : pdf_size(data, name, t.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
-    if (o.bytes) {
-        *o.bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
-        return;
-    }
-    Output out(output, false, input);
-    bytes = kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t);
-    out.write(bytes);
-    out.commit();
+    deliver(o, output, [&] { return kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t); });
 }
 
-int run_render(const RenderOptions& o) {
-    render_file(o, o.input, o.output);
-    return kExitOk;
+// Renders o.input into `output` ("-": stdout), or into o.held.
+void render_file(const RenderOptions& o, const std::string& output) {
+    RenderTarget t = target_of(o, output);
+    SizeOptions size = size_of(o, t);
+    std::size_t max_input = o.unlimited ? std::numeric_limits<std::size_t>::max() : o.max_input_size;
+    LineReader in(o.input);
+    InputKind kind = sniff_input(o.input, in);
+    if (kind != InputKind::svg && kind != InputKind::pdf) render_curves(o, in, kind, t, size, output, max_input);
+    else render_document(o, in, kind, t, size, output, max_input);
 }
 
-// Several inputs into one PDF, a page each in input order; written only when
-// every page could be made (a missing page would mislead).
-int run_multipage(const RenderOptions& o) {
-    refuse_overwriting(o.output, o.inputs);
-    Depfile deps(o.depfile, o.inputs.size());
-    std::vector<std::string> pages(o.inputs.size());
-    int status = run_file_batch(o.inputs, o.batch, [&](std::size_t i) {
-        RenderOptions one = o;
-        one.input = o.inputs[i];
-        one.pts = deps.reader_options(i, o.output);
-        one.bytes = &pages[i];
-        run_render(one);
-        deps.made(i, o.output, {o.inputs[i]});
-    });
-    if (status != kExitOk) return status;
-    Output out(o.output, false);
-    out.write(join_pdf(pages, source_date_epoch()));
-    out.commit();
-    deps.write();
-    return kExitOk;
-}
-
-// Several inputs, or -o DIR/: one output per input (batch.hpp), or one
-// multi-page PDF. One input to one file: run_render.
+// Each input into its output (-o DIR/: DIR/NAME.png, or NAME.FORMAT with
+// --to), or several into one PDF, a page each in input order, written only
+// when every page could be made (a missing page would mislead).
 int run_renders(const RenderOptions& o) {
     check_options(o);  // once, before any folder is made or input read
-    Depfile::require_file_output(o.depfile, o.output, o.inputs);
-    std::vector<std::string> targets;
-    if (is_folder(o.output)) {
-        std::string ext = o.to.empty() ? "png" : lower(o.to);
-        targets = folder_targets(o.inputs, o.output, ext);
-    } else if (o.inputs.size() > 1 && choose_format(o.to, o.output) == RenderFormat::pdf && o.output != "-") {
-        return run_multipage(o);
-    } else if (o.inputs.size() > 1) {
+    BatchPlan plan;
+    plan.folder_extension = o.to.empty() ? "png" : o.to;
+    plan.several = [&]() -> Joiner {
+        if (o.output != "-" && choose_output_format(kRenderOutputs, o.to, o.output, "png") == "pdf")
+            return [](const std::vector<std::string>& pages) { return join_pdf(pages, source_date_epoch()); };
         throw Error(kExitUsage, "several inputs need -o DIR/ (one output each) or -o FILE.pdf (one page each), not -o " +
                                     (o.output == "-" ? std::string("- (stdout)") : o.output));
-    } else {
-        targets = {o.output};
-    }
-    Depfile deps(o.depfile, o.inputs.size());
-    auto job = [&](std::size_t i) {
-        RenderOptions one = o;
-        one.input = o.inputs[i];
-        one.output = targets[i];
-        one.pts = deps.reader_options(i, targets[i]);
-        run_render(one);
-        deps.made(i, targets[i], {o.inputs[i]});
     };
-    int status = kExitOk;
-    if (o.inputs.size() == 1 && !is_folder(o.output)) job(0);  // errors as always: one line from main
-    else status = run_file_batch(o.inputs, o.batch, job);
-    deps.write();
-    return status;
+    return run_inputs(o.inputs, o.output, o.batch, plan, [&](const BatchItem& item) {
+        RenderOptions one = o;
+        one.input = item.input;
+        one.pts = item.pts;
+        one.held = item.held;
+        render_file(one, item.output);
+    });
 }
 
 }  // namespace
@@ -291,9 +230,7 @@ void setup_render(CLI::App& app) {
     // rsvg-convert's spellings: -h is the height, help is --help or -?.
     sub->set_help_flag("-?,--help", "print this help and exit");
     sub->add_option("input", o->inputs, ".pts, .svg or .pdf inputs, - for stdin (default; the kind is sniffed)");
-    sub->add_option("-o,--output", o->output,
-                    "output file, - for stdout (default), or a folder (DIR/ or an existing directory) for one output "
-                    "per input; written atomically");
+    add_output_option(sub, o->output, true);
     sub->add_option("-f,--format,--to", o->to,
                     "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
                     "case, else png)")
@@ -348,7 +285,6 @@ void setup_render(CLI::App& app) {
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
     add_batch_options(sub, o->batch);
-    add_depfile_option(sub, o->depfile);
     sub->callback([o] { g_status = run_renders(*o); });
 }
 

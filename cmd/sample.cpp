@@ -12,6 +12,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
 
@@ -153,7 +154,7 @@ void setup_sample(CLI::App& app) {
         "  splice sample curve.pts --by arclength --step 10 --columns x,y,s,k --to csv\n"
         "  splice sample anim.pts --function 0,0.5,1");
     add_inputs(sub, *opts, "input files, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    add_output_option(sub, opts->output);
     sub->add_option("--count", opts->count, "N samples, both ends included (default 11)")
         ->check(whole_number<long long>(std::numeric_limits<long long>::min(), std::numeric_limits<long long>::max(),
                                         "a whole number", "N"));
@@ -169,8 +170,7 @@ void setup_sample(CLI::App& app) {
     sub->add_option("--columns", opts->columns, "comma-separated from x,y,u,s,dx,dy,k (default x,y)");
     sub->add_option("--to", opts->to, choice_list(kTableFormats) + " (default text)")->check(CLI::IsMember(choice_names(kTableFormats)));
     add_curve_options(sub, opts->curve);
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->callback(
         [opts] { g_status = run_each_input(*opts, opts->to == "json", run_sample); });
 }

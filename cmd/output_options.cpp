@@ -1,0 +1,29 @@
+#include "output_options.hpp"
+
+#include "validators.hpp"
+
+namespace splice::cmd {
+
+void add_output_option(CLI::App* sub, std::string& output, bool folders) {
+    sub->add_option("-o,--output", output,
+                    std::string("output file, - for stdout (default)") +
+                        (folders ? ", or a folder (DIR/ or an existing directory) for one output per input" : "") +
+                        "; written atomically");
+}
+
+void add_precision_option(CLI::App* sub, int& precision, PrecisionDefault by_default) {
+    sub->add_option("--precision", precision,
+                    by_default == PrecisionDefault::shortest
+                        ? "significant digits (1-17); default: the shortest form that reads back exactly"
+                        : "significant digits (1-17); default: 8 in text, in JSON the shortest form that reads back "
+                          "exactly")
+        ->check(whole_number_between(1, 17));
+}
+
+void add_json_flag(CLI::App* sub, bool& json, std::string_view schema, std::string_view note) {
+    std::string help = "write JSON (schema " + std::string(schema) + ") instead";
+    if (!note.empty()) help += "; " + std::string(note);
+    sub->add_flag("--json", json, help);
+}
+
+}  // namespace splice::cmd
