@@ -11,7 +11,7 @@ add_executable(splice
   output_names.cpp
   output_options.cpp
   spawn.cpp
-  child_registry.cpp
+  signals.cpp
   render.cpp
   render_options.cpp
   sample.cpp

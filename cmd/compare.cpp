@@ -151,7 +151,7 @@ void setup_compare(CLI::App& app) {
     sub->add_flag("--ignore-antialiasing", o->ignore_antialiasing, "do not count anti-aliased edge pixels");
     sub->add_option("--ignore", o->ignore, "X,Y,W,H: a rectangle not to compare (repeatable)")->allow_extra_args(false);
     sub->add_flag("--update", o->update, "write ACTUAL over EXPECTED (atomically) when they differ or EXPECTED is missing");
-    add_json_flag(sub, o->json, kCompareSchema, "the figures and the limits");
+    add_json_flag(sub, o->json, kCompareSchema, "the figures and the limits as one object");
     sub->add_option("--max-pixels", o->max_pixels, "refuse images with more pixels than this (default 100000000)")
         ->check(positive_whole_number<long long>());
     sub->callback([o] { g_status = run_compare(*o); });

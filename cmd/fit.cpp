@@ -41,7 +41,7 @@ struct FitCmdOptions {
 };
 
 // One input polyline (a .pts curve, a text of points, or a flattened SVG subpath).
-struct Source {
+struct FitInput {
     std::string name;
     std::vector<Vec2> points;
     bool closed = false;
@@ -52,7 +52,7 @@ struct Source {
 // The points of every .pts curve, unconverted.
 class PointsHandler final : public CurveHandler {
 public:
-    std::vector<Source> curves;
+    std::vector<FitInput> curves;
     void begin_curve(const CurveInfo& info) override {
         curves.push_back({info.name, {}, info.params.closed, {}, curves.size()});
     }
@@ -63,15 +63,10 @@ public:
 
 std::string num(double v, int p = 0) { return number_string(v, p); }
 
-struct Fitted {
-    std::string name;
-    std::vector<FitData> parts;  // one per subpath
-};
-
 // The share of the tolerance spent on flattening an SVG path, and on its arcs.
 constexpr double kFlattenShare = 0.05, kArcShare = 0.01;
 
-FitData fit_source(const Source& src, const FitDataOptions& base) {
+FitData fit_input(const FitInput& src, const FitDataOptions& base) {
     FitDataOptions fo = base;
     fo.closed = base.closed || src.closed;
     if (src.original.empty()) return fit_points(src.points, fo);
@@ -91,10 +86,10 @@ FitData fit_source(const Source& src, const FitDataOptions& base) {
     }
 }
 
-std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string>& names) {
+std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::string>& names) {
     LineReader in(o.input);
     InputKind kind = sniff_input(o.input, in);
-    std::vector<Source> out;
+    std::vector<FitInput> out;
     if (kind == InputKind::pts) {
         Overrides ov;
         ov.points_only = true;
@@ -115,7 +110,7 @@ std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string
     for (const auto& rec : doc.curves) {
         names.push_back(rec.info.name);
         for (const auto& sp : rec.subpaths) {
-            Source s;
+            FitInput s;
             s.name = rec.info.name;
             s.original = cubics_of(sp);
             if (s.original.empty()) continue;
@@ -128,40 +123,6 @@ std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string
     return out;
 }
 
-void write_pts(Output& out, const std::vector<Fitted>& curves, const FitCmdOptions& o, bool c2) {
-    out.write("# splice fit --tolerance " + num(o.tolerance) + " --continuity " + o.continuity +
-              ": convert this file to get the fitted curve\n");
-    auto point = [&](Vec2 v) { out.write(num(v.x, o.precision) + " " + num(v.y, o.precision) + "\n"); };
-    std::size_t index = 0;
-    for (const auto& c : curves) {
-        for (const auto& f : c.parts) {
-            ++index;
-            std::string name = c.name.empty() ? "" : " " + c.name + (c.parts.size() > 1 ? "-" + std::to_string(index) : "");
-            out.write("\ncurve" + name + "\n");
-            if (c2 && !f.control.empty()) {
-                out.write("basis bspline\n");
-                if (f.closed && f.knots.empty()) out.write("closed\n");
-                if (!f.knots.empty()) {
-                    out.write("knots");
-                    for (double t : f.knots) out.write(" " + num(t, o.precision));
-                    out.write("\n");
-                }
-                for (Vec2 v : f.control) point(v);
-                continue;
-            }
-            out.write("basis bezier-spline\n");
-            if (f.closed && f.segments.size() > 1) out.write("closed\n");
-            for (std::size_t i = 0; i < f.segments.size(); ++i) {
-                const auto& s = f.segments[i];
-                if (i == 0) point(s.p0);
-                point(s.p1);
-                point(s.p2);
-                if (!(f.closed && f.segments.size() > 1 && i + 1 == f.segments.size())) point(s.p3);
-            }
-        }
-    }
-}
-
 int run_fit(const FitCmdOptions& o) {
     if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) usage_error("--tolerance must be a positive number");
     FitDataOptions fo;
@@ -172,18 +133,18 @@ int run_fit(const FitCmdOptions& o) {
     std::string to = choose_output_format(kFitOutputs, o.json ? "json" : o.to, o.output, "svg");
 
     std::vector<std::string> names;
-    std::vector<Source> sources = read_sources(o, names);
-    std::vector<Fitted> curves;
+    std::vector<FitInput> inputs = read_inputs(o, names);
+    std::vector<FittedCurve> curves;
     for (const auto& n : names) curves.push_back({n, {}});
-    const bool from_path = !sources.empty() && !sources.front().original.empty();
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-        const Source& s = sources[i];
+    const bool from_path = !inputs.empty() && !inputs.front().original.empty();
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const FitInput& s = inputs[i];
         if (auto d = check_fit_input(s.points, fo)) {
             std::string where = from_path ? "" : "curve " + std::to_string(i + 1) + ": ";
             throw Error(kExitData, where + d->message +
                                        (d->index >= 0 ? " (point " + std::to_string(d->index + 1) + ")" : std::string()));
         }
-        FitData f = fit_source(s, fo);
+        FitData f = fit_input(s, fo);
         if (!f.met)
             throw Error(kExitData, "could not fit within --tolerance " + num(o.tolerance) +
                                        " (worst measured " + num(f.max_error, 6) + "); try a larger tolerance" +
@@ -198,7 +159,10 @@ int run_fit(const FitCmdOptions& o) {
     const bool c2 = fo.continuity == FitContinuity::c2;
     if (to == "pts") {
         Output out(o.output, true, o.input);
-        write_pts(out, curves, o, c2);
+        write_fitted_pts(out, curves,
+                         "splice fit --tolerance " + num(o.tolerance) + " --continuity " + o.continuity +
+                             ": convert this file to get the fitted curve",
+                         o.precision, c2);
         out.commit();
     } else {
         OutputFormat format = *parse_format(to);

@@ -18,6 +18,7 @@
 #include "batch.hpp"
 #include "commands.hpp"
 #include "generate.hpp"
+#include "signals.hpp"
 
 namespace splice::cmd {
 int g_status = 0;
@@ -202,11 +203,12 @@ constexpr CommandSetup kCommands[] = {
 
 int main(int argc, char** argv) {
     using splice::formats::Error;
+    splice::cmd::install_signal_handlers();  // before any output or child: no temporary outlives a signal
     CLI::App app{kDescription, "splice"};
     app.set_version_flag("--version", version_text);
     app.require_subcommand(1);
     app.fallthrough(false);
-    // Start-up (issue 11): when the first argument names a command, only that
+    // Start-up: when the first argument names a command, only that
     // command's options are declared; CLI11 building all of them was a quarter
     // of a small `convert`. Anything else (--help, --version, a typo, the
     // generator) gets the whole tree.

@@ -22,7 +22,7 @@ int splice_run_and_wait(const std::vector<std::string>& argv, const std::string&
     posix_spawn_file_actions_adddup2(&fa, 1, 2);
     // Signals stay blocked from before the spawn until the child is
     // registered, so a SIGTERM meant for this run cannot miss the child
-    // (register_child passes it on); the child starts with none blocked.
+    // (the handler passes it on); the child starts with none blocked.
     posix_spawnattr_t attr;
     posix_spawnattr_init(&attr);
     sigset_t none, all, before;

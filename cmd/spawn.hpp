@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
-// splice::formats::register_child / unregister_child (formats/output.hpp),
-// reached through cmd/child_registry.cpp, which can name namespace splice.
+// The children a signal stops before splice dies (signals.hpp; defined in
+// signals.cpp, which can name namespace splice). Call both with signals
+// blocked around the spawn, so no signal falls between the fork and the
+// registration. register returns the slot for unregister.
 std::size_t splice_register_child(pid_t pid);
 void splice_unregister_child(std::size_t slot);
 

@@ -10,8 +10,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <splice/formats/errors.hpp>
@@ -25,17 +23,14 @@ constexpr std::size_t kSignalStackBytes = 64 * 1024;
 // The temporaries to remove when a signal ends the process. Several outputs
 // may be open at once (golden -j writes from worker threads), so each has a
 // slot: a path in static storage and an atomic state, which is all the
-// handler reads; it calls only async-signal-safe functions (unlink,
+// cleanup reads; it calls only async-signal-safe functions (unlink,
 // sigaction, raise).
 //
-// Every signal whose default action ends the process removes them:
-// termination signals (SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ, SIGALRM,
-// ...; not when the parent left them ignored) and faults raised inside a
-// library (SIGABRT from an abort or a failed allocation, SIGSEGV, SIGBUS,
-// SIGFPE, SIGILL). The process then dies of the same signal under the
-// disposition it had before (SIG_DFL, or a sanitizer's handler): a signal
-// someone sent is raised again, a real fault returns and repeats. The
-// handler runs on an alternate stack of the thread that registered an
+// The handler (installed only by remove_temporaries_on_signals) removes
+// them, calls the program's hook, and the process then dies of the same
+// signal under the disposition it had before (SIG_DFL, or a sanitizer's
+// handler): a signal someone sent is raised again, a real fault returns and
+// repeats. It runs on an alternate stack of the thread that registered an
 // output, so a stack overflow is covered too. SIGKILL cannot be caught.
 constexpr std::size_t kSlots = 64;
 constexpr std::size_t kPathMax = 4096;
@@ -49,47 +44,15 @@ constexpr int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGPIPE
                                    SIGBUS,  SIGFPE,  SIGILL};
 constexpr std::size_t kSignalCount = sizeof kCleanupSignals / sizeof kCleanupSignals[0];
 struct sigaction g_previous[kSignalCount];
-std::once_flag g_install_once;  // the handlers, installed by the first output or child
-
-// Children to stop before dying (register_child): pids in atomic slots, 0
-// when free.
-std::atomic<pid_t> g_child[kSlots];
-static_assert(std::atomic<pid_t>::is_always_lock_free, "the handler reads child pids");
+std::once_flag g_install_once;
+std::atomic<bool> g_installed{false};  // outputs then give their thread an alternate signal stack
+void (*g_before_death)() noexcept = nullptr;
 
 bool is_fault(int sig) { return sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL; }
 
-// SIGTERM to every registered child, then wait for each (they remove their
-// temporaries and die); one that is still alive after 5 s gets SIGKILL.
-// Async-signal-safe: kill, waitpid, nanosleep.
-void stop_children() {
-    bool any = false;
-    for (auto& c : g_child)
-        if (pid_t pid = c.load(std::memory_order_acquire); pid > 0) kill(pid, SIGTERM), any = true;
-    if (!any) return;
-    for (int waited_ms = 0;; waited_ms += 10) {
-        bool alive = false;
-        for (auto& c : g_child) {
-            pid_t pid = c.load(std::memory_order_acquire);
-            if (pid <= 0) continue;
-            pid_t r = waitpid(pid, nullptr, WNOHANG);
-            if (r == 0) alive = true;  // still running (r < 0: reaped by its waiting thread)
-            else c.store(0, std::memory_order_release);
-        }
-        if (!alive) return;
-        if (waited_ms >= 5000) {
-            for (auto& c : g_child)
-                if (pid_t pid = c.load(std::memory_order_acquire); pid > 0) kill(pid, SIGKILL);
-            return;
-        }
-        struct timespec ten_ms {0, 10 * 1000 * 1000};
-        nanosleep(&ten_ms, nullptr);
-    }
-}
-
 extern "C" void remove_temp_and_die(int sig, siginfo_t* info, void*) {
-    for (std::size_t i = 0; i < kSlots; ++i)
-        if (g_state[i].load(std::memory_order_acquire) == kReady) unlink(g_temp[i]);
-    stop_children();
+    remove_temporaries();
+    if (g_before_death) g_before_death();
     for (std::size_t i = 0; i < kSignalCount; ++i) {
         if (kCleanupSignals[i] != sig) continue;
         struct sigaction before = g_previous[i];
@@ -112,26 +75,10 @@ void install_handlers() {
     }
 }
 
-// This thread's alternate signal stack (a stack overflow leaves no room on
-// the thread's own stack for the handler).
-void ensure_signal_stack() {
-    thread_local bool done = false;
-    if (done) return;
-    done = true;
-    stack_t current {};
-    if (sigaltstack(nullptr, &current) == 0 && !(current.ss_flags & SS_DISABLE)) return;  // a sanitizer's, say
-    thread_local std::unique_ptr<char[]> stack(new char[kSignalStackBytes]);
-    stack_t st {};
-    st.ss_sp = stack.get();
-    st.ss_size = kSignalStackBytes;
-    sigaltstack(&st, nullptr);
-}
-
 // The slot now holding `path`, or kSlots when none is free (or the path is
 // too long): that output is then not removed by a signal, only by errors.
 std::size_t register_temp(const std::string& path) {
-    std::call_once(g_install_once, install_handlers);
-    ensure_signal_stack();
+    if (g_installed.load(std::memory_order_acquire)) use_alternate_signal_stack();
     if (path.size() >= kPathMax) return kSlots;
     for (std::size_t i = 0; i < kSlots; ++i) {
         int expected = kFree;
@@ -157,18 +104,30 @@ mode_t current_umask() {
 
 }  // namespace
 
-std::size_t register_child(pid_t pid) {
-    std::call_once(g_install_once, install_handlers);
-    ensure_signal_stack();
-    for (std::size_t i = 0; i < kSlots; ++i) {
-        pid_t expected = 0;
-        if (g_child[i].compare_exchange_strong(expected, pid, std::memory_order_acq_rel)) return i;
-    }
-    return kSlots;
+void remove_temporaries() noexcept {
+    for (std::size_t i = 0; i < kSlots; ++i)
+        if (g_state[i].load(std::memory_order_acquire) == kReady) unlink(g_temp[i]);
 }
 
-void unregister_child(std::size_t slot) {
-    if (slot < kSlots) g_child[slot].store(0, std::memory_order_release);
+void remove_temporaries_on_signals(void (*before_death)() noexcept) {
+    std::call_once(g_install_once, [before_death] {
+        g_before_death = before_death;
+        install_handlers();
+        g_installed.store(true, std::memory_order_release);
+    });
+}
+
+void use_alternate_signal_stack() {
+    thread_local bool done = false;
+    if (done) return;
+    done = true;
+    stack_t current {};
+    if (sigaltstack(nullptr, &current) == 0 && !(current.ss_flags & SS_DISABLE)) return;  // a sanitizer's, say
+    thread_local std::unique_ptr<char[]> stack(new char[kSignalStackBytes]);
+    stack_t st {};
+    st.ss_sp = stack.get();
+    st.ss_size = kSignalStackBytes;
+    sigaltstack(&st, nullptr);
 }
 
 Output::Output(const std::string& path, bool streamable, const std::string& input)

@@ -312,4 +312,56 @@ std::optional<OutputFormat> format_for_path(std::string_view path) {
     return std::nullopt;
 }
 
+void write_fitted_pts(Output& out, const std::vector<FittedCurve>& curves, std::string_view comment, int precision,
+                      bool as_bspline) {
+    out.write("# ");
+    out.write(comment);
+    out.write("\n");
+    auto point = [&](Vec2 v) {
+        out.write(number_string(v.x, precision));
+        out.put(' ');
+        out.write(number_string(v.y, precision));
+        out.put('\n');
+    };
+    std::size_t index = 0;
+    for (const auto& c : curves) {
+        for (const auto& f : c.parts) {
+            ++index;
+            out.write("\ncurve");
+            if (!c.name.empty()) {
+                out.put(' ');
+                out.write(c.name);
+                if (c.parts.size() > 1) {
+                    out.put('-');
+                    out.write(std::to_string(index));
+                }
+            }
+            out.put('\n');
+            if (as_bspline && !f.control.empty()) {
+                out.write("basis bspline\n");
+                if (f.closed && f.knots.empty()) out.write("closed\n");
+                if (!f.knots.empty()) {
+                    out.write("knots");
+                    for (double t : f.knots) {
+                        out.put(' ');
+                        out.write(number_string(t, precision));
+                    }
+                    out.write("\n");
+                }
+                for (Vec2 v : f.control) point(v);
+                continue;
+            }
+            out.write("basis bezier-spline\n");
+            if (f.closed && f.segments.size() > 1) out.write("closed\n");
+            for (std::size_t i = 0; i < f.segments.size(); ++i) {
+                const auto& s = f.segments[i];
+                if (i == 0) point(s.p0);
+                point(s.p1);
+                point(s.p2);
+                if (!(f.closed && f.segments.size() > 1 && i + 1 == f.segments.size())) point(s.p3);
+            }
+        }
+    }
+}
+
 }  // namespace splice::formats

@@ -367,7 +367,6 @@ TEST_CASE("-o naming a file the input includes is refused (73), the included fil
         if (std::string(cmd) != "info") args.insert(args.end(), {"--to", std::string(cmd) == "render" ? "png" : "path"});
         auto r = run(args);
         CHECK(r.status == 73);
-        // (render also warns that .pts contradicts --to png, first)
         CHECK(r.err.find("splice: " + m + ":1:1: include \"st.pts\": is the output file (-o); refusing to overwrite an input\n") !=
               std::string::npos);
         CHECK(test::slurp(st) == kCurve);

@@ -100,7 +100,7 @@ TEST_CASE("render: output extensions, any case; --to against the extension warns
     auto w = test::run({"render", demo, "--to", "png", "-o", dir.file("x.svg")});
     REQUIRE(w.status == 0);
     CHECK(w.err.find("warning") != std::string::npos);
-    CHECK(w.err.find("contradicts --to png") != std::string::npos);
+    CHECK(w.err == "splice: warning: " + dir.file("x.svg") + ": writing png into a .svg name (that is svg)\n");
     CHECK(test::slurp(dir.file("x.svg")).rfind("\x89PNG", 0) == 0);
     REQUIRE(test::run({"render", demo, "-f", "PDF", "-o", dir.file("y.pdf")}).status == 0);  // -f: any case
     CHECK(test::slurp(dir.file("y.pdf")).rfind("%PDF-", 0) == 0);

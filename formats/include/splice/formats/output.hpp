@@ -4,9 +4,11 @@
 // random suffix from mkstemp),
 // checked on every write (not fsync'ed: see commit()), given the mode the umask allows and
 // renamed into place by commit(). Until then the target is untouched; on any
-// error, destruction, termination signal (SIGINT, SIGTERM, SIGHUP) or fatal
-// signal (SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGQUIT) the temporary is
-// removed; only SIGKILL (the out-of-memory killer) can leave it.
+// error or destruction the temporary is removed, and on a termination signal
+// (SIGINT, SIGTERM, SIGHUP, …) or fatal signal (SIGABRT, SIGSEGV, SIGBUS,
+// SIGFPE, SIGILL, SIGQUIT) too once the program has called
+// remove_temporaries_on_signals() (below); only SIGKILL (the out-of-memory
+// killer) can leave it then.
 //
 // A target that exists and is not a regular file (/dev/null, /dev/stdout, a
 // FIFO) is written directly, like standard output; a symbolic link is written
@@ -19,8 +21,6 @@
 // end) is held whole.
 #pragma once
 
-#include <sys/types.h>
-
 #include <cstddef>
 #include <cstdio>
 #include <string>
@@ -31,15 +31,33 @@
 
 namespace splice::formats {
 
-// Child processes this one waits for (golden's stages). A signal that ends
-// this process first sends SIGTERM to each registered child and waits for it
-// (up to 5 s, then SIGKILL), so the children remove their own temporaries
-// before this process dies: killing `splice golden check -j 4` leaves no
-// temporary file behind. register_child returns a slot for unregister_child;
-// call both with signals blocked around the spawn (see cmd/spawn.cpp), so no
-// signal falls between the fork and the registration.
-std::size_t register_child(pid_t pid);
-void unregister_child(std::size_t slot);
+// ---- Temporaries and signals ----
+// Every Output writing a file registers its temporary (fixed slots in static
+// storage) until it is committed or discarded. formats/ installs no signal
+// handler by itself: handlers are process-wide, the program's to choose. A
+// program calls remove_temporaries_on_signals() once, before its first Output
+// (splice does, first thing in main), or calls remove_temporaries() from a
+// handler of its own.
+
+// Unlinks every registered temporary. Async-signal-safe (unlink only).
+void remove_temporaries() noexcept;
+
+// Installs, on the first call (later calls do nothing), a handler on each of
+// the 19 signals whose default action ends the process: termination signals
+// (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXFSZ, SIGXCPU, SIGALRM,
+// SIGUSR1, SIGUSR2, SIGVTALRM, SIGPROF, SIGSYS, SIGTRAP; not those the parent
+// left ignored, as nohup does) and faults raised inside a library (SIGABRT
+// from an abort or a failed allocation, SIGSEGV, SIGBUS, SIGFPE, SIGILL). It
+// calls remove_temporaries(), then `before_death` (may be null; it must be
+// async-signal-safe: splice stops its child processes there), and the
+// process then dies of the same signal under the disposition it had before.
+// Every thread that opens an Output afterwards gets an alternate signal
+// stack, so that a stack overflow runs the handler too.
+void remove_temporaries_on_signals(void (*before_death)() noexcept = nullptr);
+
+// Gives the calling thread an alternate signal stack (once), unless it has
+// one already (a sanitizer's, say).
+void use_alternate_signal_stack();
 
 class Output {
 public:

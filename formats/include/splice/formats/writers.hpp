@@ -13,14 +13,17 @@
 //   json    {"curves":[{"name","basis","closed","segments":[[x0,y0,…,y3],…],
 //            "tolerance","max_error"}]}; the last two only for curves that were
 //            approximated (an Accuracy was reported): exact curves have no error
+// and, for fitted curves (write_fitted_pts below), a .pts file.
 #pragma once
 
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <splice/choices.hpp>
+#include <splice/fit_data.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/path_data.hpp>
 #include <splice/formats/pts_reader.hpp>
@@ -88,5 +91,21 @@ bool is_streamable(OutputFormat format);
 std::optional<OutputFormat> parse_format(std::string_view name);
 // From an output file name's extension: .svg .json .bezier/.txt .path/.d; nullopt otherwise.
 std::optional<OutputFormat> format_for_path(std::string_view path);
+
+// A curve fitted in pieces (fit: one per subpath).
+struct FittedCurve {
+    std::string name;
+    std::vector<FitData> parts;
+};
+
+// Fitted curves as a .pts file that convert reads back as the same curves:
+// `comment` as the first line (after "# "), then per piece `curve NAME`
+// (NAME-K, K counting the pieces of the file, when a curve has several) and
+// either, with `as_bspline` (a C2 fit), `basis bspline`, `closed` or `knots
+// …`, and the de Boor points, or `basis bezier-spline`, `closed` for a closed
+// chain of several cubics, and the cubics' points (each joint once).
+// Numbers through number_string with `precision` (0: shortest round trip).
+void write_fitted_pts(Output& out, const std::vector<FittedCurve>& curves, std::string_view comment, int precision,
+                      bool as_bspline);
 
 }  // namespace splice::formats
