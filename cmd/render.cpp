@@ -234,7 +234,7 @@ void setup_render(CLI::App& app) {
     sub->add_option("-f,--format,--to", o->to,
                     "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
                     "case, else png)")
-        ->check(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));
+        ->transform(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));  // "PDF" becomes "pdf"
     sub->add_option("-w,--width", o->width, "width in px; alone it keeps the aspect ratio")->check(positive_number());
     sub->add_option("-h,--height", o->height,
                     "height in px; alone it keeps the aspect ratio; with --width the picture is stretched to exactly "
