@@ -8,6 +8,7 @@ add_executable(splice
   golden_manifest.cpp
   golden_report.cpp
   golden_runner.cpp
+  messages.cpp
   output_names.cpp
   output_options.cpp
   spawn.cpp

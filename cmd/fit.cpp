@@ -61,7 +61,6 @@ public:
     void end_curve() override {}
 };
 
-std::string num(double v, int p = 0) { return number_string(v, p); }
 
 // The share of the tolerance spent on flattening an SVG path, and on its arcs.
 constexpr double kFlattenShare = 0.05, kArcShare = 0.01;
@@ -146,8 +145,8 @@ int run_fit(const FitCmdOptions& o) {
         }
         FitData f = fit_input(s, fo);
         if (!f.met)
-            throw Error(kExitData, "could not fit within --tolerance " + num(o.tolerance) +
-                                       " (worst measured " + num(f.max_error, 6) + "); try a larger tolerance" +
+            throw Error(kExitData, "could not fit within --tolerance " + number_string(o.tolerance) +
+                                       " (worst measured " + number_string(f.max_error, 6) + "); try a larger tolerance" +
                                        (fo.continuity != FitContinuity::g1 ? " or --continuity g1" : ""));
         curves[s.owner].parts.push_back(std::move(f));
     }
@@ -160,7 +159,7 @@ int run_fit(const FitCmdOptions& o) {
     if (to == "pts") {
         Output out(o.output, true, o.input);
         write_fitted_pts(out, curves,
-                         "splice fit --tolerance " + num(o.tolerance) + " --continuity " + o.continuity +
+                         "splice fit --tolerance " + number_string(o.tolerance) + " --continuity " + o.continuity +
                              ": convert this file to get the fitted curve",
                          o.precision, c2);
         out.commit();
@@ -196,7 +195,7 @@ int run_fit(const FitCmdOptions& o) {
     }
     if (o.verbose)
         std::fprintf(stderr, "splice: fit: %zu segments, worst measured distance %s, tolerance %s, continuity %s\n",
-                     segments, num(worst, 6).c_str(), num(o.tolerance).c_str(), o.continuity.c_str());
+                     segments, number_string(worst, 6).c_str(), number_string(o.tolerance).c_str(), o.continuity.c_str());
     return kExitOk;
 }
 

@@ -16,6 +16,7 @@
 
 #include "batch.hpp"
 #include "golden_report.hpp"
+#include "messages.hpp"
 #include "spawn.hpp"
 
 namespace splice::cmd {
@@ -52,7 +53,7 @@ public:
             out = run_case(c);
         } catch (const Error& e) {
             out.status = Status::fail;
-            out.message = e.what();
+            out.message = message_of(e);
         }
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         return out;
