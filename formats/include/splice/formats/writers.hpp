@@ -23,7 +23,7 @@
 #include <vector>
 
 #include <splice/choices.hpp>
-#include <splice/fit_data.hpp>
+#include <splice/fit_points.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/path_data.hpp>
 #include <splice/formats/pts_reader.hpp>
