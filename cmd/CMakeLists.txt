@@ -5,11 +5,14 @@ add_executable(splice
   compare.cpp
   convert.cpp
   golden.cpp
+  golden_manifest.cpp
+  golden_report.cpp
   golden_runner.cpp
   messages.cpp
   output_names.cpp
+  output_options.cpp
   spawn.cpp
-  child_registry.cpp
+  signals.cpp
   render.cpp
   render_options.cpp
   sample.cpp

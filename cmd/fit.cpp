@@ -18,6 +18,7 @@
 
 #include "analysis_common.hpp"
 #include "commands.hpp"
+#include "output_options.hpp"
 #include "output_names.hpp"
 #include "validators.hpp"
 
@@ -40,7 +41,7 @@ struct FitCmdOptions {
 };
 
 // One input polyline (a .pts curve, a text of points, or a flattened SVG subpath).
-struct Source {
+struct FitInput {
     std::string name;
     std::vector<Vec2> points;
     bool closed = false;
@@ -51,7 +52,7 @@ struct Source {
 // The points of every .pts curve, unconverted.
 class PointsHandler final : public CurveHandler {
 public:
-    std::vector<Source> curves;
+    std::vector<FitInput> curves;
     void begin_curve(const CurveInfo& info) override {
         curves.push_back({info.name, {}, info.params.closed, {}, curves.size()});
     }
@@ -60,15 +61,11 @@ public:
     void end_curve() override {}
 };
 
-struct Fitted {
-    std::string name;
-    std::vector<FitData> parts;  // one per subpath
-};
 
 // The share of the tolerance spent on flattening an SVG path, and on its arcs.
 constexpr double kFlattenShare = 0.05, kArcShare = 0.01;
 
-FitData fit_source(const Source& src, const FitDataOptions& base) {
+FitData fit_input(const FitInput& src, const FitDataOptions& base) {
     FitDataOptions fo = base;
     fo.closed = base.closed || src.closed;
     if (src.original.empty()) return fit_points(src.points, fo);
@@ -88,10 +85,10 @@ FitData fit_source(const Source& src, const FitDataOptions& base) {
     }
 }
 
-std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string>& names) {
+std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::string>& names) {
     LineReader in(o.input);
     InputKind kind = sniff_input(o.input, in);
-    std::vector<Source> out;
+    std::vector<FitInput> out;
     if (kind == InputKind::pts) {
         Overrides ov;
         ov.points_only = true;
@@ -112,7 +109,7 @@ std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string
     for (const auto& rec : doc.curves) {
         names.push_back(rec.info.name);
         for (const auto& sp : rec.subpaths) {
-            Source s;
+            FitInput s;
             s.name = rec.info.name;
             s.original = cubics_of(sp);
             if (s.original.empty()) continue;
@@ -125,40 +122,6 @@ std::vector<Source> read_sources(const FitCmdOptions& o, std::vector<std::string
     return out;
 }
 
-void write_pts(Output& out, const std::vector<Fitted>& curves, const FitCmdOptions& o, bool c2) {
-    out.write("# splice fit --tolerance " + number_string(o.tolerance) + " --continuity " + o.continuity +
-              ": convert this file to get the fitted curve\n");
-    auto point = [&](Vec2 v) { out.write(number_string(v.x, o.precision) + " " + number_string(v.y, o.precision) + "\n"); };
-    std::size_t index = 0;
-    for (const auto& c : curves) {
-        for (const auto& f : c.parts) {
-            ++index;
-            std::string name = c.name.empty() ? "" : " " + c.name + (c.parts.size() > 1 ? "-" + std::to_string(index) : "");
-            out.write("\ncurve" + name + "\n");
-            if (c2 && !f.control.empty()) {
-                out.write("basis bspline\n");
-                if (f.closed && f.knots.empty()) out.write("closed\n");
-                if (!f.knots.empty()) {
-                    out.write("knots");
-                    for (double t : f.knots) out.write(" " + number_string(t, o.precision));
-                    out.write("\n");
-                }
-                for (Vec2 v : f.control) point(v);
-                continue;
-            }
-            out.write("basis bezier-spline\n");
-            if (f.closed && f.segments.size() > 1) out.write("closed\n");
-            for (std::size_t i = 0; i < f.segments.size(); ++i) {
-                const auto& s = f.segments[i];
-                if (i == 0) point(s.p0);
-                point(s.p1);
-                point(s.p2);
-                if (!(f.closed && f.segments.size() > 1 && i + 1 == f.segments.size())) point(s.p3);
-            }
-        }
-    }
-}
-
 int run_fit(const FitCmdOptions& o) {
     if (!(o.tolerance > 0) || !std::isfinite(o.tolerance)) usage_error("--tolerance must be a positive number");
     FitDataOptions fo;
@@ -166,27 +129,21 @@ int run_fit(const FitCmdOptions& o) {
     fo.continuity = *parse_choice(kFitContinuities, o.continuity);
     fo.corner_degrees = o.corner;
     fo.closed = o.closed;
-    std::string to = o.json ? "json" : o.to;
-    if (to.empty() && o.output != "-") {
-        if (has_extension(o.output, ".pts")) to = "pts";
-        else if (auto f = format_for_path(o.output)) to = std::string(choice_name(kOutputFormats, *f));
-    }
-    if (to.empty()) to = "svg";
-    check_output_name(kFitOutputs, o.output, to);
+    std::string to = choose_output_format(kFitOutputs, o.json ? "json" : o.to, o.output, "svg");
 
     std::vector<std::string> names;
-    std::vector<Source> sources = read_sources(o, names);
-    std::vector<Fitted> curves;
+    std::vector<FitInput> inputs = read_inputs(o, names);
+    std::vector<FittedCurve> curves;
     for (const auto& n : names) curves.push_back({n, {}});
-    const bool from_path = !sources.empty() && !sources.front().original.empty();
-    for (std::size_t i = 0; i < sources.size(); ++i) {
-        const Source& s = sources[i];
+    const bool from_path = !inputs.empty() && !inputs.front().original.empty();
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const FitInput& s = inputs[i];
         if (auto d = check_fit_input(s.points, fo)) {
             std::string where = from_path ? "" : "curve " + std::to_string(i + 1) + ": ";
             throw Error(kExitData, where + d->message +
                                        (d->index >= 0 ? " (point " + std::to_string(d->index + 1) + ")" : std::string()));
         }
-        FitData f = fit_source(s, fo);
+        FitData f = fit_input(s, fo);
         if (!f.met)
             throw Error(kExitData, "could not fit within --tolerance " + number_string(o.tolerance) +
                                        " (worst measured " + number_string(f.max_error, 6) + "); try a larger tolerance" +
@@ -201,7 +158,10 @@ int run_fit(const FitCmdOptions& o) {
     const bool c2 = fo.continuity == FitContinuity::c2;
     if (to == "pts") {
         Output out(o.output, true, o.input);
-        write_pts(out, curves, o, c2);
+        write_fitted_pts(out, curves,
+                         "splice fit --tolerance " + number_string(o.tolerance) + " --continuity " + o.continuity +
+                             ": convert this file to get the fitted curve",
+                         o.precision, c2);
         out.commit();
     } else {
         OutputFormat format = *parse_format(to);
@@ -261,7 +221,7 @@ void setup_fit(CLI::App& app) {
         "  splice fit stroke.pts --tolerance 0.2 --continuity c2 --to pts -o smooth.pts\n"
         "  splice fit ring.txt --tolerance 0.01 --closed --to json");
     sub->add_option("input", opts->input, "input file, - for stdin (default)");
-    sub->add_option("-o,--output", opts->output, "output file, - for stdout (default); written atomically");
+    add_output_option(sub, opts->output);
     sub->add_option("--tolerance", opts->tolerance, "the largest distance between the fit and the input (input units)")
         ->required()
         ->check(positive_number());
@@ -274,10 +234,9 @@ void setup_fit(CLI::App& app) {
     to.emplace_back("pts");
     sub->add_option("--to", opts->to, "svg, path, bezier, json or pts (default: from -o's extension, else svg)")
         ->check(CLI::IsMember(to));
-    sub->add_flag("--json", opts->json, "the same as --to json");
+    add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
-    sub->add_option("--precision", opts->precision, "significant digits (1-17); default: shortest exact form")
-        ->check(whole_number_between(1, 17));
+    add_precision_option(sub, opts->precision);
     sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });
 }
 
