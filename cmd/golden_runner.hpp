@@ -2,29 +2,10 @@
 // compared with its reference PNG. `splice golden check|update` runs them;
 // ctest runs one case per test (`--case NAME`).
 //
-// Manifest (UTF-8 text, one case per line, `#` comments, blank lines ignored):
-//
-//   NAME  INPUT  COMMAND ARGS… [| COMMAND ARGS…]…  [[KEY=VALUE …]]
-//
-//   NAME     kebab-case ([a-z0-9._-]), unique; the reference is NAME.png beside
-//            the manifest, and NAME.xfail.png (optional) today's known-wrong picture.
-//   INPUT    a file relative to the manifest's directory.
-//   COMMAND  a splice subcommand (render, convert, …) with its arguments; the
-//            runner appends the stage's input and `-o FILE`. Stages joined by
-//            `|` feed each one's output to the next (`render --to pdf | render`
-//            rasterises a PDF; `convert | render` draws convert's SVG with
-//            librsvg). A stage's output type is its `--to`, else svg for
-//            convert and png for anything else; the last stage must give PNG.
-//   [..]     optional, last: threshold=T channel-tolerance=C max-diff-pixels=N
-//            max-diff-ratio=R ignore-antialiasing ignore=X,Y,W,H (repeatable)
-//            expect=OTHER (compare with OTHER's reference: a consistency check;
-//            such a case is never updated).
-// Arguments split on blanks; "double quotes" keep blanks. A line
-// `# made-with: …` records the library versions the references were made
-// with; check prints a note when this machine's differ.
-//
-// Outcomes: PASS, FAIL, XFAIL (matches NAME.xfail.png), XPASS (matches
-// NAME.png although an xfail image exists: a failure, delete the xfail image).
+// The manifest format (one case per line: NAME INPUT COMMAND ARGS… [| …]
+// [[KEY=VALUE …]]), the outcomes and the reports are specified in
+// docs/golden.md (installed as share/doc/splice/docs/golden.md); the parser is
+// golden_manifest.cpp.
 #pragma once
 
 #include <string>
@@ -66,7 +47,7 @@ struct GoldenOptions {
     bool annotations = false;              // ::error workflow commands on stderr (GITHUB_ACTIONS is set)
 };
 
-// JSON schemas (README "JSON schemas").
+// JSON schemas (docs/json.md).
 inline constexpr std::string_view kGoldenSchema = "splice.golden/1";
 inline constexpr std::string_view kGoldenListSchema = "splice.golden-list/1";
 
