@@ -46,6 +46,12 @@ endif()
 
 add_library(splice_warnings INTERFACE)
 target_compile_options(splice_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wno-missing-field-initializers)
+# GCC 12 warns -Wrestrict inside libstdc++'s own std::string concatenation at -O2
+# (a false positive, GCC bug 105329, fixed in GCC 13): off there, so a build with
+# warnings as errors (.ci/run) fails only on warnings about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(splice_warnings INTERFACE -Wno-restrict)
+endif()
 if(SPLICE_WERROR)
   target_compile_options(splice_warnings INTERFACE -Werror)
 endif()
