@@ -84,4 +84,4 @@ install: $(BUILD)/CMakeCache.txt
 	DESTDIR=$(DESTDIR) cmake --install $(BUILD)
 
 clean:
-	rm -rf $(BUILD) build-sanitize build-fuzz out
+	rm -rf $(BUILD) build-sanitize build-fuzz build-werror out
