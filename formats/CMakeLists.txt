@@ -18,22 +18,23 @@ add_library(splice_formats STATIC
   src/path_data.cpp
   src/pts_reader.cpp
   src/pts_directives.cpp
-  src/svg_document.cpp
-  src/svg_reader.cpp
-  src/svg_rewrite.cpp
-  src/svg_shapes.cpp
-  src/svg_sinks.cpp
   src/handler_thread.cpp
-  src/svg_values.cpp
-  src/svg_geometry.cpp
   src/text.cpp
   src/verbose_report.cpp
   src/shapes.cpp
   src/writers.cpp
   src/bezier_reader.cpp
   src/analysis_writers.cpp
-  src/xml_prepare.cpp  # one reading of XML for pugixml and librsvg
   src/line_index.cpp
+  # SVG input, one file per seam (svg_internal.hpp is what they share)
+  src/svg/xml_prepare.cpp  # one reading of XML for pugixml and librsvg
+  src/svg/svg_document.cpp
+  src/svg/svg_values.cpp
+  src/svg/svg_geometry.cpp
+  src/svg/svg_shapes.cpp
+  src/svg/svg_sinks.cpp
+  src/svg/svg_reader.cpp
+  src/svg/svg_rewrite.cpp
 )
 add_library(splice::formats ALIAS splice_formats)
 # Dragonbox's full power-of-ten table: fewer instructions per number than the compressed one.

@@ -25,8 +25,8 @@
 
 #include <pugixml.hpp>
 
-#include "handler_thread.hpp"
-#include "line_index.hpp"
+#include "../handler_thread.hpp"
+#include "../line_index.hpp"
 
 #include <splice/affine.hpp>
 #include <splice/formats/xml_prepare.hpp>

@@ -18,8 +18,8 @@
 #include <splice/formats/input.hpp>
 #include <splice/formats/path_data.hpp>
 
-#include "line_index.hpp"
-#include "utf8.hpp"
+#include "../line_index.hpp"
+#include "../utf8.hpp"
 
 namespace splice::formats {
 namespace {
