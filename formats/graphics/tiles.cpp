@@ -25,7 +25,8 @@ namespace {
 // division of image_of) as a multiplication: with m = ⌈2³²/a⌉, (x·m) >> 32 is
 // ⌊x/a⌋ for every x < 2¹⁶ (the error x·(m − 2³²/a)/2³² < 2⁻¹⁶ stays below the
 // 1/a a quotient's fraction leaves), and x ≤ 255·255 + 127. 256 divisions to
-// set up, far cheaper at start-up than a 64 KiB quotient table; unit_tiles checks every a and c against the division.
+// set up, far cheaper at start-up than a 64 KiB quotient table; unit_tiles
+// checks every a and c against the division.
 struct Unpremultiply {
     std::array<std::uint64_t, 256> reciprocal{};
     Unpremultiply() {
