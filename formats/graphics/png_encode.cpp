@@ -43,7 +43,7 @@ std::string be32(std::uint32_t v) {
 HugeBuffer filtered(const Image& im, int level) {
     const std::size_t row = static_cast<std::size_t>(im.width) * 4;
     const auto h = static_cast<std::size_t>(im.height);
-    HugeBuffer raw((row + 1) * h);
+    HugeBuffer raw((row + 1) * h, HugeBuffer::Scratch{});  // every byte written below
     const std::uint8_t* px = im.rgba.data();
     for (std::size_t y = 0; y < h; ++y) {
         std::uint8_t* o = raw.get() + y * (row + 1);

@@ -242,7 +242,7 @@ void render_png_banded(int width, int height, int rows, int workers, const Paint
     const int bands = (height + rows - 1) / rows;
     if (bands == 1) return render_png_whole(width, height, painter(0), dpi, level, out);
     workers = std::clamp(workers, 1, bands);
-    HugeBuffer raw((static_cast<std::size_t>(width) * 4 + 1) * static_cast<std::size_t>(height));
+    HugeBuffer raw((static_cast<std::size_t>(width) * 4 + 1) * static_cast<std::size_t>(height), HugeBuffer::Scratch{});
 
     std::atomic<int> next{0};
     std::atomic<bool> stop{false};
@@ -300,7 +300,7 @@ void render_png(const RenderTarget& t, const BandPainter& paint, std::string& ou
     }
     cairo_surface_flush(s.get());
     check_cairo(cairo_surface_status(s.get()), "drawing");
-    HugeBuffer raw((static_cast<std::size_t>(w) * 4 + 1) * static_cast<std::size_t>(h));
+    HugeBuffer raw((static_cast<std::size_t>(w) * 4 + 1) * static_cast<std::size_t>(h), HugeBuffer::Scratch{});  // scanlines() writes every byte
     std::vector<std::uint8_t> straight(static_cast<std::size_t>(w) * 8);
     scanlines(cairo_image_surface_get_data(s.get()), cairo_image_surface_get_stride(s.get()), w, 0, h, level,
               straight.data(), raw.get());

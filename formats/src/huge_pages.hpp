@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <new>
 #include <utility>
 
@@ -55,12 +56,25 @@ public:
         }
         data_ = at;
     }
-    HugeBuffer(HugeBuffer&& o) noexcept : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)) {}
+    // Scratch that the caller writes whole before reading (not zeroed): from
+    // the heap, in whole 2 MiB pages as the mapping would be, so a batch of
+    // small pictures reuses one block instead of faulting a fresh mapping's
+    // pages for every picture.
+    struct Scratch {};
+    HugeBuffer(std::size_t n, Scratch) : size_(n < 1 ? 1 : n), heap_(true) {
+        const std::size_t rounded = (size_ + kHugePage - 1) / kHugePage * kHugePage;
+        data_ = static_cast<std::uint8_t*>(std::aligned_alloc(kHugePage, rounded));
+        if (!data_) throw std::bad_alloc();
+        advise_huge_pages(data_, rounded);
+    }
+    HugeBuffer(HugeBuffer&& o) noexcept
+        : data_(std::exchange(o.data_, nullptr)), size_(std::exchange(o.size_, 0)), heap_(std::exchange(o.heap_, false)) {}
     HugeBuffer& operator=(HugeBuffer&& o) noexcept {
         if (this != &o) {
             release();
             data_ = std::exchange(o.data_, nullptr);
             size_ = std::exchange(o.size_, 0);
+            heap_ = std::exchange(o.heap_, false);
         }
         return *this;
     }
@@ -73,11 +87,14 @@ public:
 
 private:
     void release() {
-        if (data_) ::munmap(data_, size_);
+        if (data_ && heap_) std::free(data_);
+        else if (data_) ::munmap(data_, size_);
         data_ = nullptr;
+        heap_ = false;
     }
     std::uint8_t* data_ = nullptr;
     std::size_t size_ = 0;
+    bool heap_ = false;  // Scratch: aligned_alloc'ed, else mapped
 };
 
 }  // namespace splice::formats
