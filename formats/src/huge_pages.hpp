@@ -2,8 +2,9 @@
 // installed): a 64 MiB buffer then faults 32 times instead of 16,384, and each
 // fault costs microseconds in a virtual machine. The advice is only advice:
 // nothing changes where it is refused (transparent huge pages off), and
-// nothing is checked. Header-only: splice::formats (input.cpp, image_diff.cpp,
-// the PNG codec) and the graphics modules (tiles.cpp, the PNG writer) use it.
+// nothing is checked. Header-only: input.cpp, image_diff.cpp, the PNG codec and
+// tiles.cpp use it, in splice::formats and in the rsvg and poppler modules that
+// compile the same tiles.cpp and PNG writer.
 #pragma once
 
 #include <sys/mman.h>
