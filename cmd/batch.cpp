@@ -142,13 +142,15 @@ Failure failure_of(std::exception_ptr e) {
     }
 }
 
-// The threads for `count` jobs: `requested` (0: the cores), at most kMaxJobs
-// and `count`, at least 1.
+}  // namespace
+
 int job_count(int requested, std::size_t count) {
     int jobs = requested > 0 ? requested : static_cast<int>(std::thread::hardware_concurrency());
     jobs = std::clamp(jobs, 1, kMaxJobs);
     return static_cast<int>(std::max<std::size_t>(1, std::min<std::size_t>(static_cast<std::size_t>(jobs), count)));
 }
+
+namespace {
 
 // Standard input can be read once: "-" twice among the inputs is a usage error
 // (the second would read nothing and fail as an empty input).

@@ -87,6 +87,10 @@ struct BatchPlan {
 int run_inputs(const std::vector<std::string>& inputs, const std::string& output, const BatchOptions& options,
                const BatchPlan& plan, const PerInput& each);
 
+// The threads for `count` jobs: `requested` (0: the cores), at most kMaxJobs
+// and `count`, at least 1 (batches, golden).
+int job_count(int requested, std::size_t count);
+
 // Runs task(i) for every i in [begin, end), each once, on `jobs` threads (the
 // calling thread is one of them). An exception escaping a task is a bug in
 // the caller: it ends the process (std::terminate), so tasks catch their own.

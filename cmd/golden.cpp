@@ -1,5 +1,8 @@
 // splice golden check|update|list MANIFEST: golden-image suites (ours and users').
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <cstdlib>
 #include <memory>
@@ -33,22 +36,101 @@ std::string self_exe() {
     return std::string(buf.data(), static_cast<std::size_t>(n));
 }
 
-// --junit and the --report files must not land on the manifest, a
-// reference image or a case's input (exit 73, before any case runs).
-void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
-    std::vector<std::string> inputs{m.path};
-    for (const auto& c : m.cases) {
-        inputs.push_back(m.dir + "/" + c.name + ".png");
-        inputs.push_back(m.dir + "/" + c.name + ".xfail.png");
-        inputs.push_back(c.input);
-        inputs.push_back(m.dir + "/" + c.input);
+// Where `path` lands: its folder resolved (links, "..") and its own name, or
+// the path itself when the folder does not exist; so two paths that name one
+// file compare equal whether the file exists or not.
+std::string place_of(const std::string& path) {
+    std::string dir = directory_of(path), name = path.substr(path.rfind('/') == std::string::npos ? 0 : path.rfind('/') + 1);
+    std::unique_ptr<char, decltype(&std::free)> real(realpath(dir.c_str(), nullptr), &std::free);
+    if (!real) return path;
+    return std::string(real.get()) + "/" + name;
+}
+
+// The files a run reads and must never write: the manifest, every reference
+// and xfail image, every input. Each is kept as named, where it lands, and
+// (when it exists) the file it resolves to.
+class Protected {
+public:
+    explicit Protected(const Manifest& m) {
+        add(m.path);
+        for (const auto& c : m.cases) {
+            add(join_path(m.dir, c.name + ".png"));
+            add(join_path(m.dir, c.name + ".xfail.png"));
+            add(case_input(m, c));
+        }
     }
-    if (!o.junit.empty()) refuse_overwriting(o.junit, inputs);
+    // The protected file (as named) that writing `target` would replace, or "".
+    std::string hit(const std::string& target) const {
+        std::string place = place_of(target);
+        struct stat t {};
+        const bool exists = ::stat(target.c_str(), &t) == 0;
+        for (const auto& f : files_) {
+            if (place == f.place || (!f.real.empty() && place == f.real)) return f.path;
+            if (exists && f.exists && f.dev == t.st_dev && f.ino == t.st_ino) return f.path;  // a hard link
+        }
+        return "";
+    }
+
+private:
+    struct File {
+        std::string path, place, real;
+        bool exists = false;
+        dev_t dev = 0;
+        ino_t ino = 0;
+    };
+    void add(const std::string& path) {
+        File f{path, place_of(path), "", false, 0, 0};
+        std::unique_ptr<char, decltype(&std::free)> real(realpath(path.c_str(), nullptr), &std::free);
+        if (real) f.real = real.get();
+        struct stat s {};
+        if (::stat(path.c_str(), &s) == 0) f.exists = true, f.dev = s.st_dev, f.ino = s.st_ino;
+        files_.push_back(std::move(f));
+    }
+    std::vector<File> files_;
+};
+
+// Before any case runs: the files a run writes must not land on the manifest,
+// a reference, an xfail image or an input. --out (64): every stage output, log
+// and diff image; a stage's own --depfile (65, at its manifest line); --junit,
+// --depfile and the --report files (73, as for every output that would
+// overwrite an input).
+void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
+    const Protected keep(m);
+    for (const GoldenCase* c : select_cases(m, o)) {
+        std::vector<std::string> writes{o.out_dir + "/" + c->name + ".diff.png"};
+        for (std::size_t i = 0; i < c->stages.size(); ++i) {
+            const auto& st = c->stages[i];
+            writes.push_back(stage_output(o.out_dir, *c, i));
+            writes.push_back(o.out_dir + "/" + c->name + ".stage" + std::to_string(i + 1) + ".log");
+            for (std::size_t w = 0; w < st.size(); ++w) {
+                std::string dep;
+                if (st[w] == "--depfile" && w + 1 < st.size()) dep = st[w + 1];
+                else if (st[w].rfind("--depfile=", 0) == 0) dep = st[w].substr(10);
+                if (dep.empty()) continue;
+                if (std::string hit = keep.hit(dep); !hit.empty())
+                    throw Error(kExitData, located(m.path, c->line, 1, "case " + quote(c->name) + ": --depfile " + dep +
+                                                                           " would overwrite " + hit +
+                                                                           ", which the suite reads; give it a file of its own"));
+            }
+        }
+        if (c->stages.empty() && case_input(m, *c) == case_reference(m, *c))
+            throw Error(kExitData, located(m.path, c->line, 1, "case " + quote(c->name) + ": its image " + case_input(m, *c) +
+                                                                   " is its own reference; the picture made elsewhere goes in a file of its own"));
+        for (const auto& w : writes)
+            if (std::string hit = keep.hit(w); !hit.empty())
+                throw Error(kExitUsage, "--out " + o.out_dir + ": " + w + " (written by case " + quote(c->name) +
+                                            ") would overwrite " + hit + ", which the suite reads; give --out a folder of its own (default golden-out)");
+    }
+    auto refuse = [&](const std::string& option, const std::string& target) {
+        if (std::string hit = keep.hit(target); !hit.empty())
+            throw Error(kExitCantCreate, option + " " + target + ": refusing to overwrite " + hit + ", which the suite reads");
+    };
+    if (!o.junit.empty()) refuse("--junit", o.junit);
+    if (!o.depfile.empty()) refuse("--depfile", o.depfile);
     if (o.report_dir.empty()) return;
-    refuse_overwriting(o.report_dir + "/index.html", inputs);
+    refuse("--report", o.report_dir + "/index.html");
     for (const auto& c : m.cases)
-        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"})
-            refuse_overwriting(o.report_dir + "/" + c.name + kind, inputs);
+        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"}) refuse("--report", o.report_dir + "/" + c.name + kind);
 }
 
 void parse_shard(const GoldenCli& g, GoldenOptions& o) {
@@ -103,8 +185,10 @@ void add_common(CLI::App* sub, GoldenCli& g) {
     add_selection(sub, g);
     sub->add_option("--out", g.options.out_dir, "directory for actual images, diffs and logs (default golden-out)");
     sub->add_option("-j,--jobs", g.options.jobs,
-                    "cases run in parallel (default 1; at most 32, so a signal always reaches every running stage)")
+                    "cases run in parallel (default: the cores; at most 32, so a signal always reaches every running stage)")
         ->check(whole_number_between(1, kMaxJobs));
+    sub->add_option("--depfile", g.options.depfile,
+                    "write make rules: OUT/NAME.png from the manifest, the input, the files it includes and the reference");
 }
 
 }  // namespace
@@ -114,7 +198,8 @@ void setup_golden(CLI::App& app) {
     CLI::App* golden = app.add_subcommand(
         "golden",
         "Golden-image suites: render every case of a manifest and compare it with its reference PNG.\n\n"
-        "A manifest line is NAME INPUT COMMAND ARGS… [| COMMAND ARGS…] [[threshold=T max-diff-pixels=N …]];\n"
+        "A manifest line is NAME INPUT COMMAND ARGS… [| COMMAND ARGS…] [[threshold=T max-diff-pixels=N …]],\n"
+        "or NAME IMAGE.png [[…]] for a picture another program made (matplotlib, a browser screenshot);\n"
         "the reference is NAME.png beside the manifest (NAME.xfail.png: today's known-wrong picture).\n"
         "INPUT is relative to the manifest; the runner appends each stage's input and -o FILE; `|` feeds\n"
         "one stage's output to the next; the last stage must give PNG. The options in [...]:\n"
@@ -127,6 +212,7 @@ void setup_golden(CLI::App& app) {
         "  splice golden check golden/MANIFEST --case show-casteljau-0.5\n"
         "  splice golden check golden/MANIFEST --shard 2/4      # CI matrix job 2 of 4\n"
         "  splice golden update golden/MANIFEST                 # rewrite the references that changed\n"
+        "  splice golden update golden/MANIFEST --case show-comb  # accept one case (a failure prints this)\n"
         "  splice golden list golden/MANIFEST                   # NAME: INPUT -> REFERENCE, for make\n\n"
         "In a GitHub Actions job (GITHUB_ACTIONS=true) each failed case is also an ::error annotation\n"
         "on its MANIFEST line.");

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include <splice/formats/curve_handler.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/number.hpp>
@@ -46,6 +47,13 @@ std::vector<Word> split_words(std::string_view line, const std::string& file, lo
         out.push_back(std::move(w));
     }
     return out;
+}
+
+bool ends_with_png(const std::string& path) {
+    if (path.size() < 5) return false;
+    std::string ext = path.substr(path.size() - 4);
+    for (char& ch : ext) ch = static_cast<char>(ch >= 'A' && ch <= 'Z' ? ch - 'A' + 'a' : ch);
+    return ext == ".png";
 }
 
 bool valid_name(const std::string& n) {
@@ -90,9 +98,12 @@ GoldenCase parse_case(const std::vector<Word>& words, const std::string& file, l
     };
     GoldenCase c;
     c.line = line;
+    if (words[0].text.size() > kMaxCaseName)
+        bad(words[0], "case names are at most " + std::to_string(kMaxCaseName) + " bytes (file names are made of them), found " +
+                          std::to_string(words[0].text.size()));
     if (!valid_name(words[0].text)) bad(words[0], "case names are kebab-case ([a-z0-9._-]), found " + quote(words[0].text));
     c.name = words[0].text;
-    if (words.size() < 3) bad(words.back(), "expected NAME INPUT COMMAND [ARGS…]");
+    if (words.size() < 2) bad(words.back(), "expected NAME INPUT COMMAND [ARGS…], or NAME IMAGE.png for a picture made elsewhere");
     c.input = words[1].text;
     std::size_t end = words.size();
     // Trailing [options].
@@ -108,6 +119,13 @@ GoldenCase parse_case(const std::vector<Word>& words, const std::string& file, l
         opts.back().text.pop_back();
         for (const auto& w : opts)
             if (!w.text.empty()) apply_option(c, w, file, line);
+    }
+    // No command: the input is the actual picture, made by another program.
+    if (end == 2) {
+        if (!ends_with_png(c.input))
+            bad(words[1], "a case without a command compares a PNG file made elsewhere (INPUT ending in .png), found " +
+                              quote(c.input) + "; expected NAME INPUT COMMAND [ARGS…]");
+        return c;
     }
     c.stages.emplace_back();
     for (std::size_t i = 2; i < end; ++i) {
@@ -244,6 +262,33 @@ std::vector<const GoldenCase*> select_cases(const Manifest& m, const GoldenOptio
 }
 
 std::string case_input(const Manifest& m, const GoldenCase& c) { return join_path(m.dir, c.input); }
+
+std::string stage_extension(const std::vector<std::string>& stage) {
+    for (std::size_t i = 0; i + 1 < stage.size(); ++i)
+        if (stage[i] == "--to") return stage[i + 1];
+    return stage[0] == "convert" ? "svg" : "png";
+}
+
+std::string stage_output(const std::string& out_dir, const GoldenCase& c, std::size_t i) {
+    const bool last = i + 1 == c.stages.size();
+    return out_dir + "/" + c.name + (last ? "" : ".stage" + std::to_string(i + 1)) + "." + stage_extension(c.stages[i]);
+}
+
+std::vector<std::string> case_includes(const Manifest& m, const GoldenCase& c) {
+    std::vector<std::string> included;
+    std::string in = case_input(m, c);
+    if (c.stages.empty() || in.size() < 4 || in.compare(in.size() - 4, 4, ".pts") != 0) return included;
+    try {
+        LineReader reader(in);
+        BoundsHandler nothing;
+        PtsOptions options;
+        options.dependencies = &included;
+        read_pts(reader, Overrides{}, nothing, options);
+    } catch (const Error&) {
+        // The run reports it; the includes read before the error are listed.
+    }
+    return included;
+}
 
 std::string case_reference(const Manifest& m, const GoldenCase& c) {
     return join_path(m.dir, (c.expect.empty() ? c.name : c.expect) + ".png");

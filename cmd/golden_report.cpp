@@ -64,8 +64,23 @@ std::string markup_text(const std::string& s) {
     return xml_escape_verbatim(text, XmlPlace::attribute);
 }
 
+std::string shell_word(const std::string& word) {
+    bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char ch) {
+        return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
+               std::string_view("_./:=,+@%-").find(ch) != std::string_view::npos;
+    });
+    if (plain) return word;
+    std::string out = "'";
+    for (char ch : word) out += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+    return out + "'";
+}
+
+std::string update_command(const Manifest& m, const GoldenCase& c) {
+    return "splice golden update " + shell_word(m.path) + " --case " + shell_word(c.name);
+}
+
 std::string compare_command(const GoldenCase& c, const Outcome& o) {
-    std::string s = "splice compare " + o.actual + " " + o.reference + " --diff " + o.diff;
+    std::string s = "splice compare " + shell_word(o.actual) + " " + shell_word(o.reference) + " --diff " + shell_word(o.diff);
     char buf[64];
     if (c.diff.threshold > 0) { std::snprintf(buf, sizeof buf, " --threshold %g", c.diff.threshold); s += buf; }
     if (c.diff.channel_tolerance > 0) s += " --channel-tolerance " + std::to_string(c.diff.channel_tolerance);
@@ -80,7 +95,7 @@ std::string compare_command(const GoldenCase& c, const Outcome& o) {
 
 std::string annotation(const Manifest& m, const GoldenCase& c, const Outcome& r) {
     std::string msg = std::string(status_name(r.status)) + " " + c.name + ": " + r.message +
-                      (r.diff.empty() ? "" : "\ndiff image: " + r.diff);
+                      (r.diff.empty() ? "" : "\ndiff image: " + r.diff) + (r.accept.empty() ? "" : "\naccept: " + r.accept);
     return "::error file=" + actions_escape(m.path, true) + ",line=" + std::to_string(c.line) +
            ",title=" + actions_escape("golden " + c.name, true) + "::" + actions_escape(msg, false) + "\n";
 }
@@ -116,7 +131,8 @@ void write_html_report(const std::string& dir, const GoldenRun& run) {
         const auto& o = outcomes[i];
         std::string st = status_name(o.status);
         html += "<tr><td>" + markup_text(c.name) + "</td><td class=\"" + st + "\">" + st + "<br><small>" +
-                markup_text(o.message) + "</small></td><td>" + copy(o.reference, c.name + ".expected.png") + "</td><td>" +
+                markup_text(o.message) +
+                (o.accept.empty() ? "" : "<br>accept: <code>" + markup_text(o.accept) + "</code>") + "</small></td><td>" + copy(o.reference, c.name + ".expected.png") + "</td><td>" +
                 copy(o.actual, c.name + ".actual.png") + "</td><td>" + copy(o.diff, c.name + ".diff.png") + "</td></tr>\n";
     }
     html += "</table></body></html>\n";
@@ -137,8 +153,9 @@ void write_junit(const std::string& path, const GoldenRun& run) {
         std::snprintf(buf, sizeof buf, "%.3f", o.seconds);
         x += "  <testcase classname=\"golden\" name=\"" + markup_text(cases[i]->name) + "\" time=\"" + buf + "\"";
         if (is_failure(o.status))
-            x += "><failure message=\"" + markup_text(o.message) + "\">" + markup_text(o.message) +
-                 (o.diff.empty() ? "" : "\ndiff image: " + markup_text(o.diff)) + "</failure></testcase>\n";
+            x += "><failure message=\"" + markup_text(o.message + (o.accept.empty() ? "" : " (accept: " + o.accept + ")")) +
+                 "\">" + markup_text(o.message) + (o.diff.empty() ? "" : "\ndiff image: " + markup_text(o.diff)) +
+                 (o.accept.empty() ? "" : "\naccept: " + markup_text(o.accept)) + "</failure></testcase>\n";
         else if (o.status == Status::xfail)
             x += "><skipped message=\"expected failure (xfail image)\"/></testcase>\n";
         else
@@ -165,7 +182,7 @@ std::string golden_json(const GoldenRun& run) {
              std::to_string(c.line) + ", \"status\": \"" + status_name(r.status) + "\", \"input\": " +
              json_quote(case_input(m, c)) + ", \"reference\": " + json_quote(case_reference(m, c)) +
              ", \"actual\": " + json_or_null(r.actual) + ", \"diff\": " + json_or_null(r.diff) +
-             ", \"message\": " + json_quote(r.message) + ", \"seconds\": " + seconds_text(r.seconds) +
+             ", \"message\": " + json_quote(r.message) + ", \"accept\": " + json_or_null(r.accept) + ", \"seconds\": " + seconds_text(r.seconds) +
              ",\n   \"compare\": " + (r.figures.empty() ? "null" : r.figures) + "}";
     }
     auto n = [&](Status s) { return std::to_string(run.count(s)); };
@@ -180,11 +197,17 @@ int list_golden(const Manifest& m, const GoldenOptions& o) {
     std::vector<const GoldenCase*> cases = select_cases(m, o);
     std::string out;
     if (!o.json) {
-        for (const GoldenCase* c : cases) out += c->name + ": " + case_input(m, *c) + " -> " + case_reference(m, *c) + "\n";
+        for (const GoldenCase* c : cases) {
+            out += c->name + ": " + case_input(m, *c);
+            for (const auto& inc : case_includes(m, *c)) out += " " + inc;
+            out += " -> " + case_reference(m, *c) + "\n";
+        }
     } else {
         out = "{\"schema\": \"" + std::string(kGoldenListSchema) + "\", \"manifest\": " + json_quote(m.path) + ", \"cases\": [";
         for (std::size_t k = 0; k < cases.size(); ++k) {
             const GoldenCase& c = *cases[k];
+            std::string inputs = json_quote(case_input(m, c));
+            for (const auto& inc : case_includes(m, c)) inputs += ", " + json_quote(inc);
             std::string stages;
             for (std::size_t i = 0; i < c.stages.size(); ++i) {
                 stages += i ? ", [" : "[";
@@ -192,7 +215,7 @@ int list_golden(const Manifest& m, const GoldenOptions& o) {
                 stages += "]";
             }
             out += std::string(k ? ",\n  {" : "\n  {") + "\"name\": " + json_quote(c.name) + ", \"line\": " +
-                   std::to_string(c.line) + ", \"inputs\": [" + json_quote(case_input(m, c)) + "], \"reference\": " +
+                   std::to_string(c.line) + ", \"inputs\": [" + inputs + "], \"reference\": " +
                    json_quote(case_reference(m, c)) + ", \"expect\": " + json_or_null(c.expect) + ", \"stages\": [" +
                    stages + "]}";
         }

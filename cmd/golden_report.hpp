@@ -27,6 +27,7 @@ struct Outcome {
     std::string message;
     std::string actual, reference, diff;  // paths (may be empty)
     std::string figures;                  // the comparison with the reference, splice.compare JSON (may be empty)
+    std::string accept;                   // a failure `golden update` can accept: the command that does (else empty)
     double seconds = 0;
 };
 
@@ -47,6 +48,14 @@ struct GoldenRun {
 // character references (an attribute would read them as spaces) and other
 // control characters as spaces: safe in XML or HTML text and attribute values.
 std::string markup_text(const std::string& s);
+
+// `word` as one shell word: as it is when it holds only [A-Za-z0-9_./:=,+@%-]
+// (and is not empty), else in single quotes ('\'' for a quote inside).
+std::string shell_word(const std::string& word);
+
+// `splice golden update MANIFEST --case NAME`: the command that makes a
+// failed case's actual picture its reference (the manifest as the user named it).
+std::string update_command(const Manifest& m, const GoldenCase& c);
 
 // The `splice compare` command that reproduces a failed case's comparison.
 std::string compare_command(const GoldenCase& c, const Outcome& o);

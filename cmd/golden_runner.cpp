@@ -5,14 +5,18 @@
 #include "golden_runner.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <mutex>
 
+#include <splice/formats/depfile.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/files.hpp>
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/image_diff.hpp>
+#include <splice/formats/output.hpp>
 
 #include "batch.hpp"
 #include "golden_report.hpp"
@@ -24,12 +28,6 @@ namespace splice::cmd {
 using namespace splice::formats;
 
 namespace {
-
-std::string stage_extension(const std::vector<std::string>& stage) {
-    for (std::size_t i = 0; i + 1 < stage.size(); ++i)
-        if (stage[i] == "--to") return stage[i + 1];
-    return stage[0] == "convert" ? "svg" : "png";
-}
 
 std::string first_line(const std::string& path) {
     std::string s;
@@ -65,13 +63,15 @@ private:
     // Runs the stages; returns the final PNG's path.
     std::string render(const GoldenCase& c, Outcome& out) {
         std::string in = join_path(m_.dir, c.input);
+        if (c.stages.empty() && !file_exists(in))  // a picture made elsewhere: it is the actual image
+            throw Error(kExitNoInput, "no image " + in + " (the program that makes it has not run?)");
         for (std::size_t i = 0; i < c.stages.size(); ++i) {
             const auto& st = c.stages[i];
             bool last = i + 1 == c.stages.size();
             std::string ext = stage_extension(st);
             if (last && ext != "png")
                 throw Error(kExitData, located(m_.path, c.line, 1, "the last stage must write PNG, not " + ext));
-            std::string target = o_.out_dir + "/" + c.name + (last ? "" : ".stage" + std::to_string(i + 1)) + "." + ext;
+            std::string target = stage_output(o_.out_dir, c, i);
             std::string log = o_.out_dir + "/" + c.name + ".stage" + std::to_string(i + 1) + ".log";
             std::vector<std::string> argv{o_.splice};
             argv.insert(argv.end(), st.begin(), st.end());
@@ -80,10 +80,14 @@ private:
             argv.push_back(target);
             int rc = splice_run_and_wait(argv, log);
             if (rc != 0) {
+                // -1: it never started (errno says why; the log was not made).
+                std::string why = rc == -1 ? (errno == ECANCELED ? "not started: splice is stopping on a signal"
+                                                                 : "could not start " + argv[0] + ": " + std::strerror(errno))
+                                           : first_line(log);
                 std::string cmd;
                 for (const auto& a : argv) cmd += (cmd.empty() ? "" : " ") + a;
-                out.message = "stage " + std::to_string(i + 1) + " failed (exit " + std::to_string(rc) + "): " + cmd +
-                              "\n  " + first_line(log);
+                out.message = "stage " + std::to_string(i + 1) + " failed (" +
+                              (rc == -1 ? std::string("not run") : "exit " + std::to_string(rc)) + "): " + cmd + "\n  " + why;
                 throw Error(kExitDifferent, out.message);
             }
             in = target;
@@ -126,9 +130,11 @@ private:
             out.message = "was " + line;
             return out;
         }
+        const bool updatable = c.expect.empty() && !has_xfail;  // what `golden update` rewrites
         if (!file_exists(out.reference)) {
             out.status = Status::fail;
-            out.message = "no reference image " + out.reference + " (run: splice golden update " + m_.path + ")";
+            out.message = "no reference image " + out.reference;
+            if (updatable) out.accept = update_command(m_, c);
             return out;
         }
         if (compare(c, actual, out.reference, diff_path, line, &out.figures)) {
@@ -147,6 +153,7 @@ private:
         out.status = Status::fail;
         out.diff = diff_path;
         out.message = line;
+        if (updatable) out.accept = update_command(m_, c);
         return out;
     }
 
@@ -163,6 +170,7 @@ void print_outcome(std::FILE* text, const Manifest& m, const GoldenOptions& o, c
         if (!r.diff.empty())
             std::fprintf(text, "  diff image: %s   (view: xdg-open %s)\n  reproduce:  %s\n", r.diff.c_str(), r.diff.c_str(),
                          compare_command(c, r).c_str());
+        if (!r.accept.empty()) std::fprintf(text, "  accept:     %s\n", r.accept.c_str());
         if (o.annotations) std::fputs(annotation(m, c, r).c_str(), stderr);
     } else if (r.status == Status::created || r.status == Status::updated) {
         std::fprintf(text, "%s %s%s%s\n", status_name(r.status), r.reference.c_str(), r.message.empty() ? "" : " (",
@@ -190,8 +198,9 @@ void run_cases(GoldenRun& run, const GoldenOptions& o, std::FILE* text) {
         print_outcome(text, run.manifest, o, *cases[i], run.outcomes[i]);
     };
     auto t0 = std::chrono::steady_clock::now();
-    parallel_for(0, phase_one, o.jobs, run_case);
-    parallel_for(phase_one, cases.size(), o.jobs, run_case);
+    const int jobs = job_count(o.jobs, cases.size());
+    parallel_for(0, phase_one, jobs, run_case);
+    parallel_for(phase_one, cases.size(), jobs, run_case);
     run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
@@ -216,17 +225,37 @@ void record_made_with(std::FILE* text, const GoldenRun& run) {
     std::fprintf(text, "made-with: %s (recorded in %s)\n", run.versions.c_str(), m.path.c_str());
 }
 
+// --depfile: one make rule per case run, its actual image from the manifest,
+// the input, the files it includes and the reference (and xfail image).
+void write_golden_depfile(const std::string& path, const GoldenRun& run, const GoldenOptions& o) {
+    const Manifest& m = run.manifest;
+    std::vector<const GoldenCase*> cases = run.cases;
+    std::sort(cases.begin(), cases.end(), [](const GoldenCase* a, const GoldenCase* b) { return a->line < b->line; });
+    std::vector<DepRule> rules;
+    for (const GoldenCase* c : cases) {
+        DepRule r;
+        r.target = o.out_dir + "/" + c->name + ".png";
+        r.inputs = {m.path, case_input(m, *c), case_reference(m, *c)};
+        std::string xfail = join_path(m.dir, c->name + ".xfail.png");
+        if (file_exists(xfail)) r.inputs.push_back(xfail);
+        r.included = case_includes(m, *c);
+        rules.push_back(std::move(r));
+    }
+    write_depfile(path, rules);
+}
+
 }  // namespace
 
 int run_golden(const Manifest& m, const GoldenOptions& o) {
     GoldenRun run{m, select_cases(m, o)};
     run.update = o.update;
     make_dirs(o.out_dir);
-    // The report's and the JUnit file's folders now, not after the run: a
+    // The report's, the JUnit file's and the depfile's folders now, not after the run: a
     // folder that cannot be made fails before any case (73), and one that is
     // merely missing is made (CI artifacts go to fresh paths).
     if (!o.report_dir.empty()) make_dirs(o.report_dir);
     if (!o.junit.empty()) make_dirs(directory_of(o.junit));
+    if (!o.depfile.empty()) make_dirs(directory_of(o.depfile));
     // With --json the document is stdout's; the words go to stderr.
     std::FILE* text = o.json ? stderr : stdout;
     // The libraries' versions load every graphics module: only when a
@@ -243,10 +272,15 @@ int run_golden(const Manifest& m, const GoldenOptions& o) {
         std::fprintf(text, "report: %s/index.html\n", o.report_dir.c_str());
     }
     if (!o.junit.empty()) write_junit(o.junit, run);
+    if (!o.depfile.empty()) write_golden_depfile(o.depfile, run, o);
     if (o.json) {
-        std::fputs(golden_json(run).c_str(), stdout);
-        std::fflush(stdout);
+        Output json("-", false);
+        json.write(golden_json(run));
+        json.commit();  // 74 on a write error (a full disk, /dev/full)
     }
+    // The lines went out as the cases ended; a write error on any of them is 74.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout))
+        throw Error(kExitIo, "<stdout>: write error: " + std::string(std::strerror(errno ? errno : EIO)));
     return run.failed() ? kExitDifferent : kExitOk;
 }
 

@@ -16,8 +16,14 @@
 
 namespace splice::cmd {
 
+// A case name's bytes at most: the runner makes file names of it
+// (NAME.stage1.log, NAME.expected.png), and a file name is at most 255.
+inline constexpr std::size_t kMaxCaseName = 200;
+
 struct GoldenCase {
     std::string name, input;
+    // The splice commands; none for a picture made by another program (the
+    // input is then the actual image: `NAME shot.png [options]`).
     std::vector<std::vector<std::string>> stages;
     formats::DiffOptions diff;
     formats::DiffLimits limits;
@@ -39,7 +45,8 @@ struct GoldenOptions {
     std::string out_dir = "golden-out";  // actual images, diffs, logs
     std::string report_dir;              // HTML report (empty: none)
     std::string junit;                   // JUnit XML file (empty: none)
-    int jobs = 1;
+    std::string depfile;                 // make rules: OUT/NAME.png from the manifest, input, includes, reference (empty: none)
+    int jobs = 0;                        // 0: the cores (at most kMaxJobs)
     int shard_index = 1, shard_count = 1;  // run the K-th of N stable slices
     std::vector<std::string> only;         // case names (empty: all)
     std::string splice;                    // the splice binary the stages run
@@ -79,6 +86,15 @@ std::string join_path(const std::string& dir, const std::string& rel);
 // A case's input and the reference it is compared with (expect='s when set).
 std::string case_input(const Manifest& m, const GoldenCase& c);
 std::string case_reference(const Manifest& m, const GoldenCase& c);
+// A stage's output type: its --to, else svg for convert and png for the rest.
+std::string stage_extension(const std::vector<std::string>& stage);
+// Where stage `i` of `c` writes: OUT/NAME.png for the last, else
+// OUT/NAME.stageN.EXT.
+std::string stage_output(const std::string& out_dir, const GoldenCase& c, std::size_t i);
+// The files a case's .pts input `include`s (read now, in reading order), for
+// make; none for other inputs. An input that cannot be read gives the
+// includes read before the error (the run reports the error).
+std::vector<std::string> case_includes(const Manifest& m, const GoldenCase& c);
 // The cases of --case and --shard in manifest order; Error(64) for a --case
 // that names none.
 std::vector<const GoldenCase*> select_cases(const Manifest& m, const GoldenOptions& o);

@@ -32,7 +32,7 @@ int splice_run_and_wait(const std::vector<std::string>& argv, const std::string&
     posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
     pthread_sigmask(SIG_BLOCK, &all, &before);
     pid_t pid = 0;
-    int rc = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
+    int rc = splice_stopping() ? ECANCELED : posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
     std::size_t slot = rc == 0 ? splice_register_child(pid) : 0;
     pthread_sigmask(SIG_SETMASK, &before, nullptr);
     posix_spawnattr_destroy(&attr);

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "support.hpp"
 
@@ -179,4 +180,194 @@ TEST_CASE("golden in CI: missing report folders are made, made-with, ::error ann
     CHECK(j.out.find("FAIL two") == std::string::npos);
     CHECK(j.err.find("FAIL two: different") != std::string::npos);
     CHECK(j.err.find("golden: 3 cases, 2 passed, 1 failed") != std::string::npos);
+}
+
+TEST_CASE("golden: a failure prints the command that accepts it; update --case accepts those cases only") {
+    test::TempDir dir;
+    std::string inputs = kSrc + "/golden/inputs";
+    REQUIRE(sh("mkdir -p '" + dir.file("my suite") + "'") == 0);
+    std::string m = dir.file("my suite/MANIFEST"), out = dir.file("out");
+    std::ofstream(m) << "one   " + inputs + "/bezier-cubic.pts render --width 60\n"
+                        "two   " + inputs + "/bspline.pts      render --width 60\n"
+                        "three " + inputs + "/catmull.pts      render --width 60\n"
+                        "four  " + inputs + "/catmull.pts      render --width 60 [expect=one]\n";
+    auto missing = test::run({"golden", "check", m, "--out", out, "--case", "one"});
+    CHECK(missing.status == 1);
+    const std::string quoted = "'" + m + "'";  // a blank in the path: one shell word
+    CHECK(missing.out.find("no reference image " + dir.file("my suite/one.png")) != std::string::npos);
+    CHECK(missing.out.find("accept:     splice golden update " + quoted + " --case one\n") != std::string::npos);
+    REQUIRE(test::run({"golden", "update", m, "--out", out}).status == 1);  // four compares catmull with one's bezier
+    std::string three = test::slurp(dir.file("my suite/three.png"));
+    sh("cp '" + dir.file("my suite/three.png") + "' '" + dir.file("my suite/one.png") + "'");
+    sh("cp '" + dir.file("my suite/three.png") + "' '" + dir.file("my suite/two.png") + "'");
+    auto bad = test::run({"golden", "check", m, "--out", out, "--junit", dir.file("j.xml"), "--report", dir.file("rep"), "--json"});
+    CHECK(bad.status == 1);
+    CHECK(bad.err.find("FAIL one: different") != std::string::npos);
+    CHECK(bad.err.find("accept:     splice golden update " + quoted + " --case one\n") != std::string::npos);
+    CHECK(bad.err.find("accept:     splice golden update " + quoted + " --case two\n") != std::string::npos);
+    CHECK(bad.err.find("--case four") == std::string::npos);  // expect= cases are never updated: nothing to accept
+    CHECK(bad.out.find("\"accept\": \"splice golden update " + quoted + " --case one\"") != std::string::npos);
+    CHECK(bad.out.find("\"name\": \"four\"") != std::string::npos);
+    CHECK(count_of(bad.out, "\"accept\": null") == 2);  // three passed, four has none
+    std::string junit = test::slurp(dir.file("j.xml"));
+    CHECK(junit.find("(accept: splice golden update " + quoted + " --case one)\"") != std::string::npos);
+    CHECK(junit.find("\naccept: splice golden update " + quoted + " --case two</failure>") != std::string::npos);
+    CHECK(test::slurp(dir.file("rep/index.html")).find("accept: <code>splice golden update " + quoted + " --case one</code>") !=
+          std::string::npos);
+    // The printed command, run by a shell as it is, accepts that case and no other.
+    auto at = bad.err.find("accept:     splice golden update " + quoted + " --case one") + 12;
+    std::string command = bad.err.substr(at, bad.err.find('\n', at) - at);
+    command.replace(0, 6, SPLICE_BINARY);
+    CHECK(sh(command + " --out '" + out + "' > '" + dir.file("accept.log") + "'") == 0);
+    CHECK(test::slurp(dir.file("accept.log")).find("UPDATED " + dir.file("my suite/one.png")) != std::string::npos);
+    CHECK(test::slurp(dir.file("my suite/one.png")) != three);
+    CHECK(test::slurp(dir.file("my suite/two.png")) == three);  // not accepted yet
+    // --case is repeatable.
+    auto both = test::run({"golden", "update", m, "--out", out, "--case", "two", "--case", "one"});
+    CHECK(both.status == 0);
+    CHECK(both.out.find("UPDATED " + dir.file("my suite/two.png")) != std::string::npos);
+    CHECK(both.out.find("golden: 2 cases, 1 passed, 0 failed, 0 created, 1 updated") != std::string::npos);
+    CHECK(test::run({"golden", "check", m, "--out", out, "--case", "one", "--case", "two", "--case", "three"}).status == 0);
+}
+
+TEST_CASE("golden: a case can compare a PNG that another program made (NAME IMAGE.png)") {
+    test::TempDir dir;
+    std::string inputs = kSrc + "/golden/inputs";
+    REQUIRE(sh("mkdir -p '" + dir.file("shots") + "'") == 0);
+    auto shoot = [&](const std::string& input) {  // the other program: here splice render
+        REQUIRE(test::run({"render", inputs + "/" + input, "--width", "60", "-o", dir.file("shots/fig.png")}).status == 0);
+    };
+    shoot("bezier-cubic.pts");
+    auto m = dir.write("MANIFEST", "# pictures made elsewhere\n"
+                                   "fig    shots/fig.png\n"
+                                   "strict shots/fig.png   [max-diff-pixels=0 channel-tolerance=1]\n");
+    auto out = dir.file("out");
+    CHECK(test::run({"golden", "list", m}).out ==
+          "fig: " + dir.file("shots/fig.png") + " -> " + dir.file("fig.png") + "\nstrict: " + dir.file("shots/fig.png") + " -> " +
+              dir.file("strict.png") + "\n");
+    auto up = test::run({"golden", "update", m, "--out", out});
+    CHECK(up.status == 0);
+    CHECK(up.out.find("CREATED " + dir.file("fig.png")) != std::string::npos);
+    CHECK(test::slurp(dir.file("fig.png")) == test::slurp(dir.file("shots/fig.png")));  // the PNG itself, copied
+    CHECK(test::run({"golden", "check", m, "--out", out}).status == 0);
+    // The program's picture changes: a failure like any other, with its diff, report and accept command.
+    shoot("bspline.pts");
+    auto bad = test::run({"golden", "check", m, "--out", out, "--report", dir.file("rep")});
+    CHECK(bad.status == 1);
+    CHECK(bad.out.find("FAIL fig: different") != std::string::npos);
+    CHECK(bad.out.find("reproduce:  splice compare " + dir.file("shots/fig.png") + " " + dir.file("fig.png") + " --diff " + out +
+                       "/fig.diff.png") != std::string::npos);
+    CHECK(bad.out.find("accept:     splice golden update " + m + " --case fig\n") != std::string::npos);
+    CHECK(png_size(out + "/fig.diff.png").w == 60);
+    CHECK(test::slurp(dir.file("rep/fig.actual.png")) == test::slurp(dir.file("shots/fig.png")));
+    CHECK(test::TempDir::list_of(out) == std::vector<std::string>{"fig.diff.png", "strict.diff.png"});  // nothing else written
+    auto acc = test::run({"golden", "update", m, "--out", out, "--case", "fig"});
+    CHECK(acc.out.find("UPDATED " + dir.file("fig.png")) != std::string::npos);
+    CHECK(test::slurp(dir.file("fig.png")) == test::slurp(dir.file("shots/fig.png")));
+    // The picture missing: the case fails and says so.
+    sh("rm '" + dir.file("shots/fig.png") + "'");
+    auto gone = test::run({"golden", "check", m, "--out", out, "--case", "fig"});
+    CHECK(gone.status == 1);
+    CHECK(gone.out.find("FAIL fig: no image " + dir.file("shots/fig.png")) != std::string::npos);
+    // A two-word line whose input is no PNG, or an image that is its own reference: located errors.
+    dir.write("BAD", "fig  in.pts\n");
+    auto bm = test::run({"golden", "check", dir.file("BAD")});
+    CHECK(bm.status == 65);
+    CHECK(bm.err.find("BAD:1:6: a case without a command compares a PNG file made elsewhere") != std::string::npos);
+    dir.write("SELF", "fig  fig.png\n");
+    auto self = test::run({"golden", "update", dir.file("SELF"), "--out", out});
+    CHECK(self.status == 65);
+    CHECK(self.err.find("SELF:1:1: case \"fig\": its image " + dir.file("fig.png") + " is its own reference") != std::string::npos);
+}
+
+TEST_CASE("golden: nothing a run writes may land on the manifest, a reference or an input") {
+    test::TempDir dir;
+    std::string inputs = kSrc + "/golden/inputs";
+    auto m = dir.write("MANIFEST", "one " + inputs + "/bezier-cubic.pts render --width 60\n"
+                                   "two " + inputs + "/bspline.pts      render --width 60\n");
+    REQUIRE(test::run({"golden", "update", m, "--out", dir.file("out")}).status == 0);
+    // A reference that no longer matches, and --out at the manifest's folder: the
+    // stage would write over the reference and pass. Refused before any case (64).
+    sh("cp '" + dir.file("two.png") + "' '" + dir.file("one.png") + "'");
+    std::string before = test::slurp(dir.file("one.png"));
+    for (const std::string& folder : {dir.path(), dir.path() + "/", dir.path() + "/./", dir.file("out/..")}) {
+        auto r = test::run({"golden", "check", m, "--out", folder});
+        CHECK(r.status == 64);
+        CHECK(r.err.find("would overwrite " + dir.file("one.png") + ", which the suite reads; give --out a folder of its own") !=
+              std::string::npos);
+        CHECK(r.out.find("golden: ") == std::string::npos);
+    }
+    REQUIRE(symlink(dir.path().c_str(), dir.file("link").c_str()) == 0);
+    CHECK(test::run({"golden", "check", m, "--out", dir.file("link")}).status == 64);
+    CHECK(test::slurp(dir.file("one.png")) == before);
+    // A missing reference is protected too (the stage would create it, then match it).
+    sh("rm '" + dir.file("two.png") + "'");
+    CHECK(test::run({"golden", "check", m, "--out", dir.path(), "--case", "two"}).status == 64);
+    CHECK(!std::ifstream(dir.file("two.png")).good());
+    // A stage's --depfile on the manifest or a reference: a located error before any case.
+    dir.write("DEP", "one " + inputs + "/bezier-cubic.pts render --width 60\n"
+                     "two " + inputs + "/bspline.pts render --width 60 --depfile " + dir.file("DEP") + "\n");
+    auto dep = test::run({"golden", "check", dir.file("DEP"), "--out", dir.file("out")});
+    CHECK(dep.status == 65);
+    CHECK(dep.err.find("DEP:2:1: case \"two\": --depfile " + dir.file("DEP") + " would overwrite " + dir.file("DEP")) !=
+          std::string::npos);
+    CHECK(dep.out.find("golden: ") == std::string::npos);
+    dir.write("DEP2", "one " + inputs + "/bezier-cubic.pts render --width 60 --depfile=one.png\n");
+    auto dep2 = test::run({"golden", "check", dir.file("DEP2"), "--out", dir.file("out")}, "", dir.path());
+    CHECK(dep2.status == 65);
+    CHECK(dep2.err.find("would overwrite " + dir.file("one.png")) != std::string::npos);
+    // golden's own --depfile, like --junit: 73.
+    auto own = test::run({"golden", "check", m, "--out", dir.file("out"), "--depfile", dir.file("one.png")});
+    CHECK(own.status == 73);
+    CHECK(own.err.find("--depfile " + dir.file("one.png") + ": refusing to overwrite") != std::string::npos);
+    CHECK(test::slurp(dir.file("one.png")) == before);
+}
+
+TEST_CASE("golden list names the files a case includes; golden --depfile writes make rules") {
+    test::TempDir dir;
+    dir.write("style.pts", "basis bezier\n");
+    dir.write("a.pts", "include style.pts\n0 0\n10 20\n30 20\n40 0\n");
+    auto m = dir.write("MANIFEST", "a a.pts render --width 40\nb shot.png\n");
+    auto list = test::run({"golden", "list", m});
+    CHECK(list.status == 0);
+    CHECK(list.out == "a: " + dir.file("a.pts") + " " + dir.file("style.pts") + " -> " + dir.file("a.png") + "\nb: " +
+                          dir.file("shot.png") + " -> " + dir.file("b.png") + "\n");
+    CHECK(test::run({"golden", "list", m, "--json"}).out.find("\"inputs\": [\"" + dir.file("a.pts") + "\", \"" +
+                                                              dir.file("style.pts") + "\"]") != std::string::npos);
+    auto out = dir.file("out");
+    auto r = test::run({"golden", "update", m, "--out", out, "--case", "a", "--depfile", dir.file("deps/golden.d")});
+    CHECK(r.status == 0);
+    CHECK(test::slurp(dir.file("deps/golden.d")) == out + "/a.png: " + m + " " + dir.file("a.pts") + " " + dir.file("a.png") +
+                                                        " " + dir.file("style.pts") + "\n\n" + dir.file("style.pts") + ":\n");
+}
+
+TEST_CASE("golden: long case names are refused where they stand; a stage that cannot start says why; stdout errors are 74") {
+    test::TempDir dir;
+    std::string inputs = kSrc + "/golden/inputs";
+    auto huge = dir.write("HUGE", "ok " + inputs + "/bezier-cubic.pts render --width 40\n" + std::string(1 << 20, 'a') + " " +
+                                      inputs + "/bezier-cubic.pts render --width 40\n");
+    auto h = test::run({"golden", "check", huge, "--out", dir.file("out")});
+    CHECK(h.status == 65);
+    CHECK(h.err.find("HUGE:2:1: case names are at most 200 bytes (file names are made of them), found 1048576") !=
+          std::string::npos);
+    std::string longest(200, 'b');
+    auto m = dir.write("MANIFEST", longest + " " + inputs + "/bezier-cubic.pts render --width 40\n");
+    CHECK(test::run({"golden", "update", m, "--out", dir.file("out")}).status == 0);
+    CHECK(test::run({"golden", "check", m, "--out", dir.file("out"), "--report", dir.file("rep")}).status == 0);
+    // The stage's log cannot be opened (a folder stands there): the reason, not "exit -1".
+    REQUIRE(sh("mkdir -p '" + dir.file("out2/" + longest + ".stage1.log") + "'") == 0);
+    auto cannot = test::run({"golden", "check", m, "--out", dir.file("out2")});
+    CHECK(cannot.status == 1);
+    CHECK(cannot.out.find("stage 1 failed (not run): ") != std::string::npos);
+    CHECK(cannot.out.find("could not start " + std::string(SPLICE_BINARY)) != std::string::npos);
+    CHECK(cannot.out.find("Is a directory") != std::string::npos);
+    // A full standard output: 74, for the lines and for --json.
+    for (const char* json : {"", " --json"}) {
+        std::string cmd = std::string(SPLICE_BINARY) + " golden check '" + m + "' --out '" + dir.file("out") + "'" + json +
+                          " > /dev/full 2> '" + dir.file("err") + "'";
+        int st = sh(cmd);
+        CHECK(WIFEXITED(st));
+        CHECK(WEXITSTATUS(st) == 74);
+        CHECK(test::slurp(dir.file("err")).find("<stdout>: write error: No space left on device") != std::string::npos);
+    }
 }

@@ -165,3 +165,51 @@ TEST_CASE("SIGTERM to `golden check -j 2` stops its stages: no temporary file is
     for (const auto& name : test::TempDir::list_of(out)) CHECK(name.find(".svg") == std::string::npos);  // no stage output
     for (std::FILE* w : writers) std::fclose(w);
 }
+
+TEST_CASE("SIGTERM to `golden check -j 2` starts no new stage once the signal has arrived") {
+    // Four cases whose stage reads a FIFO kept open: two run, two wait for a
+    // thread. SIGTERM stops the two running stages; their threads must not
+    // start the next cases' (each stage's log is made as it starts). A few
+    // runs: the start used to come 10-20 ms after the signal, every time.
+    for (int run = 0; run < 3; ++run) {
+        test::TempDir dir;
+        std::string suite = dir.file("suite"), out = dir.file("out");
+        REQUIRE(test::sh("mkdir -p '" + suite + "' '" + out + "'") == 0);
+        std::vector<std::string> fifos;
+        std::string manifest;
+        for (const char* name : {"one", "two", "three", "four"}) {
+            std::string fifo = suite + "/" + name + ".pts";
+            REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+            fifos.push_back(fifo);
+            manifest += std::string(name) + " " + name + ".pts convert --to svg | render --width 50\n";
+        }
+        std::ofstream(suite + "/MANIFEST") << manifest;
+        std::vector<std::string> args{SPLICE_BINARY, "golden", "check", suite + "/MANIFEST", "--out", out, "-j", "2"};
+        std::vector<std::string> env = child_environment();
+        auto argv = pointers(args), envp = pointers(env);
+        pid_t pid = -1;
+        REQUIRE(posix_spawn(&pid, SPLICE_BINARY, nullptr, nullptr, argv.data(), envp.data()) == 0);
+        std::vector<std::FILE*> writers;
+        for (const auto& f : fifos) {
+            std::FILE* w = std::fopen(f.c_str(), "r+");
+            REQUIRE(w != nullptr);
+            writers.push_back(w);
+        }
+        auto count = [&](const std::string& what) {
+            int n = 0;
+            for (const auto& name : test::TempDir::list_of(out))
+                if (name.find(what) != std::string::npos) ++n;
+            return n;
+        };
+        for (int i = 0; i < 2500 && count(".stage1.log") < 2; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+        REQUIRE(count(".stage1.log") == 2);  // two stages running
+        kill(pid, SIGTERM);
+        int st = 0;
+        waitpid(pid, &st, 0);
+        CHECK(WIFSIGNALED(st));
+        CHECK(count(".stage1.log") == 2);  // no third case started
+        CHECK(count(".stage2.log") == 0);
+        for (const auto& name : test::TempDir::list_of(out)) CHECK(name[0] != '.');  // no temporary
+        for (std::FILE* w : writers) std::fclose(w);  // an orphan stage, were there one, would read EOF and end
+    }
+}
