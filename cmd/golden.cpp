@@ -121,16 +121,16 @@ void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
                 throw Error(kExitUsage, "--out " + o.out_dir + ": " + w + " (written by case " + quote(c->name) +
                                             ") would overwrite " + hit + ", which the suite reads; give --out a folder of its own (default golden-out)");
     }
-    auto refuse = [&](const std::string& option, const std::string& target) {
-        if (std::string hit = keep.hit(target); !hit.empty())
-            throw Error(kExitCantCreate, option + " " + target + ": refusing to overwrite " + hit + ", which the suite reads");
+    // In the words of every command's refusal (compare --diff, -o).
+    auto refuse = [&](const std::string& target) {
+        if (!keep.hit(target).empty()) throw Error(kExitCantCreate, target + ": refusing to overwrite the input file");
     };
-    if (!o.junit.empty()) refuse("--junit", o.junit);
-    if (!o.depfile.empty()) refuse("--depfile", o.depfile);
+    if (!o.junit.empty()) refuse(o.junit);
+    if (!o.depfile.empty()) refuse(o.depfile);
     if (o.report_dir.empty()) return;
-    refuse("--report", o.report_dir + "/index.html");
+    refuse(o.report_dir + "/index.html");
     for (const auto& c : m.cases)
-        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"}) refuse("--report", o.report_dir + "/" + c.name + kind);
+        for (const char* kind : {".expected.png", ".actual.png", ".diff.png"}) refuse(o.report_dir + "/" + c.name + kind);
 }
 
 void parse_shard(const GoldenCli& g, GoldenOptions& o) {

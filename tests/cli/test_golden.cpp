@@ -319,7 +319,11 @@ TEST_CASE("golden: nothing a run writes may land on the manifest, a reference or
     // golden's own --depfile, like --junit: 73.
     auto own = test::run({"golden", "check", m, "--out", dir.file("out"), "--depfile", dir.file("one.png")});
     CHECK(own.status == 73);
-    CHECK(own.err.find("--depfile " + dir.file("one.png") + ": refusing to overwrite") != std::string::npos);
+    CHECK(own.err == "splice: " + dir.file("one.png") + ": refusing to overwrite the input file\n");
+    // Where the reference does not exist yet too (refuse_overwriting saw existing files only).
+    sh("rm -f '" + dir.file("two.png") + "'");
+    CHECK(test::run({"golden", "check", m, "--out", dir.file("out"), "--junit", dir.file("two.png")}).status == 73);
+    CHECK(!std::ifstream(dir.file("two.png")).good());
     CHECK(test::slurp(dir.file("one.png")) == before);
 }
 
