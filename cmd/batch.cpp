@@ -206,33 +206,49 @@ std::vector<std::string> folder_targets(const std::vector<std::string>& inputs, 
 
 // One make rule per output, collected from the jobs (thread-safe) and
 // written in input order; see formats/depfile.hpp. Inactive (no rules kept)
-// when no --depfile was given.
+// when no --depfile was given. Its file is opened (a temporary) before any
+// work and committed before the outputs, which wait in `group` meanwhile.
 class Depfile {
 public:
     Depfile(std::string path, std::size_t inputs) : path_(std::move(path)), rules_(path_.empty() ? 0 : inputs) {}
     bool active() const { return !path_.empty(); }
+    // Checks the depfile against the run's files (see require) and opens it.
+    void open(const std::string& output, const std::vector<std::string>& inputs, const std::vector<std::string>& targets);
     // Reader options for input `index`: includes recorded into its rule.
-    // `target`: the output being written for that input (includes may not name it).
+    // `target`: the output being written for that input (includes may name
+    // neither it nor the depfile).
     PtsOptions reader_options(std::size_t index, const std::string& target);
     // Input `index` made `target` from `inputs` (and what reader_options recorded).
     void made(std::size_t index, const std::string& target, std::vector<std::string> inputs);
-    // Writes the rules of the outputs made (a failed input has none).
-    void write() const;
-    // --depfile needs -o, may not name an input (73) or the output (64), and
-    // its folder is made before any work (so a bad --depfile never leaves
-    // the outputs made without their rules).
+    // Writes the rules of the outputs made (a failed input has none), then
+    // renames the outputs waiting in `group` into place.
+    void commit(CommitGroup& group);
+    // --depfile needs -o, may not name an input, the output or one of the
+    // batch's outputs (64), names make can express (64), and its folder is
+    // made before any work.
     static void require_file_output(const std::string& depfile, const std::string& output,
-                                    const std::vector<std::string>& inputs);
+                                    const std::vector<std::string>& inputs, const std::vector<std::string>& targets);
 
 private:
     std::string path_;
     std::vector<DepRule> rules_;
+    std::optional<Output> file_;
 };
+
+void Depfile::open(const std::string& output, const std::vector<std::string>& inputs,
+                   const std::vector<std::string>& targets) {
+    if (!active()) return;
+    require_file_output(path_, output, inputs, targets);
+    file_.emplace(path_, true);  // before any CommitGroup::Scope: committed by itself, first
+}
 
 PtsOptions Depfile::reader_options(std::size_t index, const std::string& target) {
     PtsOptions o;
     o.output = target;
-    if (active()) o.dependencies = &rules_[index].included;
+    if (active()) {
+        o.dependencies = &rules_[index].included;
+        o.also_written.push_back(path_);
+    }
     return o;
 }
 
@@ -242,23 +258,35 @@ void Depfile::made(std::size_t index, const std::string& target, std::vector<std
     rules_[index].inputs = std::move(inputs);
 }
 
-void Depfile::write() const {
-    if (!active()) return;
-    std::vector<DepRule> made;
-    for (const auto& r : rules_)
-        if (!r.target.empty()) made.push_back(r);
-    write_depfile(path_, made);
+void Depfile::commit(CommitGroup& group) {
+    if (active()) {
+        std::vector<DepRule> made;
+        for (const auto& r : rules_)
+            if (!r.target.empty()) made.push_back(r);
+        file_->write(depfile_text(made));  // 64 for a name make cannot express: nothing renamed yet
+        file_->commit();                   // 73, 74 (a full disk, /dev/full): the outputs are then removed
+    }
+    group.commit();
 }
 
 void Depfile::require_file_output(const std::string& depfile, const std::string& output,
-                                  const std::vector<std::string>& inputs) {
+                                  const std::vector<std::string>& inputs, const std::vector<std::string>& targets) {
     if (depfile.empty()) return;
     if (output == "-") throw Error(kExitUsage, "--depfile needs an output file (-o FILE or -o DIR/) to name in its rules");
-    refuse_overwriting(depfile, inputs);  // 73, through links too
-    struct stat d {}, t {};
-    if (depfile == output || (stat(depfile.c_str(), &d) == 0 && stat(output.c_str(), &t) == 0 && d.st_dev == t.st_dev &&
-                              d.st_ino == t.st_ino))
+    // Names make cannot express refused now (64), before any work.
+    for (const auto& t : targets.empty() ? std::vector<std::string>{output} : targets) make_escape(t, true);
+    for (const auto& in : inputs)
+        if (in != "-") make_escape(in);
+    if (same_file(depfile, output))
         throw Error(kExitUsage, "--depfile " + depfile + " names the output itself (-o); give the rules a file of their own");
+    for (const auto& t : targets)
+        if (same_file(depfile, t))
+            throw Error(kExitUsage, "--depfile " + depfile + " names " + t + ", an output of this batch (-o " + output +
+                                        "); give the rules a file of their own");
+    for (const auto& in : inputs)
+        if (same_file(depfile, in))
+            throw Error(kExitUsage, "--depfile " + depfile + ": refusing to overwrite the input file" +
+                                        (in == depfile ? std::string() : " " + in + " (the same file)"));
     // Its folder is made now, as -o DIR/ and golden's --junit are (73 if it cannot be).
     if (auto slash = depfile.find_last_of('/'); slash != std::string::npos && slash > 0) make_dirs(depfile.substr(0, slash));
 }
@@ -411,7 +439,7 @@ private:
 
 // Every input's result held, then joined into `output` when all succeeded.
 int run_joined(const std::vector<std::string>& inputs, const std::string& output, const BatchOptions& options,
-               const Joiner& join, Depfile& deps, const std::function<void(std::size_t, Output&)>& job) {
+               const Joiner& join, const std::function<void(std::size_t, Output&)>& job) {
     refuse_overwriting(output, inputs);
     refuse_stdin_twice(inputs);
     std::vector<std::string> results(inputs.size());
@@ -423,8 +451,7 @@ int run_joined(const std::vector<std::string>& inputs, const std::string& output
     if (status != kExitOk) return status;  // a missing piece would mislead: nothing written, no rules
     Output out(output, false);
     out.write(join(results));
-    out.commit();
-    deps.write();
+    out.commit();  // waits in the run's CommitGroup until the depfile is written
     return kExitOk;
 }
 
@@ -471,34 +498,27 @@ std::string one_line(std::string m) {
     return out;
 }
 
-void make_dirs(const std::string& path) {
-    std::string cur;
-    for (std::size_t i = 0; i <= path.size(); ++i) {
-        if (i == path.size() || path[i] == '/') {
-            if (!cur.empty() && ::mkdir(cur.c_str(), 0777) != 0) {
-                int err = errno;
-                struct stat st {};
-                if (err == EEXIST && ::stat(cur.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) err = ENOTDIR;
-                if (err != EEXIST) throw Error(kExitCantCreate, cur + ": cannot create directory: " + std::strerror(err));
-            }
-        }
-        if (i < path.size()) cur += path[i];
-    }
-}
-
 int run_inputs(const std::vector<std::string>& inputs, const std::string& output, const BatchOptions& options,
                const BatchPlan& plan, const PerInput& each) {
-    Depfile::require_file_output(options.depfile, output, inputs);
     const bool folder = !plan.folder_extension.empty() && is_folder(output);
     std::vector<std::string> targets;
     Joiner join;
     if (folder) targets = folder_targets(inputs, output, plan.folder_extension);
     else if (inputs.size() > 1 && plan.several) join = plan.several();
     Depfile deps(options.depfile, inputs.size());
+    deps.open(output, inputs, targets);
+    // With a depfile, every output waits in `group` until the rules are written.
+    std::optional<CommitGroup> group;
+    if (deps.active()) group.emplace();
+    auto scoped = [&](auto&& work) {
+        if (!group) return work();
+        CommitGroup::Scope scope(*group);
+        return work();
+    };
     // Input i into `target`, or into `held` when results are collected.
     auto one = [&](std::size_t i, const std::string& target, Output* held) {
         PtsOptions pts = deps.reader_options(i, target);
-        each(BatchItem{inputs[i], target, held, pts});
+        scoped([&] { each(BatchItem{inputs[i], target, held, pts}); });
         deps.made(i, target, {inputs[i]});  // several rules for one target: make merges them
     };
     int status = kExitOk;
@@ -508,14 +528,17 @@ int run_inputs(const std::vector<std::string>& inputs, const std::string& output
     } else if (inputs.size() == 1) {
         one(0, output, nullptr);  // errors as always: one line from main
     } else if (join) {
-        return run_joined(inputs, output, options, join, deps, [&](std::size_t i, Output& held) { one(i, output, &held); });
+        status = scoped([&] {
+            return run_joined(inputs, output, options, join, [&](std::size_t i, Output& held) { one(i, output, &held); });
+        });
+        if (status != kExitOk) return status;  // nothing made: no rules either
     } else {
         refuse_stdin_twice(inputs);
         if (output != "-") refuse_overwriting(output, inputs);
         StreamBatch batch(inputs, options, plan.json_lines, [&](std::size_t i, Output& held) { one(i, output, &held); });
-        status = batch.run(output);
+        status = scoped([&] { return batch.run(output); });
     }
-    deps.write();
+    if (group) deps.commit(*group);
     return status;
 }
 

@@ -14,7 +14,13 @@
 //
 // Standard input can be read once: "-" twice among the inputs is a usage
 // error. --depfile (it needs -o): one make rule per output made, written at
-// the end in input order (formats/depfile.hpp).
+// the end in input order (formats/depfile.hpp). The outputs and the depfile
+// are committed together or not at all (formats::CommitGroup): every output
+// waits under its temporary name until the rules are written, so a depfile
+// that cannot be written (73, 74) or a name make cannot express (64) leaves
+// no new output for make to believe. The depfile is opened before any work
+// (a directory or a read-only folder fails first), may not be an input, an
+// included file or one of the outputs (64).
 //
 // Threads: -j N (default: the cores, at most kMaxJobs). Memory: a job's
 // result is held only until it is printed, and a job starts only when fewer
@@ -42,6 +48,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <splice/formats/files.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/pts_reader.hpp>
 
@@ -96,7 +103,7 @@ void parallel_for(std::size_t begin, std::size_t end, int jobs, const std::funct
 // hold newlines; they become "; ". The single rule for main and batches.
 std::string one_line(std::string message);
 
-// Creates `path` and its parents (mkdir -p); Error 73 when it cannot.
-void make_dirs(const std::string& path);
+// Creates `path` and its parents (mkdir -p): formats' one helper.
+using formats::make_dirs;
 
 }  // namespace splice::cmd

@@ -48,6 +48,8 @@ int run_compare(const CompareOptions& opts) {
                                         quote(o.diff) + "): give one");
         o.diff = o.diff_positional;
     }
+    if (o.actual == "-" && o.expected == "-")
+        throw Error(kExitUsage, "standard input (-) is named for both images; it can be read only once: name a file for one");
     check_output_name(kCompareDiffOutputs, o.diff, "png");
     DiffOptions d;
     d.threshold = o.threshold;

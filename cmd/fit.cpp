@@ -94,7 +94,9 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
         ov.points_only = true;
         if (o.closed) ov.closed = true;
         PointsHandler h;
-        read_pts(in, ov, h);
+        PtsOptions pts;
+        pts.output = o.output;  // an include may not name it
+        read_pts(in, ov, h, pts);
         for (auto& c : h.curves) {
             names.push_back(c.name);
             out.push_back(std::move(c));

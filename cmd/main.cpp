@@ -3,6 +3,8 @@
 // sysexits(3) status: splice::formats::Error carries its own status, CLI11's
 // parse errors are usage errors (64), anything else is internal (70).
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -202,9 +204,31 @@ constexpr CommandSetup kCommands[] = {
     {"fit", splice::cmd::setup_fit},         {"offset", splice::cmd::setup_offset},
 };
 
+// Standard output's last word, for every command and every path out of
+// main (a result, a verdict line, JSON, --help and --version from CLI11):
+// what stdio and iostreams still hold is written, and a write error on it
+// at any time (a full disk, `> /dev/full`) is 74, as Output's own writes
+// to stdout are.
+int with_stdout_checked(int status) {
+    std::cout.flush();
+    errno = 0;
+    bool failed = std::fflush(stdout) != 0;
+    int e = errno;
+    failed = failed || std::ferror(stdout) || std::cout.fail();
+    if (!failed) return status;
+    std::fprintf(stderr, "splice: <stdout>: write error%s%s\n", e ? ": " : "", e ? std::strerror(e) : "");
+    return splice::formats::kExitIo;
+}
+
+int run(int argc, char** argv);
+
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) { return with_stdout_checked(run(argc, argv)); }
+
+namespace {
+
+int run(int argc, char** argv) {
     using splice::formats::Error;
     splice::cmd::install_signal_handlers();  // before any output or child: no temporary outlives a signal
     CLI::App app{kDescription, "splice"};
@@ -279,3 +303,5 @@ int main(int argc, char** argv) {
         return splice::formats::kExitSoftware;
     }
 }
+
+}  // namespace

@@ -89,7 +89,9 @@ int run_offset(const OffsetCmdOptions& o) {
     check_options(o);
     std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
     OutputFormat format = *parse_format(choose_output_format(kOffsetOutputs, o.to, o.output, "svg"));
-    Document in = load(o.input, o.curve);
+    PtsOptions pts;
+    pts.output = o.output;  // an include may not name it
+    Document in = load(o.input, o.curve, pts);
     // As flatten: a tolerance double precision cannot resolve is refused.
     Rect all = in.bounds();
     double size = std::fabs(o.distance);

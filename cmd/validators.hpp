@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <string>
@@ -66,16 +67,26 @@ inline CLI::Validator non_negative_number() {
     return detail::real([](double x) { return x >= 0; }, "a finite number ≥ 0", "NON-NEGATIVE");
 }
 
-// A finite number in [lo, hi] ("a number from 0 to 1").
+// A finite number in [lo, hi] ("a number from 0 to 1"). Bounds are written
+// as people write them (the shortest decimal that reads back, "1e+308" not
+// 309 digits), and an upper bound of 1e300 or more, which no one types, is
+// left out ("a number ≥ 1"); likewise a lower bound of -1e300 or less.
 inline CLI::Validator number_between(double lo, double hi) {
     auto words = [](double b) {
-        std::string s = std::to_string(b);
-        s.erase(s.find_last_not_of('0') + 1);
-        if (!s.empty() && s.back() == '.') s.pop_back();
-        return s;
+        char buf[40];
+        for (int digits = 1; digits <= 17; ++digits) {
+            std::snprintf(buf, sizeof buf, "%.*g", digits, b);
+            if (std::strtod(buf, nullptr) == b) break;
+        }
+        return std::string(buf);
     };
-    std::string range = words(lo) + " to " + words(hi);
-    return detail::real([lo, hi](double x) { return x >= lo && x <= hi; }, "a number from " + range, range);
+    constexpr double kNoBound = 1e300;
+    std::string expected, label;
+    if (hi >= kNoBound && lo <= -kNoBound) expected = "a finite number", label = "NUMBER";
+    else if (hi >= kNoBound) expected = "a number ≥ " + words(lo), label = "≥ " + words(lo);
+    else if (lo <= -kNoBound) expected = "a number ≤ " + words(hi), label = "≤ " + words(hi);
+    else expected = "a number from " + words(lo) + " to " + words(hi), label = words(lo) + " to " + words(hi);
+    return detail::real([lo, hi](double x) { return x >= lo && x <= hi; }, expected, label);
 }
 
 // A whole number of type T in [lo, hi]; `expected` says which, e.g.

@@ -135,6 +135,13 @@ add_splice_cli_test(cli_option_checks cli/test_option_checks.cpp)
 add_splice_cli_test(cli_hostile cli/test_hostile.cpp)
 add_splice_cli_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
 add_splice_cli_test(cli_signals cli/test_signals.cpp)
+# Outputs: never over what a run reads, committed with their depfile, no
+# temporary left by a signal at any moment (a preloaded mkstemp sends it).
+add_library(signal_after_mkstemp MODULE cli/signal_after_mkstemp.cpp)
+target_link_libraries(signal_after_mkstemp PRIVATE ${CMAKE_DL_LIBS})
+add_splice_cli_test(cli_hostile_outputs cli/test_hostile_outputs.cpp)
+add_dependencies(cli_hostile_outputs signal_after_mkstemp)
+target_compile_definitions(cli_hostile_outputs PRIVATE SPLICE_SIGNAL_SHIM="$<TARGET_FILE:signal_after_mkstemp>")
 
 # ---- rendering: SVG conformance against librsvg, and the golden images ------------
 
@@ -171,6 +178,7 @@ add_fuzz_replay(path_data)
 add_fuzz_replay(svg)
 add_fuzz_replay(xml_prepare)
 add_fuzz_replay(png)
+add_fuzz_replay(depfile)
 
 # ---- the gallery of the README (examples/figures) ------------------------------------
 

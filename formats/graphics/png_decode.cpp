@@ -20,6 +20,7 @@
 #include <libdeflate.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdint>
 #include <cstring>
@@ -259,14 +260,32 @@ using graphics::Failure;
 }
 void png_warning_cb(png_structp, png_const_charp) {}
 
+// Compressed image data libpng may still read once every row is decoded:
+// the end of the deflate stream and its Adler-32 (a few bytes), plus what
+// its 8 KiB reads had fetched ahead. More is data beyond the image, which
+// libpng would inflate to the end in 1 KiB steps only to warn "Too much
+// image data" (a gigabyte of zeros compresses into a megabyte: 20 s and
+// more); it is refused instead, as that message's error.
+constexpr std::size_t kIdatSlackAfterRows = 16u << 10;
+
 struct PngReadState {
     const std::string* data;
     std::size_t at;
+    std::vector<std::pair<std::size_t, std::size_t>> idat;  // [begin, end) of each IDAT chunk's data
+    bool rows_done = false;
+    std::size_t idat_after_rows = 0;
 };
 
 void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
     auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
     if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
+    if (st->rows_done)
+        for (const auto& [begin, end] : st->idat)
+            if (st->at < end && st->at + n > begin) {
+                st->idat_after_rows += std::min(end, st->at + n) - std::max(begin, st->at);
+                if (st->idat_after_rows > kIdatSlackAfterRows)
+                    png_error(png, "too much image data (the compressed data goes on past the image's last row)");
+            }
     std::memcpy(out, st->data->data() + st->at, n);
     st->at += n;
 }
@@ -300,12 +319,14 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     // Every chunk's length against the bytes left, before libpng sees one: it
     // allocates a chunk's buffer (up to 2 GiB) before reading finds the file
     // shorter (one 90-byte file made it allocate and zero 256 MiB, 3.5 s).
+    PngReadState st{&data, 0, {}};
     for (std::size_t at = 8; data.size() - at >= 8;) {
         const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
         const std::size_t len = (std::size_t{b[0]} << 24) | (std::size_t{b[1]} << 16) | (std::size_t{b[2]} << 8) | b[3];
         if (len > 0x7fffffff) break;  // libpng refuses that length itself, before allocating
         if (data.size() - at - 8 < len + 4) throw Failure{65, name + ": invalid PNG: the file ends early (truncated PNG)"};
         if (data.compare(at + 4, 4, "IEND") == 0) break;  // libpng reads no further
+        if (data.compare(at + 4, 4, "IDAT") == 0) st.idat.emplace_back(at + 8, at + 8 + len);
         at += 12 + len;
     }
     if (fast && decode_common(data, im)) return;
@@ -313,7 +334,6 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
     if (!png) throw Failure{70, "libpng: cannot create a reader"};
     png_infop info = png_create_info_struct(png);
-    PngReadState st{&data, 0};
     std::vector<png_bytep> rows;
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_read_struct(&png, &info, nullptr);
@@ -349,6 +369,7 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     rows.resize(h);
     for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
     png_read_image(png, rows.data());
+    st.rows_done = true;
     png_read_end(png, nullptr);
     png_destroy_read_struct(&png, &info, nullptr);
 }

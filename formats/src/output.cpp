@@ -4,6 +4,7 @@
 #include <atomic>
 #include <memory>
 #include <mutex>
+#include <pthread.h>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/input.hpp>
 
 #include "byte_buffer.hpp"
@@ -23,10 +25,12 @@ namespace {
 constexpr std::size_t kSignalStackBytes = 64 * 1024;
 
 // The temporaries to remove when a signal ends the process. Several outputs
-// may be open at once (golden -j writes from worker threads), so each has a
-// slot: a path in static storage and an atomic state, which is all the
-// cleanup reads; it calls only async-signal-safe functions (unlink,
-// sigaction, raise).
+// may be open at once (golden -j writes from worker threads, a batch with
+// --depfile holds every output until its rules are written), so each has a
+// slot: a path on the heap and an atomic state, which is all the cleanup
+// reads; it calls only async-signal-safe functions (unlink, sigaction,
+// raise). Slots come in chunks of 64, a new chunk linked in when all are
+// taken (never freed), so any number of outputs is covered.
 //
 // The handler (installed only by remove_temporaries_on_signals) removes
 // them, calls the program's hook, and the process then dies of the same
@@ -34,12 +38,17 @@ constexpr std::size_t kSignalStackBytes = 64 * 1024;
 // handler): a signal someone sent is raised again, a real fault returns and
 // repeats. It runs on an alternate stack of the thread that registered an
 // output, so a stack overflow is covered too. SIGKILL cannot be caught.
-constexpr std::size_t kSlots = 64;
-constexpr std::size_t kPathMax = 4096;
 enum SlotState : int { kFree = 0, kFilling = 1, kReady = 2 };
-char g_temp[kSlots][kPathMax];
-std::atomic<int> g_state[kSlots];
-static_assert(std::atomic<int>::is_always_lock_free, "the handler reads slot states");
+struct SlotChunk {
+    static constexpr std::size_t kSize = 64;
+    std::atomic<int> state[kSize];
+    std::atomic<char*> path[kSize];  // owned; replaced only while the slot is kFilling
+    std::size_t capacity[kSize];     // of path[i], for its next owner (never read by the handler)
+    std::atomic<SlotChunk*> next{nullptr};
+};
+SlotChunk g_slots;
+static_assert(std::atomic<int>::is_always_lock_free && std::atomic<char*>::is_always_lock_free,
+              "the handler reads slot states and paths");
 
 constexpr int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGQUIT,   SIGPIPE, SIGXFSZ, SIGXCPU, SIGALRM,
                                    SIGUSR1, SIGUSR2, SIGVTALRM, SIGPROF, SIGSYS,  SIGTRAP, SIGABRT, SIGSEGV,
@@ -77,26 +86,65 @@ void install_handlers() {
     }
 }
 
-// The slot now holding `path`, or kSlots when none is free (or the path is
-// too long): that output is then not removed by a signal, only by errors.
+// The slot now holding `path` (chunk k, index i: k·64 + i).
 std::size_t register_temp(const std::string& path) {
     if (g_installed.load(std::memory_order_acquire)) use_alternate_signal_stack();
-    if (path.size() >= kPathMax) return kSlots;
-    for (std::size_t i = 0; i < kSlots; ++i) {
-        int expected = kFree;
-        if (!g_state[i].compare_exchange_strong(expected, kFilling, std::memory_order_acq_rel)) continue;
-        std::memcpy(g_temp[i], path.c_str(), path.size() + 1);
-        g_state[i].store(kReady, std::memory_order_release);
-        return i;
+    std::size_t base = 0;
+    for (SlotChunk* c = &g_slots;; base += SlotChunk::kSize) {
+        for (std::size_t i = 0; i < SlotChunk::kSize; ++i) {
+            int expected = kFree;
+            if (!c->state[i].compare_exchange_strong(expected, kFilling, std::memory_order_acq_rel)) continue;
+            char* p = c->path[i].load(std::memory_order_relaxed);
+            if (!p || c->capacity[i] <= path.size()) {
+                delete[] p;
+                c->capacity[i] = std::max<std::size_t>(path.size() + 1, 256);
+                p = new char[c->capacity[i]];
+                c->path[i].store(p, std::memory_order_relaxed);
+            }
+            std::memcpy(p, path.c_str(), path.size() + 1);
+            c->state[i].store(kReady, std::memory_order_release);
+            return base + i;
+        }
+        SlotChunk* next = c->next.load(std::memory_order_acquire);
+        if (!next) {
+            auto* fresh = new SlotChunk();
+            if (c->next.compare_exchange_strong(next, fresh, std::memory_order_acq_rel)) next = fresh;
+            else delete fresh;  // another thread linked one first: `next` is it
+        }
+        c = next;
     }
-    return kSlots;
 }
 
 void unregister_temp(std::size_t slot) {
-    if (slot < kSlots) g_state[slot].store(kFree, std::memory_order_release);
+    if (slot == static_cast<std::size_t>(-1)) return;
+    SlotChunk* c = &g_slots;
+    for (; slot >= SlotChunk::kSize && c; slot -= SlotChunk::kSize) c = c->next.load(std::memory_order_acquire);
+    if (c) c->state[slot].store(kFree, std::memory_order_release);
 }
 
+// The termination signals held back while a temporary is created and
+// registered, so that none arrives between the two (the handler would not
+// know the file yet). Faults are not blocked: they are synchronous.
+class SignalsHeld {
+public:
+    SignalsHeld() {
+        sigset_t set;
+        sigemptyset(&set);
+        for (int sig : kCleanupSignals)
+            if (!is_fault(sig) && sig != SIGABRT) sigaddset(&set, sig);
+        pthread_sigmask(SIG_BLOCK, &set, &old_);
+    }
+    ~SignalsHeld() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+    SignalsHeld(const SignalsHeld&) = delete;
+    SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+    sigset_t old_;
+};
+
 std::string errno_text(int e) { return std::strerror(e); }
+
+thread_local CommitGroup* t_group = nullptr;  // the Scope open on this thread
 
 mode_t current_umask() {
     mode_t m = umask(0);
@@ -107,8 +155,10 @@ mode_t current_umask() {
 }  // namespace
 
 void remove_temporaries() noexcept {
-    for (std::size_t i = 0; i < kSlots; ++i)
-        if (g_state[i].load(std::memory_order_acquire) == kReady) unlink(g_temp[i]);
+    for (SlotChunk* c = &g_slots; c; c = c->next.load(std::memory_order_acquire))
+        for (std::size_t i = 0; i < SlotChunk::kSize; ++i)
+            if (c->state[i].load(std::memory_order_acquire) == kReady)
+                if (const char* p = c->path[i].load(std::memory_order_acquire)) unlink(p);
 }
 
 void remove_temporaries_on_signals(void (*before_death)() noexcept) {
@@ -141,13 +191,9 @@ Output::Output(const std::string& path, bool streamable, const std::string& inpu
         fd_ = STDOUT_FILENO;
         return;
     }
+    refuse_overwriting(path, {input});  // 64, before anything is created
     struct stat target {};
     bool exists = stat(path.c_str(), &target) == 0;
-    if (exists && !input.empty() && input != "-") {
-        struct stat in {};
-        if (stat(input.c_str(), &in) == 0 && in.st_dev == target.st_dev && in.st_ino == target.st_ino)
-            throw Error(kExitCantCreate, display_ + ": refusing to overwrite the input file");
-    }
     if (exists && S_ISDIR(target.st_mode)) throw Error(kExitCantCreate, display_ + ": is a directory");
     if (exists && !S_ISREG(target.st_mode)) {
         // A device, FIFO or socket (/dev/null, /dev/stdout, a named pipe): write
@@ -170,14 +216,27 @@ Output::Output(const std::string& path, bool streamable, const std::string& inpu
         dir = slash == 0 ? "/" : path_.substr(0, slash);
         base = path_.substr(slash + 1);
     }
-    temp_ = (dir == "/" ? "" : dir) + "/." + base + ".XXXXXX";
-    fd_ = mkstemp(temp_.data());
-    if (fd_ < 0) {
+    const std::string pattern = (dir == "/" ? "" : dir) + "/." + base + ".XXXXXX";
+    for (int attempt = 0;; ++attempt) {
+        temp_ = pattern;
+        // Created and registered with no termination signal in between: one
+        // arriving then waits until the handler knows the file.
+        SignalsHeld held;
+        fd_ = mkstemp(temp_.data());
+        if (fd_ >= 0) {
+            signal_slot_ = register_temp(temp_);
+            break;
+        }
         int e = errno;
         temp_.clear();
+        // A missing folder is made (mkdir -p), as -o DIR/ and --depfile make theirs.
+        if ((e == ENOENT || e == ENOTDIR) && attempt == 0 && dir != "." && dir != "/") {
+            make_dirs(dir);
+            continue;
+        }
         throw Error(kExitCantCreate, display_ + ": cannot create: " + errno_text(e));
     }
-    signal_slot_ = register_temp(temp_);
+    group_ = t_group;
 }
 
 Output::~Output() {
@@ -268,11 +327,51 @@ void Output::commit() {
         throw Error(kExitIo, display_ + ": write error: " + errno_text(errno));
     }
     fd_ = -1;
+    if (group_) {
+        // Finished under its temporary name; the group renames it (or removes it).
+        group_->add(CommitGroup::Pending{temp_, path_, display_, signal_slot_});
+        temp_.clear();
+        signal_slot_ = static_cast<std::size_t>(-1);
+        committed_ = true;
+        return;
+    }
     if (rename(temp_.c_str(), path_.c_str()) != 0)
         throw Error(kExitCantCreate, display_ + ": cannot create: " + errno_text(errno));
     unregister_temp(signal_slot_);
     temp_.clear();
     committed_ = true;
 }
+
+// ---- CommitGroup ----
+
+CommitGroup::~CommitGroup() {
+    for (auto& p : pending_) {
+        unlink(p.temp.c_str());
+        unregister_temp(p.slot);
+    }
+}
+
+void CommitGroup::add(Pending p) {
+    std::lock_guard<std::mutex> lock(m_);
+    pending_.push_back(std::move(p));
+}
+
+void CommitGroup::commit() {
+    std::lock_guard<std::mutex> lock(m_);
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+        Pending& p = pending_[i];
+        if (rename(p.temp.c_str(), p.path.c_str()) != 0) {
+            int e = errno;
+            std::string display = p.display;
+            pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(i));  // the rest: removed
+            throw Error(kExitCantCreate, display + ": cannot create: " + errno_text(e));
+        }
+        unregister_temp(p.slot);
+    }
+    pending_.clear();
+}
+
+CommitGroup::Scope::Scope(CommitGroup& group) : previous_(t_group) { t_group = &group; }
+CommitGroup::Scope::~Scope() { t_group = previous_; }
 
 }  // namespace splice::formats

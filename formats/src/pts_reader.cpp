@@ -19,6 +19,7 @@
 #include <splice/ascii.hpp>
 #include <splice/ends.hpp>
 #include <splice/formats/errors.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/number.hpp>
 
 namespace splice::formats {
@@ -403,10 +404,12 @@ private:
         if (!S_ISREG(st.st_mode)) fail(at, "include " + shown + ": not a regular file (a device, FIFO or socket)");
         for (const auto& f : open_files_)
             if (f.first == st.st_dev && f.second == st.st_ino) fail(at, "include " + shown + ": include cycle (the file is already being read)");
-        if (struct stat out {}; !options_.output.empty() && options_.output != "-" && stat(options_.output.c_str(), &out) == 0 &&
-                                out.st_dev == st.st_dev && out.st_ino == st.st_ino)
-            throw Error(kExitCantCreate, located(at.file ? *at.file : in_->name(), at.line, at.column,
-                                                 "include " + shown + ": is the output file (-o); refusing to overwrite an input"));
+        if (same_file_among(st, {options_.output}))
+            throw Error(kExitUsage, located(at.file ? *at.file : in_->name(), at.line, at.column,
+                                            "include " + shown + ": is the output file (-o); refusing to overwrite an input"));
+        if (const std::string* out = same_file_among(st, options_.also_written))
+            throw Error(kExitUsage, located(at.file ? *at.file : in_->name(), at.line, at.column,
+                                            "include " + shown + ": is " + *out + ", which this run writes; refusing to overwrite an input"));
         std::optional<LineReader> inner;
         try {
             inner.emplace(path);

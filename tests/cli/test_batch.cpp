@@ -348,7 +348,7 @@ TEST_CASE("--depfile never overwrites an input or the output, and makes its fold
     test::TempDir dir;
     std::string a = dir.write("a.pts", kCurve);
     auto input = run({"render", a, "-o", dir.file("a.png"), "--depfile", a});
-    CHECK(input.status == 73);
+    CHECK(input.status == 64);  // refused like every output naming an input (formats::refuse_overwriting)
     CHECK(test::slurp(a) == kCurve);
     auto output = run({"render", a, "-o", dir.file("a.png"), "--depfile", dir.file("a.png")});
     CHECK(output.status == 64);
@@ -357,7 +357,7 @@ TEST_CASE("--depfile never overwrites an input or the output, and makes its fold
     CHECK(test::slurp(dir.file("deps/a.d")).rfind(dir.file("a.png") + ": " + a, 0) == 0);
 }
 
-TEST_CASE("-o naming a file the input includes is refused (73), the included file untouched") {
+TEST_CASE("-o naming a file the input includes is refused (64), the included file untouched") {
     test::TempDir dir;
     std::string st = dir.write("st.pts", kCurve);
     std::string m = dir.write("m.pts", "include st.pts\n");
@@ -366,7 +366,7 @@ TEST_CASE("-o naming a file the input includes is refused (73), the included fil
         std::vector<std::string> args{cmd, m, "-o", st};
         if (std::string(cmd) != "info") args.insert(args.end(), {"--to", std::string(cmd) == "render" ? "png" : "path"});
         auto r = run(args);
-        CHECK(r.status == 73);
+        CHECK(r.status == 64);
         CHECK(r.err.find("splice: " + m + ":1:1: include \"st.pts\": is the output file (-o); refusing to overwrite an input\n") !=
               std::string::npos);
         CHECK(test::slurp(st) == kCurve);

@@ -119,17 +119,21 @@ TEST_CASE("a failed run leaves an existing output untouched") {
     CHECK(dir.list().size() == 2);
 }
 
-TEST_CASE("missing input 66, uncreatable output 73, output naming the input 73") {
+TEST_CASE("missing input 66, uncreatable output 73, output naming the input 64, a missing folder made") {
     auto r = run({"convert", "/nonexistent/x.pts"});
     CHECK(r.status == 66);
     CHECK(r.err == "splice: /nonexistent/x.pts: cannot open: No such file or directory\n");
     test::TempDir dir;
     std::string in = dir.write("c.pts", kCurve);
-    auto o = run({"convert", in, "-o", dir.file("no/such/dir/x.svg")});
+    auto made = run({"convert", in, "-o", dir.file("no/such/dir/x.svg")});
+    CHECK(made.status == 0);
+    CHECK(test::slurp(dir.file("no/such/dir/x.svg")).find("<svg") != std::string::npos);
+    dir.write("file", "");
+    auto o = run({"convert", in, "-o", dir.file("file/x.svg")});  // its folder is a file
     CHECK(o.status == 73);
     CHECK(one_line_error(o.err));
     auto same = run({"convert", in, "-o", in});
-    CHECK(same.status == 73);
+    CHECK(same.status == 64);
     CHECK(same.err == "splice: " + in + ": refusing to overwrite the input file\n");
     CHECK(test::slurp(in) == kCurve);
     auto d = run({"convert", dir.path()});

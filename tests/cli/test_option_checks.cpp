@@ -223,11 +223,13 @@ TEST_CASE("compare --diff and golden --junit/--report never overwrite an input")
     for (const std::string& target : {a, b, dir.file("link.png")}) {
         CAPTURE(target);
         auto r = test::run({"compare", a, b, "--diff", target});
-        CHECK(r.status == 73);
-        CHECK(r.err == "splice: " + target + ": refusing to overwrite the input file\n");
+        CHECK(r.status == 64);
+        // The input named too when spelled otherwise (the link is a.png).
+        CHECK(r.err == "splice: " + target + ": refusing to overwrite the input file" +
+                           (target == a || target == b ? std::string() : " " + a + " (the same file)") + "\n");
         CHECK(r.out.empty());
         r = test::run({"compare", a, b, "--diff", target, "--update"});
-        CHECK(r.status == 73);
+        CHECK(r.status == 64);
     }
     CHECK(test::slurp(a) == a_bytes);
     CHECK(test::slurp(b) == b_bytes);
@@ -247,7 +249,7 @@ TEST_CASE("compare --diff and golden --junit/--report never overwrite an input")
     for (const std::string& target : {manifest, in, gdir + "/curve.png"}) {
         CAPTURE(target);
         auto r = test::run({"golden", "check", manifest, "--out", dir.file("out"), "--junit", target});
-        CHECK(r.status == 73);
+        CHECK(r.status == 64);
         CHECK(r.err == "splice: " + target + ": refusing to overwrite the input file\n");
     }
     CHECK(test::slurp(manifest) == manifest_text);
@@ -257,7 +259,7 @@ TEST_CASE("compare --diff and golden --junit/--report never overwrite an input")
     std::string odd = gdir + "/odd";
     std::ofstream(gdir + "/MANIFEST2") << "curve c.pts render --width 20\ncurve.expected curve.expected.png render\n";
     auto rep = test::run({"golden", "check", gdir + "/MANIFEST2", "--out", dir.file("out"), "--report", gdir});
-    CHECK(rep.status == 73);
+    CHECK(rep.status == 64);
     CHECK(rep.err.find("refusing to overwrite the input file") != std::string::npos);
     auto ok = test::run({"golden", "check", manifest, "--out", dir.file("out"), "--junit", dir.file("j.xml")});
     CHECK(ok.status == 0);

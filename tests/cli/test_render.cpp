@@ -103,7 +103,7 @@ TEST_CASE("render: bad options and data; nothing is left behind") {
     CHECK(r.err.find("s.pts:1:8: expected a color") != std::string::npos);
     CHECK(test::run({"render", dir.file("missing.pts"), "-o", out}).status == 66);
     auto in = dir.write("in.pts", "0 0\n1 1\n2 0\n");
-    CHECK(test::run({"render", in, "--to", "png", "-o", in}).status == 73);  // never overwrites its input
+    CHECK(test::run({"render", in, "--to", "png", "-o", in}).status == 64);  // never overwrites its input
     auto list = dir.list();
     CHECK(list.size() == 2);  // s.pts and in.pts only
 }

@@ -8,9 +8,11 @@
 // One rule per output; then, as gcc -MP does, an empty rule for every
 // prerequisite that is not a command-line input (an included file), so that
 // deleting one makes make rebuild instead of failing with "No rule to make
-// target". Names are escaped for make: a blank as "\ ", `$` as "$$", `#` as
-// "\#", backslashes before a blank or `#` doubled; a name with a newline
-// cannot be written (Error 64).
+// target". Names are escaped for make: `$` as "$$"; a blank, `#`, `:` and the
+// wildcards `*`, `?`, `[` (and `%` in a target) with a backslash, the
+// backslashes before one (or before the blank or colon after the name)
+// doubled. A name make cannot read back — one with a line break, `=`, `;` or
+// `|` (GNU make 4.3 has no quoting for them) — cannot be written (Error 64).
 #pragma once
 
 #include <string>
@@ -25,9 +27,10 @@ struct DepRule {
     std::vector<std::string> included;  // files they included
 };
 
-// `path` escaped for a make rule; a path holding a line break cannot be one
-// (a SettingError, 64, depfile).
-std::string make_escape(std::string_view path);
+// `path` escaped for a make rule (`target`: before the colon, where `%`
+// would make a pattern), followed by a blank or a colon; a name make cannot
+// read back (see above) is a SettingError (64, depfile).
+std::string make_escape(std::string_view path, bool target = false);
 
 // The depfile text for `rules` (see above).
 std::string depfile_text(const std::vector<DepRule>& rules);

@@ -10,6 +10,10 @@
 // remove_temporaries_on_signals() (below); only SIGKILL (the out-of-memory
 // killer) can leave it then.
 //
+// A target whose folder is missing gets it made (mkdir -p), as -o DIR/ does.
+// A target that is the input (the same file, through links too) is refused
+// before anything is created (refuse_overwriting, files.hpp: 64).
+//
 // A target that exists and is not a regular file (/dev/null, /dev/stdout, a
 // FIFO) is written directly, like standard output; a symbolic link is written
 // through (the temporary goes beside the file it names).
@@ -24,6 +28,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -59,6 +64,8 @@ void remove_temporaries_on_signals(void (*before_death)() noexcept = nullptr);
 // one already (a sanitizer's, say).
 void use_alternate_signal_stack();
 
+class CommitGroup;
+
 class Output {
 public:
     static constexpr std::size_t kFirstBuffer = 16u << 10;  // grown on demand
@@ -66,7 +73,7 @@ public:
     static constexpr std::size_t kHoldBytes = 1u << 20;  // 64 MiB before 0.2: 137 MiB peaks on a pipe
 
     // `path` "-" means standard output. `input` (may be empty or "-") is refused
-    // as a target when it names the same file. Throws Error (73) when the
+    // as a target when it names the same file (64). Throws Error (73) when the
     // temporary cannot be created.
     Output(const std::string& path, bool streamable, const std::string& input = {});
     ~Output();
@@ -99,6 +106,9 @@ public:
     std::string_view held() const { return {buf_.get(), len_}; }
 
     // Makes the output final: renames the file into place, or writes stdout.
+    // A file opened while a CommitGroup::Scope was open on this thread is
+    // finished (written, closed) but left under its temporary name: the
+    // group renames it.
     void commit();
     const std::string& name() const { return display_; }
 
@@ -115,10 +125,51 @@ private:
     bool streamable_;
     bool committed_ = false;
     std::size_t signal_slot_ = static_cast<std::size_t>(-1);  // where a signal finds temp_ (output.cpp)
+    CommitGroup* group_ = nullptr;  // commit() hands the temporary to it
     std::unique_ptr<char[]> buf_;  // buf_size_ bytes, grown without zeroing (output.cpp)
     std::size_t buf_size_ = 0;
     std::size_t len_ = 0;
     std::size_t flushed_ = 0;
+};
+
+// Files committed together or not at all (an output and its depfile): while
+// a Scope is open on a thread, every file Output opened on that thread is
+// only finished by its commit(); the group's commit() then renames them all,
+// in the order they were committed, and its destructor removes every one
+// still pending (an error, or a depfile that could not be written). The
+// temporaries stay registered for the signal handlers until renamed.
+// Thread-safe: the jobs of a batch commit into one group.
+class CommitGroup {
+public:
+    CommitGroup() = default;
+    ~CommitGroup();
+    CommitGroup(const CommitGroup&) = delete;
+    CommitGroup& operator=(const CommitGroup&) = delete;
+
+    // Renames every pending file into place (73 when one cannot be: the
+    // rest are removed).
+    void commit();
+
+    class Scope {
+    public:
+        explicit Scope(CommitGroup& group);
+        ~Scope();
+        Scope(const Scope&) = delete;
+        Scope& operator=(const Scope&) = delete;
+
+    private:
+        CommitGroup* previous_;
+    };
+
+private:
+    friend class Output;
+    struct Pending {
+        std::string temp, path, display;
+        std::size_t slot;
+    };
+    void add(Pending p);
+    std::mutex m_;
+    std::vector<Pending> pending_;
 };
 
 }  // namespace splice::formats

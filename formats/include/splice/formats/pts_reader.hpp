@@ -55,10 +55,12 @@ struct PtsOptions {
     // When set, receives the path of every included file, in reading order
     // (as opened: relative to the current directory unless absolute).
     std::vector<std::string>* dependencies = nullptr;
-    // The file the command is writing (-o), when there is one: an include
-    // naming it is refused (73), as the input itself is, so `-o` can never
-    // overwrite a file the output is made from.
+    // The file the command is writing (-o), when there is one, and the others
+    // it writes (--depfile): an include naming one of them is refused (64),
+    // as the input itself is, so no output can overwrite a file it is made
+    // from (formats::same_file_among, files.hpp).
     std::string output;
+    std::vector<std::string> also_written;
 };
 
 // Throws Error: 65 for bad data, 64 for a bad override (an unknown basis: a
