@@ -260,20 +260,22 @@ using graphics::Failure;
 }
 void png_warning_cb(png_structp, png_const_charp) {}
 
-// Compressed image data libpng may still read once every row is decoded:
-// the end of the deflate stream and its Adler-32 (a few bytes), plus what
-// its 8 KiB reads had fetched ahead. More is data beyond the image, which
-// libpng would inflate to the end in 1 KiB steps only to warn "Too much
-// image data" (a gigabyte of zeros compresses into a megabyte: 20 s and
-// more); it is refused instead, as that message's error.
+// Compressed image data libpng may still read once the last row has begun:
+// that row's own data (at most its filtered bytes, 8 a pixel and the filter
+// byte, stored blocks adding a little), the end of the deflate stream and
+// its Adler-32, and what its 8 KiB reads fetch ahead. More is data beyond
+// the image, which libpng, finishing the last row, would inflate to the end
+// in 1 KiB steps only to warn "Too much image data" (a gigabyte of zeros
+// compresses into a megabyte: 20 s and more); it is refused instead, as
+// that message's error.
 constexpr std::size_t kIdatSlackAfterRows = 16u << 10;
 
 struct PngReadState {
     const std::string* data;
     std::size_t at;
     std::vector<std::pair<std::size_t, std::size_t>> idat;  // [begin, end) of each IDAT chunk's data
-    bool rows_done = false;
-    std::size_t idat_after_rows = 0;
+    bool rows_done = false;  // the last row has begun
+    std::size_t idat_after_rows = 0, slack = 0;
 };
 
 void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
@@ -283,7 +285,7 @@ void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
         for (const auto& [begin, end] : st->idat)
             if (st->at < end && st->at + n > begin) {
                 st->idat_after_rows += std::min(end, st->at + n) - std::max(begin, st->at);
-                if (st->idat_after_rows > kIdatSlackAfterRows)
+                if (st->idat_after_rows > st->slack)
                     png_error(png, "too much image data (the compressed data goes on past the image's last row)");
             }
     std::memcpy(out, st->data->data() + st->at, n);
@@ -368,8 +370,34 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     allocate_pixels(im, static_cast<std::size_t>(w) * h * 4, 0);
     rows.resize(h);
     for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
-    png_read_image(png, rows.data());
-    st.rows_done = true;
+    // png_read_image's loop, with the end of the image data marked: libpng
+    // finishes the stream inside the read of the last row that has data.
+    // Not interlaced: that row. Adam7: the last pass with pixels is marked
+    // as it begins (its filtered bytes are its slack), since libpng skips
+    // the rows and passes without pixels itself.
+    const int passes = png_set_interlace_handling(png);
+    int last_pass = passes - 1;
+    std::size_t last_pass_bytes = std::size_t{w} * 8 + 1;  // one row
+    if (passes > 1) {
+        static const unsigned kAdam7[7][4] = {{0, 0, 8, 8}, {0, 4, 8, 8}, {4, 0, 8, 4}, {0, 2, 4, 4},
+                                              {2, 0, 4, 2}, {0, 1, 2, 2}, {1, 0, 2, 1}};  // y0, x0, dy, dx
+        for (int p = 6; p >= 0; --p)
+            if (w > kAdam7[p][1] && h > kAdam7[p][0]) {
+                last_pass = p;
+                std::size_t pass_rows = (h - kAdam7[p][0] + kAdam7[p][2] - 1) / kAdam7[p][2];
+                std::size_t pass_cols = (w - kAdam7[p][1] + kAdam7[p][3] - 1) / kAdam7[p][3];
+                last_pass_bytes = pass_rows * (pass_cols * 8 + 1);
+                break;
+            }
+    }
+    for (int pass = 0; pass < passes; ++pass)
+        for (png_uint_32 y = 0; y < h; ++y) {
+            if (pass == last_pass && (passes > 1 ? y == 0 : y + 1 == h)) {
+                st.rows_done = true;
+                st.slack = kIdatSlackAfterRows + 2 * last_pass_bytes;
+            }
+            png_read_row(png, rows[y], nullptr);
+        }
     png_read_end(png, nullptr);
     png_destroy_read_struct(&png, &info, nullptr);
 }

@@ -55,8 +55,9 @@ TEST_CASE("fit and offset -o naming a file the input includes is refused (64), t
     test::TempDir dir;
     std::string st = dir.write("st.pts", kCurve);
     std::string m = dir.write("m.pts", "include st.pts\n");
-    for (std::vector<std::string> args : {std::vector<std::string>{"fit", m, "--to", "pts", "-o", st},
-                                          std::vector<std::string>{"offset", m, "--distance", "0.1", "--to", "svg", "-o", st}}) {
+    for (std::vector<std::string> args :
+         {std::vector<std::string>{"fit", m, "--tolerance", "0.1", "--to", "pts", "-o", st},
+          std::vector<std::string>{"offset", m, "--distance", "0.1", "--tolerance", "0.01", "--to", "svg", "-o", st}}) {
         CAPTURE(args[0]);
         auto r = run(args);
         CHECK(r.status == 64);
@@ -265,10 +266,13 @@ TEST_CASE("-o into a missing folder makes it, for every command") {
         std::vector<std::string> args;
         std::string out;
     };
-    std::vector<Case> cases{{{"convert", a}, "new/sub/a.svg"},     {{"render", a}, "new2/a.png"},
-                            {{"fit", a}, "new3/deep/f.svg"},       {{"offset", a, "--distance", "0.1"}, "new4/o.svg"},
-                            {{"info", a}, "new5/i.txt"},           {{"sample", a}, "new6/s.txt"},
-                            {{"flatten", a}, "new7/f.txt"}};
+    std::vector<Case> cases{{{"convert", a}, "new/sub/a.svg"},
+                            {{"render", a}, "new2/a.png"},
+                            {{"fit", a, "--tolerance", "0.1"}, "new3/deep/f.svg"},
+                            {{"offset", a, "--distance", "0.1", "--tolerance", "0.01"}, "new4/o.svg"},
+                            {{"info", a}, "new5/i.txt"},
+                            {{"sample", a}, "new6/s.txt"},
+                            {{"flatten", a, "--flatness", "0.1"}, "new7/f.txt"}};
     for (auto& c : cases) {
         CAPTURE(c.out);
         c.args.push_back("-o");
@@ -411,7 +415,7 @@ TEST_CASE("a PNG whose IDAT holds a gigabyte of image data too many is refused a
 }
 
 TEST_CASE("option ranges are written as people write them: no 309-digit bound") {
-    auto r = run({"offset", "--distance", "1", "--outline", "--miter-limit", "nan"}, kCurve);
+    auto r = run({"offset", "--distance", "1", "--tolerance", "0.01", "--outline", "--miter-limit", "nan"}, kCurve);
     CHECK(r.status == 64);
     CHECK(r.err.find("expected a number ≥ 1, found nan") != std::string::npos);
     CHECK(r.err.size() < 200);
