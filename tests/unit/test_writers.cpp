@@ -4,8 +4,10 @@
 
 #include <charconv>
 #include <cstring>
+#include <unistd.h>
 
 #include <splice/formats/document.hpp>
+#include <splice/formats/files.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/writers.hpp>
@@ -176,14 +178,14 @@ TEST_CASE("Output: large streamable outputs flush through the buffer and patch s
     CHECK(s.substr(0, 4) == "head");
 }
 
-TEST_CASE("Output refuses the input as its target and a directory") {
+TEST_CASE("Output refuses the input as its target (64) and a directory (73), and makes a missing folder") {
     test::TempDir dir;
     std::string in = dir.write("in.pts", "0 0\n1 1\n");
     try {
         Output o(in, true, in);
         FAIL("no error");
     } catch (const Error& e) {
-        CHECK(e.exit_code() == 73);
+        CHECK(e.exit_code() == 64);
     }
     try {
         Output o(dir.path(), true);
@@ -191,12 +193,64 @@ TEST_CASE("Output refuses the input as its target and a directory") {
     } catch (const Error& e) {
         CHECK(e.exit_code() == 73);
     }
-    try {
+    {
         Output o(dir.file("no/such/dir/x.svg"), true);
+        o.write("x");
+        o.commit();
+    }
+    CHECK(test::slurp(dir.file("no/such/dir/x.svg")) == "x");
+    dir.write("file", "");
+    try {
+        Output o(dir.file("file/x.svg"), true);  // its folder is a file
         FAIL("no error");
     } catch (const Error& e) {
         CHECK(e.exit_code() == 73);
     }
+}
+
+TEST_CASE("CommitGroup: outputs committed together or not at all") {
+    test::TempDir dir;
+    {
+        CommitGroup group;
+        CommitGroup::Scope scope(group);
+        Output a(dir.file("a.txt"), true), b(dir.file("b.txt"), true);
+        a.write("a");
+        b.write("b");
+        a.commit();
+        b.commit();
+        CHECK(dir.list().size() == 2);  // two temporaries, no target yet
+        for (const auto& name : dir.list()) CHECK(name[0] == '.');
+    }  // never committed: both removed
+    CHECK(dir.list().empty());
+    {
+        CommitGroup group;
+        {
+            CommitGroup::Scope scope(group);
+            Output a(dir.file("a.txt"), true);
+            a.write("a");
+            a.commit();
+        }
+        Output outside(dir.file("c.txt"), true);  // opened with no Scope: committed by itself
+        outside.write("c");
+        outside.commit();
+        CHECK(test::slurp(dir.file("c.txt")) == "c");
+        CHECK_FALSE(file_exists(dir.file("a.txt")));
+        group.commit();
+    }
+    CHECK(test::slurp(dir.file("a.txt")) == "a");
+    CHECK(dir.list().size() == 2);
+}
+
+TEST_CASE("same_file: by device and inode, by resolved path for files not yet there") {
+    test::TempDir dir;
+    std::string a = dir.write("a.txt", "a");
+    REQUIRE(symlink(a.c_str(), dir.file("link").c_str()) == 0);
+    CHECK(splice::formats::same_file(a, dir.file("link")));
+    CHECK(splice::formats::same_file(a, dir.path() + "/./a.txt"));
+    CHECK(splice::formats::same_file(dir.file("new/x.png"), dir.path() + "/new/../new/x.png"));
+    CHECK_FALSE(splice::formats::same_file(dir.file("new/x.png"), dir.file("new/y.png")));
+    CHECK_FALSE(splice::formats::same_file(a, dir.file("new/x.png")));
+    CHECK_FALSE(splice::formats::same_file("-", "-"));
 }
 
 TEST_CASE("PathDataOut: one command per call, one space between, as the SVG rewrite writes d") {
