@@ -208,14 +208,15 @@ constexpr CommandSetup kCommands[] = {
 // main (a result, a verdict line, JSON, --help and --version from CLI11):
 // what stdio and iostreams still hold is written, and a write error on it
 // at any time (a full disk, `> /dev/full`) is 74, as Output's own writes
-// to stdout are.
+// to stdout are (compare's "different", 1, too: its verdict was lost).
 int with_stdout_checked(int status) {
     std::cout.flush();
     errno = 0;
     bool failed = std::fflush(stdout) != 0;
     int e = errno;
     failed = failed || std::ferror(stdout) || std::cout.fail();
-    if (!failed) return status;
+    // A run that already failed said why in its one line, and keeps its status.
+    if (!failed || (status != splice::formats::kExitOk && status != splice::formats::kExitDifferent)) return status;
     std::fprintf(stderr, "splice: <stdout>: write error%s%s\n", e ? ": " : "", e ? std::strerror(e) : "");
     return splice::formats::kExitIo;
 }
