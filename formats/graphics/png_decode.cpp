@@ -20,6 +20,7 @@
 #include <libdeflate.h>
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <cstdint>
 #include <cstring>
@@ -259,14 +260,34 @@ using graphics::Failure;
 }
 void png_warning_cb(png_structp, png_const_charp) {}
 
+// Compressed image data libpng may still read once the last row has begun:
+// that row's own data (at most its filtered bytes, 8 a pixel and the filter
+// byte, stored blocks adding a little), the end of the deflate stream and
+// its Adler-32, and what its 8 KiB reads fetch ahead. More is data beyond
+// the image, which libpng, finishing the last row, would inflate to the end
+// in 1 KiB steps only to warn "Too much image data" (a gigabyte of zeros
+// compresses into a megabyte: 20 s and more); it is refused instead, as
+// that message's error.
+constexpr std::size_t kIdatSlackAfterRows = 16u << 10;
+
 struct PngReadState {
     const std::string* data;
     std::size_t at;
+    std::vector<std::pair<std::size_t, std::size_t>> idat;  // [begin, end) of each IDAT chunk's data
+    bool rows_done = false;  // the last row has begun
+    std::size_t idat_after_rows = 0, slack = 0;
 };
 
 void png_read_cb(png_structp png, png_bytep out, png_size_t n) {
     auto* st = static_cast<PngReadState*>(png_get_io_ptr(png));
     if (st->data->size() - st->at < n) png_error(png, "the file ends early (truncated PNG)");
+    if (st->rows_done)
+        for (const auto& [begin, end] : st->idat)
+            if (st->at < end && st->at + n > begin) {
+                st->idat_after_rows += std::min(end, st->at + n) - std::max(begin, st->at);
+                if (st->idat_after_rows > st->slack)
+                    png_error(png, "too much image data (the compressed data goes on past the image's last row)");
+            }
     std::memcpy(out, st->data->data() + st->at, n);
     st->at += n;
 }
@@ -300,12 +321,14 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     // Every chunk's length against the bytes left, before libpng sees one: it
     // allocates a chunk's buffer (up to 2 GiB) before reading finds the file
     // shorter (one 90-byte file made it allocate and zero 256 MiB, 3.5 s).
+    PngReadState st{&data, 0, {}};
     for (std::size_t at = 8; data.size() - at >= 8;) {
         const auto* b = reinterpret_cast<const unsigned char*>(data.data() + at);
         const std::size_t len = (std::size_t{b[0]} << 24) | (std::size_t{b[1]} << 16) | (std::size_t{b[2]} << 8) | b[3];
         if (len > 0x7fffffff) break;  // libpng refuses that length itself, before allocating
         if (data.size() - at - 8 < len + 4) throw Failure{65, name + ": invalid PNG: the file ends early (truncated PNG)"};
         if (data.compare(at + 4, 4, "IEND") == 0) break;  // libpng reads no further
+        if (data.compare(at + 4, 4, "IDAT") == 0) st.idat.emplace_back(at + 8, at + 8 + len);
         at += 12 + len;
     }
     if (fast && decode_common(data, im)) return;
@@ -313,7 +336,6 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, png_error_cb, png_warning_cb);
     if (!png) throw Failure{70, "libpng: cannot create a reader"};
     png_infop info = png_create_info_struct(png);
-    PngReadState st{&data, 0};
     std::vector<png_bytep> rows;
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_read_struct(&png, &info, nullptr);
@@ -348,7 +370,34 @@ void decode_impl(const std::string& data, const std::string& name, long long max
     allocate_pixels(im, static_cast<std::size_t>(w) * h * 4, 0);
     rows.resize(h);
     for (png_uint_32 y = 0; y < h; ++y) rows[y] = im.rgba.data() + static_cast<std::size_t>(y) * w * 4;
-    png_read_image(png, rows.data());
+    // png_read_image's loop, with the end of the image data marked: libpng
+    // finishes the stream inside the read of the last row that has data.
+    // Not interlaced: that row. Adam7: the last pass with pixels is marked
+    // as it begins (its filtered bytes are its slack), since libpng skips
+    // the rows and passes without pixels itself.
+    const int passes = png_set_interlace_handling(png);
+    int last_pass = passes - 1;
+    std::size_t last_pass_bytes = std::size_t{w} * 8 + 1;  // one row
+    if (passes > 1) {
+        static const unsigned kAdam7[7][4] = {{0, 0, 8, 8}, {0, 4, 8, 8}, {4, 0, 8, 4}, {0, 2, 4, 4},
+                                              {2, 0, 4, 2}, {0, 1, 2, 2}, {1, 0, 2, 1}};  // y0, x0, dy, dx
+        for (int p = 6; p >= 0; --p)
+            if (w > kAdam7[p][1] && h > kAdam7[p][0]) {
+                last_pass = p;
+                std::size_t pass_rows = (h - kAdam7[p][0] + kAdam7[p][2] - 1) / kAdam7[p][2];
+                std::size_t pass_cols = (w - kAdam7[p][1] + kAdam7[p][3] - 1) / kAdam7[p][3];
+                last_pass_bytes = pass_rows * (pass_cols * 8 + 1);
+                break;
+            }
+    }
+    for (int pass = 0; pass < passes; ++pass)
+        for (png_uint_32 y = 0; y < h; ++y) {
+            if (pass == last_pass && (passes > 1 ? y == 0 : y + 1 == h)) {
+                st.rows_done = true;
+                st.slack = kIdatSlackAfterRows + 2 * last_pass_bytes;
+            }
+            png_read_row(png, rows[y], nullptr);
+        }
     png_read_end(png, nullptr);
     png_destroy_read_struct(&png, &info, nullptr);
 }
