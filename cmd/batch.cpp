@@ -110,13 +110,21 @@ class FirstFailure {
 public:
     void note(std::size_t index, int code) {
         std::lock_guard<std::mutex> lock(m_);
+        ++failed_;
         if (index < index_) index_ = index, code_ = code;
     }
     int code() const { return code_; }
+    // "2 of 200 inputs failed" when some of several did ("" otherwise): the
+    // last line of a long batch says how it went.
+    std::string summary(std::size_t inputs) const {
+        if (failed_ == 0 || inputs < 2) return "";
+        return std::to_string(failed_) + " of " + std::to_string(inputs) + " inputs failed";
+    }
 
 private:
     std::mutex m_;
     std::size_t index_ = static_cast<std::size_t>(-1);
+    std::size_t failed_ = 0;
     int code_ = 0;
 };
 
@@ -281,6 +289,7 @@ int run_file_batch(const std::vector<std::string>& inputs, const BatchOptions& o
         }
         progress.done_one();
     });
+    if (std::string m = first.summary(inputs.size()); !m.empty()) progress.error(m, kExitOk);
     return first.code();
 }
 
@@ -312,6 +321,7 @@ public:
             throw;
         }
         for (auto& t : pool) t.join();
+        if (std::string m = first_.summary(n_); !m.empty()) progress_.error(m, kExitOk);
         return first_.code();
     }
 

@@ -102,7 +102,7 @@ int run_compare(const CompareOptions& opts) {
     }
     bool pass = within_limits(r, limits);
     if (o.json) std::fprintf(text, "%s\n", describe_json(r, pass, sizes, expected, d, limits).c_str());
-    else std::fprintf(text, "%s\n", describe(r, pass, sizes, expected).c_str());
+    else std::fprintf(text, "%s\n", describe(r, pass, sizes, expected, limits).c_str());
     if (!pass && o.update) {
         write_atomically(o.expected, actual_bytes, o.actual);
         if (!o.json) std::fprintf(text, "updated %s from %s\n", o.expected.c_str(), o.actual.c_str());
@@ -139,7 +139,7 @@ void setup_compare(CLI::App& app) {
     sub->add_option("--diff", o->diff, "write the diff image (PNG; - for stdout)");
     sub->add_option("--diff-layout", o->diff_layout,
                     choice_list(kDiffLayouts) + ": the inputs' size (default) or expected | diff | actual")
-        ->check(CLI::IsMember(choice_names(kDiffLayouts)));
+        ->check(one_of(choice_names(kDiffLayouts)));
     sub->add_option("--threshold", o->threshold, "perceptual YIQ distance 0..1 under which pixels are equal (default 0)")
         ->check(number_between(0, 1));
     sub->add_option("--channel-tolerance", o->channel_tolerance, "largest channel difference 0..255 that is equal (default 0)")

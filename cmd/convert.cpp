@@ -166,7 +166,7 @@ void setup_convert(CLI::App& app) {
     sub->add_option("input", opts->inputs, "control-point files (.pts) or SVG documents, - for stdin (default)");
     add_output_option(sub, opts->output, true);
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
-        ->check(CLI::IsMember(choice_names(kOutputFormats)));
+        ->check(one_of(choice_names(kOutputFormats)));
     add_curve_options(sub, opts->curve);
     sub->add_flag("-v,--verbose", opts->verbose,
                   "print one line per curve to stderr: segments, tolerance and the measured worst error");

@@ -24,14 +24,14 @@ void add_curve_options(CLI::App* sub, CurveOptions& o) {
     std::vector<std::string> names;
     for (const auto& b : bases()) names.emplace_back(b.name);
     sub->add_option("--basis", o.basis, "spline basis for every curve (overrides the file)")
-        ->check(CLI::IsMember(names, CLI::ignore_case));
+        ->check(one_of(names, true));
     sub->add_option("--tension", o.tension, "Catmull-Rom tension τ (default 0.5)")->check(finite_number());
     auto* closed = sub->add_flag("--closed", o.closed, "make every curve a closed loop");
     sub->add_flag("--open", o.open, "make every curve open (overrides `closed` in the file)")->excludes(closed);
     sub->add_option("--ends", o.ends,
                     "end handling: " + choice_list(kEndsChoices) +
                         " (default interpolate)")
-        ->check(CLI::IsMember(choice_names(kEndsChoices)));
+        ->check(one_of(choice_names(kEndsChoices)));
     sub->add_option("--tolerance", o.tolerance,
                     "largest distance allowed between an approximated cubic and the exact curve, in input units "
                     "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "

@@ -226,14 +226,14 @@ void setup_fit(CLI::App& app) {
         ->required()
         ->check(positive_number());
     sub->add_option("--continuity", opts->continuity, "joints: " + choice_list(kFitContinuities) + " (default g1)")
-        ->check(CLI::IsMember(choice_names(kFitContinuities)));
+        ->check(one_of(choice_names(kFitContinuities)));
     sub->add_option("--corner", opts->corner, "turns sharper than this many degrees stay corners (default 60; 180: none)")
         ->check(number_between(0, 180));
     sub->add_flag("--closed", opts->closed, "the points form a loop (the seam is smooth)");
     std::vector<std::string> to = choice_names(kOutputFormats);
     to.emplace_back("pts");
     sub->add_option("--to", opts->to, "svg, path, bezier, json or pts (default: from -o's extension, else svg)")
-        ->check(CLI::IsMember(to));
+        ->check(one_of(to));
     add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
     add_precision_option(sub, opts->precision);

@@ -140,11 +140,11 @@ void setup_flatten(CLI::App& app) {
         ->required()
         ->check(positive_number());
     sub->add_option("--method", opts->method, choice_list(kFlattenMethods) + " (default optimal)")
-        ->check(CLI::IsMember(choice_names(kFlattenMethods)));
+        ->check(one_of(choice_names(kFlattenMethods)));
     std::vector<std::string> to = choice_names(kPolylineFormats);
     to.emplace_back("info");
     sub->add_option("--to", opts->to, choice_list(kPolylineFormats, ", ") + " or info (default text)")
-        ->check(CLI::IsMember(to));
+        ->check(one_of(to));
     sub->add_option("--epsilon", opts->epsilon, "flatness only: the notes' fixed epsilon (scale-free, no distance guarantee)")
         ->check(positive_number());
     sub->add_flag("-v,--verbose", opts->verbose, "report count, lower bound and worst measured deviation on stderr");

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <splice/choices.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/graphics.hpp>
 
@@ -58,7 +59,12 @@ std::string unknown_command(CLI::App& app, int argc, char** argv) {
             if (s->check_name(a)) next = s;
             names += (names.empty() ? "" : ", ") + s->get_name();
         }
-        if (!next) return "unknown command \"" + a + "\" (" + path + " commands: " + names + "; see " + path + " --help)";
+        if (!next) {
+            std::vector<std::string> all;
+            for (CLI::App* s : subs) all.push_back(s->get_name());
+            return "unknown command \"" + a + "\"" + splice::did_you_mean(a, all) + " (" + path + " commands: " + names +
+                   "; see " + path + " --help)";
+        }
         at = next;
         path += " " + next->get_name();
     }
@@ -80,21 +86,6 @@ std::string version_text() {
     }
 }
 
-// Edit distance with adjacent transpositions (optimal string alignment):
-// "--too" is 1 from "--to", "--jsno" 1 from "--json".
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-    std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-    for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
-    for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i)
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-        }
-    return d[a.size()][b.size()];
-}
-
 // Every option name of `app` as typed: "--to", "-o", "--help".
 std::vector<std::string> option_names(const CLI::App& app) {
     std::vector<std::string> out;
@@ -105,24 +96,9 @@ std::vector<std::string> option_names(const CLI::App& app) {
     return out;
 }
 
-// The option of `app` nearest to `typed` ("--too" → "--to"): the one it is
-// a prefix of, if only one, else the nearest by edit distance when close
-// enough to be a typo (1 for short names, 2 up to 8 letters, 3 beyond).
+// The option of `app` nearest to `typed` ("--too" → "--to"; choices.hpp).
 std::string nearest_option(const CLI::App& app, const std::string& typed) {
-    std::vector<std::string> names = option_names(app);
-    std::string prefixed;
-    int prefixes = 0;
-    for (const auto& n : names)
-        if (typed.size() > 2 && n.size() > typed.size() && n.compare(0, typed.size(), typed) == 0) prefixed = n, ++prefixes;
-    if (prefixes == 1) return prefixed;
-    std::size_t letters = typed.size() - (typed.rfind("--", 0) == 0 ? 2 : 1);
-    if (letters < 2) return "";  // -j for -h would be a guess, not a typo
-    std::size_t limit = letters <= 4 ? 1 : letters <= 8 ? 2 : 3;
-    std::string best;
-    std::size_t best_d = limit + 1;
-    for (const auto& n : names)
-        if (std::size_t d = edit_distance(typed, n); d < best_d) best = n, best_d = d;
-    return best;
+    return splice::nearest_name(typed, option_names(app));
 }
 
 // The subcommands (by path, "splice sample") that have an option `typed`.
@@ -160,10 +136,17 @@ std::string unknown_option(CLI::App& app, int argc, char** argv) {
             // Its value, when not attached (--x=V, -oFILE), is the next word, even
             // one that starts with '-' (--threshold -nan is the value's error).
             bool attached = a[1] == '-' ? a.find('=') != std::string::npos : a.size() > 2;
+            // render's -h is rsvg-convert's height: given without a number, the
+            // user most likely wanted help.
+            if (!attached && name == "-h" && path == "splice render" &&
+                (i + 1 >= argc || at->get_option_no_throw(std::string(argv[i + 1]).substr(0, std::string(argv[i + 1]).find('=')))))
+                return "-h is --height here and needs a value; help is --help or -?";
             if (!attached && opt->get_items_expected_min() > 0) ++i;
             continue;
         }
         std::string m = "unknown option " + name + (at == &app ? "" : " for " + path);
+        // rsvg-convert -v prints its version; splice's -v is --verbose where a command has it.
+        if (name == "-v" && path == "splice render" && argc == 3) return m + "; for the version use splice --version";
         if (std::string near = nearest_option(*at, name); !near.empty()) m += "; did you mean " + near + "?";
         std::vector<std::string> owners;
         owners_of(*at, path, name, owners);

@@ -153,7 +153,7 @@ void setup_offset(CLI::App& app) {
     sub->add_option("input", opts->input, "input file (.pts, .svg, Bézier text), - for stdin (default)");
     add_output_option(sub, opts->output);
     sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
-        ->check(CLI::IsMember(choice_names(kOutputFormats)));
+        ->check(one_of(choice_names(kOutputFormats)));
     sub->add_option("--distance", opts->distance, "signed offset distance D (> 0: left of travel, y up)")
         ->required()
         ->check(finite_number());
@@ -161,11 +161,11 @@ void setup_offset(CLI::App& app) {
     sub->add_flag("--keep-loops", opts->keep_loops, "keep the loops where the curvature radius is below |D|");
     sub->add_flag("--outline", opts->outline, "the outline of the stroke of width 2|D| instead of the offset");
     sub->add_option("--join", opts->join, "outline corners: " + choice_list(kJoins) + " (default miter)")
-        ->check(CLI::IsMember(choice_names(kJoins)));
+        ->check(one_of(choice_names(kJoins)));
     sub->add_option("--miter-limit", opts->miter_limit, "miter length / stroke width above which a miter is bevelled (default 4)")
         ->check(number_between(1, 1e308));
     sub->add_option("--cap", opts->cap, "outline open ends: " + choice_list(kCaps) + " (default butt)")
-        ->check(CLI::IsMember(choice_names(kCaps)));
+        ->check(one_of(choice_names(kCaps)));
     sub->add_option("--dash", opts->dash, "dash pattern applied first, lengths in input units, e.g. 6,3 (as render)");
     sub->add_flag("-v,--verbose", opts->verbose, "print one line per curve to stderr: segments, tolerance, measured worst error");
     add_precision_option(sub, opts->precision);

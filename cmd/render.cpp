@@ -1,5 +1,8 @@
 // splice render: control points (drawn with Cairo), SVG (librsvg) or PDF
 // (poppler) → png | pdf | ps | eps | svg.
+#include <unistd.h>
+
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -16,9 +19,10 @@
 #include <splice/formats/files.hpp>
 #include <splice/formats/graphics.hpp>
 #include <splice/formats/input.hpp>
+#include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/scene.hpp>
-#include <splice/formats/xml_prepare.hpp>
+#include <splice/formats/svg_reader.hpp>
 
 #include "batch.hpp"
 #include "commands.hpp"
@@ -40,6 +44,8 @@ struct RenderOptions {
     std::optional<double> width, height, zoom, zoom_x, zoom_y, margin, stroke_width;
     std::optional<double> dpi, dpi_x, dpi_y;
     bool keep_aspect = false, unlimited = false;
+    std::string export_id, stylesheet, stylesheet_text;  // rsvg-convert -i, -s (the file, its CSS)
+    std::string page_width, page_height, left, top;     // rsvg-convert's page, lengths
     std::string background, stroke, fill, dash;
     bool y_up = false;
     std::vector<std::string> show;
@@ -74,6 +80,39 @@ long long source_date_epoch() {
 void check_options(const RenderOptions& o) {
     if (o.zoom && (o.zoom_x || o.zoom_y))
         throw Error(kExitUsage, "--zoom cannot be used with --x-zoom or --y-zoom (as in rsvg-convert)");
+    if (o.page_width.empty() != o.page_height.empty())
+        throw Error(kExitUsage, "--page-width and --page-height go together (as in rsvg-convert): give both");
+    if (o.page_width.empty() && (!o.left.empty() || !o.top.empty()))
+        std::fprintf(stderr, "splice: warning: --left and --top place the picture on a page: without --page-width "
+                             "and --page-height they do nothing (as in rsvg-convert)\n");
+}
+
+// The first of rsvg-convert's SVG options given, with its verb, or nullptr.
+const char* svg_only_option(const RenderOptions& o) {
+    if (!o.export_id.empty()) return "--export-id applies";
+    if (!o.stylesheet.empty()) return "--stylesheet applies";
+    if (!o.page_width.empty()) return "--page-width and --page-height apply";
+    return nullptr;
+}
+
+// rsvg-convert's page (--page-width …) in px at the target's dpi.
+void place_on_page(const RenderOptions& o, RenderTarget& t) {
+    if (o.page_width.empty()) return;
+    t.page.width = css_length_px(o.page_width, t.dpi, "--page-width");
+    t.page.height = css_length_px(o.page_height, t.y_dpi(), "--page-height");
+    if (!o.left.empty()) t.page.left = css_length_px(o.left, t.dpi, "--left");
+    if (!o.top.empty()) t.page.top = css_length_px(o.top, t.y_dpi(), "--top");
+    if (!(t.page.width > 0 && t.page.height > 0))
+        throw Error(kExitUsage, "--page-width and --page-height: expected positive lengths, found " +
+                                    quote(o.page_width) + " and " + quote(o.page_height));
+    // As rsvg-convert, and as plan_canvas for the picture: Cairo draws at most 32767 px a side.
+    double w = std::ceil(t.page.width), h = std::ceil(t.page.height);
+    bool raster = t.format == RenderFormat::png;
+    if (w > 32767 || h > 32767 || (raster && w * h > static_cast<double>(o.max_pixels)))
+        throw Error(kExitUsage, "--page-width/--page-height: a page of " + number_string(w) + " x " + number_string(h) +
+                                    " px is larger than " +
+                                    (w > 32767 || h > 32767 ? std::string("32767 px a side (Cairo's limit)")
+                                                            : "--max-pixels " + std::to_string(o.max_pixels)));
 }
 
 // The target's format (--to, else the output's extension, else png), dpi,
@@ -121,6 +160,8 @@ void deliver(const RenderOptions& o, const std::string& output, const std::funct
 void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, RenderTarget& t, SizeOptions& size,
                    const std::string& output, std::size_t max_input) {
     std::string name = display_name(o.input);
+    const char* only_svg = svg_only_option(o);
+    if (only_svg) throw Error(kExitUsage, std::string(only_svg) + " to SVG input, not to control points (" + name + ")");
     SceneOptions so;
     so.margin = o.margin;
     so.y_up = o.y_up;
@@ -156,11 +197,25 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     else if (o.margin) only_pts = "--margin";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
     else if (o.curve.any()) only_pts = "basis options";
+    if (kind != InputKind::svg && !only_pts) {
+        if (const char* only_svg = svg_only_option(o))
+            throw Error(kExitUsage, std::string(only_svg) + " to SVG input, not to PDF (" + name + ")");
+    }
     if (only_pts)
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
                                     (kind == InputKind::svg ? "SVG" : "PDF") + " (" + name + ")");
-    std::string data = in.read_all(max_input);
-    if (kind == InputKind::svg) data = prepare_xml(std::move(data), name);  // what convert reads too
+    std::string data;
+    if (kind == InputKind::svg) {
+        // Read as convert reads it first: its words for XML errors, its warnings.
+        SvgOptions so;
+        so.max_input_size = max_input;
+        data = check_svg(in, so);
+    } else {
+        data = in.read_all(max_input);
+    }
+    t.export_id = o.export_id;
+    t.stylesheet = o.stylesheet_text;
+    place_on_page(o, t);
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, t) : pdf_size(data, name, t.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
@@ -183,6 +238,15 @@ void render_file(const RenderOptions& o, const std::string& output) {
 // when every page could be made (a missing page would mislead).
 int run_renders(const RenderOptions& o) {
     check_options(o);  // once, before any folder is made or input read
+    RenderOptions with_css = o;
+    if (!o.stylesheet.empty()) with_css.stylesheet_text = read_binary(o.stylesheet, 16u << 20);
+    // A terminal is no place for PNG or PDF bytes (as compare --diff -).
+    if (o.output == "-" && ::isatty(STDOUT_FILENO)) {
+        std::string format = choose_output_format(kRenderOutputs, o.to, "-", "png");
+        if (format == "png" || format == "pdf")
+            throw Error(kExitUsage, "standard output is a terminal: name a file with -o (-o picture." + format +
+                                        ") or pipe the " + (format == "png" ? "PNG" : "PDF") + " to a program");
+    }
     BatchPlan plan;
     plan.folder_extension = o.to.empty() ? "png" : o.to;
     plan.several = [&]() -> Joiner {
@@ -192,7 +256,7 @@ int run_renders(const RenderOptions& o) {
                                     (o.output == "-" ? std::string("- (stdout)") : o.output));
     };
     return run_inputs(o.inputs, o.output, o.batch, plan, [&](const BatchItem& item) {
-        RenderOptions one = o;
+        RenderOptions one = with_css;
         one.input = item.input;
         one.pts = item.pts;
         one.held = item.held;
@@ -234,7 +298,7 @@ void setup_render(CLI::App& app) {
     sub->add_option("-f,--format,--to", o->to,
                     "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
                     "case, else png)")
-        ->transform(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));  // "PDF" becomes "pdf"
+        ->transform(one_of(choice_names(kRenderFormats), true));  // "PDF" becomes "pdf"
     sub->add_option("-w,--width", o->width, "width in px; alone it keeps the aspect ratio")->check(positive_number());
     sub->add_option("-h,--height", o->height,
                     "height in px; alone it keeps the aspect ratio; with --width the picture is stretched to exactly "
@@ -270,6 +334,20 @@ void setup_render(CLI::App& app) {
         ->check(positive_number());
     sub->add_option("--fill", o->fill, "fill color (default none)");
     sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
+    // rsvg-convert's, for SVG input.
+    sub->add_option("-i,--export-id", o->export_id,
+                    "SVG input: draw only the element with this id (ID or #ID); its box is the picture's natural size");
+    sub->add_option("-s,--stylesheet", o->stylesheet, "SVG input: a CSS file applied over the document's own styles");
+    sub->add_option("--page-width", o->page_width,
+                    "SVG input: the page's width, a length (px, in, cm, mm, pt, pc; default: the picture's); with "
+                    "--page-height")
+        ->check(css_length());
+    sub->add_option("--page-height", o->page_height, "SVG input: the page's height, a length (with --page-width)")
+        ->check(css_length());
+    sub->add_option("--left", o->left, "with a page: the picture's distance from the page's left edge (default 0)")
+        ->check(css_length());
+    sub->add_option("--top", o->top, "with a page: the picture's distance from the page's top edge (default 0)")
+        ->check(css_length());
     auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
                                       "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
                           ->check(positive_whole_number<std::size_t>());

@@ -1,5 +1,9 @@
 #include "render_options.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <optional>
+
 #include <splice/formats/errors.hpp>
 #include <splice/formats/pts_reader.hpp>
 
@@ -16,7 +20,43 @@ std::string trim(std::string s) {
     return s.substr(i);
 }
 
+// The number and the px per unit at `dpi`, or nullopt.
+std::optional<double> css_length(const std::string& text, double dpi) {
+    static const struct {
+        const char* unit;
+        double per_inch;  // units per inch; 0: px
+    } kUnits[] = {{"px", 0}, {"in", 1}, {"cm", 2.54}, {"mm", 25.4}, {"pt", 72}, {"pc", 6}};
+    std::string t = trim(text);
+    for (const auto& u : kUnits) {
+        std::size_t n = std::strlen(u.unit);
+        if (t.size() > n && t.compare(t.size() - n, n, u.unit) == 0) {
+            auto v = parse_number(trim(t.substr(0, t.size() - n)));
+            if (!v) return std::nullopt;
+            return u.per_inch == 0 ? *v : *v * dpi / u.per_inch;
+        }
+    }
+    return parse_number(t);
+}
+
 }  // namespace
+
+double css_length_px(const std::string& text, double dpi, const std::string& option) {
+    auto v = css_length(text, dpi);
+    if (!v || !std::isfinite(*v))
+        throw Error(kExitUsage, option + ": expected a length (a number, or with px, in, cm, mm, pt or pc), found " +
+                                    quote(text));
+    return *v;
+}
+
+CLI::Validator css_length() {
+    return CLI::Validator(
+        [](std::string& v) {
+            auto x = css_length(v, 96);
+            if (x && std::isfinite(*x)) return std::string();
+            return "expected a length (a number, or with px, in, cm, mm, pt or pc), found " + v;
+        },
+        "LENGTH");
+}
 
 const char* show_names() {
     return "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels, axes, grid";

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include <splice/formats/scene.hpp>
 
 namespace splice::cmd {
@@ -16,5 +18,12 @@ const char* show_names();
 
 // Parses a dash pattern "4,2" or "4 2" or "none"; throws Error(64).
 std::vector<double> parse_dash(const std::string& text, const std::string& option);
+
+// rsvg-convert 2.54's page lengths (--page-width, --left, …): a finite
+// number with an optional unit px, in, cm, mm, pt or pc, in px at `dpi`
+// (96 px to the inch); Error(64) naming `option` otherwise. The validator
+// checks the words when the command line is parsed.
+double css_length_px(const std::string& text, double dpi, const std::string& option);
+CLI::Validator css_length();
 
 }  // namespace splice::cmd

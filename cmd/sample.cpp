@@ -166,9 +166,9 @@ void setup_sample(CLI::App& app) {
     sub->add_option("--function", opts->function, "theta at these times t (comma-separated)")
         ->delimiter(',')
         ->check(finite_number());
-    sub->add_option("--by", opts->by, choice_list(kSampleBy) + " (default parameter)")->check(CLI::IsMember(choice_names(kSampleBy)));
+    sub->add_option("--by", opts->by, choice_list(kSampleBy) + " (default parameter)")->check(one_of(choice_names(kSampleBy)));
     sub->add_option("--columns", opts->columns, "comma-separated from x,y,u,s,dx,dy,k (default x,y)");
-    sub->add_option("--to", opts->to, choice_list(kTableFormats) + " (default text)")->check(CLI::IsMember(choice_names(kTableFormats)));
+    sub->add_option("--to", opts->to, choice_list(kTableFormats) + " (default text)")->check(one_of(choice_names(kTableFormats)));
     add_curve_options(sub, opts->curve);
     add_precision_option(sub, opts->precision);
     sub->callback(

@@ -18,6 +18,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <splice/ascii.hpp>
+#include <splice/choices.hpp>
 #include <splice/formats/pts_reader.hpp>
 
 namespace splice::cmd {
@@ -114,6 +116,30 @@ template <class T>
 CLI::Validator whole_number_between(T lo, T hi) {
     std::string range = std::to_string(lo) + " to " + std::to_string(hi);
     return whole_number<T>(lo, hi, "a whole number from " + range, range);
+}
+
+// One of `names` (a choice table's, choices.hpp), with `ignore_case` any
+// case and the value made the table's spelling ("PDF" becomes "pdf"). A
+// wrong word is refused with the list and the nearest name: "expected one of
+// bezier, bspline, …, found catmul-rom; did you mean catmull-rom?". Described
+// as "{a,b,c}", as CLI::IsMember is, so --help and the completions list the
+// choices (generate.hpp).
+inline CLI::Validator one_of(const std::vector<std::string>& names, bool ignore_case = false) {
+    std::string list, braces;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        list += (i ? ", " : "") + names[i];
+        braces += (i ? "," : "") + names[i];
+    }
+    return CLI::Validator(
+        [names, ignore_case, list](std::string& v) {
+            for (const auto& n : names)
+                if (ignore_case ? ascii_iequals(n, v) : n == v) {
+                    v = n;
+                    return std::string();
+                }
+            return "expected one of " + list + ", found " + v + did_you_mean(ignore_case ? ascii_lower(v) : v, names);
+        },
+        "{" + braces + "}");
 }
 
 }  // namespace splice::cmd

@@ -38,7 +38,7 @@ struct RsvgTable {
     GraphicsStatus (*render_svg)(const std::string& data, const std::string& name, const RenderTarget& target,
                                  std::string& bytes);
 };
-constexpr int kRsvgTableVersion = 1;
+constexpr int kRsvgTableVersion = 2;  // 2: RenderTarget has export_id, stylesheet, page
 
 struct PopplerTable {
     int version;
@@ -48,7 +48,7 @@ struct PopplerTable {
                                  std::string& bytes);
     GraphicsStatus (*join_pdf)(const std::vector<std::string>& pdfs, long long source_date_epoch, std::string& bytes);
 };
-constexpr int kPopplerTableVersion = 1;
+constexpr int kPopplerTableVersion = 2;  // 2: RenderTarget grew (export_id, stylesheet, page)
 
 // The loader (module_loader.cpp). Each module is loaded once per process, on
 // its first call (thread-safe; a failed load throws, and the next call tries

@@ -5,6 +5,7 @@
 #include <librsvg/rsvg.h>
 #include <libdeflate.h>
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -32,13 +33,45 @@ std::unique_ptr<RsvgHandle, GObjectDeleter> load_svg(const std::string& data, co
                                                      t.unlimited ? RSVG_HANDLE_FLAG_UNLIMITED : RSVG_HANDLE_FLAGS_NONE,
                                                      nullptr, &e);
     if (!h) fail(65, name + ": invalid SVG: " + take(e));
+    std::unique_ptr<RsvgHandle, GObjectDeleter> handle(h);
     rsvg_handle_set_dpi_x_y(h, t.dpi, t.y_dpi());
-    return std::unique_ptr<RsvgHandle, GObjectDeleter>(h);
+    if (!t.stylesheet.empty()) {
+#if LIBRSVG_CHECK_VERSION(2, 48, 0)
+        if (!rsvg_handle_set_stylesheet(h, reinterpret_cast<const guint8*>(t.stylesheet.data()), t.stylesheet.size(), &e))
+            fail(65, name + ": the stylesheet (--stylesheet) cannot be used: " + take(e));
+#else
+        fail(69, "--stylesheet needs librsvg 2.48 or later (this splice was built with " LIBRSVG_VERSION ")");
+#endif
+    }
+    return handle;
+}
+
+// rsvg-convert's -i: "#id", the '#' added when the user left it out.
+std::string element_of(const sf::RenderTarget& t) {
+    return t.export_id.empty() || t.export_id[0] == '#' ? t.export_id : "#" + t.export_id;
+}
+
+// The element, or Error(65) naming it: librsvg's calls would only say false.
+void require_element(RsvgHandle* h, const std::string& id, const std::string& name) {
+    if (!rsvg_handle_has_sub(h, id.c_str()))
+        fail(65, name + ": no element with id \"" + id.substr(1) + "\" (--export-id)");
 }
 
 void svg_size_impl(const std::string& data, const std::string& name, const sf::RenderTarget& t, sf::VectorSize& size) {
     auto h = load_svg(data, name, t);
     double w = 0, ht = 0;
+    if (std::string id = element_of(t); !id.empty()) {
+        // As rsvg-convert -i: the element's ink box, as if drawn alone.
+        require_element(h.get(), id, name);
+        RsvgRectangle ink, logical;
+        GError* e = nullptr;
+        if (!rsvg_handle_get_geometry_for_element(h.get(), id.c_str(), &ink, &logical, &e))
+            fail(65, name + ": cannot measure \"" + id.substr(1) + "\": " + take(e));
+        if (!(ink.width > 0 && ink.height > 0))
+            fail(65, name + ": the element \"" + id.substr(1) + "\" draws nothing (its box is empty)");
+        size = {ink.width, ink.height};
+        return;
+    }
     if (!rsvg_handle_get_intrinsic_size_in_pixels(h.get(), &w, &ht)) {
         gboolean has_w, has_h, has_vb;
         RsvgLength lw, lh;
@@ -56,16 +89,24 @@ void render_svg_impl(const std::string& data, const std::string& name, const sf:
     auto h = load_svg(data, name, t);
     // As rsvg-convert: the natural size's viewport, scaled to the canvas
     // (x and y separately when stretched).
+    // -i: the element alone, its ink box fitted to the viewport.
     RsvgRectangle viewport{0, 0, t.canvas.width / t.canvas.scale, t.canvas.height / t.canvas.scale_y};
+    const std::string id = element_of(t);
+    if (!id.empty()) require_element(h.get(), id, name);
     auto draw = [&](RsvgHandle* handle, cairo_t* cr) {
+        cairo_translate(cr, t.page.left, t.page.top);  // on a page (rsvg-convert --left/--top); else 0
         cairo_scale(cr, t.canvas.scale, t.canvas.scale_y);
         GError* e = nullptr;
-        if (!rsvg_handle_render_document(handle, cr, &viewport, &e)) fail(65, name + ": cannot render: " + take(e));
+        bool ok = id.empty() ? rsvg_handle_render_document(handle, cr, &viewport, &e)
+                             : rsvg_handle_render_element(handle, cr, id.c_str(), &viewport, &e);
+        if (!ok) fail(65, name + ": cannot render: " + take(e));
         check_cairo(cairo_status(cr), "drawing");
     };
     if (t.format == sf::RenderFormat::png) {  // in bands, each worker its own handle (tiles.hpp)
         namespace gm = sf::graphics;
-        const int w = t.canvas.px_width, ht = t.canvas.px_height;
+        // A page's size in whole pixels, rounded up as rsvg-convert does.
+        const int w = t.page.width > 0 ? static_cast<int>(std::ceil(t.page.width)) : t.canvas.px_width;
+        const int ht = t.page.width > 0 ? static_cast<int>(std::ceil(t.page.height)) : t.canvas.px_height;
         const int rows = gm::svg_needs_one_surface(data) ? ht : gm::band_rows(w, ht);
         gm::render_png_banded(
             w, ht, rows, gm::band_workers((ht + rows - 1) / rows),

@@ -37,14 +37,13 @@ bool utc(long long epoch, std::tm& tm) {
 }  // namespace
 
 Page::Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.format) {
-    const sf::Canvas& c = t.canvas;
     switch (t.format) {
     case sf::RenderFormat::png:
         fail(70, "internal error: a PNG is drawn by render_png, not on a page");
     case sf::RenderFormat::pdf:
         unit = 72.0 / t.dpi;
         unit_y = 72.0 / t.y_dpi();
-        surface.reset(cairo_pdf_surface_create_for_stream(append, &out, c.width * unit, c.height * unit_y));
+        surface.reset(cairo_pdf_surface_create_for_stream(append, &out, t.surface_width() * unit, t.surface_height() * unit_y));
         check_cairo(cairo_surface_status(surface.get()), "PDF surface");
         set_pdf_dates(t.source_date_epoch);
         break;
@@ -52,12 +51,12 @@ Page::Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.
     case sf::RenderFormat::eps:
         unit = 72.0 / t.dpi;
         unit_y = 72.0 / t.y_dpi();
-        surface.reset(cairo_ps_surface_create_for_stream(append, &out, c.width * unit, c.height * unit_y));
+        surface.reset(cairo_ps_surface_create_for_stream(append, &out, t.surface_width() * unit, t.surface_height() * unit_y));
         check_cairo(cairo_surface_status(surface.get()), "PostScript surface");
         if (t.format == sf::RenderFormat::eps) cairo_ps_surface_set_eps(surface.get(), 1);
         break;
     case sf::RenderFormat::svg:
-        surface.reset(cairo_svg_surface_create_for_stream(append, &out, c.width, c.height));
+        surface.reset(cairo_svg_surface_create_for_stream(append, &out, t.surface_width(), t.surface_height()));
         check_cairo(cairo_surface_status(surface.get()), "SVG surface");
         cairo_svg_surface_restrict_to_version(surface.get(), CAIRO_SVG_VERSION_1_1);
         cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
@@ -118,7 +117,7 @@ Context context_for(Page& page, const sf::RenderTarget& t) {
     Context cr(cairo_create(page.surface.get()));
     check_cairo(cairo_status(cr.get()), "context");
     cairo_scale(cr.get(), page.unit, page.unit_y);
-    paint_background(cr.get(), t, t.canvas.width, t.canvas.height);
+    paint_background(cr.get(), t, t.surface_width(), t.surface_height());
     return cr;
 }
 

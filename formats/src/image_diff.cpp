@@ -264,7 +264,7 @@ bool identical(const DiffResult& r) { return r.same_size && r.max_channel_diff =
 
 std::optional<DiffLayout> parse_diff_layout(std::string_view name) { return parse_choice(kDiffLayouts, name); }
 
-std::string describe(const DiffResult& r, bool pass, const Image& a, const Image& e) {
+std::string describe(const DiffResult& r, bool pass, const Image& a, const Image& e, const DiffLimits& l) {
     // "equal within the limits" when pixels differ but no more than allowed:
     // plain "equal" beside 1,618 differing pixels would say what is not so.
     std::string s = !pass ? "different" : r.different > 0 ? "equal within the limits" : "equal";
@@ -273,6 +273,11 @@ std::string describe(const DiffResult& r, bool pass, const Image& a, const Image
                ", expected " + std::to_string(e.width) + "x" + std::to_string(e.height) + ")";
     s += ": " + std::to_string(r.different) + " pixel" + (r.different == 1 ? "" : "s") + " differ (" +
          number_string(100 * r.ratio, 4) + "%)";
+    // The limit that failed, so that a log says how far off the image is.
+    if (!pass && l.max_diff_pixels >= 0 && r.different > l.max_diff_pixels)
+        s += ", more than the " + std::to_string(l.max_diff_pixels) + " allowed (max-diff-pixels)";
+    else if (!pass && l.max_diff_ratio >= 0 && r.ratio > l.max_diff_ratio)
+        s += ", more than the " + number_string(100 * l.max_diff_ratio, 4) + "% allowed (max-diff-ratio)";
     if (r.antialiased > 0) s += ", " + std::to_string(r.antialiased) + " anti-aliased ignored";
     // Identical pixels have no finite PSNR; say so in words (no output of
     // splice ever contains "inf" or "nan").

@@ -17,6 +17,8 @@
 #include <sys/stat.h>
 
 #include <splice/ascii.hpp>
+#include <splice/basis.hpp>
+#include <splice/choices.hpp>
 #include <splice/ends.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
@@ -26,6 +28,13 @@ namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
 bool is_alpha(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z'); }
+
+// The basis names, for "did you mean".
+std::vector<std::string> basis_name_list() {
+    std::vector<std::string> names;
+    for (const auto& b : bases()) names.emplace_back(b.name);
+    return names;
+}
 
 
 // Where a comment starts: the first '#', except the '#' that starts the
@@ -115,7 +124,18 @@ private:
                 continue;
             }
             std::size_t start = i;
-            while (i < n && !is_space(line[i]) && line[i] != ',') ++i;
+            while (i < n && !is_space(line[i]) && line[i] != ',') {
+                // A functional colour, rgb(255, 0, 0): one word up to its ')',
+                // commas and blanks inside, as on the command line.
+                if (line[i] == '(' && i > start && std::all_of(line.begin() + start, line.begin() + i, is_alpha)) {
+                    std::size_t close = line.find(')', i);
+                    if (close == std::string_view::npos)
+                        fail({in_->line_number(), column_of(line_, i)},
+                             "expected ')' to close " + quote(line.substr(start, i - start + 1)));
+                    i = close;
+                }
+                ++i;
+            }
             tokens_.push_back({line.substr(start, i - start), start});
             after_token = true;
             comma = false;
@@ -232,7 +252,11 @@ private:
         directive_line_ = line;
         const auto table = directives();
         auto row = std::find_if(table.begin(), table.end(), [&](const Directive& r) { return ascii_iequals(d.text, r.name); });
-        if (row == table.end()) fail(pos_of(d), "unknown directive " + quote(d.text));
+        if (row == table.end()) {
+            std::vector<std::string> names;
+            for (const Directive& r : table) names.emplace_back(r.name);
+            fail(pos_of(d), "unknown directive " + quote(d.text) + did_you_mean(ascii_lower(d.text), names));
+        }
         if (row->where == Where::anywhere) return (this->*row->parse)(*row, defaults_);
         // The tangents have always checked their place before their values.
         if (row->arity != Arity::two) check_arity(row->arity);
@@ -270,7 +294,7 @@ private:
     void basis(const Directive&, Settings& s) {
         if (!find_basis(tokens_[1].text))
             fail(pos_of(tokens_[1]), "unknown basis " + quote(tokens_[1].text) + " (expected one of: " +
-                                         basis_names() + ")");
+                                         basis_names() + ")" + did_you_mean(ascii_lower(tokens_[1].text), basis_name_list()));
         s.basis = std::string(tokens_[1].text);
         s.basis_pos = pos_of(tokens_[1]);
     }
@@ -454,7 +478,8 @@ private:
         const BasisSpec* spec = driver_->spec();
         if (!spec)
             throw SettingError(kExitUsage, Setting::basis, s.basis,
-                               {Setting::basis, ": unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")"});
+                               {Setting::basis, ": unknown basis " + quote(s.basis) + " (expected one of: " + basis_names() + ")" +
+                                                    did_you_mean(ascii_lower(s.basis), basis_name_list())});
         if (auto diag = driver_->check(); diag && !overrides_.points_only) report_setting(*diag, s);
         info_.name = declared_ ? name_ : std::string();
         info_.basis = spec;

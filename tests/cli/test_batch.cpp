@@ -92,7 +92,8 @@ TEST_CASE("one bad input fails that file with its one-line error; the rest compl
         CAPTURE(cmd);
         auto r = run({cmd, a, bad, c, "-j", "2"});
         CHECK(r.status == 65);
-        CHECK(r.err == "splice: " + bad + ":2:3: expected a number, found \"x\"\n");
+        // The error where it happens, then the count: the last line of a long batch.
+        CHECK(r.err == "splice: " + bad + ":2:3: expected a number, found \"x\"\nsplice: 1 of 3 inputs failed\n");
         CHECK(r.out.find("==> " + a + " <==\n") == 0);
         CHECK(r.out.find("\n==> " + c + " <==\n") != std::string::npos);
         CHECK(r.out.find(bad) == std::string::npos);
@@ -100,7 +101,8 @@ TEST_CASE("one bad input fails that file with its one-line error; the rest compl
     // Files: the good ones are written, the bad one is not.
     auto r = run({"convert", a, bad, c, "-o", dir.file("out") + "/"});
     CHECK(r.status == 65);
-    CHECK(lines(r.err) == 1);
+    CHECK(lines(r.err) == 2);
+    CHECK(r.err.substr(r.err.find('\n') + 1) == "splice: 1 of 3 inputs failed\n");
     CHECK(fs::exists(dir.file("out/a.svg")));
     CHECK(fs::exists(dir.file("out/c.svg")));
     CHECK(!fs::exists(dir.file("out/bad.svg")));
@@ -114,7 +116,7 @@ TEST_CASE("a full disk for one output of a batch: that file fails (74), the othe
     REQUIRE(symlink("/dev/full", dir.file("out/b.png").c_str()) == 0);
     auto r = run({"render", a, b, c, "-o", dir.file("out"), "-j", "2"});
     CHECK(r.status == 74);
-    CHECK(r.err == "splice: " + dir.file("out/b.png") + ": write error: No space left on device\n");
+    CHECK(r.err == "splice: " + dir.file("out/b.png") + ": write error: No space left on device\nsplice: 1 of 3 inputs failed\n");
     CHECK(complete_png(dir.file("out/a.png")));
     CHECK(complete_png(dir.file("out/c.png")));
     for (const auto& e : fs::directory_iterator(dir.file("out"))) CHECK(e.path().filename().string()[0] != '.');
@@ -128,7 +130,9 @@ TEST_CASE("the exit status is the first failed input's, in input order") {
         CHECK(run({"info", a, bad, missing, "-j", jobs}).status == 65);
         auto r = run({"render", bad, missing, a, "-o", dir.file("png") + "/", "-j", jobs});
         CHECK(r.status == 65);
-        CHECK(lines(r.err) == 2);
+        CHECK(lines(r.err) == 3);
+        CHECK(r.err.size() > 29);
+        CHECK(r.err.substr(r.err.size() - 29) == "splice: 2 of 3 inputs failed\n");
         CHECK(fs::exists(dir.file("png/a.png")));
     }
 }

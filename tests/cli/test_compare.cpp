@@ -180,3 +180,23 @@ TEST_CASE("compare checks the PNG signature before reading: /dev/zero is refused
     CHECK(r.status == 65);
     CHECK(r.err == "splice: /dev/zero: not a PNG file (it does not start with the PNG signature)\n");
 }
+
+TEST_CASE("compare: a failure under --max-diff-pixels or --max-diff-ratio states the limit it exceeded") {
+    test::TempDir dir;
+    auto a = dir.file("a.png"), b = dir.file("b.png");
+    std::string fig = kSrc + "/golden/inputs/bezier-cubic.pts";
+    REQUIRE(test::run({"render", fig, "-o", a, "--width", "100"}).status == 0);
+    REQUIRE(test::run({"render", fig, "-o", b, "--width", "100", "--stroke", "red"}).status == 0);
+    auto px = test::run({"compare", a, b, "--max-diff-pixels", "10"});
+    CHECK(px.status == 1);
+    CHECK(px.out.rfind("different: ", 0) == 0);
+    CHECK(px.out.find("%), more than the 10 allowed (max-diff-pixels), max channel diff") != std::string::npos);
+    auto ratio = test::run({"compare", a, b, "--max-diff-ratio", "0.001"});
+    CHECK(ratio.status == 1);
+    CHECK(ratio.out.find("%), more than the 0.1% allowed (max-diff-ratio), max channel diff") != std::string::npos);
+    // Within the limits, or with no limit: no such words.
+    auto within = test::run({"compare", a, b, "--max-diff-pixels", "100000"});
+    CHECK(within.status == 0);
+    CHECK(within.out.find("allowed") == std::string::npos);
+    CHECK(test::run({"compare", a, b}).out.find("allowed") == std::string::npos);
+}

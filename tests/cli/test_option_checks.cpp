@@ -402,3 +402,52 @@ TEST_CASE("fit and offset follow the output-name rule: SVG text is never written
     CHECK(tiny.status == 64);
     CHECK(tiny.err.find("--tolerance 1e-09 is below 1e-12 of the coordinates and distance (1e+06)") != std::string::npos);
 }
+
+TEST_CASE("did you mean: commands, choices and .pts directives as for options (one edit-distance rule)") {
+    test::TempDir dir;
+    std::string c = dir.write("t.pts", kCurve);
+    auto cmd = test::run({"rendr", c});
+    CHECK(cmd.status == 64);
+    CHECK(cmd.err == "splice: unknown command \"rendr\"; did you mean render? (splice commands: convert, render, compare, "
+                     "golden, sample, info, flatten, distance, fit, offset; see splice --help)\n");
+    CHECK(test::run({"golden", "chek"}).err.find("\"chek\"; did you mean check?") != std::string::npos);
+    auto basis = test::run({"convert", c, "--basis", "catmul-rom"});
+    CHECK(basis.status == 64);
+    CHECK(basis.err.find("found catmul-rom; did you mean catmull-rom?") != std::string::npos);
+    CHECK(basis.err.find("--basis: expected one of ") == 0 + std::string("splice: ").size());
+    CHECK(test::run({"convert", c, "--basis", "Catmull-Rom"}).status == 0);  // any case, as before
+    CHECK(test::run({"convert", c, "--to", "jsno"}).err.find("did you mean json?") != std::string::npos);
+    CHECK(test::run({"render", c, "-f", "pnf", "-o", dir.file("x.png")}).err.find("did you mean png?") != std::string::npos);
+    // Nothing near: the list, no guess.
+    auto far = test::run({"convert", c, "--ends", "zzzzzz"});
+    CHECK(far.status == 64);
+    CHECK(far.err.find("did you mean") == std::string::npos);
+    CHECK(far.err.find("expected one of interpolate") != std::string::npos);
+    // .pts directives and bases.
+    auto d = test::run({"convert", dir.write("d.pts", "strok red\n0 0\n1 1\n2 0\n3 1\n")});
+    CHECK(d.status == 65);
+    CHECK(d.err == "splice: " + dir.file("d.pts") + ":1:1: unknown directive \"strok\"; did you mean stroke?\n");
+    auto b = test::run({"convert", dir.write("b.pts", "basis catmul-rom\n0 0\n1 1\n2 0\n3 1\n")});
+    CHECK(b.status == 65);
+    CHECK(b.err.find(":1:7: unknown basis \"catmul-rom\"") != std::string::npos);
+    CHECK(b.err.find("; did you mean catmull-rom?\n") != std::string::npos);
+    // --help still lists the choices (CLI11 described IsMember so; so does one_of).
+    CHECK(test::run({"convert", "--help"}).out.find("{path,svg,bezier,json}") != std::string::npos);
+}
+
+TEST_CASE("render -h without a value is the height asking for one; -v alone points at --version") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    auto h = test::run({"render", c, "-h"});
+    CHECK(h.status == 64);
+    CHECK(h.err == "splice: -h is --height here and needs a value; help is --help or -?\n");
+    auto ho = test::run({"render", c, "-h", "-o", dir.file("x.png")});
+    CHECK(ho.status == 64);
+    CHECK(ho.err == "splice: -h is --height here and needs a value; help is --help or -?\n");
+    CHECK(test::run({"render", c, "-h", "50", "-o", dir.file("y.png")}).status == 0);
+    auto v = test::run({"render", "-v"});
+    CHECK(v.status == 64);
+    CHECK(v.err == "splice: unknown option -v for splice render; for the version use splice --version\n");
+    CHECK(test::run({"convert", c, "-v", "-o", dir.file("z.svg")}).status == 0);  // -v stays --verbose
+    CHECK(dir.list().size() == 3);  // c.pts, y.png, z.svg
+}

@@ -3,6 +3,11 @@
 // test_graphics_modules.cpp; compare and golden: test_compare.cpp, test_golden.cpp).
 #include <doctest/doctest.h>
 
+#include <fcntl.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdlib>
 
 #include "support.hpp"
@@ -132,4 +137,66 @@ TEST_CASE("render: output is deterministic; PDF/PS dates only from SOURCE_DATE_E
     REQUIRE(r2.status == 0);
     CHECK(test::slurp(pdf).find("/CreationDate (20231114221320Z)") != std::string::npos);
     CHECK(test::slurp(ps).find("%%CreationDate: Tue Nov 14 22:13:20 2023") != std::string::npos);
+}
+
+TEST_CASE("render speaks of a broken SVG as convert does: FILE:LINE:COL for XML, the same path-data warning") {
+    test::TempDir dir;
+    auto bad = dir.write("bad.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n<rect/>\n</sv>\n");
+    auto r = test::run({"render", bad, "-o", dir.file("x.png")});
+    CHECK(r.status == 65);
+    auto c = test::run({"convert", bad, "-o", dir.file("x.svg")});
+    CHECK(c.status == 65);
+    CHECK(r.err == c.err);
+    CHECK(r.err.rfind("splice: " + bad + ":3:", 0) == 0);
+    CHECK(r.err.find("Error domain") == std::string::npos);
+    auto path = dir.write("path.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n"
+                                      "<path d='M 1 1 L 5 5 L 9 x 3' stroke='black'/>\n</svg>\n");
+    auto rp = test::run({"render", path, "-o", dir.file("p.png")});
+    CHECK(rp.status == 0);
+    auto cp = test::run({"convert", path, "-o", dir.file("p.svg")});
+    CHECK(cp.status == 0);
+    CHECK(rp.err == cp.err);
+    CHECK(rp.err.rfind("splice: " + path + ":2:", 0) == 0);
+    CHECK(rp.err.find("warning") != std::string::npos);
+    CHECK(dir.list().size() == 4);  // bad.svg, path.svg, p.png, p.svg: nothing for the broken one
+}
+
+TEST_CASE("stroke rgb(255, 0, 0) in a .pts draws as --stroke 'rgb(255, 0, 0)' does") {
+    test::TempDir dir;
+    const std::string points = "0 0\n10 20\n30 10\n40 30\n";
+    auto a = dir.write("a.pts", "stroke rgb(255,0,0)\nfill rgba(0, 0, 255, 0.5)\n" + points);
+    auto b = dir.write("b.pts", points);
+    REQUIRE(test::run({"render", a, "-o", dir.file("a.png")}).status == 0);
+    REQUIRE(test::run({"render", b, "--stroke", "rgb(255,0,0)", "--fill", "rgba(0, 0, 255, 0.5)", "-o", dir.file("b.png")})
+                .status == 0);
+    REQUIRE(test::run({"render", b, "-o", dir.file("black.png")}).status == 0);
+    CHECK(test::run({"compare", dir.file("a.png"), dir.file("b.png")}).status == 0);
+    CHECK(test::run({"compare", dir.file("a.png"), dir.file("black.png")}).status == 1);
+    auto open = test::run({"render", dir.write("o.pts", "stroke rgb(255, 0\n" + points), "-o", dir.file("o.png")});
+    CHECK(open.status == 65);
+    CHECK(open.err == "splice: " + dir.file("o.pts") + ":1:11: expected ')' to close \"rgb(\"\n");
+    // Points keep their one comma.
+    REQUIRE(test::run({"convert", dir.write("p.pts", "0,0\n10,20\n30,10\n40,30\n"), "--to", "path"}).status == 0);
+}
+
+TEST_CASE("render to a terminal refuses to write PNG or PDF bytes there (64), and says to use -o") {
+    test::TempDir dir;
+    int master = posix_openpt(O_RDWR | O_NOCTTY);
+    REQUIRE(master >= 0);
+    REQUIRE(grantpt(master) == 0);
+    REQUIRE(unlockpt(master) == 0);
+    std::string tty = ptsname(master);
+    std::string bin = SPLICE_BINARY;
+    std::string err = dir.file("err.txt");
+    int png = test::sh("'" + bin + "' render '" + kDemo + "' > " + tty + " 2> '" + err + "'");
+    CHECK(WEXITSTATUS(png) == 64);
+    CHECK(test::slurp(err) == "splice: standard output is a terminal: name a file with -o (-o picture.png) or pipe the "
+                              "PNG to a program\n");
+    int pdf = test::sh("'" + bin + "' render '" + kDemo + "' -f pdf > " + tty + " 2> '" + err + "'");
+    CHECK(WEXITSTATUS(pdf) == 64);
+    CHECK(test::slurp(err).find("-o picture.pdf") != std::string::npos);
+    close(master);  // (SVG, PS and EPS are text a terminal may show; not written here: nobody reads the master)
+    auto piped = test::run({"render", kDemo});
+    CHECK(piped.status == 0);
+    CHECK(piped.out.rfind("\x89PNG", 0) == 0);
 }

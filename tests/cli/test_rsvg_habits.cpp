@@ -157,3 +157,92 @@ TEST_CASE("plots: --show axes,grid with -w and -h scale x and y separately") {
     CHECK(test::png_size(png).h == 384);
     CHECK(test::run({"render", th, "--show", "axis", "-o", png}).status == 64);
 }
+
+TEST_CASE("rsvg-convert's -i, -s and page options: the same PNG pixels and PDF boxes as rsvg-convert") {
+    // Each line runs with rsvg-convert and with splice render; the PNGs must
+    // have the same size and pixels, the PDFs the same MediaBox.
+    const char* const makefile =
+        "RSVG ?= rsvg-convert\n"
+        "all:\n"
+        "\t$(RSVG) -i c ids.svg -o id.png\n"
+        "\t$(RSVG) --export-id '#r' -w 100 ids.svg -o idw.png\n"
+        "\t$(RSVG) -i g -z 2 -b white ids.svg -o idg.png\n"
+        "\t$(RSVG) -s style.css ids.svg -o css.png\n"
+        "\t$(RSVG) --stylesheet=style.css -i c ids.svg -o cssid.png\n"
+        "\t$(RSVG) --page-width 300 --page-height 200 --left 10 --top 20 -b white ids.svg -o page.png\n"
+        "\t$(RSVG) --page-width 3in --page-height 2in --left 1cm ids.svg -o pagein.png\n"
+        "\t$(RSVG) --page-width 100.4 --page-height 50.6 -w 100 ids.svg -o pagefrac.png\n"
+        "\t$(RSVG) -i c --page-width 300 --page-height 200 --left 5 --top 7 ids.svg -o idpage.png\n"
+        "\t$(RSVG) -d 192 -p 48 --page-width 1in --page-height 1in --left 0.1in ids.svg -o pagedpi.png\n"
+        "\t$(RSVG) -f pdf -i c ids.svg -o id.pdf\n"
+        "\t$(RSVG) -f pdf --page-width 210mm --page-height 297mm --left 1cm --top 2cm ids.svg -o a4.pdf\n"
+        "\t$(RSVG) -f pdf -i r --page-width 4in --page-height 3in ids.svg -o idpage.pdf\n";
+    const char* const pngs[] = {"id.png",     "idw.png",       "idg.png",     "css.png",      "cssid.png",
+                                "page.png",   "pagein.png",    "pagefrac.png", "idpage.png",  "pagedpi.png"};
+    const char* const pdfs[] = {"id.pdf", "a4.pdf", "idpage.pdf"};
+    const std::string svg =
+        "<svg xmlns='http://www.w3.org/2000/svg' width='200' height='100' viewBox='0 0 200 100'>\n"
+        "<rect id='r' x='20' y='10' width='50' height='30' fill='red'/>\n"
+        "<g id='g' transform='translate(5 5)'><circle id='c' class='k' cx='150' cy='60' r='20' fill='blue' "
+        "stroke='black' stroke-width='4'/><path d='M 100 80 L 120 90' stroke='green' stroke-width='3'/></g>\n"
+        "</svg>\n";
+    const std::string css = ".k { fill: orange; } rect { fill: purple; stroke: teal; stroke-width: 6px; }\n";
+    test::TempDir theirs, ours;
+    for (test::TempDir* d : {&theirs, &ours}) {
+        d->write("Makefile", makefile);
+        d->write("ids.svg", svg);
+        d->write("style.css", css);
+    }
+    REQUIRE(test::sh("make -s -C '" + theirs.file("") + "' RSVG=rsvg-convert") == 0);
+    REQUIRE(test::sh("make -s -C '" + ours.file("") + "' RSVG='" + std::string(SPLICE_BINARY) + " render'") == 0);
+    for (const char* name : pngs) {
+        CAPTURE(name);
+        test::Size a = test::png_size(theirs.file(name)), b = test::png_size(ours.file(name));
+        CHECK(a.w == b.w);
+        CHECK(a.h == b.h);
+        auto r = test::run({"compare", theirs.file(name), ours.file(name)});
+        CHECK_MESSAGE(r.status == 0, r.out);
+    }
+    // The stylesheet did change the picture (else css.png proves nothing).
+    CHECK(test::run({"compare", ours.file("css.png"), ours.file("page.png")}).status == 1);
+    auto media_box = [](const std::string& pdf) {
+        auto at = pdf.find("/MediaBox");
+        return at == std::string::npos ? std::string("none") : pdf.substr(at, pdf.find(']', at) - at + 1);
+    };
+    for (const char* name : pdfs) {
+        CAPTURE(name);
+        std::string a = media_box(test::slurp(theirs.file(name))), b = media_box(test::slurp(ours.file(name)));
+        CHECK(a != "none");
+        CHECK(a == b);
+    }
+}
+
+TEST_CASE("rsvg-convert's options: their errors") {
+    test::TempDir dir;
+    auto svg = dir.write("s.svg", "<svg xmlns='http://www.w3.org/2000/svg' width='20' height='10'>"
+                                  "<rect id='r' width='5' height='5'/></svg>\n");
+    auto png = dir.file("o.png");
+    auto missing = test::run({"render", svg, "-i", "nope", "-o", png});
+    CHECK(missing.status == 65);
+    CHECK(missing.err == "splice: " + svg + ": no element with id \"nope\" (--export-id)\n");
+    auto half = test::run({"render", svg, "--page-width", "30", "-o", png});
+    CHECK(half.status == 64);
+    CHECK(half.err == "splice: --page-width and --page-height go together (as in rsvg-convert): give both\n");
+    auto unit = test::run({"render", svg, "--page-width", "10%", "--page-height", "5", "-o", png});
+    CHECK(unit.status == 64);
+    CHECK(unit.err.find("expected a length (a number, or with px, in, cm, mm, pt or pc), found 10%") != std::string::npos);
+    auto huge = test::run({"render", svg, "--page-width", "1e6", "--page-height", "10", "-o", png});
+    CHECK(huge.status == 64);
+    CHECK(huge.err.find("32767") != std::string::npos);
+    auto css = test::run({"render", svg, "-s", dir.file("none.css"), "-o", png});
+    CHECK(css.status == 66);
+    CHECK(css.err.find(dir.file("none.css")) != std::string::npos);
+    auto pts = test::run({"render", kSrc + "/examples/demo.pts", "-i", "r", "-o", png});
+    CHECK(pts.status == 64);
+    CHECK(pts.err.find("--export-id applies to SVG input, not to control points") != std::string::npos);
+    auto lone = test::run({"render", svg, "--left", "5", "-o", png});
+    CHECK(lone.status == 0);
+    CHECK(lone.err == "splice: warning: --left and --top place the picture on a page: without --page-width and "
+                      "--page-height they do nothing (as in rsvg-convert)\n");
+    CHECK(dir.list().size() == 2);  // s.svg and o.png (from the last run) only
+}

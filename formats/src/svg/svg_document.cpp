@@ -34,12 +34,13 @@ void Walker::check_structure() const {
     }
 }
 
-Walker::Walker(LineReader& in, const SvgOptions& o) : o_(o), file_(in.name()) {
+Walker::Walker(LineReader& in, const SvgOptions& o, std::string* prepared) : o_(o), file_(in.name()) {
     // With the newlines' offsets, for lines in messages (pugixml parses in
     // place, turning the newlines of attribute values into spaces).
     std::vector<std::size_t> newlines;
     text_ = prepare_xml(in.read_all(o.max_input_size), file_, {o.strict, o.warn, &source_map_, &newlines});
     lines_ = source_map_.expansions.empty() ? LineIndex(text_, std::move(newlines)) : LineIndex(source_map_.source);
+    if (prepared) *prepared = text_;
     unsigned flags = pugi::parse_escapes | pugi::parse_eol | pugi::parse_wconv_attribute | pugi::parse_cdata |
                      pugi::parse_comments | pugi::parse_pi | pugi::parse_ws_pcdata;
     pugi::xml_parse_result r = doc_.load_buffer_inplace(text_.data(), text_.size(), flags, pugi::encoding_auto);

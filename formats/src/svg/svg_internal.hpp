@@ -182,7 +182,9 @@ struct Rewrite;  // svg_rewrite.cpp
 // (convert_svg).
 class Walker {
 public:
-    Walker(LineReader& in, const SvgOptions& o);
+    // `prepared`: also keep a copy of the prepared bytes (prepare_xml's)
+    // before pugixml parses them in place.
+    Walker(LineReader& in, const SvgOptions& o, std::string* prepared = nullptr);
     void geometry(CurveHandler& h);  // svg_geometry.cpp
     void document(Output& out);      // svg_rewrite.cpp
 

@@ -53,6 +53,19 @@ struct RenderTarget {
     Color background{0, 0, 0, 0};  // alpha 0: transparent
     long long source_date_epoch = -1;  // PDF/PS dates; -1: no date at all
     int png_compression = kDefaultPngCompression;  // 0 stored, 1 … 9 smallest (libdeflate's levels)
+    // SVG input, as rsvg-convert 2.54: the one element drawn (-i; "#id" or
+    // "id"), its ink box the natural size; CSS applied over the document's
+    // (-s, the stylesheet's text); a page of its own size in px with the
+    // picture at left, top (--page-width/--page-height/--left/--top; width 0:
+    // no page, the picture is the page).
+    std::string export_id;
+    std::string stylesheet;
+    struct PageBox {
+        double width = 0, height = 0, left = 0, top = 0;
+    } page;
+    // The surface: the page when there is one, else the canvas (px).
+    double surface_width() const { return page.width > 0 ? page.width : canvas.width; }
+    double surface_height() const { return page.width > 0 ? page.height : canvas.height; }
 };
 
 struct VectorSize {

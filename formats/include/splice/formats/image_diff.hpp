@@ -108,7 +108,10 @@ inline constexpr std::string_view kCompareSchema = "splice.compare/2";
 
 // "equal: 0 pixels differ (0%), max channel diff 0, RMSE 0, PSNR unbounded (identical pixels)";
 // "equal within the limits: …" when it passes with counted pixels; "different: …" when it fails.
-std::string describe(const DiffResult& r, bool pass, const Image& actual, const Image& expected);
+// With `limits`, a failure says which limit it exceeded ("…, more than the 10
+// allowed (max-diff-pixels)").
+std::string describe(const DiffResult& r, bool pass, const Image& actual, const Image& expected,
+                     const DiffLimits& limits = {});
 // The same figures and the limits used, as one JSON object (no newline):
 // {"schema", "pass", "identical", "same_size", "actual_size", "expected_size",
 //  "different_pixels", "ratio", "antialiased_ignored", "compared_pixels",

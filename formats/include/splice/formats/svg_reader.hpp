@@ -64,4 +64,12 @@ void read_svg(LineReader& in, const SvgOptions& options, CurveHandler& handler);
 // as an attribute.
 void convert_svg(LineReader& in, const SvgOptions& options, Output& out);
 
+// What render does before librsvg draws an SVG, so that both commands speak
+// of one file alike: the document read as read_svg reads it (XML that is not
+// well formed is Error 65 "FILE:LINE:COL: XML: …", bad path data and the
+// other recoverable problems are the same located warnings, errors with
+// `strict`), the geometry dropped. Returns the prepared bytes (prepare_xml)
+// for librsvg.
+std::string check_svg(LineReader& in, const SvgOptions& options);
+
 }  // namespace splice::formats
