@@ -111,20 +111,23 @@ public:
     void note(std::size_t index, int code) {
         std::lock_guard<std::mutex> lock(m_);
         ++failed_;
+        if (code == kExitUsage) ++usage_;
         if (index < index_) index_ = index, code_ = code;
     }
     int code() const { return code_; }
     // "2 of 200 inputs failed" when some of several did ("" otherwise): the
     // last line of a long batch says how it went.
+    // Not when every failure is a usage error: the options were wrong, and
+    // that was said once for all.
     std::string summary(std::size_t inputs) const {
-        if (failed_ == 0 || inputs < 2) return "";
+        if (failed_ == usage_ || inputs < 2) return "";
         return std::to_string(failed_) + " of " + std::to_string(inputs) + " inputs failed";
     }
 
 private:
     std::mutex m_;
     std::size_t index_ = static_cast<std::size_t>(-1);
-    std::size_t failed_ = 0;
+    std::size_t failed_ = 0, usage_ = 0;
     int code_ = 0;
 };
 

@@ -20,6 +20,37 @@ namespace {
 
 using namespace sf::graphics;  // the shared pieces (surface.hpp, tiles.hpp, guarded.hpp)
 
+// librsvg's XML errors in splice's words, "NAME:LINE:COL: XML: …" (render
+// has read the document with splice's reader first, so few reach here: a
+// namespace prefix never declared, say). libxml2 words a location "error
+// code=201 (3) in (null):2:9: …" or "… on line 2 column 1 of data: …";
+// anything else stays "NAME: invalid SVG: …".
+std::string xml_message(const std::string& m, const std::string& name) {
+    auto digits = [&](std::size_t at, std::size_t& end) {
+        end = at;
+        while (end < m.size() && m[end] >= '0' && m[end] <= '9') ++end;
+        return m.substr(at, end - at);
+    };
+    std::size_t end = 0;
+    if (auto at = m.find(" in (null):"); at != std::string::npos) {
+        std::string line = digits(at + 11, end);
+        if (!line.empty() && end < m.size() && m[end] == ':') {
+            std::string col = digits(end + 1, end);
+            if (!col.empty() && m.compare(end, 2, ": ") == 0)
+                return name + ":" + line + ":" + col + ": XML: " + m.substr(end + 2);
+        }
+    }
+    if (auto at = m.find(" on line "); at != std::string::npos) {
+        std::string line = digits(at + 9, end);
+        if (!line.empty() && m.compare(end, 8, " column ") == 0) {
+            std::string col = digits(end + 8, end);
+            if (!col.empty() && m.compare(end, 10, " of data: ") == 0)
+                return name + ":" + line + ":" + col + ": XML: " + m.substr(end + 10);
+        }
+    }
+    return name + ": invalid SVG: " + m;
+}
+
 // Unlimited (rsvg-convert -u): RSVG_HANDLE_FLAG_UNLIMITED, which lets
 // libxml2 read huge documents (XML_PARSE_HUGE: text nodes and attribute
 // values over 10 MB). Entities never reach librsvg (prepare_xml expands them
@@ -32,7 +63,7 @@ std::unique_ptr<RsvgHandle, GObjectDeleter> load_svg(const std::string& data, co
     RsvgHandle* h = rsvg_handle_new_from_stream_sync(in.get(), nullptr,
                                                      t.unlimited ? RSVG_HANDLE_FLAG_UNLIMITED : RSVG_HANDLE_FLAGS_NONE,
                                                      nullptr, &e);
-    if (!h) fail(65, name + ": invalid SVG: " + take(e));
+    if (!h) fail(65, xml_message(take(e), name));
     std::unique_ptr<RsvgHandle, GObjectDeleter> handle(h);
     rsvg_handle_set_dpi_x_y(h, t.dpi, t.y_dpi());
     if (!t.stylesheet.empty()) {

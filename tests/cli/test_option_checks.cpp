@@ -3,6 +3,7 @@
 // 10, 11 and 13's --max-diff-ratio nan).
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -296,7 +297,13 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
         auto r = test::run({"render", dir.write("bad.svg", svg), "-o", dir.file("x.png")});
         CHECK(r.status == 65);
         CHECK(lines(r.err) == 1);
-        CHECK(r.err.rfind("splice: " + dir.file("bad.svg") + ": invalid SVG: ", 0) == 0);
+        // In splice's words, located: splice's reader (as convert) or librsvg's libxml2 (a namespace).
+        const std::string at = "splice: " + dir.file("bad.svg") + ":";
+        CHECK(r.err.rfind(at, 0) == 0);
+        CHECK(r.err.size() > at.size());
+        CHECK(std::isdigit(static_cast<unsigned char>(r.err[at.size()])));
+        CHECK(r.err.find(": XML: ") != std::string::npos);
+        CHECK(r.err.find("Error domain") == std::string::npos);
     }
 }
 
@@ -432,7 +439,7 @@ TEST_CASE("did you mean: commands, choices and .pts directives as for options (o
     CHECK(b.err.find(":1:7: unknown basis \"catmul-rom\"") != std::string::npos);
     CHECK(b.err.find("; did you mean catmull-rom?\n") != std::string::npos);
     // --help still lists the choices (CLI11 described IsMember so; so does one_of).
-    CHECK(test::run({"convert", "--help"}).out.find("{path,svg,bezier,json}") != std::string::npos);
+    CHECK(test::run({"convert", "--help"}).out.find("--to TEXT:{svg,path,bezier,json}") != std::string::npos);
 }
 
 TEST_CASE("render -h without a value is the height asking for one; -v alone points at --version") {

@@ -3,10 +3,7 @@
 // test_graphics_modules.cpp; compare and golden: test_compare.cpp, test_golden.cpp).
 #include <doctest/doctest.h>
 
-#include <fcntl.h>
-#include <stdlib.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 
@@ -181,21 +178,23 @@ TEST_CASE("stroke rgb(255, 0, 0) in a .pts draws as --stroke 'rgb(255, 0, 0)' do
 
 TEST_CASE("render to a terminal refuses to write PNG or PDF bytes there (64), and says to use -o") {
     test::TempDir dir;
-    int master = posix_openpt(O_RDWR | O_NOCTTY);
-    REQUIRE(master >= 0);
-    REQUIRE(grantpt(master) == 0);
-    REQUIRE(unlockpt(master) == 0);
-    std::string tty = ptsname(master);
     std::string bin = SPLICE_BINARY;
     std::string err = dir.file("err.txt");
-    int png = test::sh("'" + bin + "' render '" + kDemo + "' > " + tty + " 2> '" + err + "'");
-    CHECK(WEXITSTATUS(png) == 64);
+    // script(1) runs the command with a terminal for its standard output.
+    auto on_terminal = [&](const std::string& args) {
+        int st = test::sh("script -qec \"'" + bin + "' render '" + kDemo + "' " + args + " 2> '" + err +
+                          "'\" /dev/null > /dev/null");
+        return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    };
+    CHECK(on_terminal("") == 64);
     CHECK(test::slurp(err) == "splice: standard output is a terminal: name a file with -o (-o picture.png) or pipe the "
                               "PNG to a program\n");
-    int pdf = test::sh("'" + bin + "' render '" + kDemo + "' -f pdf > " + tty + " 2> '" + err + "'");
-    CHECK(WEXITSTATUS(pdf) == 64);
+    CHECK(on_terminal("-f pdf") == 64);
     CHECK(test::slurp(err).find("-o picture.pdf") != std::string::npos);
-    close(master);  // (SVG, PS and EPS are text a terminal may show; not written here: nobody reads the master)
+    // SVG is text a terminal may show; -o and a pipe are as before.
+    CHECK(on_terminal("-f svg") == 0);
+    CHECK(on_terminal("-o '" + dir.file("t.png") + "'") == 0);
+    CHECK(test::slurp(dir.file("t.png")).rfind("\x89PNG", 0) == 0);
     auto piped = test::run({"render", kDemo});
     CHECK(piped.status == 0);
     CHECK(piped.out.rfind("\x89PNG", 0) == 0);
