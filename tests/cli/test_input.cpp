@@ -40,8 +40,8 @@ TEST_CASE("SVG on stdin: convert and render agree, with any prologue") {
             if (doc.rfind("<?xml", 0) == 0 && v >= 2) {
                 // Read as SVG: librsvg holds to XML, where a declaration must come first.
                 CHECK(r.status == 65);
-                CHECK(r.err.find("<stdin>: invalid SVG: ") != std::string::npos);
-                CHECK(r.err.find("XML declaration allowed only at the start") != std::string::npos);
+                CHECK(r.err.rfind("splice: <stdin>:", 0) == 0);  // located, in splice's words
+                CHECK(r.err.find(": XML: XML declaration allowed only at the start") != std::string::npos);
                 continue;
             }
             CHECK(r.status == 0);
