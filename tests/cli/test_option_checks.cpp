@@ -3,6 +3,7 @@
 // 10, 11 and 13's --max-diff-ratio nan).
 #include <doctest/doctest.h>
 
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -298,7 +299,13 @@ TEST_CASE("every error is one line: usage hints, unknown commands, library messa
         auto r = test::run({"render", dir.write("bad.svg", svg), "-o", dir.file("x.png")});
         CHECK(r.status == 65);
         CHECK(lines(r.err) == 1);
-        CHECK(r.err.rfind("splice: " + dir.file("bad.svg") + ": invalid SVG: ", 0) == 0);
+        // In splice's words, located: splice's reader (as convert) or librsvg's libxml2 (a namespace).
+        const std::string at = "splice: " + dir.file("bad.svg") + ":";
+        CHECK(r.err.rfind(at, 0) == 0);
+        CHECK(r.err.size() > at.size());
+        CHECK(std::isdigit(static_cast<unsigned char>(r.err[at.size()])));
+        CHECK(r.err.find(": XML: ") != std::string::npos);
+        CHECK(r.err.find("Error domain") == std::string::npos);
     }
 }
 
@@ -403,4 +410,53 @@ TEST_CASE("fit and offset follow the output-name rule: SVG text is never written
     auto tiny = test::run({"offset", in, "--distance", "1e6", "--tolerance", "1e-9"});
     CHECK(tiny.status == 64);
     CHECK(tiny.err.find("--tolerance 1e-09 is below 1e-12 of the coordinates and distance (1e+06)") != std::string::npos);
+}
+
+TEST_CASE("did you mean: commands, choices and .pts directives as for options (one edit-distance rule)") {
+    test::TempDir dir;
+    std::string c = dir.write("t.pts", kCurve);
+    auto cmd = test::run({"rendr", c});
+    CHECK(cmd.status == 64);
+    CHECK(cmd.err == "splice: unknown command \"rendr\"; did you mean render? (splice commands: convert, render, compare, "
+                     "golden, sample, info, flatten, distance, fit, offset; see splice --help)\n");
+    CHECK(test::run({"golden", "chek"}).err.find("\"chek\"; did you mean check?") != std::string::npos);
+    auto basis = test::run({"convert", c, "--basis", "catmul-rom"});
+    CHECK(basis.status == 64);
+    CHECK(basis.err.find("found catmul-rom; did you mean catmull-rom?") != std::string::npos);
+    CHECK(basis.err.find("--basis: expected one of ") == 0 + std::string("splice: ").size());
+    CHECK(test::run({"convert", c, "--basis", "Catmull-Rom"}).status == 0);  // any case, as before
+    CHECK(test::run({"convert", c, "--to", "jsno"}).err.find("did you mean json?") != std::string::npos);
+    CHECK(test::run({"render", c, "-f", "pnf", "-o", dir.file("x.png")}).err.find("did you mean png?") != std::string::npos);
+    // Nothing near: the list, no guess.
+    auto far = test::run({"convert", c, "--ends", "zzzzzz"});
+    CHECK(far.status == 64);
+    CHECK(far.err.find("did you mean") == std::string::npos);
+    CHECK(far.err.find("expected one of interpolate") != std::string::npos);
+    // .pts directives and bases.
+    auto d = test::run({"convert", dir.write("d.pts", "strok red\n0 0\n1 1\n2 0\n3 1\n")});
+    CHECK(d.status == 65);
+    CHECK(d.err == "splice: " + dir.file("d.pts") + ":1:1: unknown directive \"strok\"; did you mean stroke?\n");
+    auto b = test::run({"convert", dir.write("b.pts", "basis catmul-rom\n0 0\n1 1\n2 0\n3 1\n")});
+    CHECK(b.status == 65);
+    CHECK(b.err.find(":1:7: unknown basis \"catmul-rom\"") != std::string::npos);
+    CHECK(b.err.find("; did you mean catmull-rom?\n") != std::string::npos);
+    // --help still lists the choices (CLI11 described IsMember so; so does one_of).
+    CHECK(test::run({"convert", "--help"}).out.find("--to TEXT:{svg,path,bezier,json}") != std::string::npos);
+}
+
+TEST_CASE("render -h without a value is the height asking for one; -v alone points at --version") {
+    test::TempDir dir;
+    std::string c = dir.write("c.pts", kCurve);
+    auto h = test::run({"render", c, "-h"});
+    CHECK(h.status == 64);
+    CHECK(h.err == "splice: -h is --height here and needs a value; help is --help or -?\n");
+    auto ho = test::run({"render", c, "-h", "-o", dir.file("x.png")});
+    CHECK(ho.status == 64);
+    CHECK(ho.err == "splice: -h is --height here and needs a value; help is --help or -?\n");
+    CHECK(test::run({"render", c, "-h", "50", "-o", dir.file("y.png")}).status == 0);
+    auto v = test::run({"render", "-v"});
+    CHECK(v.status == 64);
+    CHECK(v.err == "splice: unknown option -v for splice render; for the version use splice --version\n");
+    CHECK(test::run({"convert", c, "-v", "-o", dir.file("z.svg")}).status == 0);  // -v stays --verbose
+    CHECK(dir.list().size() == 3);  // c.pts, y.png, z.svg
 }
