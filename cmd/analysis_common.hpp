@@ -18,7 +18,7 @@
 namespace splice::cmd {
 
 inline formats::Document load(const std::string& input, const CurveOptions& curve, const formats::PtsOptions& pts = {}) {
-    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, pts);
+    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, curve.reader_options(pts));
 }
 
 // "curve 2 \"name\"" for messages (1-based, the name when there is one).

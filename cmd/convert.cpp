@@ -106,7 +106,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     BoundsHandler bounds(&inner);
     CurveHandler& handler = o.margin && format == OutputFormat::svg ? bounds : inner;
     if (shape) write_shape(*shape, shape_option, handler);
-    else read_curves(*in, kind, so, handler, pts);
+    else read_curves(*in, kind, so, handler, o.curve.reader_options(pts));
     if (o.margin && format == OutputFormat::svg) check_margin(bounds.bounds(), *o.margin);
     writer->finish();
 }

@@ -38,6 +38,21 @@ void add_curve_options(CLI::App* sub, CurveOptions& o) {
                     "rational-bezier, nurbs and bspline above degree 3, and for SVG arcs (default there: pieces "
                     "of at most 90°, error 2.7e-4 × radius)")
         ->check(positive_number());
+    add_include_path_option(sub, o.include_path);
+}
+
+void add_include_path_option(CLI::App* sub, std::vector<std::string>& folders) {
+    sub->add_option("--include-path", folders,
+                    "DIR: a folder `include` and SVG <image> may also read (repeatable; by default only the "
+                    "input's folder and the working directory)")
+        ->type_name("DIR")
+        ->allow_extra_args(false)
+        ->check(CLI::ExistingDirectory);
+}
+
+formats::PtsOptions CurveOptions::reader_options(formats::PtsOptions base) const {
+    base.include_path = include_path;
+    return base;
 }
 
 }  // namespace splice::cmd

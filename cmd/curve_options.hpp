@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +21,10 @@ struct CurveOptions {
     bool closed = false, open = false;
     std::string ends;
     std::optional<double> tolerance;  // curve → cubic approximation (and SVG arcs), input units
+    std::vector<std::string> include_path;  // --include-path: more folders includes and SVG images may read
+
+    // `base` (a batch's per-input options) with --include-path set.
+    formats::PtsOptions reader_options(formats::PtsOptions base = {}) const;
 
     // What the readers apply over the file's directives.
     formats::Overrides overrides() const;
@@ -27,7 +32,14 @@ struct CurveOptions {
     bool any() const;
 };
 
-// Declares the options on `sub`, writing into `o` (which must outlive parsing).
+// Declares the options on `sub`, writing into `o` (which must outlive parsing),
+// --include-path among them.
 void add_curve_options(CLI::App* sub, CurveOptions& o);
+
+// --include-path DIR (repeatable, as a compiler's -I): a folder an `include`
+// (and an SVG's linked <image>) may read besides the input's folder and the
+// working directory (formats/include_files.hpp). add_curve_options declares
+// it; a command without curve options (fit) calls this itself.
+void add_include_path_option(CLI::App* sub, std::vector<std::string>& folders);
 
 }  // namespace splice::cmd

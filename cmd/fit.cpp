@@ -38,6 +38,7 @@ struct FitCmdOptions {
     bool json = false;
     bool verbose = false;
     int precision = 0;
+    std::vector<std::string> include_path;
 };
 
 // One input polyline (a .pts curve, a text of points, or a flattened SVG subpath).
@@ -94,7 +95,9 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
         ov.points_only = true;
         if (o.closed) ov.closed = true;
         PointsHandler h;
-        read_pts(in, ov, h);
+        PtsOptions pts;
+        pts.include_path = o.include_path;
+        read_pts(in, ov, h, pts);
         for (auto& c : h.curves) {
             names.push_back(c.name);
             out.push_back(std::move(c));
@@ -237,6 +240,7 @@ void setup_fit(CLI::App& app) {
     add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
     add_precision_option(sub, opts->precision);
+    add_include_path_option(sub, opts->include_path);
     sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });
 }
 

@@ -25,6 +25,13 @@ using namespace splice::formats;
 
 namespace {
 
+// Whether a stage's command reads .pts or SVG (and so takes --include-path).
+bool takes_include_path(const std::vector<std::string>& stage) {
+    for (const char* c : {"render", "convert", "fit", "offset", "flatten", "info", "sample", "distance"})
+        if (stage[0] == c) return true;
+    return false;
+}
+
 std::string stage_extension(const std::vector<std::string>& stage) {
     for (std::size_t i = 0; i + 1 < stage.size(); ++i)
         if (stage[i] == "--to") return stage[i + 1];
@@ -75,6 +82,9 @@ private:
             std::string log = o_.out_dir + "/" + c.name + ".stage" + std::to_string(i + 1) + ".log";
             std::vector<std::string> argv{o_.splice};
             argv.insert(argv.end(), st.begin(), st.end());
+            // A case's input may include what sits beside the manifest (the
+            // include policy's folder for golden cases, besides its own).
+            if (i == 0 && takes_include_path(st)) argv.insert(argv.end(), {"--include-path", m_.dir});
             argv.push_back(in);
             argv.push_back("-o");
             argv.push_back(target);

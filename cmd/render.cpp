@@ -18,6 +18,7 @@
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/scene.hpp>
+#include <splice/formats/svg_images.hpp>
 #include <splice/formats/xml_prepare.hpp>
 
 #include "batch.hpp"
@@ -39,7 +40,7 @@ struct RenderOptions {
     std::string to;
     std::optional<double> width, height, zoom, zoom_x, zoom_y, margin, stroke_width;
     std::optional<double> dpi, dpi_x, dpi_y;
-    bool keep_aspect = false, unlimited = false;
+    bool keep_aspect = false, unlimited = false, strict = false;
     std::string background, stroke, fill, dash;
     bool y_up = false;
     std::vector<std::string> show;
@@ -131,7 +132,7 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     std::string show;
     for (const auto& s : o.show) show += s + ",";
     so.show = parse_show(show);
-    Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.pts, so.show.uses_control_points());
+    Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.curve.reader_options(o.pts), so.show.uses_control_points());
     Scene scene = build_scene(std::move(doc), so);
     size.default_side = kDefaultSide;  // the width and height convert's SVG says
     // A plot with no size asked for: 512 x 384, x and y scaled separately.
@@ -160,7 +161,15 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
                                     (kind == InputKind::svg ? "SVG" : "PDF") + " (" + name + ")");
     std::string data = in.read_all(max_input);
-    if (kind == InputKind::svg) data = prepare_xml(std::move(data), name);  // what convert reads too
+    if (kind == InputKind::svg) {
+        data = prepare_xml(std::move(data), name);  // what convert reads too
+        // Linked images under the include policy, inlined for librsvg (which gets no base to read from).
+        SvgImageOptions io;
+        io.include_path = o.curve.include_path;
+        io.strict = o.strict;
+        io.dependencies = o.pts.dependencies;  // the depfile lists them as it lists includes
+        data = inline_svg_images(std::move(data), o.input, io);
+    }
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, t) : pdf_size(data, name, t.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
     check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
@@ -273,6 +282,8 @@ void setup_render(CLI::App& app) {
     auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
                                       "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
                           ->check(positive_whole_number<std::size_t>());
+    sub->add_flag("--strict", o->strict,
+                  "SVG input: treat recoverable problems (a linked <image> that cannot be loaded) as errors (exit 65)");
     sub->add_flag("-u,--unlimited", o->unlimited,
                   "allow huge SVG files (as rsvg-convert): lifts libxml2's size limits and --max-input-size; the "
                   "entity-expansion bound and the element and depth limits stay")

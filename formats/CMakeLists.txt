@@ -13,6 +13,8 @@ add_library(splice_formats STATIC
   src/errors.cpp
   src/files.cpp
   src/input.cpp
+  src/include_files.cpp
+  src/include_system.cpp
   src/number.cpp
   src/output.cpp
   src/path_data.cpp
@@ -35,6 +37,7 @@ add_library(splice_formats STATIC
   src/svg/svg_sinks.cpp
   src/svg/svg_reader.cpp
   src/svg/svg_rewrite.cpp
+  src/svg/svg_images.cpp
 )
 add_library(splice::formats ALIAS splice_formats)
 # Dragonbox's full power-of-ten table: fewer instructions per number than the compressed one.

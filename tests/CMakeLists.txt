@@ -84,6 +84,7 @@ add_splice_test(unit_text unit/test_text.cpp)
 add_splice_test(unit_number unit/test_number.cpp)
 add_splice_test(unit_writers unit/test_writers.cpp)
 add_splice_test(unit_pts_reader unit/test_pts_reader.cpp)
+add_splice_test(unit_include_files unit/test_include_files.cpp)  # the include policy over a fake file system
 add_splice_test(unit_pts_plain unit/test_pts_plain.cpp)
 add_splice_test(unit_pts_bases unit/test_pts_bases.cpp)
 add_splice_test(unit_pts_threaded unit/test_pts_threaded.cpp)
@@ -171,6 +172,7 @@ add_fuzz_replay(path_data)
 add_fuzz_replay(svg)
 add_fuzz_replay(xml_prepare)
 add_fuzz_replay(png)
+add_fuzz_replay(include_files)
 
 # ---- the gallery of the README (examples/figures) ------------------------------------
 

@@ -7,7 +7,7 @@ namespace splice::formats {
 std::span<const PtsDirectiveHelp> pts_directive_help() {
     static constexpr PtsDirectiveHelp rows[] = {
         {"curve", "[NAME]", "ends the current curve and starts one named NAME, with the file's defaults"},
-        {"include", "FILE", "reads FILE's lines here (relative to the including file; at most 16 deep, no cycles)"},
+        {"include", "FILE", "reads FILE's lines here (relative to the including file; inside the input's folder, the working directory or an --include-path folder; at most 16 deep, no cycles)"},
         {"basis", "NAME", "how the points become a curve (default catmull-rom; see splice convert --help)"},
         {"tension", "T", "Catmull-Rom's and cardinal's tension, Kochanek-Bartels' too (default 0.5)"},
         {"degree", "N", "the degree of a bezier-spline's pieces (1-3), of a bspline or nurbs (1-64; default 3)"},

@@ -6,10 +6,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <deque>
 #include <iterator>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <utility>
 #include <vector>
@@ -71,11 +71,10 @@ class Reader {
 public:
     Reader(LineReader& in, const Overrides& o, const PtsOptions& po, CurveHandler& h)
         : in_(&in), overrides_(o), options_(po), handler_(h) {
-        names_.push_back(in.name());
-        name_of_current_ = &names_.back();
+        name_of_current_ = &*names_.insert(in.name()).first;
+        in_name_ = in.name();
+        top_size_ = in.file_size();
         dir_ = in.name() == display_name("-") ? std::string() : directory_of(in.name());
-        struct stat st {};
-        if (in.name() != display_name("-") && stat(in.name().c_str(), &st) == 0) open_files_.push_back({st.st_dev, st.st_ino});
     }
 
     void run() {
@@ -394,35 +393,40 @@ private:
             fail(at, "include nested deeper than " + std::to_string(kMaxIncludeDepth) + " files");
         std::string path = rest.front() == '/' || dir_.empty() ? std::string(rest) : dir_ + std::string(rest);
         const std::string shown = quote(rest);  // as written; the location names the including file
-        struct stat st {};
-        if (stat(path.c_str(), &st) != 0) {
-            int e = errno;
-            fail(at, "include " + shown + ": " + (e == ELOOP ? "symbolic link loop" : "cannot open: " + std::string(std::strerror(e))));
+        const IncludeFiles& fs = options_.files ? *options_.files : system_files();
+        if (!resolver_) {
+            resolver_.emplace(fs, in_name_, options_.include_path, top_size_);
+            // The input itself, for cycles.
+            std::string real;
+            IncludeFiles::Kind kind{};
+            IncludeFiles::FileId id{};
+            if (in_name_ != display_name("-") && fs.real_path(in_name_, real) == 0 && fs.identify(real, kind, id) == 0)
+                open_files_.push_back(id);
         }
-        if (S_ISDIR(st.st_mode)) fail(at, "include " + shown + ": is a directory");
-        if (!S_ISREG(st.st_mode)) fail(at, "include " + shown + ": not a regular file (a device, FIFO or socket)");
+        IncludeResolver::Result found = resolver_->open(path);
+        if (!found.file) fail(at, "include " + shown + ": " + found.problem);
+        const IncludeResolver::File& file = *found.file;
         for (const auto& f : open_files_)
-            if (f.first == st.st_dev && f.second == st.st_ino) fail(at, "include " + shown + ": include cycle (the file is already being read)");
-        if (struct stat out {}; !options_.output.empty() && options_.output != "-" && stat(options_.output.c_str(), &out) == 0 &&
-                                out.st_dev == st.st_dev && out.st_ino == st.st_ino)
+            if (f == file.id) fail(at, "include " + shown + ": include cycle (the file is already being read)");
+        IncludeFiles::Kind out_kind{};
+        IncludeFiles::FileId out{};
+        std::string out_real;
+        if (!options_.output.empty() && options_.output != "-" && fs.real_path(options_.output, out_real) == 0 &&
+            fs.identify(out_real, out_kind, out) == 0 && out == file.id)
             throw Error(kExitCantCreate, located(at.file ? *at.file : in_->name(), at.line, at.column,
                                                  "include " + shown + ": is the output file (-o); refusing to overwrite an input"));
-        std::optional<LineReader> inner;
-        try {
-            inner.emplace(path);
-        } catch (const Error& e) {
-            fail(at, std::string("include: ") + e.what());
-        }
-        if (options_.dependencies) options_.dependencies->push_back(path);
-        names_.push_back(inner->name());
+        LineReader inner(path, file.data);
+        // Recorded once per file, where it was first included from.
+        if (options_.dependencies && recorded_.insert(file.real).second) options_.dependencies->push_back(path);
+        const std::string* name = &*names_.insert(inner.name()).first;
         // Save what the included lines overwrite; the directive is this line's last use of them.
         LineReader* outer = in_;
         const std::string* outer_name = name_of_current_;
         std::string outer_dir = dir_;
-        in_ = &*inner;
-        name_of_current_ = &names_.back();
+        in_ = &inner;
+        name_of_current_ = name;
         dir_ = directory_of(path);
-        open_files_.push_back({st.st_dev, st.st_ino});
+        open_files_.push_back(file.id);
         ++depth_;
         std::string_view line;
         try {
@@ -607,10 +611,14 @@ private:
     LineReader* in_;  // the file being read: the input, or an included file
     const Overrides& overrides_;
     const PtsOptions& options_;
-    std::deque<std::string> names_;  // every file read (Pos::file points here)
+    std::set<std::string> names_;  // every file read, once (Pos::file points here)
+    std::string in_name_;          // the input's name
+    std::size_t top_size_ = 0;     // its size (the include bound grows with it)
+    std::optional<IncludeResolver> resolver_;  // made at the first include
+    std::set<std::string> recorded_;           // real paths already in options_.dependencies
     const std::string* name_of_current_ = nullptr;
     std::string dir_;  // the current file's directory, for relative includes
-    std::vector<std::pair<dev_t, ino_t>> open_files_;  // the include stack, for cycles
+    std::vector<IncludeFiles::FileId> open_files_;  // the include stack, for cycles
     int depth_ = 0;
     CurveHandler& handler_;
     std::string_view line_;

@@ -150,9 +150,11 @@ namespace {
 
 // Runs convert and the analysis commands on `file` (from `cwd`): the same one
 // line from each, exit 65, nothing on stdout.
-std::string include_error(const std::string& file, const std::string& cwd = "", const std::string& stdin_text = "") {
+std::string include_error(const std::string& file, const std::string& cwd = "", const std::string& stdin_text = "",
+                          const std::vector<std::string>& more = {}) {
     std::string first;
     for (std::vector<std::string> args : {std::vector<std::string>{"convert", "--to", "path"}, {"info"}, {"sample"}}) {
+        args.insert(args.end(), more.begin(), more.end());
         args.push_back(file);
         auto r = run(args, stdin_text, cwd, 30);
         CAPTURE(args[0]);
@@ -171,9 +173,9 @@ std::string include_error(const std::string& file, const std::string& cwd = "", 
 
 TEST_CASE("include: the hostile files are refused at the include line") {
     fs::path dir = fs::path(SPLICE_SOURCE_DIR) / "tests/hostile/pts";
-    auto at = [&](const std::string& name, const std::string& where) {
+    auto at = [&](const std::string& name, const std::string& where, const std::vector<std::string>& more = {}) {
         std::string path = (dir / name).string();
-        std::string err = include_error(path);
+        std::string err = include_error(path, "", "", more);
         CAPTURE(name);
         CHECK(err.rfind("splice: " + path + ":" + where + ": include", 0) == 0);
         return err;
@@ -181,7 +183,25 @@ TEST_CASE("include: the hostile files are refused at the include line") {
     CHECK(at("include-missing.pts", "2:1").find("\"no-such-file.pts\": cannot open: No such file") != std::string::npos);
     CHECK(at("include-self.pts", "3:3").find("include cycle") != std::string::npos);
     CHECK(at("include-directory.pts", "1:1").find("is a directory") != std::string::npos);
-    CHECK(at("include-device.pts", "1:1").find("not a regular file") != std::string::npos);
+    // A device is refused even in an allowed folder (outside one, the policy refuses it first).
+    CHECK(at("include-device.pts", "1:1", {"--include-path", "/dev"}).find("not a regular file") != std::string::npos);
+    CHECK(at("include-device.pts", "1:1").find("outside the folders") != std::string::npos);
+    // The include policy: nothing outside the input's folder and the working
+    // directory, nothing under /proc, no NUL byte, no invalid UTF-8; no byte
+    // of the other file in the message.
+    for (const char* name : {"include-absolute.pts", "include-escape.pts"}) {
+        std::string err = at(name, std::string(name) == "include-absolute.pts" ? "1:1" : "2:1");
+        CHECK(err.find("outside the folders splice may read for it (the input's folder and the working directory); "
+                       "allow its folder with --include-path DIR") != std::string::npos);
+        CHECK(err.find("root:") == std::string::npos);
+    }
+    CHECK(at("include-proc.pts", "1:1", {"--include-path", "/"}).find("refused: under /proc or /sys") != std::string::npos);
+    CHECK(at("include-proc.pts", "1:1").find("PATH=") == std::string::npos);
+    CHECK(at("include-nul.pts", "1:1") == "splice: " + (dir / "include-nul.pts").string() +
+                                               ":1:1: include \"nul-bytes.pts\": holds a NUL byte (at byte 5): not a "
+                                               "text file, none of it is read\n");
+    CHECK(at("include-invalid-utf8.pts", "1:1").find("not valid UTF-8 (at byte 5: a byte that never occurs in UTF-8)") !=
+          std::string::npos);
     // a includes b, whose include of a closes the cycle.
     std::string cycle = include_error((dir / "include-cycle-a.pts").string());
     CHECK(cycle.rfind("splice: " + (dir / "include-cycle-b.pts").string() + ":2:1: include \"include-cycle-a.pts\": include cycle", 0) == 0);
@@ -263,4 +283,164 @@ TEST_CASE("include is refused when the reader options forbid it (the pts fuzz ta
     splice::formats::read_pts(again, {}, d, files);
     CHECK(d.curves.size() == 1);
     CHECK(deps == std::vector<std::string>{inner});
+}
+
+// ---- include: the policy through the real binary ----
+
+namespace {
+
+// A project: figs/x.pts, common/style.pts beside figs/, outside/secret.pts
+// elsewhere, the commands run from `cwd`.
+struct Project {
+    test::TempDir tmp;
+    Project() {
+        fs::create_directories(tmp.file("proj/figs"));
+        fs::create_directories(tmp.file("proj/common"));
+        fs::create_directories(tmp.file("outside"));
+        tmp.write("proj/common/style.pts", "stroke red\nstroke-width 2\n");
+        tmp.write("outside/secret.pts", "hunter2:SECRET line\n");
+        tmp.write("outside/points.pts", "0 0\n1 2\n3 1\n");
+    }
+    std::string figs() const { return tmp.file("proj/figs"); }
+};
+
+}  // namespace
+
+TEST_CASE("include: a figure's ../common/style.pts works run from the project's root, not from elsewhere") {
+    Project p;
+    p.tmp.write("proj/figs/x.pts", "include ../common/style.pts\n0 0\n1 2\n3 1\n");
+    auto ok = run({"convert", "figs/x.pts", "--to", "svg"}, "", p.tmp.file("proj"));
+    CHECK(ok.status == 0);
+    CHECK(ok.err.empty());
+    CHECK(ok.out.find("stroke=\"#ff0000\"") != std::string::npos);
+    // From figs/ itself, ../common is outside both allowed folders: the migration is --include-path.
+    std::string err = include_error("x.pts", p.figs());
+    CHECK(err == "splice: x.pts:1:1: include \"../common/style.pts\": outside the folders splice may read for it (the "
+                 "input's folder and the working directory); allow its folder with --include-path DIR\n");
+    CHECK(run({"convert", "--include-path", "../common", "x.pts"}, "", p.figs()).status == 0);
+}
+
+TEST_CASE("include: absolute paths, ../ and links out of the folder are refused; --include-path allows them on every command") {
+    Project p;
+    std::string outside = p.tmp.file("outside");
+    p.tmp.write("proj/figs/abs.pts", "include " + outside + "/secret.pts\n");
+    p.tmp.write("proj/figs/up.pts", "include ../../outside/secret.pts\n");
+    REQUIRE(symlink((outside + "/secret.pts").c_str(), p.tmp.file("proj/figs/link.pts").c_str()) == 0);
+    p.tmp.write("proj/figs/via-link.pts", "0 0\ninclude link.pts\n");
+    REQUIRE(symlink(outside.c_str(), p.tmp.file("proj/figs/dir").c_str()) == 0);
+    p.tmp.write("proj/figs/via-dir.pts", "include dir/secret.pts\n");
+    for (const char* name : {"abs.pts", "up.pts", "via-link.pts", "via-dir.pts"}) {
+        CAPTURE(name);
+        std::string err = include_error(p.tmp.file(std::string("proj/figs/") + name), p.figs());
+        CHECK(err.find(": include \"") != std::string::npos);
+        CHECK(err.find("--include-path DIR") != std::string::npos);
+        CHECK(err.find("hunter2") == std::string::npos);
+        CHECK(err.find("SECRET") == std::string::npos);
+    }
+    // Allowed, the same file is read (and its bad line is then quoted, as any input's).
+    auto allowed = run({"convert", "--include-path", outside, p.tmp.file("proj/figs/via-link.pts")}, "", p.figs());
+    CHECK(allowed.status == 65);
+    CHECK(allowed.err.find("secret.pts:1:1: unknown directive \"hunter2:SECRET\"") != std::string::npos);
+    // Every command that reads .pts takes --include-path.
+    p.tmp.write("proj/figs/pts.pts", "include " + outside + "/points.pts\n");
+    std::string in = p.tmp.file("proj/figs/pts.pts");
+    std::string png = p.tmp.file("o.png");
+    for (std::vector<std::string> args :
+         {std::vector<std::string>{"convert", in}, {"render", in, "-o", png}, {"info", in}, {"sample", in},
+          {"flatten", in}, {"fit", in, "--tolerance", "0.1"}, {"offset", in, "--distance", "0.1", "--tolerance", "0.01"},
+          {"distance", in, in}}) {
+        CAPTURE(args[0]);
+        auto refused = run(args, "", p.figs());
+        CHECK(refused.status == 65);
+        CHECK(refused.err.find("--include-path DIR") != std::string::npos);
+        args.insert(args.begin() + 1, {"--include-path", outside});
+        auto r = run(args, "", p.figs());
+        CHECK(r.err == "");
+        CHECK(r.status == 0);
+    }
+    // A folder that does not exist is a usage error.
+    CHECK(run({"convert", "--include-path", p.tmp.file("none"), in}).status == 64);
+}
+
+TEST_CASE("include: an include bomb fails at once at the include that crosses the bound") {
+    test::TempDir tmp;
+    // Ten includes of a file that includes ten, fifteen levels deep: 10^15 inclusions.
+    for (int level = 0; level < 15; ++level) {
+        std::string text;
+        for (int k = 0; k < 10; ++k) text += "include l" + std::to_string(level + 1) + ".pts\n";
+        tmp.write("l" + std::to_string(level) + ".pts", text);
+    }
+    tmp.write("l15.pts", "0 0\n1 1\n");
+    auto r = run({"convert", "--to", "path", tmp.file("l0.pts")}, "", "", 20);
+    CHECK(!r.signaled);
+    CHECK(r.status == 65);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(r.err.find(".pts:") != std::string::npos);
+    CHECK(r.err.find(": include \"l") != std::string::npos);
+    CHECK(r.err.find("bytes in all (the larger of 64 MiB and 10 times the input; an include bomb?)") != std::string::npos);
+}
+
+TEST_CASE("include: a batch allows each input its own folder") {
+    Project p;
+    fs::create_directories(p.tmp.file("b"));
+    p.tmp.write("proj/figs/a.pts", "include style.pts\n0 0\n1 1\n");
+    p.tmp.write("proj/figs/style.pts", "stroke blue\n");
+    p.tmp.write("b/c.pts", "include style.pts\n0 0\n1 1\n");
+    p.tmp.write("b/style.pts", "stroke green\n");
+    test::TempDir elsewhere;
+    auto r = run({"convert", p.tmp.file("proj/figs/a.pts"), p.tmp.file("b/c.pts"), "-o", elsewhere.path() + "/"}, "",
+                 elsewhere.path());
+    CHECK(r.err == "");
+    CHECK(r.status == 0);
+    CHECK(test::slurp(elsewhere.file("c.svg")).find("#008000") != std::string::npos);
+}
+
+// ---- SVG: linked images under the same policy ----
+
+TEST_CASE("SVG <image>: a linked file beside the SVG is drawn, as rsvg-convert draws it; others warn") {
+    test::TempDir tmp;
+    fs::create_directories(tmp.file("svg"));
+    fs::create_directories(tmp.file("outside"));
+    // The picture to link: a PNG that splice makes.
+    tmp.write("dot.pts", "stroke-width 8\n0 0\n10 10\n");
+    REQUIRE(run({"render", tmp.file("dot.pts"), "-o", tmp.file("svg/photo.png"), "-w", "16"}).status == 0);
+    REQUIRE(fs::copy_file(tmp.file("svg/photo.png"), tmp.file("outside/photo.png")));
+    const std::string head = "<svg xmlns='http://www.w3.org/2000/svg' width='32' height='32'>\n";
+    tmp.write("svg/linked.svg", head + "<image href='photo.png' width='16' height='16'/>\n</svg>\n");
+    tmp.write("svg/none.svg", head + "</svg>\n");
+    test::TempDir cwd;  // the SVG's folder allows it, not the working directory
+    auto linked = run({"render", tmp.file("svg/linked.svg"), "-o", tmp.file("linked.png")}, "", cwd.path());
+    CHECK(linked.err == "");
+    CHECK(linked.status == 0);
+    REQUIRE(run({"render", tmp.file("svg/none.svg"), "-o", tmp.file("none.png")}).status == 0);
+    CHECK(test::slurp(tmp.file("linked.png")) != test::slurp(tmp.file("none.png")));
+
+    tmp.write("svg/out.svg", head + "<image href='../outside/photo.png' width='16' height='16'/>\n"
+                                    "<image xlink:href='http://example.com/p.png' xmlns:xlink='http://www.w3.org/1999/xlink'/>\n</svg>\n");
+    auto warned = run({"render", tmp.file("svg/out.svg"), "-o", tmp.file("out.png")}, "", cwd.path());
+    CHECK(warned.status == 0);
+    CHECK(warned.err.find("splice: " + tmp.file("svg/out.svg") + ":2:14: warning: <image> \"../outside/photo.png\": not loaded: "
+                          "outside the folders splice may read for it") != std::string::npos);
+    CHECK(warned.err.find(":3:20: warning: <image> \"http://example.com/p.png\": not loaded: splice never reads URLs") !=
+          std::string::npos);
+    CHECK(test::slurp(tmp.file("out.png")) == test::slurp(tmp.file("none.png")));
+    // --strict makes it an error, and nothing is written.
+    auto strict = run({"render", "--strict", tmp.file("svg/out.svg"), "-o", tmp.file("strict.png")}, "", cwd.path());
+    CHECK(strict.status == 65);
+    CHECK(strict.err.rfind("splice: " + tmp.file("svg/out.svg") + ":2:14: <image> \"../outside/photo.png\"", 0) == 0);
+    CHECK(!fs::exists(tmp.file("strict.png")));
+    // --include-path allows the folder: the picture is then the linked one's.
+    auto allowed = run({"render", "--include-path", tmp.file("outside"), tmp.file("svg/out.svg"), "-o", tmp.file("allowed.png")},
+                       "", cwd.path());
+    CHECK(allowed.status == 0);
+    CHECK(allowed.err.find("photo.png") == std::string::npos);
+    CHECK(test::slurp(tmp.file("allowed.png")) == test::slurp(tmp.file("linked.png")));
+    // A missing file and one that is no image: warnings too.
+    tmp.write("svg/bad.svg", head + "<image href='gone.png'/>\n<image href='dot.txt'/>\n</svg>\n");
+    tmp.write("svg/dot.txt", "not an image\n");
+    auto bad = run({"render", tmp.file("svg/bad.svg"), "-o", tmp.file("bad.png")}, "", cwd.path());
+    CHECK(bad.status == 0);
+    CHECK(bad.err.find(":2:14: warning: <image> \"gone.png\": not loaded: cannot open: No such file or directory") != std::string::npos);
+    CHECK(bad.err.find(":3:14: warning: <image> \"dot.txt\": not loaded: not a PNG, JPEG, GIF, WebP or SVG image") != std::string::npos);
 }

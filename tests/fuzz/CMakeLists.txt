@@ -12,3 +12,4 @@ add_splice_fuzzer(path_data)
 add_splice_fuzzer(svg)
 add_splice_fuzzer(png)  # the PNG decoder is splice::formats' own (formats/graphics/png_decode.cpp)
 add_splice_fuzzer(xml_prepare)
+add_splice_fuzzer(include_files)  # include resolution over a fake file system

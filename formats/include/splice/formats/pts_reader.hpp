@@ -31,10 +31,15 @@
 // `include FILE` (anywhere, the rest of the line is the name) reads FILE's
 // lines in place, as if written there. FILE is relative to the including
 // file's directory; for standard input (or in-memory input), to the current
-// directory. Located errors (65) at the include line: forbidden by
-// PtsOptions, nested deeper than 16 files, missing or unreadable, a
-// directory, a device, FIFO or socket (refused before opening, so nothing
-// blocks), a symbolic link loop, a file already being read (a cycle).
+// directory. Only where include_files.hpp allows: inside the input's folder,
+// the working directory or a PtsOptions::include_path folder, links
+// resolved; never /proc or /sys; UTF-8 text without NUL bytes; the included
+// bytes of one input bounded (an include bomb fails at once). Located errors
+// (65) at the include line: forbidden by PtsOptions, outside the allowed
+// folders (the message names --include-path and quotes nothing of the
+// file), nested deeper than 16 files, missing or unreadable, a directory, a
+// device, FIFO or socket (refused before opening, so nothing blocks), a
+// symbolic link loop, a file already being read (a cycle), past the bound.
 // Errors inside an included file are located there, with "(included from
 // F:L)" naming the nearest file that included it.
 #pragma once
@@ -46,6 +51,7 @@
 #include <vector>
 
 #include <splice/formats/curve_handler.hpp>
+#include <splice/formats/include_files.hpp>
 #include <splice/formats/input.hpp>
 
 namespace splice::formats {
@@ -54,7 +60,15 @@ struct PtsOptions {
     bool includes = true;  // false: `include` is an error (fuzzing, untrusted text)
     // When set, receives the path of every included file, in reading order
     // (as opened: relative to the current directory unless absolute).
+    // Every included file is recorded here and nowhere else: depfiles (and
+    // any check of what a run read) take this list.
     std::vector<std::string>* dependencies = nullptr;
+    // Folders an include may read besides the input's and the working
+    // directory (--include-path).
+    std::vector<std::string> include_path;
+    // The file system includes are read from (null: the real one); tests
+    // and the include_files fuzz target pass a FakeFiles.
+    const IncludeFiles* files = nullptr;
     // The file the command is writing (-o), when there is one: an include
     // naming it is refused (73), as the input itself is, so `-o` can never
     // overwrite a file the output is made from.
