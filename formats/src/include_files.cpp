@@ -193,11 +193,18 @@ IncludeResolver::Result IncludeResolver::refuse_outside() const {
 IncludeResolver::Result IncludeResolver::check(const std::string& path, std::string& real) {
     if (int e = fs_.real_path(path, real)) {
         if (e == ELOOP) return {nullptr, "symbolic link loop", kExitData};
-        // A missing file outside is refused as outside: no probing of other folders.
-        std::string parent;
-        std::string folder = folder_of(path);
-        if (fs_.real_path(folder.empty() ? "." : folder, parent) == 0 && (is_system_path(parent) || !inside(parent)))
-            return refuse_outside();
+        // A missing file outside is refused as outside (its nearest folder
+        // that exists decides): no probing of what exists elsewhere.
+        std::string parent, up = path;
+        for (;;) {
+            while (up.size() > 1 && up.back() == '/') up.pop_back();
+            auto slash = up.rfind('/');
+            up = slash == std::string::npos ? std::string(".") : slash == 0 ? std::string("/") : up.substr(0, slash);
+            if (fs_.real_path(up, parent) == 0) break;
+            parent.clear();
+            if (up == "." || up == "/") break;
+        }
+        if (!parent.empty() && (is_system_path(parent) || !inside(parent))) return refuse_outside();
         return {nullptr, "cannot open: " + std::string(std::strerror(e)), kExitData};
     }
     if (is_system_path(real)) return {nullptr, "refused: under /proc or /sys (system files are never read)", kExitData};

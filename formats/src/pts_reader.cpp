@@ -19,6 +19,7 @@
 #include <splice/ascii.hpp>
 #include <splice/ends.hpp>
 #include <splice/formats/errors.hpp>
+#include <splice/formats/include_files.hpp>
 #include <splice/formats/number.hpp>
 
 namespace splice::formats {

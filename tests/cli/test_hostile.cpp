@@ -278,6 +278,7 @@ TEST_CASE("include is refused when the reader options forbid it (the pts fuzz ta
     std::vector<std::string> deps;
     splice::formats::PtsOptions files;
     files.dependencies = &deps;
+    files.include_path = {tmp.path()};  // the in-memory input's folder is the working directory, not tmp
     splice::formats::LineReader again("fuzz.pts", text);
     test::Collect d;
     splice::formats::read_pts(again, {}, d, files);

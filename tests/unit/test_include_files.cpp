@@ -142,7 +142,7 @@ TEST_CASE("an include bomb is stopped at the include that crosses the bound") {
         fs.add_file("/w/l" + std::to_string(level) + ".pts", text);
     }
     fs.add_file("/w/l15.pts", "0 0\n1 1\n");
-    Outcome o = read(fs, "l0.pts", "include l0.pts\n");
+    Outcome o = read(fs, "top.pts", "include l0.pts\n");
     CHECK(o.status == 65);
     CHECK(o.message.find(": include \"l") != std::string::npos);
     CHECK(o.message.find("bytes in all (the larger of 64 MiB and 10 times the input; an include bomb?)") != std::string::npos);

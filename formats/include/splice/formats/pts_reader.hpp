@@ -51,10 +51,11 @@
 #include <vector>
 
 #include <splice/formats/curve_handler.hpp>
-#include <splice/formats/include_files.hpp>
 #include <splice/formats/input.hpp>
 
 namespace splice::formats {
+
+class IncludeFiles;  // include_files.hpp
 
 struct PtsOptions {
     bool includes = true;  // false: `include` is an error (fuzzing, untrusted text)
