@@ -341,14 +341,14 @@ TEST_CASE("include: absolute paths, ../ and links out of the folder are refused;
     // Allowed, the same file is read (and its bad line is then quoted, as any input's).
     auto allowed = run({"convert", "--include-path", outside, p.tmp.file("proj/figs/via-link.pts")}, "", p.figs());
     CHECK(allowed.status == 65);
-    CHECK(allowed.err.find("secret.pts:1:1: unknown directive \"hunter2:SECRET\"") != std::string::npos);
+    CHECK(allowed.err.find("link.pts:1:1: unknown directive \"hunter2:SECRET\" (included from") != std::string::npos);
     // Every command that reads .pts takes --include-path.
     p.tmp.write("proj/figs/pts.pts", "include " + outside + "/points.pts\n");
     std::string in = p.tmp.file("proj/figs/pts.pts");
     std::string png = p.tmp.file("o.png");
     for (std::vector<std::string> args :
          {std::vector<std::string>{"convert", in}, {"render", in, "-o", png}, {"info", in}, {"sample", in},
-          {"flatten", in}, {"fit", in, "--tolerance", "0.1"}, {"offset", in, "--distance", "0.1", "--tolerance", "0.01"},
+          {"flatten", in, "--flatness", "0.1"}, {"fit", in, "--tolerance", "0.1"}, {"offset", in, "--distance", "0.1", "--tolerance", "0.01"},
           {"distance", in, in}}) {
         CAPTURE(args[0]);
         auto refused = run(args, "", p.figs());
