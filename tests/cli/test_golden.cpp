@@ -180,3 +180,22 @@ TEST_CASE("golden in CI: missing report folders are made, made-with, ::error ann
     CHECK(j.err.find("FAIL two: different") != std::string::npos);
     CHECK(j.err.find("golden: 3 cases, 2 passed, 1 failed") != std::string::npos);
 }
+
+TEST_CASE("golden: a case's input may include what sits beside the manifest, run from anywhere") {
+    test::TempDir dir, elsewhere;
+    sh("mkdir -p '" + dir.file("sub") + "'");
+    dir.write("style.pts", "stroke-width 3\n");
+    dir.write("sub/a.pts", "include ../style.pts\n0 0\n10 5\n20 0\n");
+    dir.write("MANIFEST", "a  sub/a.pts  render --width 40\n");
+    // ../style.pts is outside the input's folder (sub/) and the working directory: the manifest's folder allows it.
+    auto up = test::run({"golden", "update", dir.file("MANIFEST"), "--out", elsewhere.file("out")}, "", elsewhere.path());
+    CHECK(up.status == 0);
+    CHECK(up.out.find("CREATED " + dir.file("a.png")) != std::string::npos);
+    // Outside the manifest's folder too, it is refused as anywhere else.
+    dir.write("sub/b.pts", "include " + elsewhere.write("far.pts", "stroke red\n") + "\n0 0\n1 1\n");
+    dir.write("MANIFEST", "b  sub/b.pts  render --width 40\n");
+    auto far = test::run({"golden", "update", dir.file("MANIFEST"), "--out", elsewhere.file("out2")}, "", dir.path());
+    CHECK(far.status != 0);
+    std::string said = far.out + far.err + test::slurp(elsewhere.file("out2/b.stage1.log"));
+    CHECK(said.find("--include-path DIR") != std::string::npos);
+}
