@@ -22,7 +22,7 @@ DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-de
                 libspng-dev libdeflate-dev
 
 FUZZ_SECONDS ?= 60
-FUZZ_TARGETS ?= pts path_data svg png xml_prepare
+FUZZ_TARGETS ?= pts path_data svg png xml_prepare include_files depfile
 
 .PHONY: all build test test-sanitize fuzz demo bench clean deps golden-update install
 

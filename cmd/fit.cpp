@@ -38,6 +38,7 @@ struct FitCmdOptions {
     bool json = false;
     bool verbose = false;
     int precision = 0;
+    std::vector<std::string> include_path;
 };
 
 // One input polyline (a .pts curve, a text of points, or a flattened SVG subpath).
@@ -96,6 +97,7 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
         PointsHandler h;
         PtsOptions pts;
         pts.output = o.output;  // an include may not name it
+        pts.include_path = o.include_path;
         read_pts(in, ov, h, pts);
         for (auto& c : h.curves) {
             names.push_back(c.name);
@@ -239,6 +241,7 @@ void setup_fit(CLI::App& app) {
     add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
     add_precision_option(sub, opts->precision);
+    add_include_path_option(sub, opts->include_path);
     sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });
 }
 
