@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <splice/analysis.hpp>
 #include <splice/basis.hpp>
+#include <splice/formats/animation_writers.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/errors.hpp>
 #include <splice/formats/input.hpp>
@@ -17,6 +19,7 @@
 #include <splice/formats/svg_reader.hpp>
 #include <splice/formats/writers.hpp>
 
+#include "analysis_common.hpp"
 #include "batch.hpp"
 #include "commands.hpp"
 #include "output_options.hpp"
@@ -42,6 +45,8 @@ struct ConvertOptions {
     std::vector<double> circle, ellipse, arc;
     bool strict = false;
     bool keep_transforms = false;
+    AnimationOptions animation;
+    std::optional<std::string> unit;
 };
 
 // A --margin that is finite but makes the SVG frame overflow (--margin 1e308)
@@ -54,6 +59,42 @@ void check_margin(const Rect& b, double m) {
         throw Error(kExitData, "--margin " + number_string(m) +
                                    ": the SVG frame would be larger than the largest double (1.8e308); "
                                    "choose a smaller margin");
+}
+
+// θ(t) for the web: every curve must be a function of time (x), as for
+// `sample --function`.
+void convert_animation(const ConvertOptions& o, const std::string& input, AnimationFormat format, Output& out,
+                       const PtsOptions& pts) {
+    Document doc = load(input, o.curve, pts);
+    std::vector<AnimatedCurve> curves;
+    for (std::size_t i = 0; i < doc.curves.size(); ++i) {
+        AnimatedCurve a{doc.curves[i].info.name, cubics_of(doc.curves[i])};
+        if (a.chain.empty()) continue;
+        FunctionCheck f = check_function_of_x(a.chain);
+        if (!f.is_function)
+            throw Error(kExitData, display_name(input) + ": " + curve_label(doc.curves[i], i) +
+                                       " is not a function of x (an animation needs x, the time, to move one way): " +
+                                       f.reason +
+                                       (f.reason.find("turns back") != std::string::npos ? " at u " + number_string(f.u, 6)
+                                                                                          : ""));
+        curves.push_back(std::move(a));
+    }
+    if (curves.empty()) throw Error(kExitData, display_name(input) + ": no curve to animate");
+    AnimationOptions ao = o.animation;
+    ao.source = display_name(input);
+    ao.tolerance = o.curve.tolerance.value_or(0);
+    ao.unit = o.unit.value_or(ao.property == "rotate" ? "deg" : "");
+    std::vector<AnimationReport> reports = write_animation(out, format, curves, ao);
+    if (o.verbose)
+        for (const AnimationReport& r : reports) {
+            std::string line = "splice: " + display_name(input) + ": " + r.name + ": " + std::to_string(r.pieces) +
+                               (r.easing == "linear" ? " linear() pieces" : " cubic pieces") + " (" + r.easing + ")";
+            if (r.exact) line += ", exact";
+            else
+                line += ", tolerance " + number_string(r.tolerance, 6) + ", measured worst " +
+                        number_string(r.max_error, 3) + " at t " + number_string(r.at_t, 6);
+            std::fprintf(stderr, "%s\n", line.c_str());
+        }
 }
 
 // Converts `input` into `given` (a batch's held result) or, when that is
@@ -75,7 +116,14 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     if (!o.arc.empty()) shape = Shape{Shape::arc, o.arc}, shape_option = "--arc";
     // (run_convert refused an input file beside a generated shape.)
 
-    OutputFormat format = *parse_format(choose_output_format(kConvertOutputs, o.to, o.output, "svg"));
+    std::string chosen = choose_output_format(kConvertOutputs, o.to, o.output, "svg");
+    if (auto animation = parse_choice(kAnimationFormats, chosen)) {
+        if (shape) throw Error(kExitUsage, "--to " + chosen + " animates a curve of time: " + shape_option +
+                                               " draws a shape, not θ(t)");
+        convert_animation(o, input, *animation, open(true), pts);
+        return;
+    }
+    OutputFormat format = *parse_format(chosen);
     std::optional<LineReader> in;
     InputKind kind = InputKind::pts;
     if (!shape) in.emplace(input), kind = sniff_input(input, *in);
@@ -165,8 +213,18 @@ void setup_convert(CLI::App& app) {
         "  splice convert *.pts -o svg/ -j 4                 # a batch: svg/NAME.svg each");
     sub->add_option("input", opts->inputs, "control-point files (.pts) or SVG documents, - for stdin (default)");
     add_output_option(sub, opts->output, true);
-    sub->add_option("--to", opts->to, "output format (default: from the output's extension, else svg)")
-        ->check(CLI::IsMember(choice_names(kOutputFormats)));
+    std::vector<std::string> tos = choice_names(kOutputFormats);
+    for (const auto& a : choice_names(kAnimationFormats)) tos.push_back(a);
+    sub->add_option("--to", opts->to,
+                    "output format: svg, path, bezier, json; css, smil, waapi for an animation curve θ(t) "
+                    "(default: from the output's extension, else svg)")
+        ->check(CLI::IsMember(tos));
+    sub->add_option("--property", opts->animation.property,
+                    "css/smil/waapi: the property the animation drives (default rotate: θ in degrees)");
+    sub->add_option("--unit", opts->unit, "css/smil/waapi: appended to each value (default deg for rotate, else none)");
+    sub->add_option("--duration", opts->animation.duration,
+                    "css/smil/waapi: seconds the animation lasts (default: the curve's span of t, in seconds)")
+        ->check(positive_number());
     add_curve_options(sub, opts->curve);
     sub->add_flag("-v,--verbose", opts->verbose,
                   "print one line per curve to stderr: segments, tolerance and the measured worst error");

@@ -91,7 +91,8 @@ std::string choose_output_format(const OutputNameRules& rules, const std::string
 
 const OutputNameRules kConvertOutputs{
     "convert",
-    {{"svg", {".svg"}}, {"path", {".path", ".d"}}, {"bezier", {".bezier", ".txt"}}, {"json", {".json"}}},
+    {{"svg", {".svg"}}, {"path", {".path", ".d"}}, {"bezier", {".bezier", ".txt"}}, {"json", {".json"}},
+     {"css", {".css"}}, {"smil", {".svg", ".smil"}}, {"waapi", {".json"}}},
     false,
     "to draw the curves as PNG or PDF: splice render"};
 

@@ -25,6 +25,7 @@ add_library(splice_formats STATIC
   src/writers.cpp
   src/bezier_reader.cpp
   src/analysis_writers.cpp
+  src/animation_writers.cpp
   src/line_index.cpp
   # SVG input, one file per seam (svg_internal.hpp is what they share)
   src/svg/xml_prepare.cpp  # one reading of XML for pugixml and librsvg

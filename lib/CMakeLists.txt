@@ -1,6 +1,7 @@
 # splice::curves — the curve mathematics. No I/O, no graphics libraries.
 add_library(splice_curves STATIC
   src/analysis.cpp
+  src/animation.cpp
   src/arc.cpp
   src/basis.cpp
   src/bezier.cpp

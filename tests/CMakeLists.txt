@@ -63,6 +63,7 @@ add_splice_test(unit_frame unit/test_frame.cpp)
 add_splice_test(unit_analysis unit/test_analysis.cpp)
 add_splice_test(unit_flatten unit/test_flatten.cpp)
 add_splice_test(unit_distance unit/test_distance.cpp)
+add_splice_test(unit_animation unit/test_animation.cpp)
 add_splice_test(unit_numeric unit/test_numeric.cpp)  # lib/src/numeric.hpp, an internal header
 target_include_directories(unit_numeric PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 add_splice_test(unit_offset unit/test_offset.cpp)
@@ -193,3 +194,7 @@ add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/check-insta
 # option and choice of --help.
 add_splice_script_test(completions bash install/check-completions.sh $<TARGET_FILE:splice>
          ${PROJECT_BINARY_DIR}/share/bash-completion/completions/splice ${PROJECT_BINARY_DIR}/share/man/man1/splice.1)
+
+# ---- browsers: convert --to css|smil|waapi played in headless Chromium (tests/browser/) ----
+add_splice_script_test(browser_animation python3 browser/animation.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}
+                       ${CMAKE_CURRENT_BINARY_DIR}/browser-animation)
