@@ -7,8 +7,10 @@
 // continuous bound Σ∫√κ ds/√(8·TOL) and to the per-cubic bound
 // Σ max(1, ⌈∫/√(8·TOL)⌉), best-of-5 time, ns per output segment, M segments/s.
 //
-// usage: flatten_bench [CUBICS] [--write FILE.bezier] [--only METHOD TOL] [--reps N]
-//   --only runs one row (e.g. `--only optimal 0.1`, for callgrind), --reps its repetitions (5).
+// usage: flatten_bench [CUBICS] [--round DIGITS] [--write FILE.bezier] [--only METHOD TOL] [--reps N]
+//   --only runs one row (e.g. `--only optimal 0.1`, for callgrind), --reps its repetitions (5);
+//   --round rounds every coordinate to DIGITS decimals, as a file written with that many
+//   does (each joint then has a small kink: the case of real files).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -84,16 +86,22 @@ int main(int argc, char** argv) {
     const char* write = nullptr;
     const char* only_method = nullptr;
     double only_tol = 0;
-    int reps = 5;
+    int reps = 5, digits = -1;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--write") == 0 && i + 1 < argc) write = argv[++i];
         else if (std::strcmp(argv[i], "--only") == 0 && i + 2 < argc) {
             only_method = argv[++i];
             only_tol = std::strtod(argv[++i], nullptr);
         } else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) reps = std::max(1, std::atoi(argv[++i]));
+        else if (std::strcmp(argv[i], "--round") == 0 && i + 1 < argc) digits = std::atoi(argv[++i]);
         else n = std::strtoull(argv[i], nullptr, 10);
     }
     auto chain = corpus(n);
+    if (digits >= 0) {
+        const double scale = std::pow(10.0, digits);
+        auto r = [&](Vec2 p) { return Vec2{std::round(p.x * scale) / scale, std::round(p.y * scale) / scale}; };
+        for (auto& c : chain) c = {r(c.p0), r(c.p1), r(c.p2), r(c.p3)};
+    }
     if (!write && !only_method) arc_length_accuracy();
     if (write) {
         std::FILE* f = std::fopen(write, "w");
@@ -107,7 +115,8 @@ int main(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     ArcLengthTable table(chain);
     double arc_s = seconds_since(t0);
-    std::printf("corpus: %zu cubics, arc length %.1f (%.0f ns per cubic at rel. tol 1e-12)\n", chain.size(), table.total(),
+    std::printf("corpus: %zu cubics%s, arc length %.1f (%.0f ns per cubic at rel. tol 1e-12)\n", chain.size(),
+                digits >= 0 ? (", rounded to " + std::to_string(digits) + " decimals").c_str() : "", table.total(),
                 arc_s / chain.size() * 1e9);
     std::vector<double> dens(chain.size());
     for (std::size_t i = 0; i < chain.size(); ++i) dens[i] = density_integral(chain[i]);

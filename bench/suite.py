@@ -252,6 +252,14 @@ def main(argv):
         t.add("`flatten --method optimal`, 1e5 cubics, tol 0.1 (in process)", f"{ratio:.3f}× bound, {mseg:.1f} M seg/s",
               f"recursive halving {sub_mseg:.1f} M seg/s at {sub_ratio:.2f}× the bound", f"{mseg / sub_mseg:.2f}× halving's speed",
               "≤ 1.10× bound at ≥ 25 M seg/s", ratio <= 1.10 and mseg >= 25)
+        # The same chain rounded to 3 decimals, as a file written so: a small kink at every joint.
+        out = subprocess.run([fb, "100000", "--round", "3"], capture_output=True, text=True, check=True).stdout
+        rows = {(m.group(1), m.group(2)): m.groups() for m in
+                re.finditer(r"^(\w+)\s+([\d.]+)\s+(\d+)\s+(\d+)\s+(\d+)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)\s+([\d.]+)$", out, re.M)}
+        o, s = rows[("optimal", "0.1")], rows[("subdivide", "0.1")]
+        ratio, sub_ratio = float(o[5]), float(s[5])
+        t.add("`flatten --method optimal`, the same chain rounded to 3 decimals", f"{ratio:.3f}× bound ({o[2]} segments)",
+              f"recursive halving {sub_ratio:.2f}× the bound", f"{sub_ratio / ratio:.2f}× fewer", "≤ 1.10× bound", ratio <= 1.10)
     else:
         t.skip("flatten", f"{fb} not built (cmake -DSPLICE_BUILD_BENCH=ON)")
 

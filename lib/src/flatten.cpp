@@ -12,7 +12,8 @@ namespace splice {
 namespace {
 
 constexpr int kMaxDepth = 60;           // recursion bound for the halving methods
-constexpr double kCornerAngle = 1e-6;   // radians: a sharper joint is always a vertex
+constexpr double kCornerAngle = 1e-6;   // radians: a joint that turns less is never a corner
+constexpr double kSharpAngle = 0.1;     // radians: a joint that turns more is always a corner
 constexpr double kMinEpsilon = 1e-12;   // below this, rounding decides the ratio test, not the curve
 
 // The chain scaled by 2^-scale to unit size (see flatten_append), cubic by
@@ -510,7 +511,14 @@ private:
     std::size_t halve_budget_;
 };
 
-bool is_corner(const CubicBezier& a, const CubicBezier& b) {
+// A corner is a vertex of every polyline: the joint's tangent turns back, or
+// by more than the angle a chord across it could absorb. A turn θ between
+// cubics whose chords are at most ℓ long moves a chord across the joint by
+// at most about θ·ℓ/2, so a turn below TOL/ℓ (what rounding a file's numbers
+// to a few decimals leaves) uses at most half of the tolerance, and the exact
+// check decides where chords may pass it. The limit is kept within
+// [kCornerAngle, kSharpAngle]: a turn above 0.1 rad is always a corner.
+bool is_corner(const CubicBezier& a, const CubicBezier& b, double tol) {
     if (!(a.p3 == b.p0)) return true;
     Vec2 ta = a.p3 - a.p2, tb = b.p1 - b.p0;  // the end tangents when the handles are not degenerate
     if (ta == Vec2{} || tb == Vec2{}) {
@@ -518,9 +526,11 @@ bool is_corner(const CubicBezier& a, const CubicBezier& b) {
         tb = end_tangent(b, false);
         if (ta == Vec2{} || tb == Vec2{}) return false;
     }
-    // angle > kCornerAngle  ⟺  turned back, or |ta × tb| > sin(kCornerAngle)·|ta||tb|
-    double d = dot(ta, tb), x = cross(ta, tb);
-    return d <= 0 || x * x > kCornerAngle * kCornerAngle * dot(ta, ta) * dot(tb, tb);
+    const double la = norm(a.p3 - a.p0), lb = norm(b.p3 - b.p0), l = std::max(la, lb);
+    const double limit = std::clamp(l > 0 ? tol / l : kSharpAngle, kCornerAngle, kSharpAngle);
+    // angle > limit  ⟺  turned back, or |ta × tb| > sin(limit)·|ta||tb|
+    const double d = dot(ta, tb), x = cross(ta, tb), s = std::sin(limit);
+    return d <= 0 || x * x > s * s * dot(ta, ta) * dot(tb, tb);
 }
 
 }  // namespace
@@ -605,7 +615,7 @@ static void flatten_unit(const UnitChain& chain, const FlattenOptions& o, double
         for (std::size_t k = 1; k <= chain.size(); ++k) {
             const bool end = k == chain.size();
             const CubicBezier next = end ? prev : chain[k];
-            if (end || is_corner(prev, next)) {
+            if (end || is_corner(prev, next, tol)) {
                 opt.run(first, k - 1);
                 first = k;
             }

@@ -291,3 +291,55 @@ TEST_CASE("flatten --to svg frames a figure as convert does: 512 px, the viewBox
         CHECK((header(flat.out).find("matrix(1 0 0 -1") != std::string::npos) == !orientation.empty());
     }
 }
+
+// Issue 22: a file written with 3 decimals has a tiny kink at every joint;
+// optimal chords pass them (the exact check decides) instead of stopping at
+// each, while a true corner stays a vertex.
+TEST_CASE("flatten --method optimal crosses the kinks rounding leaves, keeps real corners") {
+    test::TempDir dir;
+    // A C1 chain of 2000 cubics (Catmull-Rom handles) along a smooth random
+    // walk, written as Bézier text with 3 decimals.
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> turn(0.0, 0.35);
+    std::uniform_real_distribution<double> step(3, 9);
+    std::vector<splice::Vec2> p;
+    splice::Vec2 at{500, 500};
+    double heading = 0;
+    for (int i = 0; i < 2003; ++i) {
+        p.push_back(at);
+        heading += turn(rng);
+        at = at + step(rng) * splice::Vec2{std::cos(heading), std::sin(heading)};
+    }
+    std::string text;
+    char line[256];
+    for (std::size_t i = 1; i + 2 < p.size(); ++i) {
+        splice::Vec2 a = p[i], b = p[i] + (p[i + 1] - p[i - 1]) / 6.0, c = p[i + 1] - (p[i + 2] - p[i]) / 6.0, d = p[i + 1];
+        std::snprintf(line, sizeof line, "%.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y);
+        text += line;
+    }
+    std::string in = dir.write("rounded.bezier", text);
+    auto info = [&](const char* method) {
+        auto r = test::run({"flatten", in, "--flatness", "0.1", "--method", method, "--to", "info"});
+        REQUIRE(r.status == 0);
+        // "N segments (lower bound B), worst measured deviation D, tolerance 0.1"
+        double segments = std::stod(r.out);
+        auto b = r.out.find("lower bound ");
+        auto d = r.out.find("deviation ");
+        REQUIRE(b != std::string::npos);
+        REQUIRE(d != std::string::npos);
+        CHECK(std::stod(r.out.substr(d + 10)) <= 0.1);
+        return segments / std::stod(r.out.substr(b + 12));
+    };
+    double optimal = info("optimal");
+    CHECK(optimal <= 1.10);
+    CHECK(info("subdivide") > optimal);
+
+    // Two straight lines meeting at 30 degrees: the corner is a vertex.
+    std::string corner = dir.write("corner.bezier", "0 0 10 0 20 0 30 0\n30 0 38.66 5 47.32 10 55.98 15\n");
+    auto r = test::run({"flatten", corner, "--flatness", "0.1"});
+    REQUIRE(r.status == 0);
+    auto rows = test::rows(r.out);
+    bool has = false;
+    for (const auto& v : rows) has = has || (v.size() == 2 && v[0] == 30 && v[1] == 0);
+    CHECK(has);
+}
