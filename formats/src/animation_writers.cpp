@@ -15,6 +15,10 @@ namespace splice::formats {
 namespace {
 
 std::string num(double v) { return number_string(v); }
+// Normalised controls, progress and offsets: 12 significant digits, which
+// drops the last bits' noise of the normalisation (0.375, not
+// 0.37499999999999994) and stays exact far below any browser's resolution.
+std::string unit_num(double v) { return number_string(v, 12); }
 
 // What the printed number reads back as (the value a browser parses).
 double read_back(const std::string& s) {
@@ -71,7 +75,7 @@ Timing timing_of(const std::vector<CubicBezier>& chain, const AnimationOptions& 
 }
 
 std::string bezier_easing(const KeySpline& s, const char* sep) {
-    return "cubic-bezier(" + num(s.x1) + sep + num(s.y1) + sep + num(s.x2) + sep + num(s.y2) + ")";
+    return "cubic-bezier(" + unit_num(s.x1) + sep + unit_num(s.y1) + sep + unit_num(s.x2) + sep + unit_num(s.y2) + ")";
 }
 
 std::string value(double v, const AnimationOptions& o) { return num(v) + o.unit; }
@@ -95,33 +99,41 @@ LinearEasing linear_easing(const std::vector<CubicBezier>& chain, const Timing& 
     LinearEasing e;
     double range = value_range(chain);
     double tol = o.tolerance > 0 ? o.tolerance : 1e-3 * (range > 0 ? range : 1);
-    LinearStops stops = linear_stops(chain, tol);
+    // The stops within 0.95·TOL; the rest is for rounding them for output.
+    LinearStops stops = linear_stops(chain, 0.95 * tol);
     e.from = chain.front().p0.y;
     e.to = chain.back().p3.y;
     // Level ends: the output scale is the range instead (outputs may leave [0, 1]).
     if (!(std::fabs(e.to - e.from) > 1e-9 * range)) e.to = e.from + (range > 0 ? range : 1);
-    std::vector<LinearStop> printed;
-    e.text = "linear(";
-    for (std::size_t i = 0; i < stops.stops.size(); ++i) {
-        const LinearStop& s = stops.stops[i];
-        std::string out = num((s.value - e.from) / (e.to - e.from));
-        double p = tm.progress(s.t) * 100;
-        std::string at = num(p);
-        bool ends = i == 0 || i + 1 == stops.stops.size();
-        if (i) e.text += ", ";
-        e.text += out;
-        if (!ends) e.text += " " + at + "%";
-        double pt = ends ? (i == 0 ? 0.0 : 100.0) : read_back(at);
-        printed.push_back({tm.t0 + pt / 100 * (tm.t1 - tm.t0), e.from + read_back(out) * (e.to - e.from)});
-    }
-    e.text += ")";
-    e.report.easing = "linear";
-    e.report.exact = false;
-    e.report.pieces = stops.stops.size() - 1;
-    e.report.tolerance = tol;
-    for (std::size_t i = 0; i + 1 < printed.size(); ++i) {
-        ChordError c = chord_error(chain, printed[i], printed[i + 1]);
-        if (c.error > e.report.max_error) e.report.max_error = c.error, e.report.at_t = c.t;
+    const double span = e.to - e.from;
+    // Digits: from what the tolerance needs, more until the stops as printed
+    // (read back as a browser reads them) are within it.
+    int digits = std::clamp(static_cast<int>(std::ceil(-std::log10(tol / std::fabs(span) / 20))) + 1, 3, 17);
+    for (;; ++digits) {
+        std::vector<LinearStop> printed;
+        e.text = "linear(";
+        for (std::size_t i = 0; i < stops.stops.size(); ++i) {
+            const LinearStop& s = stops.stops[i];
+            std::string out = number_string((s.value - e.from) / span, digits);
+            std::string at = number_string(tm.progress(s.t) * 100, std::min(17, digits + 2));
+            bool ends = i == 0 || i + 1 == stops.stops.size();
+            if (i) e.text += ", ";
+            e.text += out;
+            if (!ends) e.text += " " + at + "%";
+            double pt = ends ? (i == 0 ? 0.0 : 100.0) : read_back(at);
+            printed.push_back({tm.t0 + pt / 100 * (tm.t1 - tm.t0), e.from + read_back(out) * span});
+        }
+        e.text += ")";
+        e.report = {};
+        e.report.easing = "linear";
+        e.report.exact = false;
+        e.report.pieces = stops.stops.size() - 1;
+        e.report.tolerance = tol;
+        for (std::size_t i = 0; i + 1 < printed.size(); ++i) {
+            ChordError c = chord_error(chain, printed[i], printed[i + 1]);
+            if (c.error > e.report.max_error) e.report.max_error = c.error, e.report.at_t = c.t;
+        }
+        if (e.report.max_error <= tol || digits >= 17) break;
     }
     return e;
 }
@@ -171,12 +183,12 @@ AnimationReport write_smil(Output& out, const std::vector<CubicBezier>& chain, c
     for (std::size_t i = 0; i < k.keys.size(); ++i) {
         if (i) values += ';', times += ';';
         values += rotate ? num(k.keys[i].y) : value(k.keys[i].y, o);
-        times += num(i + 1 == k.keys.size() ? 1.0 : tm.progress(k.keys[i].x));
+        times += unit_num(i + 1 == k.keys.size() ? 1.0 : tm.progress(k.keys[i].x));
     }
     for (std::size_t i = 0; i < k.splines.size(); ++i) {
         const KeySpline& s = k.splines[i];
         if (i) splines += ';';
-        splines += num(s.x1) + ' ' + num(s.y1) + ' ' + num(s.x2) + ' ' + num(s.y2);
+        splines += unit_num(s.x1) + ' ' + unit_num(s.y1) + ' ' + unit_num(s.x2) + ' ' + unit_num(s.y2);
     }
     out.write(rotate ? "<animateTransform id=\"" + xml_escape(id) + "\" attributeName=\"transform\" type=\"rotate\""
                      : "<animate id=\"" + xml_escape(id) + "\" attributeName=\"" + xml_escape(o.property) + "\"");
@@ -197,7 +209,7 @@ AnimationReport write_waapi(Output& out, const std::vector<CubicBezier>& chain, 
     out.write(std::string(first ? "" : ",\n") + "{\"name\":" + json_quote(id) + ",\"keyframes\":[");
     for (std::size_t i = 0; i < k.keys.size(); ++i) {
         out.write(std::string(i ? ",\n " : "\n ") + "{\"offset\":" +
-                  num(i + 1 == k.keys.size() ? 1.0 : tm.progress(k.keys[i].x)) + "," + prop + ":" +
+                  unit_num(i + 1 == k.keys.size() ? 1.0 : tm.progress(k.keys[i].x)) + "," + prop + ":" +
                   json_quote(value(k.keys[i].y, o)));
         if (i < k.splines.size()) out.write(",\"easing\":" + json_quote(bezier_easing(k.splines[i], ",")));
         out.write("}");

@@ -60,7 +60,7 @@ struct KeyBuilder {
             return true;
         }
         if (depth >= 48) {
-            problem = "the piece from t = " + format_short(c.p0.x) + " to " + format_short(c.p3.x) +
+            problem = "the piece from t = " + detail::format_short(c.p0.x) + " to " + detail::format_short(c.p3.x) +
                       " keeps its controls outside the key spline's box after 48 halvings";
             return false;
         }

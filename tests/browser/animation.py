@@ -67,8 +67,8 @@ CURVES = {
 
 
 def inputs():
-    for name, text in CURVES.items():
-        yield name, write(name + ".pts", text)
+    for name, text in CURVES.items():  # named: each CSS animation needs its own @keyframes
+        yield name, write(name + ".pts", f"curve {name}\n" + text)
     yield "theta", os.path.join(SOURCE, "examples/figures/theta.pts")
 
 

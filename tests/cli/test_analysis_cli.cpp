@@ -321,8 +321,10 @@ TEST_CASE("flatten --method optimal crosses the kinks rounding leaves, keeps rea
     auto info = [&](const char* method) {
         auto r = test::run({"flatten", in, "--flatness", "0.1", "--method", method, "--to", "info"});
         REQUIRE(r.status == 0);
-        // "N segments (lower bound B), worst measured deviation D, tolerance 0.1"
-        double segments = std::stod(r.out);
+        // "curve 1: N segments (lower bound B), worst measured deviation D, tolerance 0.1, …"
+        auto colon = r.out.find(": ");
+        REQUIRE(colon != std::string::npos);
+        double segments = std::stod(r.out.substr(colon + 2));
         auto b = r.out.find("lower bound ");
         auto d = r.out.find("deviation ");
         REQUIRE(b != std::string::npos);

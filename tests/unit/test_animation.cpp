@@ -2,6 +2,7 @@
 // solve x for the progress, then y), linear() stops stay within tolerance.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>

@@ -44,8 +44,9 @@
 //            (error ∝ step²), one below 0.4·TOL lengthened, and a bracketed
 //            aim refined by regula falsi on √error (a few tries; the longest
 //            passing chord is kept). Chords span joints (at most 4; a corner,
-//            where the tangent turns by more than 1e-6 rad, is always a
-//            vertex), so the count is near the lower bound
+//            where the tangent turns back or by more than TOL/ℓ rad, ℓ the
+//            longer chord of the two cubics, clamped to [1e-6, 0.1], is
+//            always a vertex; smaller kinks, as rounding leaves, are not), so the count is near the lower bound
 //            n ≈ ∫ √(κ / (8·TOL)) ds (chords straddling inflections can beat
 //            it). Where no step passes (a cusp, a line that backtracks) the
 //            chord is halved in parameter;
