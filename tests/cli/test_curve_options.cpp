@@ -68,7 +68,7 @@ TEST_CASE("--help lists exactly the choices the code has") {
     }
     CHECK(test::run({"flatten", "--help"}).out.find("{optimal,subdivide,flatness}") != std::string::npos);
     CHECK(test::run({"render", "--help"}).out.find("{png,pdf,ps,eps,svg}") != std::string::npos);
-    CHECK(test::run({"convert", "--help"}).out.find("{svg,path,bezier,json}") != std::string::npos);
+    CHECK(test::run({"convert", "--help"}).out.find("{svg,path,bezier,json,css,smil,waapi}") != std::string::npos);
 }
 
 TEST_CASE("distance: --tolerance alone is refused, so an old `--tolerance D` limit cannot pass silently") {

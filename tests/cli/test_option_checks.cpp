@@ -347,7 +347,7 @@ TEST_CASE("output names: an extension of a format the command does not write is 
     auto png = test::run({"convert", c, "-o", dir.file("x.png")});
     CHECK(png.status == 64);
     CHECK(png.err == "splice: " + dir.file("x.png") +
-                         ": convert writes svg, path, bezier or json, not png; to draw the curves as PNG or PDF: splice render\n");
+                         ": convert writes svg, path, bezier, json, css, smil or waapi, not png; to draw the curves as PNG or PDF: splice render\n");
     CHECK(test::run({"convert", c, "-o", dir.file("x.JPG")}).status == 64);
     CHECK(test::run({"convert", c, "--to", "path", "-o", dir.file("x.PDF")}).status == 64);
     CHECK(dir.list() == std::vector<std::string>{"t.pts"});
