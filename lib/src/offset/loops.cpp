@@ -4,6 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <map>
+#include <utility>
 
 #include "internal.hpp"
 
@@ -66,42 +70,94 @@ struct Crossing {
     double a, b;  // positions along the path (piece index + parameter), a < b
 };
 
+// The pairs (i < j) of boxes that overlap, ascending, found through a uniform
+// grid (about as many cells as boxes, coarsened while big boxes would list
+// too many entries): each pair is met in the one cell holding the larger of
+// the two boxes' lower corners, so the work grows with the boxes and the pairs
+// that are close, not with all pairs.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> overlapping_pairs(const std::vector<Rect>& boxes) {
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+    Rect all;
+    for (const Rect& r : boxes) all.add(r);
+    if (boxes.size() < 2) return out;
+    const double w = all.width(), h = all.height();
+    long nx = std::clamp(static_cast<long>(std::sqrt(static_cast<double>(boxes.size()))), 1L, 4096L), ny = nx;
+    double cell_x = 1, cell_y = 1;
+    auto cx = [&](double x) { return std::clamp(static_cast<long>((x - all.min.x) / cell_x), 0L, nx - 1); };
+    auto cy = [&](double y) { return std::clamp(static_cast<long>((y - all.min.y) / cell_y), 0L, ny - 1); };
+    for (;;) {
+        cell_x = w > 0 ? w / static_cast<double>(nx) : 1;
+        cell_y = h > 0 ? h / static_cast<double>(ny) : 1;
+        double entries = 0;
+        for (const Rect& r : boxes)
+            entries += static_cast<double>(cx(r.max.x) - cx(r.min.x) + 1) * static_cast<double>(cy(r.max.y) - cy(r.min.y) + 1);
+        if (entries <= 16.0 * static_cast<double>(boxes.size()) + 1024 || (nx == 1 && ny == 1)) break;
+        nx = std::max(1L, nx / 2), ny = std::max(1L, ny / 2);
+    }
+    std::vector<std::pair<long, std::uint32_t>> items;  // (cell, box)
+    for (std::size_t k = 0; k < boxes.size(); ++k)
+        for (long y = cy(boxes[k].min.y); y <= cy(boxes[k].max.y); ++y)
+            for (long x = cx(boxes[k].min.x); x <= cx(boxes[k].max.x); ++x)
+                items.push_back({y * nx + x, static_cast<std::uint32_t>(k)});
+    std::sort(items.begin(), items.end());
+    for (std::size_t a = 0; a < items.size();) {
+        std::size_t b = a;
+        while (b < items.size() && items[b].first == items[a].first) ++b;
+        const long cell = items[a].first;
+        for (std::size_t i = a; i < b; ++i)
+            for (std::size_t j = i + 1; j < b; ++j) {
+                const Rect &ri = boxes[items[i].second], &rj = boxes[items[j].second];
+                if (!overlap(ri, rj)) continue;
+                long x = std::max(cx(ri.min.x), cx(rj.min.x)), y = std::max(cy(ri.min.y), cy(rj.min.y));
+                if (y * nx + x == cell) out.push_back({items[i].second, items[j].second});  // i < j: sorted by box
+            }
+        a = b;
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
 std::vector<Crossing> self_crossings(const std::vector<OffsetPiece>& p, bool closed, double eps) {
     std::vector<Crossing> out;
     std::vector<Rect> boxes;
     for (const auto& q : p) boxes.push_back(control_bounds(q.c));
     std::size_t n = p.size();
-    for (std::size_t i = 0; i < n; ++i)
-        for (std::size_t j = i + 1; j < n; ++j) {
-            if (!overlap(boxes[i], boxes[j])) continue;
-            bool adjacent = j == i + 1;
-            bool seam = closed && i == 0 && j == n - 1;
-            std::vector<Hit> hits;
-            int budget = 20000;
-            if (seam) {  // the last piece ends where the first starts
-                intersect(p[j].c, 0, 1, p[i].c, 0, 1, eps, true, 0, hits, budget);
-                for (auto& h : hits) std::swap(h.s, h.u);
-            } else {
-                intersect(p[i].c, 0, 1, p[j].c, 0, 1, eps, adjacent, 0, hits, budget);
-            }
-            for (const Hit& h : hits) {
-                double a = i + h.s, b = j + h.u;
-                if (b - a < 1e-6) continue;
-                if (seam && (a < 1e-6 && b > n - 1e-6)) continue;
-                out.push_back({a, b});
-            }
+    for (auto [bi, bj] : overlapping_pairs(boxes)) {
+        const std::size_t i = bi, j = bj;
+        bool adjacent = j == i + 1;
+        bool seam = closed && i == 0 && j == n - 1;
+        std::vector<Hit> hits;
+        int budget = 20000;
+        if (seam) {  // the last piece ends where the first starts
+            intersect(p[j].c, 0, 1, p[i].c, 0, 1, eps, true, 0, hits, budget);
+            for (auto& h : hits) std::swap(h.s, h.u);
+        } else {
+            intersect(p[i].c, 0, 1, p[j].c, 0, 1, eps, adjacent, 0, hits, budget);
         }
+        for (const Hit& h : hits) {
+            double a = i + h.s, b = j + h.u;
+            if (b - a < 1e-6) continue;
+            if (seam && (a < 1e-6 && b > n - 1e-6)) continue;
+            out.push_back({a, b});
+        }
+    }
     std::sort(out.begin(), out.end(), [](const Crossing& x, const Crossing& y) { return x.a < y.a; });
     return out;
 }
 
-bool any_reversed(const std::vector<OffsetPiece>& p, double a, double b) {
-    for (std::size_t k = 0; k < p.size(); ++k)
-        if (p[k].reversed && k + 1 > a && k < b) {
-            double lo = std::max(a, static_cast<double>(k)), hi = std::min(b, static_cast<double>(k + 1));
-            if (hi - lo > 1e-9) return true;
-        }
-    return false;
+// Whether the stretch between positions a < b holds a reversed piece (by
+// more than 1e-9 of it); `before[k]` counts the reversed pieces before k.
+bool any_reversed(const std::vector<OffsetPiece>& p, const std::vector<std::size_t>& before, double a, double b) {
+    auto partly = [&](std::size_t k) {
+        if (k >= p.size() || !p[k].reversed || !(k + 1 > a && k < b)) return false;
+        double lo = std::max(a, static_cast<double>(k)), hi = std::min(b, static_cast<double>(k + 1));
+        return hi - lo > 1e-9;
+    };
+    if (!(b > a)) return false;
+    auto k0 = static_cast<std::size_t>(std::max(0.0, std::floor(a)));
+    auto k1 = static_cast<std::size_t>(std::min(static_cast<double>(p.size()), std::floor(b)));
+    if (partly(k0) || partly(k1)) return true;
+    return k1 > k0 + 1 && before[k1] - before[k0 + 1] > 0;  // the whole pieces between
 }
 
 // The pieces of p between positions a < b (a part of a piece cut by de Casteljau).
@@ -129,11 +185,14 @@ OffsetPath remove_loops(const std::vector<OffsetPiece>& p, bool closed, double e
     struct Loop {
         double from, to;  // positions; to may exceed n (across the seam)
     };
+    std::vector<std::size_t> before(p.size() + 1, 0);
+    for (std::size_t k = 0; k < p.size(); ++k) before[k + 1] = before[k] + (p[k].reversed ? 1 : 0);
     std::vector<Loop> cand;
     for (const auto& x : xs) {
         Loop l{x.a, x.b};
         if (closed && n - (x.b - x.a) < x.b - x.a) l = {x.b, x.a + n};
-        bool rev = l.to <= n ? any_reversed(p, l.from, l.to) : any_reversed(p, l.from, n) || any_reversed(p, 0, l.to - n);
+        bool rev = l.to <= n ? any_reversed(p, before, l.from, l.to)
+                             : any_reversed(p, before, l.from, n) || any_reversed(p, before, 0, l.to - n);
         if (rev) cand.push_back(l);
     }
     std::sort(cand.begin(), cand.end(), [](const Loop& x, const Loop& y) { return x.to - x.from < y.to - y.from; });
@@ -141,21 +200,57 @@ OffsetPath remove_loops(const std::vector<OffsetPiece>& p, bool closed, double e
         if (closed && v < l.from) v += n;
         return v >= l.from && v <= l.to;
     };
-    std::vector<Loop> taken;
+    // The loops taken are disjoint (one overlapping another is not taken): a
+    // candidate can only be refused by the one holding its start or its end;
+    // those with their start inside it lie inside it and are replaced (so each
+    // loop is visited about once however long the candidates).
+    std::vector<Loop> kept;
+    std::vector<bool> alive;
+    std::multimap<double, std::size_t> starts;  // start positions mod n → index in `kept`
+    auto holder = [&](double x, std::vector<std::size_t>& ids) {  // the taken loop that may hold position x
+        if (auto it = starts.upper_bound(x); it != starts.begin()) ids.push_back(std::prev(it)->second);
+        if (closed && !starts.empty()) ids.push_back(std::prev(starts.end())->second);
+    };
     for (const auto& l : cand) {
+        if (l.to - l.from >= n - 1e-9) continue;
+        std::vector<std::size_t> near;
+        holder(std::fmod(l.from, n), near);
+        holder(std::fmod(l.to, n), near);
+        const std::size_t boundary = near.size();
         bool ok = true;
         std::vector<std::size_t> nested;
-        for (std::size_t i = 0; i < taken.size() && ok; ++i) {
-            const Loop& t = taken[i];
+        auto judge = [&](std::size_t i) {
+            const Loop& t = kept[i];
             bool a_in = inside(std::fmod(t.from, n), l), b_in = inside(std::fmod(t.to, n), l);
             bool l_in = inside(std::fmod(l.from, n), t) && inside(std::fmod(l.to, n), t);
             if (a_in && b_in) nested.push_back(i);      // t inside l: l replaces it
             else if (a_in || b_in || l_in) ok = false;  // partial overlap (or inside t already)
+        };
+        for (std::size_t k = 0; k < boundary && ok; ++k) judge(near[k]);
+        auto interior = [&](double lo, double hi) {
+            for (auto it = starts.lower_bound(lo); ok && it != starts.end() && it->first <= hi; ++it)
+                if (std::find(near.begin(), near.begin() + boundary, it->second) == near.begin() + boundary) judge(it->second);
+        };
+        if (ok) interior(l.from, l.to);
+        if (ok && closed && l.to >= n) interior(0, l.to - n);
+        if (!ok) continue;
+        auto erase = [](std::multimap<double, std::size_t>& m, double key, std::size_t id) {
+            for (auto [it, end] = m.equal_range(key); it != end; ++it)
+                if (it->second == id) return void(m.erase(it));
+        };
+        std::sort(nested.begin(), nested.end());
+        nested.erase(std::unique(nested.begin(), nested.end()), nested.end());
+        for (std::size_t i : nested) {
+            alive[i] = false;
+            erase(starts, std::fmod(kept[i].from, n), i);
         }
-        if (!ok || l.to - l.from >= n - 1e-9) continue;
-        for (auto it = nested.rbegin(); it != nested.rend(); ++it) taken.erase(taken.begin() + static_cast<long>(*it));
-        taken.push_back(l);
+        starts.insert({std::fmod(l.from, n), kept.size()});
+        kept.push_back(l);
+        alive.push_back(true);
     }
+    std::vector<Loop> taken;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+        if (alive[i]) taken.push_back(kept[i]);
     if (taken.empty()) {
         copy_span(p, 0, n, out.segments);
         if (closed && !out.segments.empty()) out.segments.back().p3 = out.segments.front().p0;
