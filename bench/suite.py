@@ -19,6 +19,7 @@ Timing: hyperfine -N (warm-up 1) for medians, /usr/bin/time for peak RSS.
 Needs Debian's python3 (numpy) and hyperfine.
 """
 import json
+import math
 import glob
 import random
 import os
@@ -274,6 +275,50 @@ def main(argv):
         t.add(name, f"{a:.2f} s", f"1000 rsvg-convert runs {b:.2f} s", f"{b / a:.1f}× faster", "≥ 5× faster", b / a >= 5)
     else:
         t.skip(name, "rsvg-convert missing (apt-get install librsvg2-bin)")
+
+    # fit and offset grow about linearly with their input: 1e4 and 1e5 pieces, the ratio of
+    # the times (a quadratic part would make it near 100×). Inputs: a smooth random walk of
+    # cubics as an SVG path (fit simplifies it, offset offsets it), and noisy samples of a
+    # walk for `fit --continuity c2`.
+    def walk_svg(path, n, seed=20261225):
+        rng = random.Random(seed)
+        x = y = a = 0.0
+        parts = ["M 0 0"]
+        for _ in range(n):
+            q = []
+            for _ in range(3):
+                a += (rng.random() - 0.5) * 1.2
+                x += 3 * math.cos(a)
+                y += 3 * math.sin(a)
+                q.append(f"{x:.3f} {y:.3f}")
+            parts.append("C " + " ".join(q))
+        with open(path, "w") as f:
+            f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
+
+    def noisy_points(path, n, seed=20261225):
+        rng = random.Random(seed)
+        x = y = a = 0.0
+        with open(path, "w") as f:
+            for _ in range(n):
+                a += (rng.random() - 0.5) * 0.1
+                x += math.cos(a)
+                y += math.sin(a)
+                f.write(f"{x + rng.gauss(0, 0.05):.4f} {y + rng.gauss(0, 0.05):.4f}\n")
+
+    for k in ("1e4", "1e5"):
+        walk_svg(f"{w}/walk_{k}.svg", int(float(k)))
+        noisy_points(f"{w}/noisy_{k}.txt", int(float(k)))
+    for label, make in (
+            ("`fit` of an SVG path, 1e4 → 1e5 cubics", lambda k: f"{splice} fit {w}/walk_{k}.svg --tolerance 0.5 -o {w}/fit.svg"),
+            ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
+             lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg"),
+            ("`offset` of an SVG path, 1e4 → 1e5 cubics",
+             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 4 --tolerance 0.01 -o {w}/off.svg"),
+            ("`offset --outline --dash 2,1`, 1e4 → 1e5 cubics",
+             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 1 --tolerance 0.01 --outline --dash 2,1 -o {w}/dash.svg")):
+        a = median_s(make("1e4"), max(2, runs // 2), w)
+        b = median_s(make("1e5"), max(1, runs // 5), w)
+        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
 
     print()
     print(t.markdown())

@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "output_options.hpp"
 #include "output_names.hpp"
+#include "tolerance_floor.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -85,6 +86,11 @@ FitData fit_input(const FitInput& src, const FitDataOptions& base) {
     }
 }
 
+// As flatten and offset: a tolerance double precision cannot resolve is refused.
+void check_floor(const FitCmdOptions& o, const Rect& box) {
+    check_tolerance_floor("--tolerance", o.tolerance, tolerance_scale(box));
+}
+
 std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::string>& names) {
     LineReader in(o.input);
     InputKind kind = sniff_input(o.input, in);
@@ -95,6 +101,11 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
         if (o.closed) ov.closed = true;
         PointsHandler h;
         read_pts(in, ov, h);
+        Rect box;
+        for (const auto& c : h.curves)
+            for (Vec2 v : c.points)
+                if (is_finite(v)) box.add(v);
+        check_floor(o, box);
         for (auto& c : h.curves) {
             names.push_back(c.name);
             out.push_back(std::move(c));
@@ -104,6 +115,7 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
     Overrides ov;
     ov.tolerance = o.tolerance * kArcShare;  // SVG arcs as cubics within this
     Document doc = read_document(in, kind, ov);
+    check_floor(o, doc.bounds());  // before flattening at a fraction of it
     FlattenOptions fl;
     fl.tolerance = o.tolerance * kFlattenShare;
     for (const auto& rec : doc.curves) {

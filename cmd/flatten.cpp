@@ -15,6 +15,7 @@
 #include "commands.hpp"
 #include "output_options.hpp"
 #include "output_names.hpp"
+#include "tolerance_floor.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -48,14 +49,7 @@ int run_flatten(const FlattenCmdOptions& o) {
         usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
     check_output_name(kFlattenOutputs, o.output, o.to);
     Document doc = load(o.input, o.curve, o.pts);
-    Rect all = doc.bounds();
-    // Half the extent never overflows, even for curves spanning ±1.8e308.
-    double half = all.empty ? 0 : std::max(all.max.x / 2 - all.min.x / 2, all.max.y / 2 - all.min.y / 2);
-    if (o.flatness < 2e-12 * half) {
-        std::string extent = std::isfinite(2 * half) ? number_string(2 * half, 6) : "more than the double range, 1.8e308";
-        usage_error("--flatness " + number_string(o.flatness, 6) + " is below 1e-12 of the curves' extent (" + extent +
-                    "): too fine for double precision");
-    }
+    check_tolerance_floor("--flatness", o.flatness, tolerance_scale(doc.bounds()));
 
     FlattenOptions fo;
     fo.method = *parse_flatten_method(o.method);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <splice/analysis.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
@@ -19,6 +20,7 @@
 #include "output_options.hpp"
 #include "output_names.hpp"
 #include "render_options.hpp"
+#include "tolerance_floor.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -85,20 +87,46 @@ CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, cons
     return out;
 }
 
+// The most dashes --dash may cut (each becomes its own outline or offset).
+constexpr double kMaxDashes = 1e6;
+
+// A pattern much finer than the path (--dash 1e-9 over a long curve) would
+// cut more dashes than any output holds: refused before any is cut.
+std::string dash_text(const std::vector<double>& dash) {
+    std::string t;
+    for (double v : dash) t += (t.empty() ? "" : ",") + number_string(v, 6);
+    return t;
+}
+
+void check_dash_count(const Document& in, const std::vector<double>& dash) {
+    if (dash.empty()) return;
+    // An odd pattern repeats twice (on and off swap): its period is twice its sum.
+    const bool odd = dash.size() % 2 == 1;
+    const double per_period = odd ? static_cast<double>(dash.size()) : static_cast<double>(dash.size()) / 2;
+    double period = 0, length = 0;
+    for (double v : dash) period += v;
+    if (odd) period *= 2;
+    if (!(period > 0)) return;
+    for (const auto& rec : in.curves)
+        for (const auto& sp : rec.subpaths)
+            for (const auto& c : cubics_of(sp)) length += arc_length(c);
+    const double dashes = length / period * per_period;
+    if (!(dashes > kMaxDashes)) return;
+    const double least = length * per_period / kMaxDashes * (odd ? 0.5 : 1) * 1.01;  // the pattern's sum
+    usage_error("--dash " + dash_text(dash) + " over the path's length " + number_string(length, 6) + " cuts about " +
+                number_string(dashes, 2) + " dashes, more than " + number_string(kMaxDashes) +
+                ": a pattern summing to at least " + number_string(least, 2) + " works");
+}
+
 int run_offset(const OffsetCmdOptions& o) {
     check_options(o);
     std::vector<double> dash = o.dash.empty() ? std::vector<double>{} : parse_dash(o.dash, "--dash");
     OutputFormat format = *parse_format(choose_output_format(kOffsetOutputs, o.to, o.output, "svg"));
     Document in = load(o.input, o.curve);
-    // As flatten: a tolerance double precision cannot resolve is refused.
-    Rect all = in.bounds();
-    double size = std::fabs(o.distance);
-    if (!all.empty)
-        size = std::max({size, std::fabs(all.min.x), std::fabs(all.min.y), std::fabs(all.max.x), std::fabs(all.max.y)});
-    if (*o.curve.tolerance < 1e-12 * size)
-        usage_error("--tolerance " + number_string(*o.curve.tolerance, 6) +
-                    " is below 1e-12 of the coordinates and distance (" + number_string(size, 6) +
-                    "): too fine for double precision");
+    // As flatten and fit: a tolerance double precision cannot resolve is refused.
+    check_tolerance_floor("--tolerance", *o.curve.tolerance, tolerance_scale(in.bounds(), o.distance),
+                          "the coordinates and distance");
+    check_dash_count(in, dash);
     StrokeOptions so;
     so.half_width = std::fabs(o.distance);
     so.tolerance = *o.curve.tolerance;
@@ -163,7 +191,7 @@ void setup_offset(CLI::App& app) {
     sub->add_option("--join", opts->join, "outline corners: " + choice_list(kJoins) + " (default miter)")
         ->check(CLI::IsMember(choice_names(kJoins)));
     sub->add_option("--miter-limit", opts->miter_limit, "miter length / stroke width above which a miter is bevelled (default 4)")
-        ->check(number_between(1, 1e308));
+        ->check(detail::real([](double x) { return x >= 1; }, "a number ≥ 1", "NUMBER ≥ 1"));
     sub->add_option("--cap", opts->cap, "outline open ends: " + choice_list(kCaps) + " (default butt)")
         ->check(CLI::IsMember(choice_names(kCaps)));
     sub->add_option("--dash", opts->dash, "dash pattern applied first, lengths in input units, e.g. 6,3 (as render)");

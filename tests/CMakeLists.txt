@@ -119,6 +119,7 @@ add_splice_cli_test(cli_input cli/test_input.cpp)
 add_splice_cli_test(cli_curve_options cli/test_curve_options.cpp)
 add_splice_cli_test(cli_analysis cli/test_analysis_cli.cpp)
 add_splice_cli_test(cli_fit cli/test_fit.cpp)
+add_splice_cli_test(cli_fit_noise cli/test_fit_noise.cpp)  # "noise smaller than TOL makes no corner"
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
 add_splice_cli_test(cli_rsvg_habits cli/test_rsvg_habits.cpp)

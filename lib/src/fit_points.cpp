@@ -16,29 +16,33 @@ namespace {
 
 using namespace detail;
 
-// Exact power of two bringing the largest coordinate near 1.
-double unit_scale(std::span<const Vec2> p) {
+// The power of two bringing the largest coordinate near 1, as an exponent:
+// scaling is by ldexp, exact even for subnormal inputs (whose factor 2^1070
+// is beyond the double range as a number).
+int unit_shift(std::span<const Vec2> p) {
     double m = 0;
     for (Vec2 v : p) m = std::max({m, std::fabs(v.x), std::fabs(v.y)});
-    if (!(m > 0)) return 1;
+    if (!(m > 0)) return 0;
     int e = 0;
     std::frexp(m, &e);
-    return std::ldexp(1.0, -e);
+    return -e;
 }
 
-void scale_all(FitData& f, double k) {
-    for (auto& c : f.segments) c = {k * c.p0, k * c.p1, k * c.p2, k * c.p3};
-    for (auto& v : f.control) v = k * v;
-    for (auto& t : f.knots) t *= k;
-    f.max_error *= k;
+Vec2 shifted(Vec2 v, int k) { return {std::ldexp(v.x, k), std::ldexp(v.y, k)}; }
+
+void scale_all(FitData& f, int k) {
+    for (auto& c : f.segments) c = {shifted(c.p0, k), shifted(c.p1, k), shifted(c.p2, k), shifted(c.p3, k)};
+    for (auto& v : f.control) v = shifted(v, k);
+    for (auto& t : f.knots) t = std::ldexp(t, k);
+    f.max_error = std::ldexp(f.max_error, k);
 }
 
-// The input scaled by k, exact repeats dropped (also the last point repeating
+// The input scaled by 2^k, exact repeats dropped (also the last point repeating
 // the first of a loop); `closed` drops to open for one point or a there-and-back.
-std::vector<Vec2> prepare(std::span<const Vec2> input, double k, bool& closed) {
+std::vector<Vec2> prepare(std::span<const Vec2> input, int k, bool& closed) {
     std::vector<Vec2> p;
     for (Vec2 v : input) {
-        Vec2 w = k * v;
+        Vec2 w = shifted(v, k);
         if (p.empty() || !(w == p.back())) p.push_back(w);
     }
     while (closed && p.size() > 1 && p.back() == p.front()) p.pop_back();
@@ -119,14 +123,16 @@ MaybeDiagnostic check_fit_input(std::span<const Vec2> points, const FitDataOptio
 // stuck: a handle fitted for one piece can be too long for the next).
 FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
     FitData out;
-    const double k = unit_scale(input);
-    const double tol = options.tolerance * k;
+    const int k = unit_shift(input);
+    // Unit-size points: a tolerance far beyond their size lets anything pass
+    // (capped so that its square stays finite for subnormal inputs).
+    const double tol = std::min(std::ldexp(options.tolerance, k), 1e100);
     bool closed = options.closed;
     const std::vector<Vec2> p = prepare(input, k, closed);
     out.closed = closed;
     if (p.size() == 1) {
         out.segments.push_back({p[0], p[0], p[0], p[0]});
-        scale_all(out, 1 / k);
+        scale_all(out, -k);
         return out;
     }
     const std::vector<std::size_t> corners = find_corners(p, closed, tol, options.corner_degrees);
@@ -140,7 +146,7 @@ FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
     if (loop) run_counts.push_back(pieces.size());
     if (options.continuity != FitContinuity::g1) {
         if (spline_fit(p, closed, corners, runs, run_counts, pieces.size(), tol, options.continuity, out)) {
-            scale_all(out, 1 / k);
+            scale_all(out, -k);
             return out;
         }
         out = FitData{};
@@ -159,7 +165,7 @@ FitData fit_points(std::span<const Vec2> input, const FitDataOptions& options) {
         out.max_error = std::max(out.max_error, pc.error);
     }
     out.met = out.met && met;
-    scale_all(out, 1 / k);
+    scale_all(out, -k);
     return out;
 }
 

@@ -29,11 +29,14 @@ Vec2 point_at(std::span<const Vec2> p, const std::vector<double>& s, bool closed
 }
 
 // Corners: the turn between the chords over `window` before and after each
-// point, and again over twice that (at least three samples each way); kept
-// where both are above the threshold and the first is the largest within the
-// window. A true corner turns as much at either scale; a point the noise
-// displaced by e turns about 2·atan(e/w) over a window w, much less over the
-// wider one (so noise of a quarter of the tolerance makes no corner).
+// point, and again over kConfirm times that (at least three samples each
+// way); kept where both are above the threshold and the first is the largest
+// within the window. A true corner turns as much at either scale; noise that
+// moves points by up to e (the tolerance: Gaussian noise of σ = TOL/3 reaches
+// it) tilts each chord of length w by up to atan(2e/w), so over 4·TOL the
+// false turn stays below 2·atan(1/2) = 53°, under the default 60°. A point
+// within 4·TOL of an open end is no corner (a chord there is cut short).
+constexpr double kConfirm = 4;
 std::vector<std::size_t> find_corners(std::span<const Vec2> p, bool closed, double window, double degrees) {
     std::vector<std::size_t> out;
     if (p.size() < 3 || degrees >= 180) return out;
@@ -48,12 +51,15 @@ std::vector<std::size_t> find_corners(std::span<const Vec2> p, bool closed, doub
     std::vector<double> turn(p.size(), 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!closed && (i == 0 || i + 1 == p.size())) continue;
+        // Near an open end a chord is cut short by the end, and the noise
+        // then tilts it as much as a turn: no corner within the wider scale of an end.
+        if (!closed && (s[i] < kConfirm * window || s.back() - s[i] < kConfirm * window)) continue;
         turn[i] = turn_at(i, window);
         if (!(turn[i] > limit)) continue;
         // The second scale spans three samples each way where they are sparser than the window.
         std::size_t prev = i > 0 ? i - 1 : p.size() - 1, next = i + 1 < p.size() ? i + 1 : 0;
         double gaps = (closed || (i > 0 && i + 1 < p.size())) ? length(p[i] - p[prev]) + length(p[next] - p[i]) : 0;
-        if (!(turn_at(i, std::max(2 * window, 1.5 * gaps)) > limit)) turn[i] = 0;  // noise, not a corner
+        if (!(turn_at(i, std::max(kConfirm * window, 1.5 * gaps)) > limit)) turn[i] = 0;  // noise, not a corner
     }
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!(turn[i] > limit)) continue;
