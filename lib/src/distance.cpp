@@ -152,15 +152,26 @@ struct Nearest {
 // reaches the best distance found. Each cubic is examined once per query.
 class NearestIndex {
 public:
-    explicit NearestIndex(std::span<const CubicBezier> set) : set_(set), seen_(set.size(), 0) {
-        boxes_.reserve(set.size());
-        for (const auto& c : set) {
-            boxes_.push_back(control_bounds(c));
-            all_.add(boxes_.back());
-        }
+    explicit NearestIndex(std::span<const CubicBezier> set) {
+        for (const auto& c : set) all_.add(control_bounds(c));
         double side = std::max({all_.width(), all_.height(), 1e-300});
         double n = std::max(1.0, std::sqrt(static_cast<double>(set.size())));
         cell_ = side / n;
+        // A cubic much larger than a cell (long cubics crossing each other)
+        // is listed as up to 64 parts, so that a query meets the parts near
+        // it, not every cubic whose box holds it (that made the index quadratic).
+        for (std::size_t k = 0; k < set.size(); ++k) {
+            Rect box = control_bounds(set[k]);
+            double parts = std::clamp(std::ceil(std::max(box.width(), box.height()) / cell_), 1.0, 64.0);
+            if (!(parts > 1)) {
+                add_part(set[k], k);
+                continue;
+            }
+            for (int i = 0; i < static_cast<int>(parts); ++i)
+                add_part(set[k].subsegment(i / parts, (i + 1) / parts), k);
+        }
+        seen_.assign(set_.size(), 0);
+        cell_ = side / std::max(1.0, std::sqrt(static_cast<double>(set_.size())));  // as many cells as parts
         nx_ = std::clamp(static_cast<long>(all_.width() / cell_) + 1, 1L, 4096L);
         ny_ = std::clamp(static_cast<long>(all_.height() / cell_) + 1, 1L, 4096L);
         // Big overlapping boxes list a cubic in many cells: coarsen until the
@@ -222,11 +233,18 @@ private:
             seen_[k] = stamp_;
             if (box_distance(boxes_[k], p) >= best.distance) continue;
             NearestPoint np = nearest_point(set_[k], p);
-            if (np.distance < best.distance) best = {np.distance, set_[k].eval(np.u), k};
+            if (np.distance < best.distance) best = {np.distance, set_[k].eval(np.u), owner_[k]};
         }
     }
 
-    std::span<const CubicBezier> set_;
+    void add_part(const CubicBezier& c, std::size_t owner) {
+        set_.push_back(c);
+        owner_.push_back(owner);
+        boxes_.push_back(control_bounds(c));
+    }
+
+    std::vector<CubicBezier> set_;  // the cubics, or their parts
+    std::vector<std::size_t> owner_;  // the cubic of each part
     std::vector<Rect> boxes_;
     Rect all_;
     double cell_ = 1;
