@@ -114,7 +114,7 @@ void check_dash_count(const Document& in, const std::vector<double>& dash) {
     if (!(dashes > kMaxDashes)) return;
     const double least = length * per_period / kMaxDashes * (odd ? 0.5 : 1) * 1.01;  // the pattern's sum
     usage_error("--dash " + dash_text(dash) + " over the path's length " + number_string(length, 6) + " cuts about " +
-                number_string(dashes, 2) + " dashes, more than " + number_string(kMaxDashes) +
+                number_string(dashes, 2) + " dashes, more than " + std::to_string(static_cast<long long>(kMaxDashes)) +
                 ": a pattern summing to at least " + number_string(least, 2) + " works");
 }
 

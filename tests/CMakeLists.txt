@@ -135,6 +135,7 @@ add_splice_cli_test(cli_batch cli/test_batch.cpp)
 add_splice_cli_test(cli_option_checks cli/test_option_checks.cpp)
 add_splice_cli_test(cli_hostile cli/test_hostile.cpp)
 add_splice_cli_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
+add_splice_cli_test(cli_hostile_fit_offset cli/test_hostile_fit_offset.cpp)  # fit/offset/flatten limits (tests/hostile/fit/)
 add_splice_cli_test(cli_signals cli/test_signals.cpp)
 
 # ---- rendering: SVG conformance against librsvg, and the golden images ------------
