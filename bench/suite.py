@@ -287,7 +287,7 @@ def main(argv):
         for _ in range(n):
             q = []
             for _ in range(3):
-                a += (rng.random() - 0.5) * 1.2
+                a += (rng.random() - 0.5) * 0.3
                 x += 3 * math.cos(a)
                 y += 3 * math.sin(a)
                 q.append(f"{x:.3f} {y:.3f}")
