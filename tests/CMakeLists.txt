@@ -121,6 +121,7 @@ add_splice_cli_test(cli_input cli/test_input.cpp)
 add_splice_cli_test(cli_curve_options cli/test_curve_options.cpp)
 add_splice_cli_test(cli_analysis cli/test_analysis_cli.cpp)
 add_splice_cli_test(cli_fit cli/test_fit.cpp)
+add_splice_cli_test(cli_fit_noise cli/test_fit_noise.cpp)  # "noise smaller than TOL makes no corner"
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
 add_splice_cli_test(cli_rsvg_habits cli/test_rsvg_habits.cpp)
@@ -136,6 +137,7 @@ add_splice_cli_test(cli_batch cli/test_batch.cpp)
 add_splice_cli_test(cli_option_checks cli/test_option_checks.cpp)
 add_splice_cli_test(cli_hostile cli/test_hostile.cpp)
 add_splice_cli_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
+add_splice_cli_test(cli_hostile_fit_offset cli/test_hostile_fit_offset.cpp)  # fit/offset/flatten limits (tests/hostile/fit/)
 add_splice_cli_test(cli_signals cli/test_signals.cpp)
 # Outputs: never over what a run reads, committed with their depfile, no
 # temporary left by a signal at any moment (a preloaded mkstemp sends it).
