@@ -5,6 +5,7 @@
 # graphics modules, loaded at run time for SVG and PDF input only.
 add_library(splice_formats STATIC
   src/color.cpp
+  src/length.cpp
   src/curve_driver.cpp
   src/document.cpp
   src/depfile.cpp
