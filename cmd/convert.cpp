@@ -22,6 +22,7 @@
 #include "output_options.hpp"
 #include "curve_options.hpp"
 #include "output_names.hpp"
+#include "render_options.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -42,6 +43,9 @@ struct ConvertOptions {
     std::vector<double> circle, ellipse, arc;
     bool strict = false;
     bool keep_transforms = false;
+    std::optional<bool> y_up;  // set only when --y-up is given (true, or --y-up=false)
+    bool y_up_flag = false;
+    std::vector<double> frame;  // --frame X0,Y0,X1,Y1
 };
 
 // A --margin that is finite but makes the SVG frame overflow (--margin 1e308)
@@ -95,6 +99,8 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     WriterOptions wo;
     wo.precision = o.precision;
     wo.margin = o.margin;
+    wo.y_up = o.y_up;
+    if (!o.frame.empty()) wo.frame = frame_option(o.frame);
     auto writer = make_writer(format, out, wo);
     if (kind == InputKind::svg) {
         read_svg(*in, so, *writer);
@@ -191,6 +197,9 @@ void setup_convert(CLI::App& app) {
     add_precision_option(sub, opts->precision);
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
+    auto* y_up = sub->add_flag("--y-up", opts->y_up_flag,
+                  "SVG: y grows upwards, as render --y-up (over the file's `y-up`; --y-up=false: down)");
+    add_frame_option(sub, opts->frame);
     sub->add_option("--max-input-size", opts->max_input_size,
                     "refuse SVG input larger than this many bytes (default 67108864, 64 MiB)")
         ->check(positive_whole_number<std::size_t>());
@@ -199,7 +208,9 @@ void setup_convert(CLI::App& app) {
     sub->add_flag("--keep-transforms", opts->keep_transforms,
                   "SVG output from SVG input: keep transform attributes instead of applying them to coordinates");
     add_batch_options(sub, opts->batch);
-    sub->callback([opts] { g_status = run_convert(*opts); });
+    sub->callback([opts, y_up] {
+        if (y_up->count()) opts->y_up = opts->y_up_flag;
+        g_status = run_convert(*opts); });
 }
 
 }  // namespace splice::cmd

@@ -67,7 +67,7 @@ int run_flatten(const FlattenCmdOptions& o) {
     for (const auto& rec : doc.curves) {
         PolylineCurve pc;
         pc.name = rec.info.name;
-        pc.y_up = rec.info.style.y_up;
+        pc.y_up = rec.info.style.y_up.value_or(false);
         Stats st;
         for (const auto& sp : rec.subpaths) {
             auto chain = cubics_of(sp);

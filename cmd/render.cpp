@@ -37,11 +37,14 @@ struct RenderOptions {
     std::string input = "-";
     std::string output = "-";
     std::string to;
-    std::optional<double> width, height, zoom, zoom_x, zoom_y, margin, stroke_width;
+    std::optional<std::string> width, height, stroke_width;  // lengths (parse_length)
+    std::optional<double> zoom, zoom_x, zoom_y, margin;
     std::optional<double> dpi, dpi_x, dpi_y;
     bool keep_aspect = false, unlimited = false;
     std::string background, stroke, fill, dash;
-    bool y_up = false;
+    std::optional<bool> y_up;  // set only when --y-up is given (true, or --y-up=false)
+    bool y_up_flag = false;
+    std::vector<double> frame;  // --frame X0,Y0,X1,Y1
     std::vector<std::string> show;
     long long max_pixels = 100'000'000;
     int png_compression = kDefaultPngCompression;
@@ -93,10 +96,14 @@ RenderTarget target_of(const RenderOptions& o, const std::string& output) {
     return t;
 }
 
+// A -w/-h length in px, as rsvg-convert 2.54: a unit converts at the
+// resolution along its axis (--dpi-x, --dpi-y; default 96), a bare number is px.
+double size_px(const Length& l, double dpi) { return l.on_output() ? l.px(dpi) : l.value; }
+
 SizeOptions size_of(const RenderOptions& o, const RenderTarget& t) {
     SizeOptions size;
-    size.width = o.width;
-    size.height = o.height;
+    if (o.width) size.width = size_px(*parse_length(*o.width, LengthUnit::px), t.dpi);
+    if (o.height) size.height = size_px(*parse_length(*o.height, LengthUnit::px), t.dpi_y);
     size.zoom_x = o.zoom ? *o.zoom : o.zoom_x.value_or(1);
     size.zoom_y = o.zoom ? *o.zoom : o.zoom_y.value_or(1);
     size.keep_aspect = o.keep_aspect;
@@ -126,21 +133,30 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     so.y_up = o.y_up;
     if (!o.stroke.empty()) so.style.stroke = paint_option(o.stroke, "--stroke");
     if (!o.fill.empty()) so.style.fill = paint_option(o.fill, "--fill");
-    so.style.stroke_width = o.stroke_width;
-    if (!o.dash.empty()) so.style.dash = parse_dash(o.dash, "--dash");
+    if (o.stroke_width) so.style.stroke_width = parse_length(*o.stroke_width);
+    if (!o.dash.empty()) so.style.dash = parse_dash_lengths(o.dash, "--dash");
+    if (!o.frame.empty()) so.frame = frame_option(o.frame);
     std::string show;
     for (const auto& s : o.show) show += s + ",";
     so.show = parse_show(show);
     Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.pts, so.show.uses_control_points());
+    std::optional<Length> file_width, file_height;  // the file's `size W H`, which -w and -h override
+    for (const auto& c : doc.curves)
+        if (c.info.style.width) file_width = c.info.style.width, file_height = c.info.style.height;
     Scene scene = build_scene(std::move(doc), so);
     size.default_side = kDefaultSide;  // the width and height convert's SVG says
+    if (file_width && !o.width && !o.height) {
+        size.width = size_px(*file_width, t.dpi);
+        size.height = size_px(*file_height, t.dpi_y);
+    }
     // A plot with no size asked for: 512 x 384, x and y scaled separately.
-    if ((so.show.axes || so.show.grid) && !o.width && !o.height && size.zoom_x == 1 && size.zoom_y == 1) {
+    if ((so.show.axes || so.show.grid) && !size.width && !size.height && size.zoom_x == 1 && size.zoom_y == 1) {
         size.width = kDefaultSide;
         size.height = 0.75 * kDefaultSide;
     }
     t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, name);
     add_axes(scene, t.canvas);
+    resolve_lengths(scene, t.canvas);
     check_drawable(t, scene.frame, name);
     deliver(o, output, [&] { return render_scene(scene, t); });
 }
@@ -154,6 +170,7 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     if (!o.show.empty()) only_pts = "--show";
     else if (o.y_up) only_pts = "--y-up";
     else if (o.margin) only_pts = "--margin";
+    else if (!o.frame.empty()) only_pts = "--frame";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
     else if (o.curve.any()) only_pts = "basis options";
     if (only_pts)
@@ -235,11 +252,14 @@ void setup_render(CLI::App& app) {
                     "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
                     "case, else png)")
         ->transform(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));  // "PDF" becomes "pdf"
-    sub->add_option("-w,--width", o->width, "width in px; alone it keeps the aspect ratio")->check(positive_number());
+    sub->add_option("-w,--width", o->width,
+                    "width: px, or a length with a unit (8cm, 3in, 200pt, 96px; at --dpi-x); alone it keeps the aspect "
+                    "ratio")
+        ->check(positive_length(LengthUnit::px));
     sub->add_option("-h,--height", o->height,
-                    "height in px; alone it keeps the aspect ratio; with --width the picture is stretched to exactly "
-                    "W x H (x and y scale separately) unless -a")
-        ->check(positive_number());
+                    "height: px or a length (as --width, at --dpi-y); alone it keeps the aspect ratio; with --width the "
+                    "picture is stretched to exactly W x H (x and y scale separately) unless -a")
+        ->check(positive_length(LengthUnit::px));
     sub->add_flag("-a,--keep-aspect-ratio", o->keep_aspect,
                   "with --width and --height: fit inside W x H keeping the aspect ratio instead of stretching");
     sub->add_option("-z,--zoom", o->zoom,
@@ -262,14 +282,19 @@ void setup_render(CLI::App& app) {
                     "background color: #rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS name (default transparent)");
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
-    sub->add_flag("--y-up", o->y_up, "y grows upwards (mathematical plots); labels stay upright");
+    auto* y_up = sub->add_flag("--y-up", o->y_up_flag,
+                  "y grows upwards (mathematical plots; the default with axes or grid; --y-up=false: down); labels stay "
+                  "upright");
+    add_frame_option(sub, o->frame);
     sub->add_option("--show", o->show, "constructions to draw, comma-separated (repeatable): " + std::string(show_names()))
         ->allow_extra_args(false);
     sub->add_option("--stroke", o->stroke, "curve color (default black; a curve's `stroke` directive wins)");
-    sub->add_option("--stroke-width", o->stroke_width, "curve width in input units (default as convert's SVG)")
-        ->check(positive_number());
+    sub->add_option("--stroke-width", o->stroke_width,
+                    "curve width: a number in input units, or a length with a unit: 1.5pt, 0.5mm, 2px (default 1.5pt; "
+                    "a curve's `stroke-width` wins)")
+        ->check(positive_length(LengthUnit::input));
     sub->add_option("--fill", o->fill, "fill color (default none)");
-    sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
+    sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3, or with units: 3pt,2pt (default solid)");
     auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
                                       "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
                           ->check(positive_whole_number<std::size_t>());
@@ -285,7 +310,9 @@ void setup_render(CLI::App& app) {
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
     add_batch_options(sub, o->batch);
-    sub->callback([o] { g_status = run_renders(*o); });
+    sub->callback([o, y_up] {
+        if (y_up->count()) o->y_up = o->y_up_flag;
+        g_status = run_renders(*o); });
 }
 
 }  // namespace splice::cmd

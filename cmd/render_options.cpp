@@ -1,5 +1,9 @@
 #include "render_options.hpp"
 
+#include <cmath>
+
+#include "validators.hpp"
+
 #include <splice/formats/errors.hpp>
 #include <splice/formats/pts_reader.hpp>
 
@@ -61,15 +65,28 @@ ShowList parse_show(const std::string& list) {
 
 std::vector<double> parse_dash(const std::string& text, const std::string& option) {
     std::vector<double> d;
+    for (const Length& l : parse_dash_lengths(text, option)) {
+        if (l.on_output())
+            throw Error(kExitUsage, option + ": expected lengths in input units like 4,2 (no unit here), found " + quote(text));
+        d.push_back(l.value);
+    }
+    return d;
+}
+
+std::vector<Length> parse_dash_lengths(const std::string& text, const std::string& option) {
+    std::vector<Length> d;
     if (trim(text) == "none") return d;
     std::string cur;
     double sum = 0;
     auto flush = [&] {
         if (cur.empty()) return;
-        auto v = parse_number(cur);
-        if (!v || *v < 0) throw Error(kExitUsage, option + ": expected non-negative lengths like 4,2, found " + quote(cur));
+        auto v = parse_length(cur);
+        if (!v || v->value < 0)
+            throw Error(kExitUsage, option + ": expected non-negative lengths like 4,2 or 3pt,2pt, found " + quote(cur));
+        if (!d.empty() && d.front().on_output() != v->on_output())
+            throw Error(kExitUsage, option + ": dash lengths are all in input units or all with a unit, found " + quote(text));
         d.push_back(*v);
-        sum += *v;
+        sum += v->px();
         cur.clear();
     };
     for (char c : text) {
@@ -79,6 +96,24 @@ std::vector<double> parse_dash(const std::string& text, const std::string& optio
     flush();
     if (d.empty() || sum <= 0) throw Error(kExitUsage, option + ": expected lengths like 4,2 (not all 0), or none");
     return d;
+}
+
+void add_frame_option(CLI::App* sub, std::vector<double>& frame) {
+    sub->add_option("--frame", frame,
+                    "the drawn region X0,Y0,X1,Y1 in input units, whatever the curves reach (over the file's `frame`; "
+                    "no margin): moving a point no longer changes the picture's size")
+        ->delimiter(',')
+        ->expected(4)
+        ->check(finite_number());
+}
+
+CurveStyle::Region frame_option(const std::vector<double>& v) {
+    CurveStyle::Region r{v[0], v[1], v[2], v[3]};
+    if (!(r.x1 > r.x0) || !(r.y1 > r.y0))
+        throw Error(kExitUsage, "--frame: expected X0,Y0,X1,Y1 with X0 < X1 and Y0 < Y1");
+    if (!std::isfinite(r.x1 - r.x0) || !std::isfinite(r.y1 - r.y0))
+        throw Error(kExitUsage, "--frame: the region is larger than the largest double (1.8e308)");
+    return r;
 }
 
 }  // namespace splice::cmd

@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <splice/formats/length.hpp>
 #include <splice/formats/pts_reader.hpp>
 
 namespace splice::cmd {
@@ -59,6 +60,20 @@ inline CLI::Validator finite_number() {
 // A finite number > 0 (sizes, tolerances, dpi, widths).
 inline CLI::Validator positive_number() {
     return detail::real([](double x) { return x > 0; }, "a positive number", "POSITIVE");
+}
+
+// A length > 0 with an optional unit (formats::parse_length): -w 8cm, 3in,
+// 200pt, 96px, --stroke-width 1.5pt; `bare` says what a plain number means.
+inline CLI::Validator positive_length(formats::LengthUnit bare) {
+    return CLI::Validator(
+        [bare](std::string& v) {
+            auto l = formats::parse_length(v, bare);
+            if (l && l->value > 0) return std::string();
+            if (std::string note = detail::overflow_note(v); !note.empty()) return note;
+            return "expected a positive number, or a length with a unit (" + std::string(formats::kLengthUnits) +
+                   "), found " + v;
+        },
+        "LENGTH");
 }
 
 // A finite number ≥ 0 (margins, distances).

@@ -59,8 +59,7 @@ cairo_font_face_t* label_font() {
     return font.cairo;
 }
 
-// `pen` maps the item's sizes (font, offsets) to device units: the picture's
-// pen scale (sf::pen_scale) times the page unit.
+// `pen` maps the item's sizes (font, offsets; px) to device units: the page unit.
 void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen) {
     double x = it.at.x, y = it.at.y;
     cairo_user_to_device(cr, &x, &y);
@@ -150,19 +149,18 @@ void draw(cairo_t* cr, const sf::Scene& scene, const sf::RenderTarget& t) {
         cairo_translate(cr, -f.x, -f.y);
     }
     cairo_get_matrix(cr, &geometry);
-    // Pens: the geometry's own matrix when x and y scale alike (as an SVG
-    // renderer strokes convert's output), else a uniform scale.
-    const double k = sf::pen_scale(t.canvas, f.width, f.height);
-    cairo_matrix_t upright = base;
-    cairo_matrix_scale(&upright, k, k);
-    pen = t.canvas.stretched() ? upright : geometry;
+    // Pens, markers and text in output px (the scene's sizes are resolved:
+    // resolve_lengths), stroked under the page's own px matrix, so Cairo's
+    // stroker sees the same numbers whatever the coordinates' scale.
+    const cairo_matrix_t upright = base;
+    pen = base;
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
     for (const auto& it : scene.items) {
         if (it.kind == sf::SceneItem::Kind::text) {
             cairo_set_matrix(cr, &geometry);
-            draw_text(cr, it, k * std::hypot(base.xx, base.yx));
+            draw_text(cr, it, std::hypot(base.xx, base.yx));
         } else {
             draw_path(cr, it, geometry, pen, upright);
         }

@@ -185,7 +185,7 @@ private:
     // ---- directives ----
 
     // How many values a directive takes.
-    enum class Arity { one, optional_one, some, two };
+    enum class Arity { one, optional_one, some, two, four };
     // Where a directive may stand: before the current curve's first point
     // (the file's defaults before any point or `curve`, else the curve's
     // settings), or anywhere (`curve`).
@@ -216,6 +216,8 @@ private:
             {"stroke-width", Arity::one, Where::before_points, &R::stroke_width},
             {"dash", Arity::some, Where::before_points, &R::dash},
             {"y-up", Arity::optional_one, Where::before_points, &R::y_up},
+            {"frame", Arity::four, Where::before_points, &R::frame},
+            {"size", Arity::two, Where::before_points, &R::size},
             {"continuity", Arity::one, Where::before_points, &R::plain_number, &B::continuity, &S::continuity_pos},
             {"bias", Arity::one, Where::before_points, &R::plain_number, &B::bias, &S::bias_pos},
             {"alpha", Arity::one, Where::before_points, &R::plain_number, &B::alpha, &S::alpha_pos},
@@ -249,6 +251,7 @@ private:
             break;
         case Arity::some: expect_some_args(); break;
         case Arity::two: expect_args(2); break;
+        case Arity::four: expect_args(4); break;
         }
     }
 
@@ -309,6 +312,46 @@ private:
         s.style.y_up = flag_value();
     }
 
+    // `frame X0 Y0 X1 Y1`: the drawn region, for the whole figure.
+    void frame(const Directive&, Settings& s) {
+        if (&s != &defaults_)
+            fail(pos_of(tokens_[0]), "frame is the whole figure's: put it before the first `curve` and point");
+        double v[4];
+        for (int i = 0; i < 4; ++i) v[i] = number(tokens_[static_cast<std::size_t>(i + 1)]);
+        if (!(v[2] > v[0])) fail(pos_of(tokens_[3]), "frame: X1 must be greater than X0, found " + quote(tokens_[3].text));
+        if (!(v[3] > v[1])) fail(pos_of(tokens_[4]), "frame: Y1 must be greater than Y0, found " + quote(tokens_[4].text));
+        if (!std::isfinite(v[2] - v[0]) || !std::isfinite(v[3] - v[1]))
+            fail(pos_of(tokens_[1]), "frame: the region is larger than the largest double (1.8e308)");
+        s.style.frame = CurveStyle::Region{v[0], v[1], v[2], v[3]};
+    }
+
+    // `size W H`: the picture's size, as -w and -h (a bare number is px).
+    void size(const Directive&, Settings& s) {
+        if (&s != &defaults_)
+            fail(pos_of(tokens_[0]), "size is the whole figure's: put it before the first `curve` and point");
+        Length l[2];
+        for (std::size_t i = 0; i < 2; ++i) {
+            auto v = parse_length(tokens_[i + 1].text, LengthUnit::px);
+            if (!v || !(v->value > 0))
+                fail(pos_of(tokens_[i + 1]), std::string("size: expected a positive length (a number of px, or with a unit: ") +
+                                                 std::string(kLengthUnits) + "), found " + quote(tokens_[i + 1].text));
+            l[i] = *v;
+        }
+        s.style.width = l[0];
+        s.style.height = l[1];
+    }
+
+    // A width or dash length: a number (input units) or a number with a unit.
+    Length length(const Token& t) {
+        auto l = parse_length(t.text);
+        if (!l) {
+            std::string_view s = t.text;
+            if (!s.empty() && s[0] != '-' && s[0] != '.' && s[0] != '+' && !(s[0] >= '0' && s[0] <= '9')) number(t);
+            fail(pos_of(t), "expected a number, or a length with a unit (" + std::string(kLengthUnits) + "), found " + quote(s));
+        }
+        return *l;
+    }
+
     void ends(const Directive&, Settings& s) {
         std::string_view a = tokens_[1].text;
         std::optional<Ends> e = parse_choice(kEndsChoices, a, true);
@@ -330,23 +373,26 @@ private:
     }
 
     void stroke_width(const Directive&, Settings& s) {
-        double w = number(tokens_[1]);
-        if (!(w > 0)) fail(pos_of(tokens_[1]), "stroke-width must be positive, found " + quote(tokens_[1].text));
+        Length w = length(tokens_[1]);
+        if (!(w.value > 0)) fail(pos_of(tokens_[1]), "stroke-width must be positive, found " + quote(tokens_[1].text));
         s.style.stroke_width = w;
     }
 
     void dash(const Directive&, Settings& s) {
-        std::vector<double> dash;
+        std::vector<Length> dash;
         if (tokens_.size() == 2 && ascii_iequals(tokens_[1].text, "none")) {
             s.style.dash = dash;
             return;
         }
         double sum = 0;
         for (std::size_t i = 1; i < tokens_.size(); ++i) {
-            double v = number(tokens_[i]);
-            if (v < 0) fail(pos_of(tokens_[i]), "dash lengths must not be negative, found " + quote(tokens_[i].text));
+            Length v = length(tokens_[i]);
+            if (v.value < 0) fail(pos_of(tokens_[i]), "dash lengths must not be negative, found " + quote(tokens_[i].text));
+            if (!dash.empty() && dash.front().on_output() != v.on_output())
+                fail(pos_of(tokens_[i]), "dash lengths are all in input units or all with a unit, found " +
+                                             quote(tokens_[1].text) + " and " + quote(tokens_[i].text));
             dash.push_back(v);
-            sum += v;
+            sum += v.px();
         }
         if (sum <= 0) fail(pos_of(tokens_[1]), "dash lengths must not all be 0 (use `dash none` for a solid line)");
         s.style.dash = dash;

@@ -28,7 +28,9 @@ const Color kWhite{1, 1, 1, 1};
 const Color kLevels[] = {{0.53, 0.53, 0.53, 1}, {0.12, 0.47, 0.71, 1}, {0.17, 0.63, 0.17, 1},
                          {0.58, 0.40, 0.74, 1}, {1.0, 0.50, 0.05, 1}, {0.55, 0.34, 0.29, 1}};
 
-constexpr double kLabelSize = 8;  // label font size in stroke widths
+constexpr double kLabelSize = 6;  // label font size in lecture units (12 px: 9 pt)
+// The lecture elements' unit: the default pen, fixed on the output (px).
+constexpr double kUnit = kDefaultPenPx;
 
 Paint paint(Color c) { return Paint{false, c}; }
 const Paint kNone{true, {}};
@@ -57,6 +59,7 @@ SceneItem stroked(std::vector<Subpath> sp, Color c, double width, std::vector<do
     it.fill = kNone;
     it.stroke_width = width;
     it.dash = std::move(dash);
+    it.pen_px = it.dash_px = true;
     return it;
 }
 
@@ -68,6 +71,7 @@ SceneItem dot(Vec2 p, double r, Color fill, Color ring, double ring_width) {
     it.fill = paint(fill);
     it.stroke = ring_width > 0 ? paint(ring) : kNone;
     it.stroke_width = ring_width;
+    it.pen_px = true;
     return it;
 }
 
@@ -99,26 +103,40 @@ class Builder {
 public:
     Builder(const Document& doc, const SceneOptions& o, Document* movable = nullptr)
         : doc_(doc), o_(o), movable_(o.show.uses_segments_after_curves() ? nullptr : movable) {
-        y_up_ = o.y_up;
-        for (const auto& c : doc.curves) y_up_ = y_up_ || c.info.style.y_up;
+        // The command line, else the file, else up in a plot.
+        std::optional<bool> file_y_up;
+        for (const auto& c : doc.curves)
+            if (c.info.style.y_up) file_y_up = c.info.style.y_up;  // one figure-wide setting, on every curve
+        y_up_ = o.y_up.value_or(file_y_up.value_or(o.show.axes || o.show.grid));
+        fixed_ = o.frame;
+        for (const auto& c : doc.curves)
+            if (!fixed_ && c.info.style.frame) fixed_ = c.info.style.frame;
     }
 
     Scene build() {
         Rect curves = doc_.bounds();
         Frame base = frame_for(curves, o_.margin);
+        if (fixed_) base = pinned();
         side_ = std::max(base.width, base.height);
+        // Input units per lecture unit at the default size (for the labels' room).
+        unit_in_input_ = kUnit * side_ / kDefaultSide;
         Rect all = curves;
-        overlays(all, /*measure=*/true);
         Scene s;
-        s.frame = frame_for(all, o_.margin);
         s.y_up = y_up_;
         s.axes = o_.show.axes;
         s.grid = o_.show.grid;
-        if (s.axes || s.grid) {
-            s.data = plot_frame(all, s.frame);
-            s.frame = s.data;
+        if (fixed_) {
+            s.frame = base;
+            if (s.axes || s.grid) s.data = base;
+        } else {
+            overlays(all, /*measure=*/true);
+            s.frame = frame_for(all, o_.margin);
+            if (s.axes || s.grid) {
+                s.data = plot_frame(all, s.frame);
+                s.frame = s.data;
+            }
         }
-        u_ = s.frame.stroke_width;
+        u_ = kUnit;
         items_ = &s.items;
         underlays();
         curves_items();
@@ -154,8 +172,16 @@ private:
             const CurveStyle& fs = c.info.style;
             it.stroke = fs.stroke ? *fs.stroke : o_.style.stroke ? *o_.style.stroke : paint({0, 0, 0, 1});
             it.fill = fs.fill ? *fs.fill : o_.style.fill ? *o_.style.fill : kNone;
-            it.stroke_width = fs.stroke_width ? *fs.stroke_width : o_.style.stroke_width ? *o_.style.stroke_width : u_;
-            it.dash = fs.dash ? *fs.dash : o_.style.dash ? *o_.style.dash : std::vector<double>{};
+            Length w = fs.stroke_width ? *fs.stroke_width
+                       : o_.style.stroke_width ? *o_.style.stroke_width
+                                               : Length{kDefaultPenPt, LengthUnit::pt};
+            it.stroke_width = w.px();
+            it.pen_px = w.on_output();
+            const std::vector<Length>* dash = fs.dash ? &*fs.dash : o_.style.dash ? &*o_.style.dash : nullptr;
+            if (dash) {
+                for (const Length& l : *dash) it.dash.push_back(l.px());
+                it.dash_px = !dash->empty() && dash->front().on_output();
+            }
             items_->push_back(std::move(it));
         }
     }
@@ -271,7 +297,7 @@ private:
             for (Vec2 q : j) {
                 double h = 2 * u_;
                 SceneItem it = stroked({polyline({Vec2{-h, -h}, Vec2{h, -h}, Vec2{h, h}, Vec2{-h, h}}, true)}, kJoint,
-                                       0.6 * u_);
+                                       0.6 * u_);  // px, as every lecture size
                 it.marker = true;
                 it.at = q;
                 it.fill = paint(kWhite);
@@ -285,7 +311,7 @@ private:
     // which depends on the bounds, so use the curves-only frame's (close to
     // the final one; the margin absorbs the rest).
     void label_bounds(const std::vector<Vec2>& p, Rect& bounds) const {
-        double u = frame_for(doc_.bounds(), o_.margin).stroke_width;
+        double u = unit_in_input_;
         double up = y_up_ ? 1 : -1;
         for (std::size_t i = 0; i < p.size(); ++i) {
             double chars = 1 + std::to_string(i).size();
@@ -305,6 +331,7 @@ private:
             it.text.assign(1, bezier ? 'V' : 'P');
             it.text += std::to_string(i);
             it.font_size = kLabelSize * u_;
+            it.pen_px = true;
             it.color = kLabel;
             items_->push_back(std::move(it));
         }
@@ -323,8 +350,20 @@ private:
         return f;
     }
 
+    // The pinned frame (`frame`, --frame) as a Frame.
+    Frame pinned() const {
+        Frame f;
+        f.x = fixed_->x0;
+        f.y = fixed_->y0;
+        f.width = fixed_->x1 - fixed_->x0;
+        f.height = fixed_->y1 - fixed_->y0;
+        return f;
+    }
+
     const Document& doc_;
     const SceneOptions& o_;
+    std::optional<CurveStyle::Region> fixed_;
+    double unit_in_input_ = 1;
     Document* movable_;  // the same document, when its segments may be moved into the scene
     std::vector<SceneItem>* items_ = nullptr;
     double u_ = 1, side_ = 1;
@@ -407,48 +446,78 @@ void add_axes(Scene& sc, Canvas& c) {
     // The data's top edge lands `top` px below the canvas's: device y is
     // (y - frame.y)·sy, or (frame.y + height - y)·sy with y up.
     f.y = sc.y_up ? d.y + d.height + top / sy - f.height : d.y - top / sy;
-    const double k = pen_scale(c, f.width, f.height);
-    const double base = sc.y_up ? d.y : d.y + d.height;  // the bottom axis, in curve units
+    // Grid lines, axes and ticks are 1 px wide on pixel centres: Cairo then
+    // draws each as one row of opaque pixels, as poppler does a thin line of
+    // the PDF (two half-covered rows would differ from poppler's one).
+    auto snap_x = [&](double v) { return f.x + (std::floor((v - f.x) * sx) + 0.5) / sx; };
+    auto snap_y = [&](double v) {
+        double dev = sc.y_up ? (f.y + f.height - v) * sy : (v - f.y) * sy, at = std::floor(dev) + 0.5;
+        return sc.y_up ? f.y + f.height - at / sy : f.y + at / sy;
+    };
+    const double base = snap_y(sc.y_up ? d.y : d.y + d.height);  // the bottom axis, in curve units
+    const double left_x = snap_x(d.x);
     std::vector<SceneItem> under;
     if (sc.grid) {
         std::vector<Subpath> lines;
-        for (double v : tx.at) lines.push_back(polyline({{v, d.y}, {v, d.y + d.height}}, false));
-        for (double v : ty.at) lines.push_back(polyline({{d.x, v}, {d.x + d.width, v}}, false));
-        under.push_back(stroked(std::move(lines), kGrid, 1 / k));
+        for (double v : tx.at) lines.push_back(polyline({{snap_x(v), d.y}, {snap_x(v), d.y + d.height}}, false));
+        for (double v : ty.at) lines.push_back(polyline({{d.x, snap_y(v)}, {d.x + d.width, snap_y(v)}}, false));
+        under.push_back(stroked(std::move(lines), kGrid, 1.0));
     }
     if (sc.axes) {
-        under.push_back(stroked({polyline({{d.x, d.y}, {d.x, d.y + d.height}}, false),
+        under.push_back(stroked({polyline({{left_x, d.y}, {left_x, d.y + d.height}}, false),
                                  polyline({{d.x, base}, {d.x + d.width, base}}, false)},
-                                kAxis, 1 / k));
+                                kAxis, 1.0));
         auto label = [&](Vec2 at, const std::string& text, double dx, double dy, double align) {
             SceneItem it;
             it.kind = SceneItem::Kind::text;
             it.at = at;
-            it.dx = dx / k;
-            it.dy = dy / k;
+            it.dx = dx;
+            it.dy = dy;
             it.align = align;
             it.text = text;
-            it.font_size = font / k;
+            it.font_size = font;
+            it.pen_px = true;
             it.color = kAxis;
             under.push_back(std::move(it));
         };
         for (std::size_t i = 0; i < tx.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {0, tick / k}}, false)}, kAxis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {0, tick}}, false)}, kAxis, 1.0);
             t.marker = true;
-            t.at = {tx.at[i], base};
+            t.at = {snap_x(tx.at[i]), base};
             under.push_back(std::move(t));
-            label({tx.at[i], base}, lx[i], 0, tick + gap + 0.76 * font, 0.5);
+            label({snap_x(tx.at[i]), base}, lx[i], 0, tick + gap + 0.76 * font, 0.5);
         }
         for (std::size_t i = 0; i < ty.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {-tick / k, 0}}, false)}, kAxis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {-tick, 0}}, false)}, kAxis, 1.0);
             t.marker = true;
-            t.at = {d.x, ty.at[i]};
+            t.at = {left_x, snap_y(ty.at[i])};
             under.push_back(std::move(t));
-            label({d.x, ty.at[i]}, ly[i], -(tick + gap), 0.36 * font, 1);
+            label({left_x, snap_y(ty.at[i])}, ly[i], -(tick + gap), 0.36 * font, 1);
         }
         sc.has_text = true;
     }
     sc.items.insert(sc.items.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
+}
+
+void resolve_lengths(Scene& sc, const Canvas& c) {
+    const double k = pen_scale(c, sc.frame.width, sc.frame.height);
+    for (SceneItem& it : sc.items) {
+        if (!it.pen_px) {
+            it.stroke_width *= k;
+            it.font_size *= k;
+            it.dx *= k;
+            it.dy *= k;
+            if (it.marker)
+                for (Subpath& sp : it.subpaths)
+                    for (Segment& seg : sp.segments)
+                        for (Vec2* q : {&seg.c.p0, &seg.c.p1, &seg.c.p2, &seg.c.p3}) *q = *q * k;
+            it.pen_px = true;
+        }
+        if (!it.dash_px) {
+            for (double& d : it.dash) d *= k;
+            it.dash_px = true;
+        }
+    }
 }
 
 namespace {
@@ -486,19 +555,70 @@ Size2 final_size(Size2 n, const SizeOptions& o) {
 }  // namespace
 
 
+namespace {
+// v to the nearest multiple of 10^e, read back from its decimal digits (so it
+// prints as those digits).
+double round_to_decimal(double v, int e) {
+    char buf[64];
+    double q = std::round(v / std::pow(10.0, e));
+    if (!std::isfinite(q) || std::fabs(q) > 1e15) return v;
+    std::snprintf(buf, sizeof buf, "%.0fe%d", q, e);
+    double r = std::strtod(buf, nullptr);
+    return std::isfinite(r) ? r : v;
+}
+// Whole px, rounding up, forgiving the 7-digit rounding of a natural view (at most 1e-3 px).
+double whole_px(double v) { return std::max(1.0, std::ceil(v - 1e-3)); }
+}  // namespace
+
+NaturalView natural_view(const Frame& f, double side) {
+    NaturalView v;
+    v.frame = f;
+    if (!f.is_finite() || !(f.width > 0) || !(f.height > 0)) {
+        v.width = v.height = side;
+        return v;
+    }
+    const bool wide = f.width >= f.height;
+    const double big = wide ? f.width : f.height;
+    int e = static_cast<int>(std::floor(std::log10(big))) - 6;
+    Frame g = f;
+    if (wide) {
+        v.width = side;
+        v.height = whole_px(f.height * (side / f.width));
+        double h = v.height * (f.width / side);
+        g.y -= 0.5 * (h - f.height);
+        g.height = h;
+    } else {
+        v.height = side;
+        v.width = whole_px(f.width * (side / f.height));
+        double w = v.width * (f.height / side);
+        g.x -= 0.5 * (w - f.width);
+        g.width = w;
+    }
+    Frame r = g;
+    r.x = round_to_decimal(g.x, e);
+    r.y = round_to_decimal(g.y, e);
+    r.width = round_to_decimal(g.width, e);
+    r.height = round_to_decimal(g.height, e);
+    if (r.is_finite() && r.width > 0 && r.height > 0) g = r;
+    v.frame = g;
+    v.scale = wide ? side / g.width : side / g.height;
+    return v;
+}
+
 Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string& name) {
     Canvas c;
     Size2 n{nw, nh};
     if (o.default_side) {  // the larger side exactly, the other as convert's SVG computes it
-        double side = *o.default_side;
-        n = nw >= nh ? Size2{side, nh * (side / nw)} : Size2{nw * (side / nh), side};
+        NaturalView v = natural_view(Frame{0, 0, nw, nh, 1}, *o.default_side);
+        n = Size2{v.width, v.height};
     }
     Size2 f = final_size(n, o);
     c.width = f.w;
     c.height = f.h;
     c.scale = f.w / nw;
     c.scale_y = f.h / nh;
-    if (std::fabs(c.scale - c.scale_y) <= 1e-12 * c.scale) c.scale_y = c.scale;  // uniform: exactly
+    // Uniform: exactly (a natural view's rounded frame is within 1e-6 of its whole-px size).
+    if (std::fabs(c.scale - c.scale_y) <= (o.default_side ? 1e-6 : 1e-12) * c.scale) c.scale_y = c.scale;
     double s = std::max(c.scale, c.scale_y);
     // Whole pixels round up (as rsvg-convert), forgiving the last bits of a
     // division (400 / 330.5 * 330.5 is 400).

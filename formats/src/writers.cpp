@@ -78,7 +78,10 @@ public:
     // Room for the <svg> and <g> start tags, filled in by finish().
     static constexpr std::size_t kHeaderRoom = 400;
 
-    SvgWriter(Output& out, const WriterOptions& o) : n_(out, o.precision), d_(n_), margin_(o.margin) {
+    SvgWriter(Output& out, const WriterOptions& o)
+        : n_(out, o.precision), d_(n_), margin_(o.margin) {
+        y_up_option_ = o.y_up;
+        frame_ = o.frame;
         out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         header_at_ = out.offset();
         out.write(std::string(kHeaderRoom, ' '));
@@ -86,7 +89,9 @@ public:
     }
     void begin_curve(const CurveInfo& info) override {
         Output& o = n_.out();
-        y_up_ = y_up_ || info.style.y_up;
+        if (info.style.y_up) y_up_ = *info.style.y_up;
+        if (!frame_) frame_ = info.style.frame;
+        if (info.style.width) width_ = info.style.width, height_ = info.style.height;
         o.write("<path");
         if (!info.name.empty()) {
             o.write(" id=\"");
@@ -117,13 +122,28 @@ public:
         Output& o = n_.out();
         o.write("</g>\n</svg>\n");
         Frame f = frame_for(bounds_, margin_);
+        if (frame_) f = Frame{frame_->x0, frame_->y0, frame_->x1 - frame_->x0, frame_->y1 - frame_->y0, 1};
         if (!f.is_finite())
             throw Error(kExitData, o.name() + ": arithmetic overflow: the curves span more than the double range, "
                                              "so no SVG frame (viewBox) can hold them");
-        std::string h = svg_document_open(f, y_up_);
+        SvgOpening open = svg_document_open(f, y_up_option_.value_or(y_up_), width_, height_);
+        std::string& h = open.text;
         if (h.size() > kHeaderRoom) throw Error(kExitSoftware, o.name() + ": SVG header too long");
         h.resize(kHeaderRoom, ' ');
         o.patch(header_at_, h);
+        // Pens with a unit, in input units now that the scale is known.
+        for (const Pending& p : pending_) {
+            std::string a;
+            if (p.width) a = " stroke-width=\"" + number_string(p.width->user(open.pen_scale)) + "\"";
+            if (!p.dash.empty()) {
+                std::string d;
+                for (const Length& v : p.dash) d += (d.empty() ? "" : " ") + number_string(v.user(open.pen_scale));
+                a += " stroke-dasharray=\"" + d + "\"";
+            }
+            if (a.size() > p.room) throw Error(kExitSoftware, o.name() + ": SVG pen attribute too long");
+            a.resize(p.room, ' ');
+            o.patch(p.at, a);
+        }
     }
 
 private:
@@ -139,18 +159,38 @@ private:
         };
         paint("stroke", st.stroke);
         paint("fill", st.fill);
-        if (st.stroke_width) o.write(" stroke-width=\"" + number_string(*st.stroke_width) + "\"");
-        if (st.dash) {
+        // Lengths with a unit are written by finish(), in room kept here.
+        Pending later;
+        if (st.stroke_width && st.stroke_width->on_output()) later.width = st.stroke_width;
+        else if (st.stroke_width) o.write(" stroke-width=\"" + number_string(st.stroke_width->value) + "\"");
+        if (st.dash && !st.dash->empty() && st.dash->front().on_output()) later.dash = *st.dash;
+        else if (st.dash) {
             std::string d;
-            for (double v : *st.dash) {
+            for (const Length& v : *st.dash) {
                 if (!d.empty()) d += ' ';
-                d += number_string(v);
+                d += number_string(v.value);
             }
             o.write(" stroke-dasharray=\"" + (d.empty() ? std::string("none") : d) + "\"");
         }
+        if (later.width || !later.dash.empty()) {
+            later.at = o.offset();
+            later.room = (later.width ? 16 + kMaxNumberChars : 0) + (later.dash.empty() ? 0 : 20) +
+                         later.dash.size() * (1 + kMaxNumberChars);
+            o.write(std::string(later.room, ' '));
+            pending_.push_back(std::move(later));
+        }
     }
 
+    struct Pending {
+        std::size_t at = 0, room = 0;
+        std::optional<Length> width;
+        std::vector<Length> dash;
+    };
+    std::vector<Pending> pending_;
     bool y_up_ = false;
+    std::optional<bool> y_up_option_;
+    std::optional<CurveStyle::Region> frame_;
+    std::optional<Length> width_, height_;
 
     PathDataOut n_;
     PathData d_;
@@ -275,14 +315,35 @@ void PathDataOut::close() {
     out_.put('Z');
 }
 
-std::string svg_document_open(const Frame& f, bool y_up) {
-    double pw = f.width >= f.height ? kDefaultSide : f.width * (kDefaultSide / f.height);
-    double ph = f.width >= f.height ? f.height * (kDefaultSide / f.width) : kDefaultSide;
+namespace {
+// A `size` length as SVG writes it: its number and unit ("8cm", "400").
+std::string svg_length(const Length& l) {
+    static const char* const names[] = {"", "", "pt", "mm", "cm", "in"};
+    return number_string(l.value) + names[static_cast<int>(l.unit)];
+}
+}  // namespace
+
+std::string svg_document_open(const Frame& f, bool y_up) { return svg_document_open(f, y_up, {}, {}).text; }
+
+SvgOpening svg_document_open(const Frame& frame, bool y_up, const std::optional<Length>& width,
+                             const std::optional<Length>& height) {
+    NaturalView v = natural_view(frame);
+    Frame f = v.frame;
+    std::string w = number_string(v.width), h = number_string(v.height), aspect;
+    double pen = v.scale;
+    if (width && height) {  // stretched into W x H, as render -w W -h H; pens at the larger side's scale
+        w = svg_length(*width);
+        h = svg_length(*height);
+        aspect = " preserveAspectRatio=\"none\"";
+        f = frame;
+        pen = f.width >= f.height ? width->px() / f.width : height->px() / f.height;
+    }
     std::string flip = y_up ? " transform=\"matrix(1 0 0 -1 0 " + number_string(2 * f.y + f.height) + ")\"" : "";
-    return "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + number_string(pw) + "\" height=\"" + number_string(ph) +
-           "\" viewBox=\"" + number_string(f.x) + ' ' + number_string(f.y) + ' ' + number_string(f.width) + ' ' + number_string(f.height) +
-           "\">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + number_string(f.stroke_width) +
-           "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">";
+    return {"<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + w + "\" height=\"" + h +
+                "\" viewBox=\"" + number_string(f.x) + ' ' + number_string(f.y) + ' ' + number_string(f.width) + ' ' +
+                number_string(f.height) + "\"" + aspect + ">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +
+                number_string(kDefaultPenPx / pen) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">",
+            pen};
 }
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options) {

@@ -157,7 +157,8 @@ TEST_CASE("a plain scene is framed exactly like convert's SVG (frame_for)") {
     CHECK(s.frame.width == f.width);
     CHECK(s.frame.height == f.height);
     REQUIRE(s.items.size() == 1);
-    CHECK(s.items[0].stroke_width == f.stroke_width);
+    CHECK(s.items[0].stroke_width == kDefaultPenPx);  // 1.5 pt on the output, whatever the coordinates
+    CHECK(s.items[0].pen_px);
     CHECK(s.items[0].stroke.color == Color{0, 0, 0, 1});
     CHECK(s.items[0].fill.none);
     SceneOptions m;
@@ -183,7 +184,7 @@ TEST_CASE("style: the file's directives win over the command line, which wins ov
                         "curve b\n0 1\n1 2\n2 1\n");
     SceneOptions o;
     o.style.stroke = *parse_paint("blue");
-    o.style.stroke_width = 5;
+    o.style.stroke_width = Length{5, LengthUnit::input};
     o.style.fill = *parse_paint("#00ff0080");
     Scene s = build_scene(d, o);
     REQUIRE(s.items.size() == 2);
@@ -201,8 +202,15 @@ TEST_CASE(".pts style directives: values, comments after colors, errors with pos
     REQUIRE(c.size() == 1);
     CHECK(c[0].info.style.stroke->color == *parse_color("#1f77b4"));
     CHECK(c[0].info.style.fill->color == Color{1, 0, 0, 1});
-    CHECK(*c[0].info.style.stroke_width == 2.5);
-    CHECK(*c[0].info.style.dash == std::vector<double>{4, 2});
+    CHECK(c[0].info.style.stroke_width->value == 2.5);
+    CHECK(c[0].info.style.stroke_width->unit == LengthUnit::input);
+    REQUIRE(c[0].info.style.dash->size() == 2);
+    CHECK((*c[0].info.style.dash)[0].value == 4);
+    CHECK((*c[0].info.style.dash)[1].value == 2);
+    auto u = test::read_text("stroke-width 1.5pt\ndash 3mm 1IN\n0 0\n1 1\n2 0\n");
+    CHECK(u[0].info.style.stroke_width->px() == 2);
+    CHECK((*u[0].info.style.dash)[0].unit == LengthUnit::mm);
+    CHECK((*u[0].info.style.dash)[1].px() == 96);
     CHECK(test::read_text("dash none\n0 0\n1 1\n2 0\n")[0].info.style.dash->empty());
     int st = 0;
     CHECK(test::error_of("stroke blu\n0 0\n1 1\n", &st) ==

@@ -13,6 +13,7 @@
 
 #include <splice/basis.hpp>
 #include <splice/formats/color.hpp>
+#include <splice/formats/length.hpp>
 
 namespace splice::formats {
 
@@ -30,9 +31,17 @@ struct Overrides {
 // A curve's style as the file sets it; unset fields take the renderer's defaults.
 struct CurveStyle {
     std::optional<Paint> stroke, fill;
-    std::optional<double> stroke_width;
-    std::optional<std::vector<double>> dash;  // empty vector: solid (`dash none`)
-    bool y_up = false;  // the file's `y-up` directive: the figure's y grows upwards (render, convert)
+    std::optional<Length> stroke_width;       // a bare number: input units
+    std::optional<std::vector<Length>> dash;  // empty vector: solid (`dash none`); all input or all output units
+    // The whole figure's settings (directives before the first curve), on every curve:
+    std::optional<bool> y_up;  // `y-up`: y grows upwards (render, convert); unset: up when axes are drawn
+    // `frame X0 Y0 X1 Y1`: the drawn region, in input units (x0 < x1, y0 < y1), whatever the curves reach.
+    struct Region {
+        double x0, y0, x1, y1;
+    };
+    std::optional<Region> frame;
+    // `size W H`: the picture's size (as render's -w and -h; a bare number is px).
+    std::optional<Length> width, height;
 };
 
 struct CurveInfo {

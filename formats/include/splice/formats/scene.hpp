@@ -34,6 +34,7 @@
 #include <splice/frame.hpp>
 #include <splice/formats/color.hpp>
 #include <splice/formats/document.hpp>
+#include <splice/formats/length.hpp>
 
 namespace splice::formats {
 
@@ -49,11 +50,16 @@ struct SceneItem {
     // around (0, 0) and drawn at the device position of `at`, unstretched.
     bool marker = false;
     // text: drawn upright at the device position of `at`, moved by
-    // (dx, dy) user units along the device's right and down directions,
-    // `align` of its width to the left (0 starts at the point, 0.5 centred,
-    // 1 ends there). Widths, dashes, markers and text sizes are in user
-    // units at the pen scale (pen_scale below: the scale itself unless the
-    // picture is stretched).
+    // (dx, dy) along the device's right and down directions, `align` of its
+    // width to the left (0 starts at the point, 0.5 centred, 1 ends there).
+    // Widths, dashes, markers and text sizes are in user units at the pen
+    // scale (pen_scale below: the scale itself unless the picture is
+    // stretched), or in px:
+    // pen_px: stroke_width, a marker's subpaths, font_size, dx and dy are in
+    // output px (length.hpp) instead; dash_px: the dash lengths are.
+    // resolve_lengths() turns the others into px too once the canvas is known;
+    // render_scene draws only resolved scenes.
+    bool pen_px = false, dash_px = false;
     Vec2 at;
     double dx = 0, dy = 0, align = 0;
     std::string text;
@@ -88,13 +94,17 @@ struct ShowList {
 
 struct StyleOptions {
     std::optional<Paint> stroke, fill;
-    std::optional<double> stroke_width;
-    std::optional<std::vector<double>> dash;
+    std::optional<Length> stroke_width;       // default: kDefaultPenPt on the output
+    std::optional<std::vector<Length>> dash;  // all input or all output units
 };
 
 struct SceneOptions {
     std::optional<double> margin;
-    bool y_up = false;
+    // --y-up (true) or --y-up=false; unset: the file's `y-up`, else up when
+    // axes or a grid are drawn, else down.
+    std::optional<bool> y_up;
+    // --frame: the drawn region (over the file's `frame`); the margin does not apply.
+    std::optional<CurveStyle::Region> frame;
     StyleOptions style;  // command-line defaults; the file's directives win
     ShowList show;
 };
@@ -133,6 +143,21 @@ inline double pen_scale(const Canvas& canvas, double frame_width, double frame_h
 // The default larger side, in px, of a .pts picture (render and convert).
 constexpr double kDefaultSide = 512;
 
+// The one framing of a .pts picture at its natural size, for convert's SVG
+// and render alike: the frame's larger side `side` px, the other side in
+// proportion rounded up to whole px, and the frame grown along that side
+// (centred) so that it maps onto exactly width x height px; its numbers are
+// rounded to 7 significant digits of its larger side (a viewBox reads
+// "-0.3", not "-0.30000000000000004"). Browsers draw a whole-pixel SVG as
+// splice's PNG, with no fraction of a pixel left over. A frame that is not
+// finite is returned as it is (plan_canvas refuses it).
+struct NaturalView {
+    Frame frame;
+    double width = 0, height = 0;  // whole px
+    double scale = 1;              // px per input unit
+};
+NaturalView natural_view(const Frame& frame, double side = kDefaultSide);
+
 // --show axes,grid, once the canvas is known: reserves room for the tick
 // labels inside the canvas (its px size stays), so the frame grows around
 // scene.data and the canvas's scales change (x and y separately when it is
@@ -141,6 +166,12 @@ constexpr double kDefaultSide = 512;
 // ticks and their upright labels in curve units. Does nothing without
 // axes or grid.
 void add_axes(Scene& scene, Canvas& canvas);
+// Every size of the scene's items in output px (pen_px and dash_px all
+// true): input-unit sizes times the canvas's pen scale. Call once, after
+// add_axes, before drawing: render_scene strokes in px, so a pen is the
+// same on the page whatever the coordinates (Cairo's stroker sees the same
+// numbers for a figure and the figure scaled by 1000).
+void resolve_lengths(Scene& scene, const Canvas& canvas);
 constexpr int kMaxSide = 32767;  // Cairo's image surface limit
 // Throws a SettingError(65) "NAME: …", before anything is allocated, when a
 // side exceeds kMaxSide or the pixel count max_pixels (size, max_pixels), or

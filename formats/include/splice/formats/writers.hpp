@@ -38,6 +38,8 @@ inline constexpr Choice<OutputFormat> kOutputFormats[] = {
 struct WriterOptions {
     int precision = 0;               // 0: shortest round trip
     std::optional<double> margin;    // svg frame margin (default: frame_for's)
+    std::optional<bool> y_up;        // svg: --y-up (over the file's `y-up`)
+    std::optional<CurveStyle::Region> frame;  // svg: --frame (over the file's `frame`; no margin)
 };
 
 // Closes the document; call once after the last curve, before Output::commit.
@@ -81,7 +83,17 @@ inline constexpr std::string_view kCurvesSchema = "splice.curves/1";
 // and for a `y-up` figure the flip about the frame's middle (as `render
 // --y-up` draws it). Shared by convert's writer and flatten's polylines, so
 // both frame a figure alike.
+// The frame is grown and rounded by natural_view (scene.hpp), as render
+// frames it; the pen is the default one, kDefaultPenPt on the output. With a
+// `size W H` (width, height), those are the document's size as written
+// (8cm, 3in, 400 = px) and the drawing is stretched into it, as render -w -h.
 std::string svg_document_open(const Frame& frame, bool y_up);
+struct SvgOpening {
+    std::string text;
+    double pen_scale = 1;  // output px per input unit, for output-unit pens
+};
+SvgOpening svg_document_open(const Frame& frame, bool y_up, const std::optional<Length>& width,
+                             const std::optional<Length>& height);
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options);
 
