@@ -585,13 +585,11 @@ NaturalView natural_view(const Frame& f, double side) {
         v.width = side;
         v.height = whole_px(f.height * (side / f.width));
         double h = v.height * (f.width / side);
-        g.y -= 0.5 * (h - f.height);
         g.height = h;
     } else {
         v.height = side;
         v.width = whole_px(f.width * (side / f.height));
         double w = v.width * (f.height / side);
-        g.x -= 0.5 * (w - f.width);
         g.width = w;
     }
     Frame r = g;

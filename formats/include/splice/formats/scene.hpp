@@ -146,7 +146,9 @@ constexpr double kDefaultSide = 512;
 // The one framing of a .pts picture at its natural size, for convert's SVG
 // and render alike: the frame's larger side `side` px, the other side in
 // proportion rounded up to whole px, and the frame grown along that side
-// (centred) so that it maps onto exactly width x height px; its numbers are
+// (at its far end, keeping its origin, as rsvg-convert's rounding up adds
+// the fraction there: SVG input and .pts input stay aligned) so that it maps
+// onto exactly width x height px; its numbers are
 // rounded to 7 significant digits of its larger side (a viewBox reads
 // "-0.3", not "-0.30000000000000004"). Browsers draw a whole-pixel SVG as
 // splice's PNG, with no fraction of a pixel left over. A frame that is not
