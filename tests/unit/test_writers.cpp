@@ -76,24 +76,24 @@ TEST_CASE("json: curves with names, bases, closed flags and segments") {
                "    [0,0,1,1,2,2,3,3]\n  ]}\n]}\n");
 }
 
-TEST_CASE("svg: a valid document framed by the tight bounds plus a 5 % margin, 512 px on its larger side") {
+TEST_CASE("svg: a valid document framed by the tight bounds plus a 5 % margin, 512 px on its larger side, whole px") {
     std::string s = write_as(OutputFormat::svg, "curve a<b\nbasis bezier\n0 0\n0 100\n200 100\n200 0\n");
     CHECK(s.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" "
-                  "width=\"512\" height=\"221.0909090909091\" viewBox=\"-10 -10 220 95\">\n<g fill=\"none\" stroke=\"#000000\" "
-                  "stroke-width=\"1\" stroke-linecap=\"round\" stroke-linejoin=\"round\">",
+                  "width=\"512\" height=\"222\" viewBox=\"-10 -10 220 95.3906\">\n<g fill=\"none\" stroke=\"#000000\" "
+                  "stroke-width=\"0.859375\" stroke-linecap=\"round\" stroke-linejoin=\"round\">",
                   0) == 0);
     CHECK(s.find("<path id=\"a&lt;b\" d=\"M0 0 C0 100 200 100 200 0\"/>\n</g>\n</svg>\n") != std::string::npos);
 }
 
 TEST_CASE("svg: a y-up file flips y about the frame's middle") {
     std::string s = write_as(OutputFormat::svg, "y-up\nbasis bezier\n0 0\n0 100\n200 100\n200 0\n");
-    // viewBox -10 -10 220 95: y' = 2·(-10) + 95 - y = 75 - y.
-    CHECK(s.find("stroke-linejoin=\"round\" transform=\"matrix(1 0 0 -1 0 75)\">") != std::string::npos);
+    // viewBox -10 -10 220 95.3906 (95 grown to 222 whole px): y' = 2·(-10) + 95.3906 - y.
+    CHECK(s.find("stroke-linejoin=\"round\" transform=\"matrix(1 0 0 -1 0 75.3906)\">") != std::string::npos);
 }
 
-TEST_CASE("svg of small coordinates gets a visible stroke") {
+TEST_CASE("svg of small coordinates gets a visible stroke: 1.5 pt = 2 px over the scale") {
     std::string s = write_as(OutputFormat::svg, "basis bezier\n0 0\n1 1\n");
-    CHECK(s.find("stroke-width=\"0.011\"") != std::string::npos);
+    CHECK(s.find("stroke-width=\"0.004296875\"") != std::string::npos);  // 2 · 1.1 / 512
 }
 
 TEST_CASE("precision option writes N significant digits") {
