@@ -95,9 +95,9 @@ TEST_CASE("the exact words of the number checks") {
         {{"convert", c, "--margin", "nan"}, "splice: --margin: expected a finite number ≥ 0, found nan\n"},
         {{"convert", c, "--margin", "-5"}, "splice: --margin: expected a finite number ≥ 0, found -5\n"},
         {{"convert", c, "--margin", "1e400"}, "splice: --margin: 1e400 is too large for a double (at most 1.8e308)\n"},
-        {{"render", c, "--width", "0"}, "splice: --width: expected a positive number, found 0\n"},
+        {{"render", c, "--width", "0"}, "splice: --width: expected a positive number, or a length with a unit (px, pt, mm, cm or in), found 0\n"},
         {{"render", c, "--dpi", "nan", "-o", dir.file("r.pdf")}, "splice: --dpi: expected a positive number, found nan\n"},
-        {{"render", c, "--stroke-width", "nan"}, "splice: --stroke-width: expected a positive number, found nan\n"},
+        {{"render", c, "--stroke-width", "nan"}, "splice: --stroke-width: expected a positive number, or a length with a unit (px, pt, mm, cm or in), found nan\n"},
         {{"render", c, "--max-pixels", "0"}, "splice: --max-pixels: expected a whole number ≥ 1, found 0\n"},
         {{"render", c, "--max-pixels", "1e3"}, "splice: --max-pixels: expected a whole number ≥ 1, found 1e3\n"},
         {{"render", c, "--max-pixels", "99999999999999999999"},
@@ -209,7 +209,7 @@ TEST_CASE("render: the too-large message gives the real size, not a clamped one"
     std::string c = dir.write("c.pts", kCurve);
     auto z = test::run({"render", c, "--zoom", "1e4", "-o", dir.file("x.png")});
     CHECK(z.status == 65);
-    CHECK(z.err.find("the picture would be 5120000x3956364 px") != std::string::npos);  // 1e4 x 512x395.6
+    CHECK(z.err.find("the picture would be 5120000x3960000 px") != std::string::npos);  // 1e4 x 512x396 (whole px at the natural size)
 }
 
 TEST_CASE("compare --diff and golden --junit/--report never overwrite an input") {
