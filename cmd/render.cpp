@@ -43,6 +43,7 @@ struct RenderOptions {
     std::string background, stroke, fill, dash;
     bool y_up = false;
     std::vector<std::string> show;
+    std::optional<std::string> title, xlabel, ylabel, font, font_size, palette, theme;
     long long max_pixels = 100'000'000;
     int png_compression = kDefaultPngCompression;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
@@ -131,6 +132,20 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     std::string show;
     for (const auto& s : o.show) show += s + ",";
     so.show = parse_show(show);
+    so.figure.title = o.title;
+    so.figure.xlabel = o.xlabel;
+    so.figure.ylabel = o.ylabel;
+    so.figure.font = o.font;
+    if (o.font_size) {
+        so.figure.font_size = parse_text_size(*o.font_size);
+        if (!so.figure.font_size)
+            throw Error(kExitUsage, "--font-size: expected a positive size up to 10000 with a unit px, pt, mm, cm or in "
+                                    "(10pt), found " + quote(*o.font_size));
+    }
+    if (o.palette) so.figure.palette = parse_choice(kPaletteChoices, *o.palette, true);
+    if (o.theme) so.figure.theme = parse_choice(kThemeChoices, *o.theme, true);
+    if (t.background.a > 0 || !o.background.empty()) so.background = t.background;
+    so.dpi = t.dpi;
     Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.pts, so.show.uses_control_points());
     Scene scene = build_scene(std::move(doc), so);
     size.default_side = kDefaultSide;  // the width and height convert's SVG says
@@ -155,6 +170,7 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     else if (o.y_up) only_pts = "--y-up";
     else if (o.margin) only_pts = "--margin";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
+    else if (o.title || o.xlabel || o.ylabel || o.font || o.font_size || o.palette || o.theme) only_pts = "text and theme options";
     else if (o.curve.any()) only_pts = "basis options";
     if (only_pts)
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
@@ -270,6 +286,20 @@ void setup_render(CLI::App& app) {
         ->check(positive_number());
     sub->add_option("--fill", o->fill, "fill color (default none)");
     sub->add_option("--dash", o->dash, "dash pattern in input units, e.g. 6,3 (default solid)");
+    sub->add_option("--title", o->title, "the figure's title, above it (a file's `title` wins)");
+    sub->add_option("--xlabel", o->xlabel, "the x axis's title (a file's `xlabel` wins)");
+    sub->add_option("--ylabel", o->ylabel, "the y axis's title (a file's `ylabel` wins)");
+    sub->add_option("--font", o->font,
+                    "font of every text, a fontconfig name: \"Latin Modern Roman\", \"DejaVu Sans:bold\" (default "
+                    "DejaVu Sans; a file's `font` wins)");
+    sub->add_option("--font-size", o->font_size,
+                    "size of tick labels, axis titles and texts: 10pt, 4mm, 14px (default a 32nd of the smaller side; "
+                    "the title is 1.2 times it)");
+    sub->add_option("--palette", o->palette, "tab10: curves without a stroke take matplotlib's ten colours in turn")
+        ->transform(CLI::IsMember(choice_names(kPaletteChoices), CLI::ignore_case));
+    sub->add_option("--theme", o->theme,
+                    "auto (default: dark on a dark -b), light or dark: the colour of axes, labels and default curves")
+        ->transform(CLI::IsMember(choice_names(kThemeChoices), CLI::ignore_case));
     auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
                                       "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
                           ->check(positive_whole_number<std::size_t>());

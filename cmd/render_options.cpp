@@ -19,7 +19,7 @@ std::string trim(std::string s) {
 }  // namespace
 
 const char* show_names() {
-    return "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels, axes, grid";
+    return "points, polygon, joints, hull, tangents, comb, casteljau=U, osculating=U, labels, axes, grid, legend";
 }
 
 ShowList parse_show(const std::string& list) {
@@ -54,6 +54,7 @@ ShowList parse_show(const std::string& list) {
         else if (flag && key == "labels") s.labels = true;
         else if (flag && key == "axes") s.axes = true;
         else if (flag && key == "grid") s.grid = true;
+        else if (flag && key == "legend") s.legend = true;
         else throw Error(kExitUsage, "--show: unknown element " + quote(item) + " (expected " + show_names() + ")");
     }
     return s;

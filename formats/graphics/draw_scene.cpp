@@ -1,17 +1,22 @@
 // Scenes (curves, markers, labels: scene.hpp) drawn with Cairo, for
 // render_scene (graphics.hpp): .pts, Bézier and path input. PNG goes through
 // render_png (tiles.hpp), the vector formats through surface.hpp's pages;
-// labels use FreeType directly, never fontconfig. Throws graphics::Failure;
+// labels use DejaVu Sans through FreeType directly, fontconfig only for a
+// font the figure names (`font`, --font). Throws graphics::Failure;
 // nothing here writes files (the caller writes the returned bytes atomically).
 #include <cairo-ft.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 #include <ft2build.h>
 #include FT_FREETYPE_H
 
 #include <cmath>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
+
+#include <splice/ascii.hpp>
 
 #include "draw_scene.hpp"
 #include "guarded.hpp"
@@ -59,15 +64,57 @@ cairo_font_face_t* label_font() {
     return font.cairo;
 }
 
+// A font the figure names, through fontconfig (initialised on the first
+// such name, never for DejaVu's default): the best match of the name as
+// fc-match takes it ("Latin Modern Roman", "DejaVu Sans:bold"), refused when
+// its family is not the one asked for (fontconfig would silently substitute
+// another). `where` is the `font` directive's FILE:LINE:COL, or "--font".
+cairo_font_face_t* named_font(const std::string& name, const std::string& where) {
+    static std::mutex m;
+    static std::map<std::string, cairo_font_face_t*> faces;  // kept for the process, as the default font is
+    std::lock_guard lock(m);
+    if (auto f = faces.find(name); f != faces.end()) return f->second;
+    const std::string at = where.empty() ? "--font" : where;
+    FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(name.c_str()));
+    if (!pattern) fail(where.empty() ? 64 : 65, at + ": cannot read the font name " + name);
+    FcChar8* asked = nullptr;
+    std::string family;
+    if (FcPatternGetString(pattern, FC_FAMILY, 0, &asked) == FcResultMatch) family = reinterpret_cast<const char*>(asked);
+    FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+    FcDefaultSubstitute(pattern);
+    FcResult result = FcResultNoMatch;
+    FcPattern* match = FcFontMatch(nullptr, pattern, &result);
+    FcPatternDestroy(pattern);
+    FcChar8* got = nullptr;
+    bool same = false;
+    std::string found;
+    if (match)
+        for (int i = 0; FcPatternGetString(match, FC_FAMILY, i, &got) == FcResultMatch; ++i) {
+            std::string g = reinterpret_cast<const char*>(got);
+            if (i == 0) found = g;
+            same = same || family.empty() || splice::ascii_iequals(g, family);
+        }
+    if (!match || !same) {
+        if (match) FcPatternDestroy(match);
+        fail(where.empty() ? 64 : 65, at + ": font \"" + family + "\" is not installed" + (found.empty() ? "" : " (fontconfig would draw " + found + ")") +
+                     "; fc-list : family lists the installed families");
+    }
+    cairo_font_face_t* face = cairo_ft_font_face_create_for_pattern(match);
+    FcPatternDestroy(match);
+    check_cairo(cairo_font_face_status(face), "loading a font");
+    faces[name] = face;
+    return face;
+}
+
 // `pen` maps the item's sizes (font, offsets) to device units: the picture's
 // pen scale (sf::pen_scale) times the page unit.
-void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen) {
+void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen, const std::string& font_where) {
     double x = it.at.x, y = it.at.y;
     cairo_user_to_device(cr, &x, &y);
     const double k = pen;
     cairo_save(cr);
     cairo_identity_matrix(cr);  // upright text, also under --y-up
-    cairo_set_font_face(cr, label_font());
+    cairo_set_font_face(cr, it.font.empty() ? label_font() : named_font(it.font, font_where));
     cairo_font_options_t* fo = cairo_font_options_create();
     cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
     cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
@@ -82,7 +129,12 @@ void draw_text(cairo_t* cr, const sf::SceneItem& it, double pen) {
         cairo_text_extents(cr, it.text.c_str(), &e);
         align = it.align * e.x_advance;
     }
-    cairo_move_to(cr, x + it.dx * k - align, y + it.dy * k);
+    using V = sf::SceneItem::VAlign;
+    const double em = it.font_size * k;
+    const double down = it.valign == V::top ? 0.76 * em : it.valign == V::middle ? 0.38 * em : it.valign == V::bottom ? -0.24 * em : 0;
+    cairo_translate(cr, x + it.dx * k, y + it.dy * k);
+    if (it.angle != 0) cairo_rotate(cr, -it.angle * M_PI / 180);
+    cairo_move_to(cr, -align, down);
     cairo_show_text(cr, it.text.c_str());
     cairo_restore(cr);
 }
@@ -162,7 +214,7 @@ void draw(cairo_t* cr, const sf::Scene& scene, const sf::RenderTarget& t) {
     for (const auto& it : scene.items) {
         if (it.kind == sf::SceneItem::Kind::text) {
             cairo_set_matrix(cr, &geometry);
-            draw_text(cr, it, k * std::hypot(base.xx, base.yx));
+            draw_text(cr, it, k * std::hypot(base.xx, base.yx), scene.texts.font_where);
         } else {
             draw_path(cr, it, geometry, pen, upright);
         }

@@ -52,6 +52,13 @@ void HandlerThread::accuracy(const Accuracy& a) {
     push(e);
 }
 
+void HandlerThread::figure(const Figure& f) {
+    Event e{Event::figure, false, {}};
+    e.c.p0.x = static_cast<double>(cur_.figures.size());
+    cur_.figures.push_back(f);
+    push(e);
+}
+
 void HandlerThread::warning(std::string w) {
     Event e{Event::warn, false, {}};
     e.c.p0.x = static_cast<double>(cur_.texts.size());
@@ -114,6 +121,7 @@ void HandlerThread::run() {
         b.texts.clear();
         b.numbers.clear();
         b.accuracies.clear();
+        b.figures.clear();
         std::lock_guard lock(m_);
         if (failed) {
             error_ = failed;
@@ -140,6 +148,7 @@ void HandlerThread::replay(const Batch& b) {
             case Event::closed: h_.subpath_closed(e.flag); break;
             case Event::end: h_.end_curve(); break;
             case Event::warn: say_(b.texts[static_cast<std::size_t>(e.c.p0.x)]); break;
+            case Event::figure: h_.figure(b.figures[static_cast<std::size_t>(e.c.p0.x)]); break;
         }
     }
 }

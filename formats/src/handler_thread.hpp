@@ -41,15 +41,16 @@ public:
     void end_curve() override { push({Event::end, false, {}}); }
     bool closes_late() const override { return late_; }
     void subpath_closed(bool closed) override { push({Event::closed, closed, {}}); }
+    void figure(const Figure& f) override;
     void warning(std::string w);
     // Delivers everything recorded and waits for the handler; throws what it threw.
     void finish();
 
 private:
     struct Event {
-        enum Kind : unsigned char { begin, point, accuracy, segment, line, next, closed, end, warn } kind;
+        enum Kind : unsigned char { begin, point, accuracy, segment, line, next, closed, end, warn, figure } kind;
         bool flag;
-        CubicBezier c;  // begin, warn, accuracy: c.p0.x is the index into infos / texts / accuracies;
+        CubicBezier c;  // begin, warn, accuracy, figure: c.p0.x is the index into infos / texts / accuracies / figures;
                         // point: c.p0.x, c.p0.y the first number in numbers and the count
     };
     struct Batch {
@@ -58,6 +59,7 @@ private:
         std::vector<std::string> texts;
         std::vector<double> numbers;
         std::vector<Accuracy> accuracies;
+        std::vector<Figure> figures;
     };
     static constexpr std::size_t kBatch = 4096;
     void push(const Event& e) {

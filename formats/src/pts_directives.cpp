@@ -25,6 +25,15 @@ std::span<const PtsDirectiveHelp> pts_directive_help() {
         {"knots", "T0 T1 ...", "the knot vector of a bspline or nurbs: points + degree + 1 non-decreasing numbers"},
         {"start-tangent", "DX DY", "the start derivative of an interpolating spline with ends clamped"},
         {"end-tangent", "DX DY", "the end derivative of an interpolating spline with ends clamped"},
+        {"title", "TEXT", "the figure's title, above the plot (TEXT: \"quoted\" or the rest of the line)"},
+        {"xlabel", "TEXT", "the x axis's title, below the plot"},
+        {"ylabel", "TEXT", "the y axis's title, left of the plot, upright along it"},
+        {"text", "X Y TEXT [ANCHOR]", "TEXT at the point (X, Y); ANCHOR after a \"quoted\" TEXT: center (default), north, west, north-east..."},
+        {"legend", "[CORNER]", "a legend of the named curves inside the plot's top-right (default), top-left, bottom-right or bottom-left"},
+        {"font", "NAME", "the font of every text, a fontconfig name (\"Latin Modern Roman\", \"DejaVu Sans:bold\"; default DejaVu Sans)"},
+        {"font-size", "SIZE", "the size of tick labels, axis titles and texts (10pt, 4mm, 14px; the title is 1.2 times it)"},
+        {"palette", "NAME", "tab10: curves without a stroke take matplotlib's ten colours in turn; none: the default colour"},
+        {"theme", "T", "auto (from the background's luminance), light or dark: axes, labels and the default curve colour"},
     };
     return rows;
 }

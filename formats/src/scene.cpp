@@ -30,6 +30,63 @@ const Color kLevels[] = {{0.53, 0.53, 0.53, 1}, {0.12, 0.47, 0.71, 1}, {0.17, 0.
 
 constexpr double kLabelSize = 8;  // label font size in stroke widths
 
+// matplotlib's default colour cycle ("tab10"), for `palette tab10`.
+const Color kTab10[] = {{0x1f / 255., 0x77 / 255., 0xb4 / 255., 1}, {0xff / 255., 0x7f / 255., 0x0e / 255., 1},
+                        {0x2c / 255., 0xa0 / 255., 0x2c / 255., 1}, {0xd6 / 255., 0x27 / 255., 0x28 / 255., 1},
+                        {0x94 / 255., 0x67 / 255., 0xbd / 255., 1}, {0x8c / 255., 0x56 / 255., 0x4b / 255., 1},
+                        {0xe3 / 255., 0x77 / 255., 0xc2 / 255., 1}, {0x7f / 255., 0x7f / 255., 0x7f / 255., 1},
+                        {0xbc / 255., 0xbd / 255., 0x22 / 255., 1}, {0x17 / 255., 0xbe / 255., 0xcf / 255., 1}};
+
+// WCAG's relative luminance of an sRGB colour.
+double luminance(const Color& c) {
+    auto lin = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+    return 0.2126 * lin(c.r) + 0.7152 * lin(c.g) + 0.0722 * lin(c.b);
+}
+
+// The file's figure settings over the command line's.
+Figure merged(const Figure& options, const Figure& file) {
+    Figure f = options;
+    if (file.title) f.title = file.title;
+    if (file.xlabel) f.xlabel = file.xlabel;
+    if (file.ylabel) f.ylabel = file.ylabel;
+    if (file.legend) f.legend = file.legend;
+    f.notes.insert(f.notes.end(), file.notes.begin(), file.notes.end());
+    if (file.font) {
+        f.font = file.font;
+        f.font_where = file.font_where;
+    }
+    if (file.font_size) f.font_size = file.font_size;
+    if (file.palette) f.palette = file.palette;
+    if (file.theme) f.theme = file.theme;
+    return f;
+}
+
+// The colours of a light or dark figure, its texts and the curves' default colour.
+SceneText scene_text(const Figure& f, const SceneOptions& o, Color& curve) {
+    SceneText t;
+    Theme theme = f.theme.value_or(Theme::automatic);
+    t.dark = theme == Theme::dark ||
+             (theme == Theme::automatic && o.background && o.background->a >= 0.5 && luminance(*o.background) < 0.4);
+    if (t.dark) {
+        curve = {1, 1, 1, 1};
+        t.axis = t.text = {0.85, 0.85, 0.85, 1};
+        t.grid = {0.3, 0.3, 0.3, 1};
+        Color bg = o.background && o.background->a > 0 ? *o.background : Color{0, 0, 0, 1};
+        t.legend_fill = {bg.r, bg.g, bg.b, 0.8};
+        t.legend_edge = {0.5, 0.5, 0.5, 1};
+    }
+    t.title = f.title && !f.title->empty() ? f.title : std::nullopt;
+    t.xlabel = f.xlabel && !f.xlabel->empty() ? f.xlabel : std::nullopt;
+    t.ylabel = f.ylabel && !f.ylabel->empty() ? f.ylabel : std::nullopt;
+    if (f.legend) t.legend = f.legend;
+    else if (o.show.legend) t.legend = LegendCorner::top_right;
+    t.notes = f.notes;
+    if (f.font_size) t.font_px = f.font_size->px(o.dpi);
+    if (f.font) t.font = *f.font;
+    t.font_where = f.font_where;
+    return t;
+}
+
 Paint paint(Color c) { return Paint{false, c}; }
 const Paint kNone{true, {}};
 
@@ -101,6 +158,7 @@ public:
         : doc_(doc), o_(o), movable_(o.show.uses_segments_after_curves() ? nullptr : movable) {
         y_up_ = o.y_up;
         for (const auto& c : doc.curves) y_up_ = y_up_ || c.info.style.y_up;
+        figure_ = merged(o.figure, doc.figure);
     }
 
     Scene build() {
@@ -114,9 +172,13 @@ public:
         s.y_up = y_up_;
         s.axes = o_.show.axes;
         s.grid = o_.show.grid;
+        s.texts = scene_text(figure_, o_, curve_colour_);
+        text_ = &s.texts;
         if (s.axes || s.grid) {
             s.data = plot_frame(all, s.frame);
             s.frame = s.data;
+        } else {
+            s.data = s.frame;  // the legend's corners, when there are no axes
         }
         u_ = s.frame.stroke_width;
         items_ = &s.items;
@@ -152,10 +214,12 @@ private:
             if (movable_) it.subpaths = std::move(movable_->curves[i].subpaths);
             else it.subpaths = c.subpaths;
             const CurveStyle& fs = c.info.style;
-            it.stroke = fs.stroke ? *fs.stroke : o_.style.stroke ? *o_.style.stroke : paint({0, 0, 0, 1});
+            Color fallback = figure_.palette == Palette::tab10 ? kTab10[i % std::size(kTab10)] : curve_colour_;
+            it.stroke = fs.stroke ? *fs.stroke : o_.style.stroke ? *o_.style.stroke : paint(fallback);
             it.fill = fs.fill ? *fs.fill : o_.style.fill ? *o_.style.fill : kNone;
             it.stroke_width = fs.stroke_width ? *fs.stroke_width : o_.style.stroke_width ? *o_.style.stroke_width : u_;
             it.dash = fs.dash ? *fs.dash : o_.style.dash ? *o_.style.dash : std::vector<double>{};
+            if (!c.info.name.empty()) text_->entries.push_back({c.info.name, it.stroke, it.fill, it.stroke_width, it.dash});
             items_->push_back(std::move(it));
         }
     }
@@ -305,7 +369,8 @@ private:
             it.text.assign(1, bezier ? 'V' : 'P');
             it.text += std::to_string(i);
             it.font_size = kLabelSize * u_;
-            it.color = kLabel;
+            it.font = text_->font;
+            it.color = text_->dark ? text_->text : kLabel;
             items_->push_back(std::move(it));
         }
     }
@@ -327,6 +392,9 @@ private:
     const SceneOptions& o_;
     Document* movable_;  // the same document, when its segments may be moved into the scene
     std::vector<SceneItem>* items_ = nullptr;
+    Figure figure_;
+    SceneText* text_ = nullptr;
+    Color curve_colour_{0, 0, 0, 1};
     double u_ = 1, side_ = 1;
     bool y_up_ = false;
 };
@@ -338,8 +406,6 @@ Scene build_scene(Document&& doc, const SceneOptions& options) { return Builder(
 
 namespace {
 
-const Color kAxis{0.25, 0.25, 0.25, 1};
-const Color kGrid{0.85, 0.85, 0.85, 1};
 constexpr double kDigitWidth = 0.64;  // DejaVu Sans digits, '.' and '-' are at most this many em wide
 
 // Nice ticks: a step of 1, 2 or 5 x 10^k giving about `count` intervals
@@ -374,81 +440,180 @@ double text_width(const std::string& s, double font) { return static_cast<double
 
 }  // namespace
 
+namespace {
+
+// A text's width in em, for room and boxes (Cairo measures it again to
+// align it): code points times DejaVu Sans's widest common letters.
+double text_em(const std::string& s) {
+    double n = 0;
+    for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
+    return 0.62 * n;
+}
+
+// A legend entry's name without one pair of quotes around it (`curve "sin x"`).
+std::string shown_name(const std::string& name) {
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') return name.substr(1, name.size() - 2);
+    return name;
+}
+
+void anchor_text(SceneItem& it, TextAnchor a) {
+    switch (a) {
+    case TextAnchor::center: it.align = 0.5, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::north: it.align = 0.5, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::south: it.align = 0.5, it.valign = SceneItem::VAlign::bottom; break;
+    case TextAnchor::east: it.align = 1, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::west: it.align = 0, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::north_east: it.align = 1, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::north_west: it.align = 0, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::south_east: it.align = 1, it.valign = SceneItem::VAlign::bottom; break;
+    case TextAnchor::south_west: it.align = 0, it.valign = SceneItem::VAlign::bottom; break;
+    }
+}
+
+Subpath box(double x0, double y0, double x1, double y1) { return polyline({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, true); }
+
+}  // namespace
+
 void add_axes(Scene& sc, Canvas& c) {
-    if (!sc.axes && !sc.grid) return;
+    const SceneText& tx_ = sc.texts;
+    const bool titles = tx_.title || tx_.xlabel || tx_.ylabel;
+    if (!sc.axes && !sc.grid && !tx_.any()) return;
     const Frame d = sc.data;
     const double W = c.width, H = c.height;
-    // Sizes in px, from the canvas: text about a 32nd of its smaller side.
-    const double font = std::clamp(std::min(W, H) / 32, 6.0, 28.0), tick = 0.4 * font, gap = 0.3 * font,
-                 pad = 0.5 * font;
-    Ticks tx = nice_ticks(d.x, d.x + d.width, W / (7 * font)), ty = nice_ticks(d.y, d.y + d.height, H / (3.5 * font));
+    // Sizes in px, from the canvas: text about a 32nd of its smaller side (or font-size).
+    const double font = tx_.font_px ? *tx_.font_px : std::clamp(std::min(W, H) / 32, 6.0, 28.0), tick = 0.4 * font,
+                 gap = 0.3 * font, pad = 0.5 * font, title_font = 1.2 * font;
+    const bool plot = sc.axes || sc.grid;
+    Ticks tx, ty;
+    if (plot) tx = nice_ticks(d.x, d.x + d.width, W / (7 * font)), ty = nice_ticks(d.y, d.y + d.height, H / (3.5 * font));
     double wide_y = 0, wide_x = 0;
     std::vector<std::string> lx, ly;
     for (double v : tx.at) lx.push_back(tick_label(v, tx.decimals)), wide_x = std::max(wide_x, text_width(lx.back(), font));
     for (double v : ty.at) ly.push_back(tick_label(v, ty.decimals)), wide_y = std::max(wide_y, text_width(ly.back(), font));
-    // Room: left for the y labels, below for the x labels, half a label
-    // beyond the ends where the first and last labels are centred.
-    double left = sc.axes ? pad + wide_y + gap + tick : pad, bottom = sc.axes ? pad + font + gap + tick : pad;
-    double right = sc.axes ? std::max(pad, 0.5 * wide_x) : pad, top = sc.axes ? std::max(pad, 0.5 * font) : pad;
-    double sx = (W - left - right) / d.width, sy = (H - top - bottom) / d.height;
-    if (!(sx > 0 && sy > 0)) return;  // too small a picture for axes: draw the curves only
-    if (!c.stretched()) {
-        double k = std::min(sx, sy);
-        left += 0.5 * (W - left - right - d.width * k);
-        top += 0.5 * (H - top - bottom - d.height * k);
-        sx = sy = k;
+    // Room: left for the y labels and title, below for the x labels and
+    // title, above for the title, half a label beyond the ends where the
+    // first and last labels are centred. Without axes or titles (a legend,
+    // free texts) the frame stays.
+    const double y_labels = sc.axes ? wide_y + gap + tick : 0, x_labels = sc.axes ? font + gap + tick : 0;
+    const double ylabel_at = y_labels + gap + 0.24 * font;       // the y title's baseline, left of the axis
+    const double xlabel_at = x_labels + gap + 0.76 * font;       // the x title's baseline, below it
+    const double title_at = (sc.axes ? 0.5 * font : 0) + gap + 0.24 * title_font;  // the title's baseline, above the data
+    double left = (plot ? pad : 0) + y_labels + (tx_.ylabel ? gap + font : 0);
+    double bottom = (plot ? pad : 0) + x_labels + (tx_.xlabel ? gap + font : 0);
+    double right = sc.axes ? std::max(pad, 0.5 * wide_x) : plot ? pad : 0;
+    double top = sc.axes ? std::max(pad, 0.5 * font) : plot ? pad : 0;
+    if (tx_.title) top = title_at + 0.76 * title_font + (plot ? pad : gap);
+    if (titles && !plot) left += tx_.ylabel ? gap : 0, bottom += tx_.xlabel ? gap : 0;
+    if (plot || titles) {
+        double sx = (W - left - right) / d.width, sy = (H - top - bottom) / d.height;
+        if (!(sx > 0 && sy > 0)) return;  // too small a picture for axes: draw the curves only
+        if (!c.stretched()) {
+            double k = std::min(sx, sy);
+            left += 0.5 * (W - left - right - d.width * k);
+            top += 0.5 * (H - top - bottom - d.height * k);
+            sx = sy = k;
+        }
+        c.scale = sx;
+        c.scale_y = sy;
+        Frame& f = sc.frame;
+        f.x = d.x - left / sx;
+        f.width = W / sx;
+        f.height = H / sy;
+        // The data's top edge lands `top` px below the canvas's: device y is
+        // (y - frame.y)·sy, or (frame.y + height - y)·sy with y up.
+        f.y = sc.y_up ? d.y + d.height + top / sy - f.height : d.y - top / sy;
     }
-    c.scale = sx;
-    c.scale_y = sy;
     Frame& f = sc.frame;
-    f.x = d.x - left / sx;
-    f.width = W / sx;
-    f.height = H / sy;
-    // The data's top edge lands `top` px below the canvas's: device y is
-    // (y - frame.y)·sy, or (frame.y + height - y)·sy with y up.
-    f.y = sc.y_up ? d.y + d.height + top / sy - f.height : d.y - top / sy;
     const double k = pen_scale(c, f.width, f.height);
-    const double base = sc.y_up ? d.y : d.y + d.height;  // the bottom axis, in curve units
-    std::vector<SceneItem> under;
+    const double base = sc.y_up ? d.y : d.y + d.height;   // the bottom edge, in curve units
+    const double roof = sc.y_up ? d.y + d.height : d.y;   // the top edge
+    std::vector<SceneItem> under, over;
+    auto text = [&](std::vector<SceneItem>& into, Vec2 at, const std::string& s, double size, double dx, double dy,
+                    double align, Color colour) -> SceneItem& {
+        SceneItem it;
+        it.kind = SceneItem::Kind::text;
+        it.at = at;
+        it.dx = dx / k;
+        it.dy = dy / k;
+        it.align = align;
+        it.text = s;
+        it.font_size = size / k;
+        it.font = tx_.font;
+        it.color = colour;
+        into.push_back(std::move(it));
+        sc.has_text = true;
+        return into.back();
+    };
     if (sc.grid) {
         std::vector<Subpath> lines;
         for (double v : tx.at) lines.push_back(polyline({{v, d.y}, {v, d.y + d.height}}, false));
         for (double v : ty.at) lines.push_back(polyline({{d.x, v}, {d.x + d.width, v}}, false));
-        under.push_back(stroked(std::move(lines), kGrid, 1 / k));
+        under.push_back(stroked(std::move(lines), tx_.grid, 1 / k));
     }
     if (sc.axes) {
         under.push_back(stroked({polyline({{d.x, d.y}, {d.x, d.y + d.height}}, false),
                                  polyline({{d.x, base}, {d.x + d.width, base}}, false)},
-                                kAxis, 1 / k));
-        auto label = [&](Vec2 at, const std::string& text, double dx, double dy, double align) {
-            SceneItem it;
-            it.kind = SceneItem::Kind::text;
-            it.at = at;
-            it.dx = dx / k;
-            it.dy = dy / k;
-            it.align = align;
-            it.text = text;
-            it.font_size = font / k;
-            it.color = kAxis;
-            under.push_back(std::move(it));
-        };
+                                tx_.axis, 1 / k));
         for (std::size_t i = 0; i < tx.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {0, tick / k}}, false)}, kAxis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {0, tick / k}}, false)}, tx_.axis, 1 / k);
             t.marker = true;
             t.at = {tx.at[i], base};
             under.push_back(std::move(t));
-            label({tx.at[i], base}, lx[i], 0, tick + gap + 0.76 * font, 0.5);
+            text(under, {tx.at[i], base}, lx[i], font, 0, tick + gap + 0.76 * font, 0.5, tx_.axis);
         }
         for (std::size_t i = 0; i < ty.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {-tick / k, 0}}, false)}, kAxis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {-tick / k, 0}}, false)}, tx_.axis, 1 / k);
             t.marker = true;
             t.at = {d.x, ty.at[i]};
             under.push_back(std::move(t));
-            label({d.x, ty.at[i]}, ly[i], -(tick + gap), 0.36 * font, 1);
+            text(under, {d.x, ty.at[i]}, ly[i], font, -(tick + gap), 0.36 * font, 1, tx_.axis);
         }
-        sc.has_text = true;
+    }
+    const double mid_x = d.x + 0.5 * d.width, mid_y = d.y + 0.5 * d.height;
+    if (tx_.title) text(over, {mid_x, roof}, *tx_.title, title_font, 0, -title_at, 0.5, tx_.text);
+    if (tx_.xlabel) text(over, {mid_x, base}, *tx_.xlabel, font, 0, xlabel_at, 0.5, tx_.text);
+    if (tx_.ylabel) text(over, {d.x, mid_y}, *tx_.ylabel, font, -ylabel_at, 0, 0.5, tx_.text).angle = 90;
+    for (const FigureNote& n : tx_.notes) anchor_text(text(over, n.at, n.text, font, 0, 0, 0, tx_.text), n.anchor);
+    if (tx_.legend && !tx_.entries.empty()) {
+        // A box inside the data's corner: a 2-em sample of each curve's pen (or
+        // a patch of its fill), its name after it, one line of 1.4 em each.
+        const double inset = 0.5 * font, in = 0.5 * font, line = 1.4 * font, sample = 2 * font;
+        double names = 0;
+        for (const auto& e : tx_.entries) names = std::max(names, text_em(shown_name(e.name)) * font);
+        const double bw = in + sample + 0.5 * font + names + in, bh = 2 * in + line * static_cast<double>(tx_.entries.size()) - 0.4 * font;
+        const bool right_side = *tx_.legend == LegendCorner::top_right || *tx_.legend == LegendCorner::bottom_right;
+        const bool top_side = *tx_.legend == LegendCorner::top_right || *tx_.legend == LegendCorner::top_left;
+        const Vec2 corner{right_side ? d.x + d.width : d.x, top_side ? roof : base};
+        const double x0 = right_side ? -inset - bw : inset, y0 = top_side ? inset : -inset - bh;  // px from the corner
+        SceneItem frame_box = stroked({box(x0 / k, y0 / k, (x0 + bw) / k, (y0 + bh) / k)}, tx_.legend_edge, 1 / k);
+        frame_box.fill = paint(tx_.legend_fill);
+        frame_box.marker = true;
+        frame_box.at = corner;
+        over.push_back(std::move(frame_box));
+        double y = y0 + in + 0.5 * font;  // the middle of the first line
+        for (const auto& e : tx_.entries) {
+            SceneItem m;
+            const double sx0 = x0 + in, sx1 = sx0 + sample;
+            if (!e.fill.none) {
+                m.subpaths.push_back(box(sx0 / k, (y - 0.4 * font) / k, sx1 / k, (y + 0.4 * font) / k));
+                m.fill = e.fill;
+                m.stroke = e.stroke;
+            } else {
+                m.subpaths.push_back(polyline({{sx0 / k, y / k}, {sx1 / k, y / k}}, false));
+                m.fill = kNone;
+                m.stroke = e.stroke;
+            }
+            m.stroke_width = std::min(e.stroke_width, 0.3 * font / k);
+            for (double v : e.dash) m.dash.push_back(v * m.stroke_width / std::max(e.stroke_width, 1e-300));
+            m.marker = true;
+            m.at = corner;
+            over.push_back(std::move(m));
+            text(over, corner, shown_name(e.name), font, sx1 + 0.5 * font, y + 0.36 * font, 0, tx_.text);
+            y += line;
+        }
     }
     sc.items.insert(sc.items.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
+    sc.items.insert(sc.items.end(), std::make_move_iterator(over.begin()), std::make_move_iterator(over.end()));
 }
 
 namespace {

@@ -13,6 +13,7 @@
 
 #include <splice/basis.hpp>
 #include <splice/formats/color.hpp>
+#include <splice/formats/figure.hpp>
 
 namespace splice::formats {
 
@@ -68,6 +69,9 @@ public:
     virtual bool closes_late() const { return false; }
     // The current subpath, just ended, is closed or not (when closes_late()).
     virtual void subpath_closed(bool /*closed*/) {}
+    // The figure's own settings (figure.hpp), once, after the last end_curve
+    // (.pts input only; the other readers have none).
+    virtual void figure(const Figure& /*figure*/) {}
 };
 
 // The command line over a curve's settings: each value set in `o` replaces
@@ -104,6 +108,9 @@ public:
     }
     void end_curve() override {
         if (inner_) inner_->end_curve();
+    }
+    void figure(const Figure& f) override {
+        if (inner_) inner_->figure(f);
     }
     const Rect& bounds() const { return bounds_; }
 

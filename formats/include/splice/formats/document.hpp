@@ -32,6 +32,7 @@ struct CurveRecord {
 
 struct Document {
     std::vector<CurveRecord> curves;
+    Figure figure;  // title, legend, text… (.pts input)
     Rect bounds() const;  // tight bounds of every segment
 };
 
@@ -48,6 +49,7 @@ public:
     void next_subpath(bool closed) override;
     void accuracy(const Accuracy& a) override;
     void end_curve() override {}
+    void figure(const Figure& f) override { doc_.figure = f; }
 
 private:
     Document& doc_;

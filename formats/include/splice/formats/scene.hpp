@@ -34,6 +34,7 @@
 #include <splice/frame.hpp>
 #include <splice/formats/color.hpp>
 #include <splice/formats/document.hpp>
+#include <splice/formats/figure.hpp>
 
 namespace splice::formats {
 
@@ -55,10 +56,41 @@ struct SceneItem {
     // units at the pen scale (pen_scale below: the scale itself unless the
     // picture is stretched).
     Vec2 at;
+    // `valign`: where the point is on the text's height (baseline; top of
+    // the capitals, 0.76 em above it; their middle, 0.38 em; bottom of the
+    // descenders, 0.24 em below). `angle`: degrees counter-clockwise on the
+    // page, about the point moved by (dx, dy) (90: an upright y axis title).
+    // `font`: a fontconfig name; empty, DejaVu Sans from its file.
+    enum class VAlign { baseline, top, middle, bottom };
     double dx = 0, dy = 0, align = 0;
+    VAlign valign = VAlign::baseline;
+    double angle = 0;
     std::string text;
     double font_size = 10;  // user units
+    std::string font;
     Color color;
+};
+
+// The figure's texts that wait for the canvas (add_axes lays them out), and
+// the colours of everything that is not a curve (the theme).
+struct SceneText {
+    std::optional<std::string> title, xlabel, ylabel;
+    std::optional<LegendCorner> legend;
+    struct Entry {  // a named curve, as drawn
+        std::string name;
+        Paint stroke, fill;
+        double stroke_width = 1;  // user units at the pen scale, as the curve's
+        std::vector<double> dash;
+    };
+    std::vector<Entry> entries;
+    std::vector<FigureNote> notes;
+    std::optional<double> font_px;  // font-size, in px; unset: a 32nd of the canvas's smaller side (6-28 px)
+    std::string font, font_where;   // figure.hpp's
+    bool dark = false;
+    Color axis{0.25, 0.25, 0.25, 1}, grid{0.85, 0.85, 0.85, 1}, text{0.25, 0.25, 0.25, 1};
+    Color legend_fill{1, 1, 1, 0.8}, legend_edge{0.8, 0.8, 0.8, 1};
+    // Whether the layout reserves room around the data (titles) or only places things (legend, notes).
+    bool any() const { return title || xlabel || ylabel || (legend && !entries.empty()) || !notes.empty(); }
 };
 
 struct Scene {
@@ -70,12 +102,13 @@ struct Scene {
     Frame data;
     std::vector<SceneItem> items;
     bool has_text = false;
+    SceneText texts;
 };
 
 // Which lecture elements to draw (render --show, parsed in cmd/render_options).
 struct ShowList {
     bool points = false, polygon = false, joints = false, hull = false, tangents = false, comb = false,
-         labels = false, axes = false, grid = false;
+         labels = false, axes = false, grid = false, legend = false;
     std::vector<double> casteljau, osculating;  // parameters u in [0, 1]
     // Whether any element drawn reads the curves' control-point records
     // (a render that shows none need not keep them: a third of its memory
@@ -97,6 +130,11 @@ struct SceneOptions {
     bool y_up = false;
     StyleOptions style;  // command-line defaults; the file's directives win
     ShowList show;
+    Figure figure;       // --title, --font, --palette, --theme…: defaults; the file's directives win
+    // -b: with Theme::automatic, a background at least half opaque whose
+    // relative luminance is below 0.4 makes the theme dark.
+    std::optional<Color> background;
+    double dpi = 96;     // font-size's pt, mm, cm, in to px
 };
 
 Scene build_scene(const Document& doc, const SceneOptions& options);
@@ -133,13 +171,15 @@ inline double pen_scale(const Canvas& canvas, double frame_width, double frame_h
 // The default larger side, in px, of a .pts picture (render and convert).
 constexpr double kDefaultSide = 512;
 
-// --show axes,grid, once the canvas is known: reserves room for the tick
-// labels inside the canvas (its px size stays), so the frame grows around
-// scene.data and the canvas's scales change (x and y separately when it is
-// stretched, else alike, the data centred), then adds the grid lines at the
-// ticks (nice numbers: 1, 2 or 5 x 10^k), the left and bottom axes, the
-// ticks and their upright labels in curve units. Does nothing without
-// axes or grid.
+// --show axes,grid and the figure's texts, once the canvas is known:
+// reserves room for the tick labels, the title (above) and the axis titles
+// (below, left) inside the canvas (its px size stays), so the frame grows
+// around scene.data and the canvas's scales change (x and y separately when
+// it is stretched, else alike, the data centred), then adds the grid lines at
+// the ticks (nice numbers: 1, 2 or 5 x 10^k), the left and bottom axes, the
+// ticks and their upright labels in curve units, the titles, the legend
+// (inside a corner of scene.data) and the free texts. Does nothing without
+// axes, grid or texts.
 void add_axes(Scene& scene, Canvas& canvas);
 constexpr int kMaxSide = 32767;  // Cairo's image surface limit
 // Throws a SettingError(65) "NAME: …", before anything is allocated, when a

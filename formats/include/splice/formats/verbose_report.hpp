@@ -30,6 +30,7 @@ public:
         inner_.accuracy(a);
     }
     void end_curve() override;
+    void figure(const Figure& f) override { inner_.figure(f); }
 
 private:
     CurveHandler& inner_;
