@@ -18,7 +18,7 @@
 # (cmd/CMakeLists.txt): the same code, another link line.
 # GLOBAL: the tests that include the internal headers link it too.
 pkg_check_modules(SPLICE_GRAPHICS_LIBS REQUIRED IMPORTED_TARGET GLOBAL
-  cairo cairo-ft cairo-pdf cairo-ps cairo-svg freetype2 libpng libdeflate)
+  cairo cairo-ft cairo-pdf cairo-ps cairo-svg freetype2 fontconfig libpng libdeflate)
 pkg_check_modules(RSVG_MODULE_DEPS REQUIRED IMPORTED_TARGET GLOBAL librsvg-2.0)  # GLOBAL: unit_tiles links it
 pkg_check_modules(POPPLER_MODULE_DEPS REQUIRED IMPORTED_TARGET poppler-glib)
 

@@ -60,8 +60,11 @@ TEST_CASE("render: a title and axis titles take room inside the same canvas; the
     CHECK(count(pb, 60, 0, 260, 12, inked) > 20);
     CHECK(count(pa, 0, 60, 10, 180, inked) == 0);
     CHECK(count(pb, 0, 60, 14, 180, inked) > 20);
-    CHECK(count(pa, 100, 228, 220, 240, inked) == 0);
-    CHECK(count(pb, 100, 226, 220, 240, inked) > 20);
+    // At the bottom the tick labels spread along the axis; with the x title
+    // they move up and only the centred title is left there.
+    CHECK(count(pa, 30, 230, 130, 240, inked) > 20);
+    CHECK(count(pb, 30, 230, 130, 240, inked) == 0);
+    CHECK(count(pb, 140, 228, 180, 240, inked) > 10);
     // The same through options; the file's own title wins over --title.
     REQUIRE(test::run({"render", plain, "-o", c, "-w", "320", "-h", "240", "--show", "axes", "--title", "Waves, #1",
                        "--xlabel", "t (s)", "--ylabel", "amplitude"})
