@@ -137,7 +137,7 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     so.figure.ylabel = o.ylabel;
     so.figure.font = o.font;
     if (o.font_size) {
-        so.figure.font_size = parse_text_size(*o.font_size);
+        so.figure.font_size = parse_font_size(*o.font_size);
         if (!so.figure.font_size)
             throw Error(kExitUsage, "--font-size: expected a positive size up to 10000 with a unit px, pt, mm, cm or in "
                                     "(10pt), found " + quote(*o.font_size));
@@ -239,6 +239,7 @@ void setup_render(CLI::App& app) {
         "  splice render examples/demo.pts -o demo.png -w 400\n"
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels -z 2\n"
         "  splice render theta.pts -o theta.png -w 600 -h 400 --show axes,grid --y-up\n"
+        "  splice render waves.pts -o waves.png --show axes,grid,legend --palette tab10 --title 'Two waves'\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
         "  splice render figure.svg -o figure.png -h 300 -b 'rgb(255 255 255)'\n"
         "  splice render figures/*.pts -o out/ --depfile out/figures.d   # a batch: out/NAME.png each\n"

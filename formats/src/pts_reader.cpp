@@ -504,7 +504,7 @@ private:
     }
 
     void font_size(const Directive&, Settings&) {
-        auto v = parse_text_size(tokens_[1].text);
+        auto v = parse_font_size(tokens_[1].text);
         if (!v)
             fail(pos_of(tokens_[1]), "expected a positive size up to 10000 with a unit px, pt, mm, cm or in (10pt), found " +
                                          quote(tokens_[1].text));

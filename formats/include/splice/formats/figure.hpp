@@ -12,18 +12,14 @@
 #include <string_view>
 
 #include <splice/choices.hpp>
+#include <splice/formats/length.hpp>
 #include <splice/vec2.hpp>
 
 namespace splice::formats {
 
-// A length with its unit, as written (`10pt`, `3mm`, `12`): a bare number is px.
-struct TextSize {
-    enum class Unit { px, pt, mm, cm, in } unit = Unit::px;
-    double value = 0;
-    double px(double dpi = 96) const;  // in px at `dpi` px per inch
-};
-// "12pt", "3.5mm", "0.2in", "16px", "16": nullopt unless a positive finite number and a known unit.
-std::optional<TextSize> parse_text_size(std::string_view text);
+// A font size: a positive length (length.hpp) up to 10000, a bare number px
+// ("12pt", "3.5mm", "16px", "16"); nullopt for anything else.
+std::optional<Length> parse_font_size(std::string_view text);
 
 // Where a text's anchor point is on the text (TikZ's anchor names): `west`
 // starts the text at the point, `north-east` puts its top right corner there.
@@ -61,7 +57,7 @@ struct Figure {
     std::vector<FigureNote> notes;
     std::optional<std::string> font;                   // a fontconfig name ("Latin Modern Roman", "DejaVu Sans:bold")
     std::string font_where;                            // "FILE:LINE:COL" of the `font` directive, for its errors
-    std::optional<TextSize> font_size;
+    std::optional<Length> font_size;
     std::optional<Palette> palette;                    // the i-th curve without a stroke takes the cycle's i-th colour
     std::optional<Theme> theme;
 };
