@@ -28,7 +28,9 @@ const Color kWhite{1, 1, 1, 1};
 const Color kLevels[] = {{0.53, 0.53, 0.53, 1}, {0.12, 0.47, 0.71, 1}, {0.17, 0.63, 0.17, 1},
                          {0.58, 0.40, 0.74, 1}, {1.0, 0.50, 0.05, 1}, {0.55, 0.34, 0.29, 1}};
 
-constexpr double kLabelSize = 8;  // label font size in stroke widths
+constexpr double kLabelSize = 6;  // label font size in lecture units (12 px: 9 pt)
+// The lecture elements' unit: the default pen, fixed on the output (px).
+constexpr double kUnit = kDefaultPenPx;
 
 // matplotlib's default colour cycle ("tab10"), for `palette tab10`.
 const Color kTab10[] = {{0x1f / 255., 0x77 / 255., 0xb4 / 255., 1}, {0xff / 255., 0x7f / 255., 0x0e / 255., 1},
@@ -114,6 +116,7 @@ SceneItem stroked(std::vector<Subpath> sp, Color c, double width, std::vector<do
     it.fill = kNone;
     it.stroke_width = width;
     it.dash = std::move(dash);
+    it.pen_px = it.dash_px = true;
     return it;
 }
 
@@ -125,6 +128,7 @@ SceneItem dot(Vec2 p, double r, Color fill, Color ring, double ring_width) {
     it.fill = paint(fill);
     it.stroke = ring_width > 0 ? paint(ring) : kNone;
     it.stroke_width = ring_width;
+    it.pen_px = true;
     return it;
 }
 
@@ -156,31 +160,44 @@ class Builder {
 public:
     Builder(const Document& doc, const SceneOptions& o, Document* movable = nullptr)
         : doc_(doc), o_(o), movable_(o.show.uses_segments_after_curves() ? nullptr : movable) {
-        y_up_ = o.y_up;
-        for (const auto& c : doc.curves) y_up_ = y_up_ || c.info.style.y_up;
+        // The command line, else the file, else up in a plot.
+        std::optional<bool> file_y_up;
+        for (const auto& c : doc.curves)
+            if (c.info.style.y_up) file_y_up = c.info.style.y_up;  // one figure-wide setting, on every curve
+        y_up_ = o.y_up.value_or(file_y_up.value_or(o.show.axes || o.show.grid));
+        fixed_ = o.frame;
+        for (const auto& c : doc.curves)
+            if (!fixed_ && c.info.style.frame) fixed_ = c.info.style.frame;
         figure_ = merged(o.figure, doc.figure);
     }
 
     Scene build() {
         Rect curves = doc_.bounds();
         Frame base = frame_for(curves, o_.margin);
+        if (fixed_) base = pinned();
         side_ = std::max(base.width, base.height);
+        // Input units per lecture unit at the default size (for the labels' room).
+        unit_in_input_ = kUnit * side_ / kDefaultSide;
         Rect all = curves;
-        overlays(all, /*measure=*/true);
         Scene s;
-        s.frame = frame_for(all, o_.margin);
         s.y_up = y_up_;
         s.axes = o_.show.axes;
         s.grid = o_.show.grid;
         s.texts = scene_text(figure_, o_, curve_colour_);
         text_ = &s.texts;
-        if (s.axes || s.grid) {
-            s.data = plot_frame(all, s.frame);
-            s.frame = s.data;
+        if (fixed_) {
+            s.frame = base;
+            if (s.axes || s.grid) s.data = base;
         } else {
-            s.data = s.frame;  // the legend's corners, when there are no axes
+            overlays(all, /*measure=*/true);
+            s.frame = frame_for(all, o_.margin);
+            if (s.axes || s.grid) {
+                s.data = plot_frame(all, s.frame);
+                s.frame = s.data;
+            }
         }
-        u_ = s.frame.stroke_width;
+        if (!(s.axes || s.grid)) s.data = s.frame;  // the legend's corners, when there are no axes
+        u_ = kUnit;
         items_ = &s.items;
         underlays();
         curves_items();
@@ -217,9 +234,18 @@ private:
             Color fallback = figure_.palette == Palette::tab10 ? kTab10[i % std::size(kTab10)] : curve_colour_;
             it.stroke = fs.stroke ? *fs.stroke : o_.style.stroke ? *o_.style.stroke : paint(fallback);
             it.fill = fs.fill ? *fs.fill : o_.style.fill ? *o_.style.fill : kNone;
-            it.stroke_width = fs.stroke_width ? *fs.stroke_width : o_.style.stroke_width ? *o_.style.stroke_width : u_;
-            it.dash = fs.dash ? *fs.dash : o_.style.dash ? *o_.style.dash : std::vector<double>{};
-            if (!c.info.name.empty()) text_->entries.push_back({c.info.name, it.stroke, it.fill, it.stroke_width, it.dash});
+            Length w = fs.stroke_width ? *fs.stroke_width
+                       : o_.style.stroke_width ? *o_.style.stroke_width
+                                               : Length{kDefaultPenPt, LengthUnit::pt};
+            it.stroke_width = w.px();
+            it.pen_px = w.on_output();
+            const std::vector<Length>* dash = fs.dash ? &*fs.dash : o_.style.dash ? &*o_.style.dash : nullptr;
+            if (dash) {
+                for (const Length& l : *dash) it.dash.push_back(l.px());
+                it.dash_px = !dash->empty() && dash->front().on_output();
+            }
+            if (!c.info.name.empty())
+                text_->entries.push_back({c.info.name, it.stroke, it.fill, it.stroke_width, it.dash, it.pen_px, it.dash_px});
             items_->push_back(std::move(it));
         }
     }
@@ -335,7 +361,7 @@ private:
             for (Vec2 q : j) {
                 double h = 2 * u_;
                 SceneItem it = stroked({polyline({Vec2{-h, -h}, Vec2{h, -h}, Vec2{h, h}, Vec2{-h, h}}, true)}, kJoint,
-                                       0.6 * u_);
+                                       0.6 * u_);  // px, as every lecture size
                 it.marker = true;
                 it.at = q;
                 it.fill = paint(kWhite);
@@ -349,7 +375,7 @@ private:
     // which depends on the bounds, so use the curves-only frame's (close to
     // the final one; the margin absorbs the rest).
     void label_bounds(const std::vector<Vec2>& p, Rect& bounds) const {
-        double u = frame_for(doc_.bounds(), o_.margin).stroke_width;
+        double u = unit_in_input_;
         double up = y_up_ ? 1 : -1;
         for (std::size_t i = 0; i < p.size(); ++i) {
             double chars = 1 + std::to_string(i).size();
@@ -369,6 +395,7 @@ private:
             it.text.assign(1, bezier ? 'V' : 'P');
             it.text += std::to_string(i);
             it.font_size = kLabelSize * u_;
+            it.pen_px = true;
             it.font = text_->font;
             it.color = text_->dark ? text_->text : kLabel;
             items_->push_back(std::move(it));
@@ -388,8 +415,20 @@ private:
         return f;
     }
 
+    // The pinned frame (`frame`, --frame) as a Frame.
+    Frame pinned() const {
+        Frame f;
+        f.x = fixed_->x0;
+        f.y = fixed_->y0;
+        f.width = fixed_->x1 - fixed_->x0;
+        f.height = fixed_->y1 - fixed_->y0;
+        return f;
+    }
+
     const Document& doc_;
     const SceneOptions& o_;
+    std::optional<CurveStyle::Region> fixed_;
+    double unit_in_input_ = 1;
     Document* movable_;  // the same document, when its segments may be moved into the scene
     std::vector<SceneItem>* items_ = nullptr;
     Figure figure_;
@@ -504,8 +543,9 @@ void add_axes(Scene& sc, Canvas& c) {
     double top = sc.axes ? std::max(pad, 0.5 * font) : plot ? pad : 0;
     if (tx_.title) top = title_at + 0.76 * title_font + (plot ? pad : gap);
     if (titles && !plot) left += tx_.ylabel ? gap : 0, bottom += tx_.xlabel ? gap : 0;
+    double sx = c.scale, sy = c.scale_y;
     if (plot || titles) {
-        double sx = (W - left - right) / d.width, sy = (H - top - bottom) / d.height;
+        sx = (W - left - right) / d.width, sy = (H - top - bottom) / d.height;
         if (!(sx > 0 && sy > 0)) return;  // too small a picture for axes: draw the curves only
         if (!c.stretched()) {
             double k = std::min(sx, sy);
@@ -524,21 +564,31 @@ void add_axes(Scene& sc, Canvas& c) {
         f.y = sc.y_up ? d.y + d.height + top / sy - f.height : d.y - top / sy;
     }
     Frame& f = sc.frame;
-    const double k = pen_scale(c, f.width, f.height);
-    const double base = sc.y_up ? d.y : d.y + d.height;   // the bottom edge, in curve units
-    const double roof = sc.y_up ? d.y + d.height : d.y;   // the top edge
+    // Grid lines, axes and ticks are 1 px wide on pixel centres: Cairo then
+    // draws each as one row of opaque pixels, as poppler does a thin line of
+    // the PDF (two half-covered rows would differ from poppler's one).
+    auto snap_x = [&](double v) { return f.x + (std::floor((v - f.x) * sx) + 0.5) / sx; };
+    auto snap_y = [&](double v) {
+        double dev = sc.y_up ? (f.y + f.height - v) * sy : (v - f.y) * sy, at = std::floor(dev) + 0.5;
+        return sc.y_up ? f.y + f.height - at / sy : f.y + at / sy;
+    };
+    const double base = snap_y(sc.y_up ? d.y : d.y + d.height);  // the bottom axis, in curve units
+    const double left_x = snap_x(d.x);
+    const double roof = sc.y_up ? d.y + d.height : d.y;  // the data's top edge
     std::vector<SceneItem> under, over;
+    // Sizes here are px (pen_px).
     auto text = [&](std::vector<SceneItem>& into, Vec2 at, const std::string& s, double size, double dx, double dy,
                     double align, Color colour) -> SceneItem& {
         SceneItem it;
         it.kind = SceneItem::Kind::text;
         it.at = at;
-        it.dx = dx / k;
-        it.dy = dy / k;
+        it.dx = dx;
+        it.dy = dy;
         it.align = align;
         it.text = s;
-        it.font_size = size / k;
+        it.font_size = size;
         it.font = tx_.font;
+        it.pen_px = true;
         it.color = colour;
         into.push_back(std::move(it));
         sc.has_text = true;
@@ -546,29 +596,30 @@ void add_axes(Scene& sc, Canvas& c) {
     };
     if (sc.grid) {
         std::vector<Subpath> lines;
-        for (double v : tx.at) lines.push_back(polyline({{v, d.y}, {v, d.y + d.height}}, false));
-        for (double v : ty.at) lines.push_back(polyline({{d.x, v}, {d.x + d.width, v}}, false));
-        under.push_back(stroked(std::move(lines), tx_.grid, 1 / k));
+        for (double v : tx.at) lines.push_back(polyline({{snap_x(v), d.y}, {snap_x(v), d.y + d.height}}, false));
+        for (double v : ty.at) lines.push_back(polyline({{d.x, snap_y(v)}, {d.x + d.width, snap_y(v)}}, false));
+        under.push_back(stroked(std::move(lines), tx_.grid, 1.0));
     }
     if (sc.axes) {
-        under.push_back(stroked({polyline({{d.x, d.y}, {d.x, d.y + d.height}}, false),
+        under.push_back(stroked({polyline({{left_x, d.y}, {left_x, d.y + d.height}}, false),
                                  polyline({{d.x, base}, {d.x + d.width, base}}, false)},
-                                tx_.axis, 1 / k));
+                                tx_.axis, 1.0));
         for (std::size_t i = 0; i < tx.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {0, tick / k}}, false)}, tx_.axis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {0, tick}}, false)}, tx_.axis, 1.0);
             t.marker = true;
-            t.at = {tx.at[i], base};
+            t.at = {snap_x(tx.at[i]), base};
             under.push_back(std::move(t));
-            text(under, {tx.at[i], base}, lx[i], font, 0, tick + gap + 0.76 * font, 0.5, tx_.axis);
+            text(under, {snap_x(tx.at[i]), base}, lx[i], font, 0, tick + gap + 0.76 * font, 0.5, tx_.axis);
         }
         for (std::size_t i = 0; i < ty.at.size(); ++i) {
-            SceneItem t = stroked({polyline({{0, 0}, {-tick / k, 0}}, false)}, tx_.axis, 1 / k);
+            SceneItem t = stroked({polyline({{0, 0}, {-tick, 0}}, false)}, tx_.axis, 1.0);
             t.marker = true;
-            t.at = {d.x, ty.at[i]};
+            t.at = {left_x, snap_y(ty.at[i])};
             under.push_back(std::move(t));
-            text(under, {d.x, ty.at[i]}, ly[i], font, -(tick + gap), 0.36 * font, 1, tx_.axis);
+            text(under, {left_x, snap_y(ty.at[i])}, ly[i], font, -(tick + gap), 0.36 * font, 1, tx_.axis);
         }
     }
+    const double k = pen_scale(c, f.width, f.height);  // px per unit of a curve's pen in input units
     const double mid_x = d.x + 0.5 * d.width, mid_y = d.y + 0.5 * d.height;
     if (tx_.title) text(over, {mid_x, roof}, *tx_.title, title_font, 0, -title_at, 0.5, tx_.text);
     if (tx_.xlabel) text(over, {mid_x, base}, *tx_.xlabel, font, 0, xlabel_at, 0.5, tx_.text);
@@ -585,26 +636,23 @@ void add_axes(Scene& sc, Canvas& c) {
         const bool top_side = *tx_.legend == LegendCorner::top_right || *tx_.legend == LegendCorner::top_left;
         const Vec2 corner{right_side ? d.x + d.width : d.x, top_side ? roof : base};
         const double x0 = right_side ? -inset - bw : inset, y0 = top_side ? inset : -inset - bh;  // px from the corner
-        SceneItem frame_box = stroked({box(x0 / k, y0 / k, (x0 + bw) / k, (y0 + bh) / k)}, tx_.legend_edge, 1 / k);
+        SceneItem frame_box = stroked({box(x0, y0, x0 + bw, y0 + bh)}, tx_.legend_edge, 1.0);
         frame_box.fill = paint(tx_.legend_fill);
         frame_box.marker = true;
         frame_box.at = corner;
         over.push_back(std::move(frame_box));
         double y = y0 + in + 0.5 * font;  // the middle of the first line
         for (const auto& e : tx_.entries) {
-            SceneItem m;
             const double sx0 = x0 + in, sx1 = sx0 + sample;
-            if (!e.fill.none) {
-                m.subpaths.push_back(box(sx0 / k, (y - 0.4 * font) / k, sx1 / k, (y + 0.4 * font) / k));
-                m.fill = e.fill;
-                m.stroke = e.stroke;
-            } else {
-                m.subpaths.push_back(polyline({{sx0 / k, y / k}, {sx1 / k, y / k}}, false));
-                m.fill = kNone;
-                m.stroke = e.stroke;
-            }
-            m.stroke_width = std::min(e.stroke_width, 0.3 * font / k);
-            for (double v : e.dash) m.dash.push_back(v * m.stroke_width / std::max(e.stroke_width, 1e-300));
+            const double width = e.pen_px ? e.stroke_width : e.stroke_width * k;  // the curve's pen in px
+            const double w = std::min(width, 0.3 * font);
+            std::vector<double> dash;
+            for (double v : e.dash) dash.push_back((e.dash_px ? v : v * k) * w / std::max(width, 1e-300));
+            SceneItem m = stroked({}, {}, w, dash);
+            if (!e.fill.none) m.subpaths.push_back(box(sx0, y - 0.4 * font, sx1, y + 0.4 * font));
+            else m.subpaths.push_back(polyline({{sx0, y}, {sx1, y}}, false));
+            m.fill = e.fill;
+            m.stroke = e.stroke;
             m.marker = true;
             m.at = corner;
             over.push_back(std::move(m));
@@ -614,6 +662,27 @@ void add_axes(Scene& sc, Canvas& c) {
     }
     sc.items.insert(sc.items.begin(), std::make_move_iterator(under.begin()), std::make_move_iterator(under.end()));
     sc.items.insert(sc.items.end(), std::make_move_iterator(over.begin()), std::make_move_iterator(over.end()));
+}
+
+void resolve_lengths(Scene& sc, const Canvas& c) {
+    const double k = pen_scale(c, sc.frame.width, sc.frame.height);
+    for (SceneItem& it : sc.items) {
+        if (!it.pen_px) {
+            it.stroke_width *= k;
+            it.font_size *= k;
+            it.dx *= k;
+            it.dy *= k;
+            if (it.marker)
+                for (Subpath& sp : it.subpaths)
+                    for (Segment& seg : sp.segments)
+                        for (Vec2* q : {&seg.c.p0, &seg.c.p1, &seg.c.p2, &seg.c.p3}) *q = *q * k;
+            it.pen_px = true;
+        }
+        if (!it.dash_px) {
+            for (double& d : it.dash) d *= k;
+            it.dash_px = true;
+        }
+    }
 }
 
 namespace {
@@ -651,19 +720,70 @@ Size2 final_size(Size2 n, const SizeOptions& o) {
 }  // namespace
 
 
+namespace {
+// v to the nearest multiple of 10^e, read back from its decimal digits (so it
+// prints as those digits).
+double round_to_decimal(double v, int e) {
+    char buf[64];
+    double q = std::round(v / std::pow(10.0, e));
+    if (!std::isfinite(q) || std::fabs(q) > 1e15) return v;
+    std::snprintf(buf, sizeof buf, "%.0fe%d", q, e);
+    double r = std::strtod(buf, nullptr);
+    return std::isfinite(r) ? r : v;
+}
+// Whole px, rounding up, forgiving the 7-digit rounding of a natural view (at most 1e-3 px).
+double whole_px(double v) { return std::max(1.0, std::ceil(v - 1e-3)); }
+}  // namespace
+
+NaturalView natural_view(const Frame& f, double side) {
+    NaturalView v;
+    v.frame = f;
+    if (!f.is_finite() || !(f.width > 0) || !(f.height > 0)) {
+        v.width = v.height = side;
+        return v;
+    }
+    const bool wide = f.width >= f.height;
+    const double big = wide ? f.width : f.height;
+    int e = static_cast<int>(std::floor(std::log10(big))) - 6;
+    Frame g = f;
+    if (wide) {
+        v.width = side;
+        v.height = whole_px(f.height * (side / f.width));
+        double h = v.height * (f.width / side);
+        g.y -= 0.5 * (h - f.height);
+        g.height = h;
+    } else {
+        v.height = side;
+        v.width = whole_px(f.width * (side / f.height));
+        double w = v.width * (f.height / side);
+        g.x -= 0.5 * (w - f.width);
+        g.width = w;
+    }
+    Frame r = g;
+    r.x = round_to_decimal(g.x, e);
+    r.y = round_to_decimal(g.y, e);
+    r.width = round_to_decimal(g.width, e);
+    r.height = round_to_decimal(g.height, e);
+    if (r.is_finite() && r.width > 0 && r.height > 0) g = r;
+    v.frame = g;
+    v.scale = wide ? side / g.width : side / g.height;
+    return v;
+}
+
 Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string& name) {
     Canvas c;
     Size2 n{nw, nh};
     if (o.default_side) {  // the larger side exactly, the other as convert's SVG computes it
-        double side = *o.default_side;
-        n = nw >= nh ? Size2{side, nh * (side / nw)} : Size2{nw * (side / nh), side};
+        NaturalView v = natural_view(Frame{0, 0, nw, nh, 1}, *o.default_side);
+        n = Size2{v.width, v.height};
     }
     Size2 f = final_size(n, o);
     c.width = f.w;
     c.height = f.h;
     c.scale = f.w / nw;
     c.scale_y = f.h / nh;
-    if (std::fabs(c.scale - c.scale_y) <= 1e-12 * c.scale) c.scale_y = c.scale;  // uniform: exactly
+    // Uniform: exactly (a natural view's rounded frame is within 1e-6 of its whole-px size).
+    if (std::fabs(c.scale - c.scale_y) <= (o.default_side ? 1e-6 : 1e-12) * c.scale) c.scale_y = c.scale;
     double s = std::max(c.scale, c.scale_y);
     // Whole pixels round up (as rsvg-convert), forgiving the last bits of a
     // division (400 / 330.5 * 330.5 is 400).

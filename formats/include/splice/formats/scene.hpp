@@ -35,6 +35,7 @@
 #include <splice/formats/color.hpp>
 #include <splice/formats/document.hpp>
 #include <splice/formats/figure.hpp>
+#include <splice/formats/length.hpp>
 
 namespace splice::formats {
 
@@ -50,11 +51,16 @@ struct SceneItem {
     // around (0, 0) and drawn at the device position of `at`, unstretched.
     bool marker = false;
     // text: drawn upright at the device position of `at`, moved by
-    // (dx, dy) user units along the device's right and down directions,
-    // `align` of its width to the left (0 starts at the point, 0.5 centred,
-    // 1 ends there). Widths, dashes, markers and text sizes are in user
-    // units at the pen scale (pen_scale below: the scale itself unless the
-    // picture is stretched).
+    // (dx, dy) along the device's right and down directions, `align` of its
+    // width to the left (0 starts at the point, 0.5 centred, 1 ends there).
+    // Widths, dashes, markers and text sizes are in user units at the pen
+    // scale (pen_scale below: the scale itself unless the picture is
+    // stretched), or in px:
+    // pen_px: stroke_width, a marker's subpaths, font_size, dx and dy are in
+    // output px (length.hpp) instead; dash_px: the dash lengths are.
+    // resolve_lengths() turns the others into px too once the canvas is known;
+    // render_scene draws only resolved scenes.
+    bool pen_px = false, dash_px = false;
     Vec2 at;
     // `valign`: where the point is on the text's height (baseline; top of
     // the capitals, 0.76 em above it; their middle, 0.38 em; bottom of the
@@ -79,8 +85,9 @@ struct SceneText {
     struct Entry {  // a named curve, as drawn
         std::string name;
         Paint stroke, fill;
-        double stroke_width = 1;  // user units at the pen scale, as the curve's
+        double stroke_width = 1;  // as the curve's item
         std::vector<double> dash;
+        bool pen_px = false, dash_px = false;  // the width / dash in px, not input units (SceneItem's)
     };
     std::vector<Entry> entries;
     std::vector<FigureNote> notes;
@@ -121,13 +128,17 @@ struct ShowList {
 
 struct StyleOptions {
     std::optional<Paint> stroke, fill;
-    std::optional<double> stroke_width;
-    std::optional<std::vector<double>> dash;
+    std::optional<Length> stroke_width;       // default: kDefaultPenPt on the output
+    std::optional<std::vector<Length>> dash;  // all input or all output units
 };
 
 struct SceneOptions {
     std::optional<double> margin;
-    bool y_up = false;
+    // --y-up (true) or --y-up=false; unset: the file's `y-up`, else up when
+    // axes or a grid are drawn, else down.
+    std::optional<bool> y_up;
+    // --frame: the drawn region (over the file's `frame`); the margin does not apply.
+    std::optional<CurveStyle::Region> frame;
     StyleOptions style;  // command-line defaults; the file's directives win
     ShowList show;
     Figure figure;       // --title, --font, --palette, --theme…: defaults; the file's directives win
@@ -171,6 +182,21 @@ inline double pen_scale(const Canvas& canvas, double frame_width, double frame_h
 // The default larger side, in px, of a .pts picture (render and convert).
 constexpr double kDefaultSide = 512;
 
+// The one framing of a .pts picture at its natural size, for convert's SVG
+// and render alike: the frame's larger side `side` px, the other side in
+// proportion rounded up to whole px, and the frame grown along that side
+// (centred) so that it maps onto exactly width x height px; its numbers are
+// rounded to 7 significant digits of its larger side (a viewBox reads
+// "-0.3", not "-0.30000000000000004"). Browsers draw a whole-pixel SVG as
+// splice's PNG, with no fraction of a pixel left over. A frame that is not
+// finite is returned as it is (plan_canvas refuses it).
+struct NaturalView {
+    Frame frame;
+    double width = 0, height = 0;  // whole px
+    double scale = 1;              // px per input unit
+};
+NaturalView natural_view(const Frame& frame, double side = kDefaultSide);
+
 // --show axes,grid and the figure's texts, once the canvas is known:
 // reserves room for the tick labels, the title (above) and the axis titles
 // (below, left) inside the canvas (its px size stays), so the frame grows
@@ -181,6 +207,12 @@ constexpr double kDefaultSide = 512;
 // (inside a corner of scene.data) and the free texts. Does nothing without
 // axes, grid or texts.
 void add_axes(Scene& scene, Canvas& canvas);
+// Every size of the scene's items in output px (pen_px and dash_px all
+// true): input-unit sizes times the canvas's pen scale. Call once, after
+// add_axes, before drawing: render_scene strokes in px, so a pen is the
+// same on the page whatever the coordinates (Cairo's stroker sees the same
+// numbers for a figure and the figure scaled by 1000).
+void resolve_lengths(Scene& scene, const Canvas& canvas);
 constexpr int kMaxSide = 32767;  // Cairo's image surface limit
 // Throws a SettingError(65) "NAME: …", before anything is allocated, when a
 // side exceeds kMaxSide or the pixel count max_pixels (size, max_pixels), or
