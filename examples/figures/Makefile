@@ -16,7 +16,7 @@ FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png cat
            bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
            flatness-0.5.png flatness-0.1.png flatness-0.02.png circle.bez circle.png \
            circle-error.data circle-error.png nurbs-circle.png theta.png \
-           fit.data fit.png offsets.svg offsets.png outline.svg outline.png
+           fit.data fit.png offsets.svg offsets.png outline.svg outline.png waves.png waves-dark.png
 
 .PHONY: all clean
 .DELETE_ON_ERROR:
@@ -72,6 +72,15 @@ nurbs-circle.png: nurbs-circle.pts $(SPLICE)
 
 theta.png: theta.pts $(SPLICE)
 	$(SPLICE) render $< -o $@ -w 600 -h 400 --show axes,grid,points,polygon
+
+# A titled plot: the title, axis titles, a note and the curves' names are in
+# the file; the legend and matplotlib's colours are asked for here. The dark
+# one is the same on black: axes, labels and legend follow the background.
+waves.png: waves.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ -w $(W) -h 320 --show axes,grid,legend --palette tab10
+
+waves-dark.png: waves.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ -w $(W) -h 320 --show axes,grid,legend --palette tab10 -b black
 
 # splice fit: the noisy spiral (grey polyline through the 200 samples) and the
 # few cubics within 0.08 of it (red), read back from fit's own .pts output.
