@@ -53,6 +53,7 @@ struct RenderOptions {
     bool y_up_flag = false;
     std::vector<double> frame;  // --frame X0,Y0,X1,Y1
     std::vector<std::string> show;
+    std::optional<std::string> title, xlabel, ylabel, font, font_size, palette, theme;
     long long max_pixels = 100'000'000;
     int png_compression = kDefaultPngCompression;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
@@ -181,6 +182,20 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     std::string show;
     for (const auto& s : o.show) show += s + ",";
     so.show = parse_show(show);
+    so.figure.title = o.title;
+    so.figure.xlabel = o.xlabel;
+    so.figure.ylabel = o.ylabel;
+    so.figure.font = o.font;
+    if (o.font_size) {
+        so.figure.font_size = parse_font_size(*o.font_size);
+        if (!so.figure.font_size)
+            throw Error(kExitUsage, "--font-size: expected a positive size up to 10000 with a unit px, pt, mm, cm or in "
+                                    "(10pt), found " + quote(*o.font_size));
+    }
+    if (o.palette) so.figure.palette = parse_choice(kPaletteChoices, *o.palette, true);
+    if (o.theme) so.figure.theme = parse_choice(kThemeChoices, *o.theme, true);
+    if (t.background.a > 0 || !o.background.empty()) so.background = t.background;
+    so.dpi = t.dpi;
     Document doc = read_document(in, kind, o.curve.overrides(), max_input, o.curve.reader_options(o.pts), so.show.uses_control_points());
     std::optional<Length> file_width, file_height;  // the file's `size W H`, which -w and -h override
     for (const auto& c : doc.curves)
@@ -216,6 +231,7 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     else if (o.margin) only_pts = "--margin";
     else if (!o.frame.empty()) only_pts = "--frame";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
+    else if (o.title || o.xlabel || o.ylabel || o.font || o.font_size || o.palette || o.theme) only_pts = "text and theme options";
     else if (o.curve.any()) only_pts = "basis options";
     if (kind != InputKind::svg && !only_pts) {
         if (const char* only_svg = svg_only_option(o))
@@ -314,6 +330,7 @@ void setup_render(CLI::App& app) {
         "  splice render examples/demo.pts -o demo.png -w 400\n"
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels -z 2\n"
         "  splice render theta.pts -o theta.png -w 600 -h 400 --show axes,grid --y-up\n"
+        "  splice render waves.pts -o waves.png --show axes,grid,legend --palette tab10 --title 'Two waves'\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
         "  splice render figure.svg -o figure.png -h 300 -b 'rgb(255 255 255)'\n"
         "  splice render figures/*.pts -o out/ --depfile out/figures.d   # a batch: out/NAME.png each\n"
@@ -383,6 +400,20 @@ void setup_render(CLI::App& app) {
         ->check(css_length());
     sub->add_option("--top", o->top, "with a page: the picture's distance from the page's top edge (default 0)")
         ->check(css_length());
+    sub->add_option("--title", o->title, "the figure's title, above it (a file's `title` wins)");
+    sub->add_option("--xlabel", o->xlabel, "the x axis's title (a file's `xlabel` wins)");
+    sub->add_option("--ylabel", o->ylabel, "the y axis's title (a file's `ylabel` wins)");
+    sub->add_option("--font", o->font,
+                    "font of every text, a fontconfig name: \"Latin Modern Roman\", \"DejaVu Sans:bold\" (default "
+                    "DejaVu Sans; a file's `font` wins)");
+    sub->add_option("--font-size", o->font_size,
+                    "size of tick labels, axis titles and texts: 10pt, 4mm, 14px (default a 32nd of the smaller side; "
+                    "the title is 1.2 times it)");
+    sub->add_option("--palette", o->palette, "tab10: curves without a stroke take matplotlib's ten colours in turn")
+        ->transform(one_of(choice_names(kPaletteChoices), true));
+    sub->add_option("--theme", o->theme,
+                    "auto (default: dark on a dark -b), light or dark: the colour of axes, labels and default curves")
+        ->transform(one_of(choice_names(kThemeChoices), true));
     auto* max_input = sub->add_option("--max-input-size", o->max_input_size,
                                       "refuse SVG or PDF input larger than this many bytes (default 67108864, 64 MiB)")
                           ->check(positive_whole_number<std::size_t>());

@@ -13,6 +13,7 @@
 
 #include <splice/basis.hpp>
 #include <splice/formats/color.hpp>
+#include <splice/formats/figure.hpp>
 #include <splice/formats/length.hpp>
 
 namespace splice::formats {
@@ -77,6 +78,9 @@ public:
     virtual bool closes_late() const { return false; }
     // The current subpath, just ended, is closed or not (when closes_late()).
     virtual void subpath_closed(bool /*closed*/) {}
+    // The figure's own settings (figure.hpp), once, after the last end_curve
+    // (.pts input only; the other readers have none).
+    virtual void figure(const Figure& /*figure*/) {}
 };
 
 // The command line over a curve's settings: each value set in `o` replaces
@@ -113,6 +117,9 @@ public:
     }
     void end_curve() override {
         if (inner_) inner_->end_curve();
+    }
+    void figure(const Figure& f) override {
+        if (inner_) inner_->figure(f);
     }
     const Rect& bounds() const { return bounds_; }
 
