@@ -19,7 +19,7 @@ namespace {
 // the refusal to overwrite the input, 73.)
 constexpr std::string_view kKnownExtensions[] = {
     ".svg", ".json", ".csv", ".txt", ".bezier", ".path", ".d", ".png", ".pdf", ".ps", ".eps",
-    ".jpg", ".jpeg", ".gif", ".webp", ".tif", ".tiff", ".bmp", ".avif", ".heic", ".html", ".xml"};
+    ".tex", ".pgf", ".jpg", ".jpeg", ".gif", ".webp", ".tif", ".tiff", ".bmp", ".avif", ".heic", ".html", ".xml"};
 
 bool known(std::string_view ext) {
     for (std::string_view k : kKnownExtensions)
@@ -119,7 +119,10 @@ const OutputNameRules kFlattenOutputs{
 const OutputNameRules kInfoOutputs{"info", {{"text", {".txt"}}, {"json", {".json"}}}, false, ""};
 
 const OutputNameRules kRenderOutputs{
-    "render", {{"png", {".png"}}, {"pdf", {".pdf"}}, {"ps", {".ps"}}, {"eps", {".eps"}}, {"svg", {".svg"}}}, true, ""};
+    "render",
+    {{"png", {".png"}}, {"pdf", {".pdf"}}, {"ps", {".ps"}}, {"eps", {".eps"}}, {"svg", {".svg"}}, {"tikz", {".tex", ".pgf"}}},
+    true,
+    ""};
 
 const OutputNameRules kCompareDiffOutputs{"compare --diff", {{"png", {".png"}}}, true, ""};
 

@@ -1,5 +1,5 @@
 // splice render: control points (drawn with Cairo), SVG (librsvg) or PDF
-// (poppler) → png | pdf | ps | eps | svg.
+// (poppler) → png | pdf | ps | eps | svg; control points also → tikz (tikz.hpp).
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -18,6 +18,7 @@
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/scene.hpp>
+#include <splice/formats/tikz.hpp>
 #include <splice/formats/xml_prepare.hpp>
 
 #include "batch.hpp"
@@ -41,7 +42,7 @@ struct RenderOptions {
     std::optional<double> dpi, dpi_x, dpi_y;
     bool keep_aspect = false, unlimited = false;
     std::string background, stroke, fill, dash;
-    bool y_up = false;
+    bool y_up = false, tikz_document = false;
     std::vector<std::string> show;
     long long max_pixels = 100'000'000;
     int png_compression = kDefaultPngCompression;
@@ -142,6 +143,8 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     t.canvas = plan_canvas(scene.frame.width, scene.frame.height, size, name);
     add_axes(scene, t.canvas);
     check_drawable(t, scene.frame, name);
+    if (t.format == RenderFormat::tikz)  // the same scene, written as TeX
+        return deliver(o, output, [&] { return write_tikz(scene, t, TikzOptions{o.tikz_document, name}); });
     deliver(o, output, [&] { return render_scene(scene, t); });
 }
 
@@ -156,6 +159,11 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     else if (o.margin) only_pts = "--margin";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
     else if (o.curve.any()) only_pts = "basis options";
+    if (t.format == RenderFormat::tikz)
+        throw Error(kExitUsage, name + ": TikZ is written from control points (.pts or Bézier text); " +
+                                    (kind == InputKind::svg ? "SVG" : "PDF") +
+                                    " input is drawn by " + (kind == InputKind::svg ? "librsvg" : "poppler") +
+                                    " into png, pdf, ps, eps or svg only");
     if (only_pts)
         throw Error(kExitUsage, std::string(only_pts) + " apply to control-point input, not to " +
                                     (kind == InputKind::svg ? "SVG" : "PDF") + " (" + name + ")");
@@ -170,6 +178,9 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
 // Renders o.input into `output` ("-": stdout), or into o.held.
 void render_file(const RenderOptions& o, const std::string& output) {
     RenderTarget t = target_of(o, output);
+    if (o.tikz_document && t.format != RenderFormat::tikz)
+        throw Error(kExitUsage, "--tikz-document applies to TikZ output (-f tikz, or an output named .tex or .pgf), not to " +
+                                    std::string(choice_name(kRenderFormats, t.format)));
     SizeOptions size = size_of(o, t);
     std::size_t max_input = o.unlimited ? std::numeric_limits<std::size_t>::max() : o.max_input_size;
     LineReader in(o.input);
@@ -184,7 +195,7 @@ void render_file(const RenderOptions& o, const std::string& output) {
 int run_renders(const RenderOptions& o) {
     check_options(o);  // once, before any folder is made or input read
     BatchPlan plan;
-    plan.folder_extension = o.to.empty() ? "png" : o.to;
+    plan.folder_extension = o.to.empty() ? "png" : o.to == "tikz" ? "tex" : o.to;
     plan.several = [&]() -> Joiner {
         if (o.output != "-" && choose_output_format(kRenderOutputs, o.to, o.output, "png") == "pdf")
             return [](const std::vector<std::string>& pages) { return join_pdf(pages, source_date_epoch()); };
@@ -206,7 +217,7 @@ void setup_render(CLI::App& app) {
     auto o = std::make_shared<RenderOptions>();
     CLI::App* sub = app.add_subcommand(
         "render",
-        "Draw curves, or an SVG or PDF, as PNG, PDF, PostScript, EPS or SVG.\n\n"
+        "Draw curves, or an SVG or PDF, as PNG, PDF, PostScript, EPS or SVG; curves also as TikZ for LaTeX.\n\n"
         "The options mean what rsvg-convert's do (-w, -h, -a, -z, -x, -y, -d, -p, -b, -f, -o, -u), so a\n"
         "Makefile written for rsvg-convert works with `splice render` in its place; in render -h is the\n"
         "height and help is --help or -?. With both -w and -h the picture is stretched to exactly W x H\n"
@@ -224,6 +235,7 @@ void setup_render(CLI::App& app) {
         "  splice render bezier.pts -o casteljau.png --show points,polygon,casteljau=0.5,labels -z 2\n"
         "  splice render theta.pts -o theta.png -w 600 -h 400 --show axes,grid --y-up\n"
         "  splice render plot.pts -o plot.pdf --y-up --stroke steelblue --stroke-width 2 --dash 6,3\n"
+        "  splice render plot.pts -o plot.tex -w 400 -h 300 --show axes   # TikZ: \\input{plot.tex} in LaTeX\n"
         "  splice render figure.svg -o figure.png -h 300 -b 'rgb(255 255 255)'\n"
         "  splice render figures/*.pts -o out/ --depfile out/figures.d   # a batch: out/NAME.png each\n"
         "  splice render a.pts b.pts c.svg -o slides.pdf                 # one page per input");
@@ -232,9 +244,12 @@ void setup_render(CLI::App& app) {
     sub->add_option("input", o->inputs, ".pts, .svg or .pdf inputs, - for stdin (default; the kind is sniffed)");
     add_output_option(sub, o->output, true);
     sub->add_option("-f,--format,--to", o->to,
-                    "output format: png, pdf, ps, eps or svg, any case (default: from the output's extension, any "
+                    "output format: png, pdf, ps, eps, svg or tikz (a tikzpicture for LaTeX, from control points), any case (default: from the output's extension, any "
                     "case, else png)")
         ->transform(CLI::IsMember(choice_names(kRenderFormats), CLI::ignore_case));  // "PDF" becomes "pdf"
+    sub->add_flag("--tikz-document", o->tikz_document,
+                  "with TikZ output: a whole LaTeX document that pdflatex compiles by itself (its page the picture's "
+                  "size), not the picture alone for \\input");
     sub->add_option("-w,--width", o->width, "width in px; alone it keeps the aspect ratio")->check(positive_number());
     sub->add_option("-h,--height", o->height,
                     "height in px; alone it keeps the aspect ratio; with --width the picture is stretched to exactly "

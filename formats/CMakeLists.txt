@@ -23,6 +23,7 @@ add_library(splice_formats STATIC
   src/verbose_report.cpp
   src/shapes.cpp
   src/writers.cpp
+  src/tikz.cpp  # render -f tikz: the Scene as TeX
   src/bezier_reader.cpp
   src/analysis_writers.cpp
   src/line_index.cpp

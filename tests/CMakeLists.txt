@@ -121,6 +121,7 @@ add_splice_cli_test(cli_analysis cli/test_analysis_cli.cpp)
 add_splice_cli_test(cli_fit cli/test_fit.cpp)
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
+add_splice_cli_test(cli_tikz cli/test_tikz.cpp)  # render -f tikz, set by pdflatex, against the PNG
 add_splice_cli_test(cli_rsvg_habits cli/test_rsvg_habits.cpp)
 add_splice_cli_test(cli_graphics_modules cli/test_graphics_modules.cpp)
 # How the binary is linked (cmd/CMakeLists.txt): what a render of a curve may map.

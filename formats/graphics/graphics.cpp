@@ -37,7 +37,8 @@ void check_drawable(const RenderTarget& t, const Frame& view, const std::string&
     // Cairo inverts every transformation it is given: a scale k is usable
     // when k is finite and k² neither underflows to 0 nor overflows.
     auto usable = [](double k) { return std::isfinite(k) && k > 0 && std::isfinite(k * k) && k * k > 0; };
-    bool page = t.format == RenderFormat::pdf || t.format == RenderFormat::ps || t.format == RenderFormat::eps;
+    bool page = t.format == RenderFormat::pdf || t.format == RenderFormat::ps || t.format == RenderFormat::eps ||
+                t.format == RenderFormat::tikz;  // TikZ is in bp, as a PDF page
     double unit = page ? 72.0 / t.dpi : 1.0;
     if (!usable(unit))
         throw SettingError(kExitData, Setting::dpi, dpi,

@@ -41,6 +41,8 @@ Page::Page(const sf::RenderTarget& t, std::string& out) : bytes(&out), format(t.
     switch (t.format) {
     case sf::RenderFormat::png:
         fail(70, "internal error: a PNG is drawn by render_png, not on a page");
+    case sf::RenderFormat::tikz:
+        fail(70, "internal error: TikZ is written by write_tikz, not drawn on a page");
     case sf::RenderFormat::pdf:
         unit = 72.0 / t.dpi;
         unit_y = 72.0 / t.y_dpi();

@@ -35,9 +35,12 @@
 
 namespace splice::formats {
 
-enum class RenderFormat { png, pdf, ps, eps, svg };
+// tikz is written by write_tikz (tikz.hpp) from the same Scene, never drawn
+// by render_scene (which refuses it: 70).
+enum class RenderFormat { png, pdf, ps, eps, svg, tikz };
 inline constexpr Choice<RenderFormat> kRenderFormats[] = {
-    {"png", RenderFormat::png}, {"pdf", RenderFormat::pdf}, {"ps", RenderFormat::ps}, {"eps", RenderFormat::eps}, {"svg", RenderFormat::svg}};
+    {"png", RenderFormat::png}, {"pdf", RenderFormat::pdf}, {"ps", RenderFormat::ps},
+    {"eps", RenderFormat::eps}, {"svg", RenderFormat::svg}, {"tikz", RenderFormat::tikz}};
 
 // --png-compression's default: libdeflate's level 2, on a 4096² figure half
 // the time of its level 1 and the size of zlib's 6 (bench/RESULTS.md).
