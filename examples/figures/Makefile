@@ -16,7 +16,7 @@ FIGURES := de-casteljau.png bernstein.png continuity.png catmull-rom-0.5.png cat
            bspline.png closed-loops.png flatness-0.5.svg flatness-0.1.svg flatness-0.02.svg \
            flatness-0.5.png flatness-0.1.png flatness-0.02.png circle.bez circle.png \
            circle-error.data circle-error.png nurbs-circle.png theta.png \
-           fit.data fit.png offsets.svg offsets.png outline.svg outline.png
+           fit.data fit.png offsets.svg offsets.png outline.svg outline.png bernstein-tikz.tex bernstein-tikz.png
 
 .PHONY: all clean
 .DELETE_ON_ERROR:
@@ -28,6 +28,16 @@ de-casteljau.png: de-casteljau.pts $(SPLICE)
 
 bernstein.png: bernstein.pts $(SPLICE)
 	$(SPLICE) render $< -o $@ -w $(W) -h 320 --show axes,grid
+
+# The same plot for LaTeX: render -f tikz as a whole document, set by pdflatex
+# (the tick labels in Computer Modern, LaTeX's font), the page rasterised again.
+bernstein-tikz.tex: bernstein.pts $(SPLICE)
+	$(SPLICE) render $< -o $@ -w $(W) -h 320 --show axes,grid --tikz-document
+
+bernstein-tikz.png: bernstein-tikz.tex $(SPLICE)
+	pdflatex -interaction=nonstopmode -halt-on-error -no-shell-escape $< > bernstein-tikz.latex-out || { cat bernstein-tikz.latex-out >&2; exit 1; }
+	$(SPLICE) render bernstein-tikz.pdf -o $@ -w $(W) -h 320
+	rm -f bernstein-tikz.pdf bernstein-tikz.aux bernstein-tikz.log bernstein-tikz.latex-out
 
 continuity.png: continuity.pts $(SPLICE)
 	$(SPLICE) render $< -o $@ -w $(W) --show points,polygon,joints
@@ -111,4 +121,4 @@ offsets.png outline.png: %.png: %.svg $(SPLICE)
 	$(SPLICE) render $< -o $@
 
 clean:
-	rm -f $(FIGURES) *.tmp *.fit *.xy
+	rm -f $(FIGURES) *.tmp *.fit *.xy *.aux *.log *.latex-out bernstein-tikz.pdf
