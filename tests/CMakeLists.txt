@@ -93,6 +93,7 @@ add_splice_test(unit_xml_prepare unit/test_xml_prepare.cpp)
 add_splice_test(unit_svg_reader unit/test_svg_reader.cpp)
 add_splice_test(unit_image_diff unit/test_image_diff.cpp)
 add_splice_test(unit_render_model unit/test_render_model.cpp)
+add_splice_test(unit_tikz unit/test_tikz.cpp)
 
 # ---- unit tests of the graphics code (formats/graphics/, in splice::formats)
 

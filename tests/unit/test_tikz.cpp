@@ -1,0 +1,87 @@
+// formats/include/splice/formats/tikz.hpp: what write_tikz makes of a
+// Scene's items (the CLI test cli_tikz sets whole figures with pdflatex).
+#include <doctest/doctest.h>
+
+#include <splice/formats/tikz.hpp>
+
+namespace sf = splice::formats;
+
+namespace {
+
+// A 100x50 px picture of the frame (0, 0, 100, 50) at 1 px per unit, 96 dpi.
+sf::RenderTarget target() {
+    sf::RenderTarget t;
+    t.format = sf::RenderFormat::tikz;
+    t.canvas.width = 100;
+    t.canvas.height = 50;
+    t.canvas.px_width = 100;
+    t.canvas.px_height = 50;
+    return t;
+}
+sf::Scene scene() {
+    sf::Scene s;
+    s.frame = splice::Frame{0, 0, 100, 50, 1};
+    return s;
+}
+sf::SceneItem text(const std::string& t, double align) {
+    sf::SceneItem it;
+    it.kind = sf::SceneItem::Kind::text;
+    it.at = {10, 40};
+    it.text = t;
+    it.align = align;
+    it.font_size = 12;
+    return it;
+}
+
+}  // namespace
+
+TEST_CASE("tikz: points in bp, y up from the page's bottom; a line and a cubic") {
+    sf::Scene s = scene();
+    sf::SceneItem it;
+    sf::Subpath sp;
+    sp.segments.push_back({splice::CubicBezier::line({0, 0}, {100, 50}), true});
+    sp.segments.push_back({splice::CubicBezier{{100, 50}, {80, 10}, {20, 10}, {0, 0}}, false});
+    it.subpaths.push_back(sp);
+    it.stroke = {false, {1, 0, 0, 0.5}};
+    it.fill = {true, {}};
+    it.stroke_width = 2;
+    it.dash = {4};  // odd: repeated, as Cairo and SVG do
+    s.items.push_back(it);
+    std::string out = sf::write_tikz(s, target(), {});
+    // (0, 0) is the top-left px: 37.5 bp up; (100, 50) px is (75, 0) bp.
+    CHECK(out.find("(0,37.5) -- (75,0)\n  .. controls (60,30) and (15,30) .. (0,37.5);") != std::string::npos);
+    CHECK(out.find("draw opacity=0.5,line width=1.5bp,dash pattern=on 3bp off 3bp]") != std::string::npos);
+    CHECK(out.find("\\definecolor{splice0}{rgb}{1,0,0}") != std::string::npos);
+    CHECK(out.find("\\useasboundingbox (0,0) rectangle (75,37.5);") != std::string::npos);
+    CHECK(out.find("fill=") == std::string::npos);  // fill none
+    s.y_up = true;  // y up: the frame's top edge is the page's top
+    out = sf::write_tikz(s, target(), {});
+    CHECK(out.find("(0,0) -- (75,37.5)") != std::string::npos);
+}
+
+TEST_CASE("tikz: text nodes at their baseline, escaped, numbers in math") {
+    sf::Scene s = scene();
+    s.items.push_back(text("-0.5", 1));
+    s.items.push_back(text("a_b & 50% {#}", 0));
+    s.items.push_back(text("mid", 0.5));
+    s.items.push_back(text("third", 0.3));
+    std::string out = sf::write_tikz(s, target(), {});
+    CHECK(out.find("anchor=base east,") != std::string::npos);
+    CHECK(out.find("at (7.5,7.5) {$-0.5$};") != std::string::npos);
+    CHECK(out.find("{a\\_b \\& 50\\% \\{\\#\\}};") != std::string::npos);
+    CHECK(out.find("anchor=base,") != std::string::npos);
+    CHECK(out.find("\\fontsize{9bp}{10.8bp}") != std::string::npos);  // 12 px = 9 bp
+    CHECK(out.find("\\hspace*{-0.3\\wd0}") != std::string::npos);   // another fraction: measured by TeX
+}
+
+TEST_CASE("tikz: a whole document, and points TeX cannot hold") {
+    sf::Scene s = scene();
+    std::string out = sf::write_tikz(s, target(), {true, "x.pts"});
+    CHECK(out.find("\\documentclass{article}") != std::string::npos);
+    CHECK(out.find("\\pdfpagewidth=75bp \\pdfpageheight=37.5bp") != std::string::npos);
+    CHECK(out.find("\\end{document}") != std::string::npos);
+    s.items.push_back(text("far", 0));
+    s.items.back().at = {30000, 0};
+    CHECK_THROWS_WITH_AS(sf::write_tikz(s, target(), {false, "x.pts"}),
+                         doctest::Contains("x.pts: cannot write TikZ: a point lands 22500 bp"), sf::Error);
+}
