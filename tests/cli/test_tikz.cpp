@@ -56,36 +56,74 @@ std::vector<std::string> text_masks(const std::vector<Node>& nodes, double heigh
     for (const auto& n : nodes) {
         double s = n.size * px, w = 0.75 * s * static_cast<double>(n.body.size()) + 4;
         double x = n.x * px - (n.anchor == "base" ? w / 2 : n.anchor == "base east" ? w - 2 : 2);
-        double base = height_px - n.y * px;
+        double base = height_px - n.y * px, top = base - 1.05 * s - 2, h = 1.45 * s + 4;
+        if (x < 0) w += x, x = 0;
+        if (top < 0) h += top, top = 0;
         args.push_back("--ignore");
-        args.push_back(std::to_string(int(std::floor(x))) + "," + std::to_string(int(std::floor(base - 1.05 * s - 2))) + "," +
-                       std::to_string(int(std::ceil(w))) + "," + std::to_string(int(std::ceil(1.45 * s + 4))));
+        args.push_back(std::to_string(int(std::floor(x))) + "," + std::to_string(int(std::floor(top))) + "," +
+                       std::to_string(int(std::ceil(w))) + "," + std::to_string(int(std::ceil(h))));
     }
     return args;
 }
 
-// The figure as TikZ set by pdflatex and rasterised at the PNG's size, and
-// as splice's PNG: the compare run (with `extra` arguments).
-test::Run tikz_against_png(const test::TempDir& dir, const std::vector<std::string>& opt, std::string& tex,
-                           bool masks = false) {
-    std::vector<std::string> a{"render", kDemo, "-o", dir.file("fig.tex")}, b{"render", kDemo, "-o", dir.file("fig.png")};
-    a.insert(a.end(), opt.begin(), opt.end());
-    b.insert(b.end(), opt.begin(), opt.end());
-    auto ra = test::run(a);
-    REQUIRE_MESSAGE(ra.status == 0, ra.err);
-    REQUIRE(test::run(b).status == 0);
+// "different: 1307 pixels differ (…)": the count.
+long differing(const test::Run& r) {
+    std::size_t at = r.out.find(" pixels differ");
+    if (at == std::string::npos) return -1;
+    std::size_t start = r.out.rfind(' ', at - 1);
+    return std::stol(r.out.substr(start + 1, at - start - 1));
+}
+
+struct Outcome {
+    test::Run against_png, against_pdf;  // compare's runs
+    long png_pdf = -1;  // pixels splice's own PDF, rasterised alike, differs from its PNG in
+};
+
+// The figure as TikZ set by pdflatex and rasterised at the PNG's size
+// (`splice render page.pdf`, poppler), compared with splice's PNG of the same
+// figure, and with splice's own PDF of it rasterised alike; with `masks`,
+// each text node's box is left out.
+Outcome tikz_against_png(const test::TempDir& dir, const std::vector<std::string>& opt, std::string& tex,
+                         bool masks = false) {
+    auto render = [&](const std::string& out) {
+        std::vector<std::string> a{"render", kDemo, "-o", dir.file(out)};
+        a.insert(a.end(), opt.begin(), opt.end());
+        auto r = test::run(a);
+        REQUIRE_MESSAGE(r.status == 0, r.err);
+    };
+    render("fig.tex");
+    render("fig.png");
+    render("cairo.pdf");
     tex = test::slurp(dir.file("fig.tex"));
     dir.write("page.tex", kWrapper);
     pdflatex(dir, "page");
     test::Size s = test::png_size(dir.file("fig.png"));
-    REQUIRE(test::run({"render", dir.file("page.pdf"), "-o", dir.file("page.png"), "-w", std::to_string(s.w), "-h",
-                       std::to_string(s.h)})
-                .status == 0);
-    std::vector<std::string> c{"compare", dir.file("page.png"), dir.file("fig.png"), "--threshold", "0.1",
-                               "--max-diff-ratio", "0.002", "--diff", dir.file("diff.png")};
-    if (masks)
-        for (const auto& m : text_masks(nodes_of(tex), s.h)) c.push_back(m);
-    return test::run(c);
+    for (const char* pdf : {"page", "cairo"})
+        REQUIRE(test::run({"render", dir.file(std::string(pdf) + ".pdf"), "-o", dir.file(std::string(pdf) + ".png"), "-w",
+                           std::to_string(s.w), "-h", std::to_string(s.h)})
+                    .status == 0);
+    std::vector<std::string> mask;
+    if (masks) mask = text_masks(nodes_of(tex), s.h);
+    auto compare = [&](const std::string& a, const std::string& b, const std::string& ratio) {
+        std::vector<std::string> c{"compare", dir.file(a), dir.file(b), "--threshold", "0.1", "--max-diff-ratio", ratio};
+        c.insert(c.end(), mask.begin(), mask.end());
+        return test::run(c);
+    };
+    Outcome o;
+    // The PDF round trip (poppler against Cairo's image surface) moves edge pixels by itself
+    // (about 1.5 % of a line figure's at threshold 0.1): the TikZ page may differ from the
+    // PNG by no more than 3 % of the pixels, and by no more than splice's own PDF does plus 0.1 %.
+    o.against_png = compare("page.png", "fig.png", "0.03");
+    o.png_pdf = differing(compare("cairo.png", "fig.png", "1"));
+    // Against splice's own PDF, rasterised the same way (line figures: the same picture within 0.1 %).
+    o.against_pdf = compare("page.png", "cairo.png", "0.001");
+    long n = differing(o.against_png);
+    MESSAGE("TikZ page vs PNG: " << n << " px; Cairo PDF vs PNG: " << o.png_pdf << " px; TikZ vs Cairo PDF: "
+                                 << o.against_pdf.out);
+    CHECK(n >= 0);
+    CHECK(o.png_pdf >= 0);
+    CHECK(n <= o.png_pdf + static_cast<long>(0.001 * s.w * s.h));
+    return o;
 }
 
 }  // namespace
@@ -100,7 +138,8 @@ TEST_CASE("tikz: a figure without text, set by pdflatex, is splice's PNG") {
         std::string tex, shown;
         for (const auto& o : opt) shown += o + " ";
         auto r = tikz_against_png(dir, opt, tex);
-        CHECK_MESSAGE(r.status == 0, shown << ": " << r.out << r.err);
+        CHECK_MESSAGE(r.against_png.status == 0, shown << ": " << r.against_png.out << r.against_png.err);
+        CHECK_MESSAGE(r.against_pdf.status == 0, shown << ": " << r.against_pdf.out << r.against_pdf.err);
         CHECK(tex.find("\\begin{tikzpicture}") != std::string::npos);
         CHECK(tex.find(".. controls (") != std::string::npos);  // curves stay cubics
         CHECK(tex.find("\\node") == std::string::npos);
@@ -112,25 +151,29 @@ TEST_CASE("tikz: a plot's labels are TeX nodes, the rest is splice's PNG") {
     test::TempDir dir;
     std::string tex;
     auto r = tikz_against_png(dir, {"-w", "480", "-h", "320", "--show", "axes,grid,points,labels"}, tex, true);
-    CHECK_MESSAGE(r.status == 0, r.out << r.err);
+    CHECK_MESSAGE(r.against_png.status == 0, r.against_png.out << r.against_png.err);
+    // Text aside, the plot is the PNG within 0.1 % (its grid lines closer to the PNG than
+    // Cairo's own PDF's, which poppler snaps: issue 20's PDF round trip).
+    long n = differing(r.against_png), pixels = 480 * 320;
+    CHECK(n >= 0);
+    CHECK(n <= pixels / 1000);
     auto nodes = nodes_of(tex);
     REQUIRE(nodes.size() > 8);
     // Set by TeX in the document's font: the page's text holds each label.
     REQUIRE(sh("pdftotext '" + dir.file("page.pdf") + "' '" + dir.file("page.txt") + "'") == 0);
     std::string text = test::slurp(dir.file("page.txt"));
-    for (const auto& n : nodes) {
-        std::string label = n.body;
+    for (const auto& node : nodes) {
+        std::string label = node.body;
         if (label.front() == '$') label = label.substr(1, label.size() - 2);
         if (label.front() == '-') label = "\u2212" + label.substr(1);  // math minus
         CHECK_MESSAGE(text.find(label) != std::string::npos, label);
     }
-    CHECK(tex.find("{V0}") != std::string::npos);
+    CHECK(tex.find("{P0}") != std::string::npos);  // --show labels: the points' names
     // Unmasked, the labels differ (DejaVu against the document's font): the masks are what lets it pass.
-    auto size = test::png_size(dir.file("fig.png"));
-    CHECK(size.w == 480);
-    CHECK(test::run({"compare", dir.file("page.png"), dir.file("fig.png"), "--threshold", "0.1", "--max-diff-ratio",
-                     "0.002"})
-              .status != 0);
+    CHECK(test::png_size(dir.file("fig.png")).w == 480);
+    long unmasked = differing(test::run({"compare", dir.file("page.png"), dir.file("fig.png"), "--threshold", "0.1"}));
+    MESSAGE("unmasked: " << unmasked << " px");
+    CHECK(unmasked > n + 500);
 }
 
 TEST_CASE("tikz: --tikz-document compiles alone, its page the PDF's size") {
