@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <tuple>
 
@@ -74,6 +75,9 @@ bool is_number(const std::string& t) {
     }
     return digit;
 }
+
+constexpr std::size_t kChunk = 2000;     // segments per \path of a long stroke
+constexpr std::size_t kOnePath = 12000;  // about what pdflatex's main memory holds in one path
 
 class Writer {
 public:
@@ -195,20 +199,42 @@ private:
                     style += std::string(i ? " " : "") + (i % 2 ? "off " : "on ") + num(d[i] * k_ * px) + "bp";
             }
         }
+        // TeX keeps a whole path in its main memory (5 million words: about
+        // 15,000 cubics): an opaque, solid, unfilled stroke is written as
+        // paths of kChunk segments, which round caps join as round joins do.
+        const bool split = !fill && it.dash.empty() && it.stroke.color.a >= 1;
+        if (!split) {
+            std::size_t n = 0;
+            for (const auto& sp : it.subpaths) n += sp.segments.size();
+            if (n > kOnePath)
+                std::fprintf(stderr,
+                             "splice: warning: %s: a filled, dashed or translucent curve of %zu segments is one TikZ path, "
+                             "more than pdflatex's memory holds (about %zu; lualatex grows its memory)\n",
+                             o_.name.c_str(), n, kOnePath);
+        }
+        const std::string open = "\\path[" + style + "] ";
         std::string geometry;
+        std::size_t count = 0;
         for (const auto& sp : it.subpaths) {
             if (sp.segments.empty()) continue;
             geometry += (geometry.empty() ? "" : "\n  ") + user_point(it, sp.segments.front().c.p0);
+            bool cut = false;  // a closed subpath cut in pieces ends at its start, capped, not by `cycle`
             for (const auto& s : sp.segments) {
+                if (split && ++count % kChunk == 0) {
+                    cut = true;
+                    std::string from = user_point(it, s.c.p0);
+                    out += open + geometry + ";\n";
+                    geometry = from;
+                }
                 if (s.line) geometry += " -- " + user_point(it, s.c.p3);
                 else
                     geometry += "\n  .. controls " + user_point(it, s.c.p1) + " and " + user_point(it, s.c.p2) + " .. " +
                                 user_point(it, s.c.p3);
             }
-            if (sp.closed) geometry += " -- cycle";
+            if (sp.closed && !cut) geometry += " -- cycle";
         }
         if (geometry.empty()) return;
-        out += "\\path[" + style + "] " + geometry + ";\n";
+        out += open + geometry + ";\n";
     }
 
     void text(const SceneItem& it, std::string& out) {

@@ -85,3 +85,29 @@ TEST_CASE("tikz: a whole document, and points TeX cannot hold") {
     CHECK_THROWS_WITH_AS(sf::write_tikz(s, target(), {false, "x.pts"}),
                          doctest::Contains("x.pts: cannot write TikZ: a point lands 22500 bp"), sf::Error);
 }
+
+TEST_CASE("tikz: a long solid stroke is cut into paths pdflatex holds; a filled one is not") {
+    sf::Scene s = scene();
+    sf::SceneItem it;
+    sf::Subpath sp;
+    sp.closed = true;
+    for (int i = 0; i < 4500; ++i)
+        sp.segments.push_back({splice::CubicBezier::line({i / 50.0, 10}, {(i + 1) / 50.0, 10}), true});
+    it.subpaths.push_back(sp);
+    it.stroke = {false, {0, 0, 0, 1}};
+    it.fill = {true, {}};
+    s.items.push_back(it);
+    auto count = [](const std::string& out, const std::string& what) {
+        std::size_t n = 0;
+        for (std::size_t at = out.find(what); at != std::string::npos; at = out.find(what, at + 1)) ++n;
+        return n;
+    };
+    std::string out = sf::write_tikz(s, target(), {});
+    CHECK(count(out, "\\path[") == 3);  // 2000 + 2000 + 500 segments
+    CHECK(count(out, " -- ") == 4500);  // every segment once; each piece starts where the last ended
+    CHECK(count(out, "cycle") == 0);        // cut: it ends at its start, capped
+    s.items[0].fill = {false, {1, 0, 0, 1}};
+    out = sf::write_tikz(s, target(), {});
+    CHECK(count(out, "\\path[") == 1);
+    CHECK(count(out, "-- cycle") == 1);
+}
