@@ -241,8 +241,16 @@ private:
         if (it.text.empty()) return;
         double x, y;
         device(it.at, x, y);
-        x += it.dx * k_;
-        y += it.dy * k_;
+        // As draw_scene.cpp: about the point moved by (dx, dy), turned by `angle`
+        // counter-clockwise, the baseline `down` em below the point along the text's own down.
+        using V = SceneItem::VAlign;
+        const double em = it.font_size * k_, turn = it.angle * M_PI / 180;
+        const double down = it.valign == V::top      ? 0.76 * em
+                            : it.valign == V::middle ? 0.38 * em
+                            : it.valign == V::bottom ? -0.24 * em
+                                                     : 0;
+        x += it.dx * k_ + down * std::sin(turn);
+        y += it.dy * k_ + down * std::cos(turn);
         const double size = it.font_size * k_ * ux_;
         std::string anchor = it.align == 0 ? "base west" : it.align == 0.5 ? "base" : it.align == 1 ? "base east" : "";
         std::string body = is_number(it.text) ? "$" + it.text + "$" : escape(it.text);
@@ -252,6 +260,7 @@ private:
         }
         std::string style = "anchor=" + anchor + ",inner sep=0pt,outer sep=0pt,text=" + colour(it.color);
         if (it.color.a < 1) style += ",text opacity=" + unit_num(it.color.a);
+        if (it.angle != 0) style += ",rotate=" + num(it.angle);  // about the anchor
         style += ",font=\\fontsize{" + num(size) + "bp}{" + num(1.2 * size) + "bp}\\selectfont";
         out += "\\node[" + style + "] at " + point(x, y) + " {" + body + "};\n";
     }

@@ -12,10 +12,14 @@
 //     the picture (local to it), with draw/fill/text opacity for alpha; pens
 //     (line width, dash pattern) in bp as the PNG draws them, round caps and
 //     joins; markers (points, joints, ticks) are paths at their place.
-//   - Text (tick labels, the lecture's labels) are \node's anchored at their
-//     baseline (base west / base / base east by the item's align), set in
-//     the document's own font at the item's size (\fontsize in bp); numbers
-//     in math mode so a minus is a minus, TeX's special characters escaped.
+//   - Text (tick labels, titles, axis titles, legends, free text, the
+//     lecture's labels) are \node's anchored at their baseline (base west /
+//     base / base east by the item's align; the baseline placed below the
+//     point by the item's valign, as the PNG's; `rotate` by its angle), set
+//     in the document's own font at the item's size (\fontsize in bp; a
+//     fontconfig family the PNG uses is not passed on: the paper's font is
+//     the point); numbers in math mode so a minus is a minus, TeX's special
+//     characters escaped.
 //
 // TeX holds no length beyond 16383.99 pt: a coordinate further than
 // kTikzMaxBp from the corner is refused (Error 65 naming `name`), before
