@@ -38,13 +38,15 @@ void pdflatex(const test::TempDir& dir, const std::string& name) {
 struct Node {
     double x, y, size;  // bp, y up; font size in bp
     std::string anchor, body;
+    bool turned = false;  // rotate=
 };
 
 std::vector<Node> nodes_of(const std::string& tex) {
     std::vector<Node> out;
     static const std::regex re(R"(\\node\[anchor=([a-z ]+),[^\n]*\\fontsize\{([0-9.]+)bp\}[^\n]*\] at \(([-0-9.]+),([-0-9.]+)\) \{([^\n]*)\};)");
     for (auto it = std::sregex_iterator(tex.begin(), tex.end(), re); it != std::sregex_iterator(); ++it)
-        out.push_back({std::stod((*it)[3]), std::stod((*it)[4]), std::stod((*it)[2]), (*it)[1], (*it)[5]});
+        out.push_back({std::stod((*it)[3]), std::stod((*it)[4]), std::stod((*it)[2]), (*it)[1], (*it)[5],
+                       it->str().find(",rotate=") != std::string::npos});
     return out;
 }
 
@@ -57,6 +59,11 @@ std::vector<std::string> text_masks(const std::vector<Node>& nodes, double heigh
         double s = n.size * px, w = 0.75 * s * static_cast<double>(n.body.size()) + 4;
         double x = n.x * px - (n.anchor == "base" ? w / 2 : n.anchor == "base east" ? w - 2 : 2);
         double base = height_px - n.y * px, top = base - 1.05 * s - 2, h = 1.45 * s + 4;
+        if (n.turned) {  // any angle: the square the text turns in, about its anchor
+            x = n.x * px - w;
+            top = base - w;
+            h = w = 2 * w;
+        }
         if (x < 0) w += x, x = 0;
         if (top < 0) h += top, top = 0;
         args.push_back("--ignore");
@@ -227,4 +234,37 @@ TEST_CASE("tikz: names, formats and refusals") {
     CHECK(test::one_line_error(r));
     CHECK(r.err.find("beyond the largest length TeX holds") != std::string::npos);
     CHECK(test::slurp(dir.file("huge.tex")).empty());
+}
+
+TEST_CASE("tikz: titles, axis titles, a legend and free text (the figure's texts) are nodes too") {
+    test::TempDir dir;
+    std::string tex;
+    std::string pts = dir.write("titled.pts", "title \"Waves & #1\"\nxlabel t (s)\nylabel amplitude\nlegend\n"
+                                             "curve sine\n0 0\n1 1\n2 0\n3 -1\n4 0\n"
+                                             "curve cosine\n0 1\n1 0\n2 -1\n3 0\n4 1\n"
+                                             "text 2 0 \"peak_1\" north-west\n");
+    auto render = [&](const std::string& out) {
+        auto r = test::run({"render", pts, "-o", dir.file(out), "-w", "400", "-h", "300", "--show", "axes,legend"});
+        REQUIRE_MESSAGE(r.status == 0, r.err);
+    };
+    render("fig.tex");
+    render("fig.png");
+    tex = test::slurp(dir.file("fig.tex"));
+    CHECK(tex.find("{Waves \\& \\#1}") != std::string::npos);  // TeX's specials escaped
+    CHECK(tex.find("{peak\\_1}") != std::string::npos);
+    CHECK(tex.find(",rotate=90") != std::string::npos);          // the y title, upright
+    CHECK(tex.find("{sine}") != std::string::npos);               // the legend's entries
+    dir.write("page.tex", kWrapper);
+    pdflatex(dir, "page");
+    REQUIRE(test::run({"render", dir.file("page.pdf"), "-o", dir.file("page.png"), "-w", "400", "-h", "300"}).status == 0);
+    REQUIRE(sh("pdftotext '" + dir.file("page.pdf") + "' '" + dir.file("page.txt") + "'") == 0);
+    std::string text = test::slurp(dir.file("page.txt"));
+    for (const char* t : {"Waves & #1", "t (s)", "amplitude", "sine", "cosine", "peak_1"}) CHECK_MESSAGE(text.find(t) != std::string::npos, t);
+    std::vector<std::string> c{"compare", dir.file("page.png"), dir.file("fig.png"), "--threshold", "0.1"};
+    for (const auto& m : text_masks(nodes_of(tex), 300)) c.push_back(m);
+    auto r = test::run(c);
+    long n = differing(r);
+    MESSAGE("titled figure, text masked: " << r.out);
+    CHECK(n >= 0);
+    CHECK(n <= 400 * 300 / 100);  // the paths (legend box and samples, curves, axes) as the PNG's within 1 %
 }

@@ -111,3 +111,17 @@ TEST_CASE("tikz: a long solid stroke is cut into paths pdflatex holds; a filled 
     CHECK(count(out, "\\path[") == 1);
     CHECK(count(out, "-- cycle") == 1);
 }
+
+TEST_CASE("tikz: a turned text's baseline is below its point along the text's own down") {
+    sf::Scene s = scene();
+    sf::SceneItem it = text("y title", 0.5);
+    it.valign = sf::SceneItem::VAlign::top;  // the point at the capitals' top: the baseline 0.76 em below
+    it.angle = 90;                           // reading upwards: the text's down is the page's right
+    s.items.push_back(it);
+    std::string out = sf::write_tikz(s, target(), {});
+    CHECK(out.find(",rotate=90,") != std::string::npos);
+    CHECK(out.find("at (14.34,7.5) {y title};") != std::string::npos);  // (10 + 0.76·12) px · 0.75
+    s.items[0].angle = 0;
+    out = sf::write_tikz(s, target(), {});
+    CHECK(out.find("at (7.5,0.66) {y title};") != std::string::npos);  // 37.5 − (40 + 9.12) · 0.75
+}
