@@ -67,7 +67,7 @@ TEST_CASE("--help lists exactly the choices the code has") {
         CHECK(h.out.find("--tolerance") != std::string::npos);
     }
     CHECK(test::run({"flatten", "--help"}).out.find("{optimal,subdivide,flatness}") != std::string::npos);
-    CHECK(test::run({"render", "--help"}).out.find("{png,pdf,ps,eps,svg}") != std::string::npos);
+    CHECK(test::run({"render", "--help"}).out.find("{png,pdf,ps,eps,svg,tikz}") != std::string::npos);
     CHECK(test::run({"convert", "--help"}).out.find("{svg,path,bezier,json}") != std::string::npos);
 }
 

@@ -93,7 +93,7 @@ TEST_CASE("render: output extensions, any case; --to against the extension warns
     auto jpg = test::run({"render", demo, "-o", dir.file("x.jpg")});
     CHECK(jpg.status == 64);
     CHECK(jpg.err.find(".jpg") != std::string::npos);
-    CHECK(jpg.err.find("png, pdf, ps, eps or svg") != std::string::npos);
+    CHECK(jpg.err.find("png, pdf, ps, eps, svg or tikz") != std::string::npos);
     CHECK(dir.list().empty());
     REQUIRE(test::run({"render", demo, "-o", dir.file("x.PDF")}).status == 0);
     CHECK(test::slurp(dir.file("x.PDF")).rfind("%PDF-", 0) == 0);
