@@ -95,6 +95,7 @@ add_splice_test(unit_xml_prepare unit/test_xml_prepare.cpp)
 add_splice_test(unit_svg_reader unit/test_svg_reader.cpp)
 add_splice_test(unit_image_diff unit/test_image_diff.cpp)
 add_splice_test(unit_render_model unit/test_render_model.cpp)
+add_splice_test(unit_tikz unit/test_tikz.cpp)
 
 # ---- unit tests of the graphics code (formats/graphics/, in splice::formats)
 
@@ -124,6 +125,7 @@ add_splice_cli_test(cli_fit cli/test_fit.cpp)
 add_splice_cli_test(cli_fit_noise cli/test_fit_noise.cpp)  # "noise smaller than TOL makes no corner"
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
+add_splice_cli_test(cli_tikz cli/test_tikz.cpp)  # render -f tikz, set by pdflatex, against the PNG
 add_splice_cli_test(cli_render_text cli/test_render_text.cpp)
 add_splice_cli_test(cli_figure_units cli/test_figure_units.cpp)
 add_splice_cli_test(cli_rsvg_habits cli/test_rsvg_habits.cpp)
