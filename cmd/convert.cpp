@@ -1,5 +1,6 @@
 // splice convert: control points → cubic Bézier segments → svg | path | bezier | json.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,7 +43,20 @@ struct ConvertOptions {
     std::vector<double> circle, ellipse, arc;
     bool strict = false;
     bool keep_transforms = false;
+    double max_error = 0;  // 0: exact
 };
+
+// -v with --max-error: the worst measured distance of the paths written.
+void say_minify(const MinifyReport& r, double tol) {
+    if (r.paths == 0) {
+        std::fprintf(stderr, "max-error %s: no paths written\n", number_string(tol).c_str());
+        return;
+    }
+    std::fprintf(stderr, "max-error %s: %lld paths, worst measured distance %s at (%s, %s) in %s%s\n",
+                 number_string(tol).c_str(), r.paths, number_string(r.distance, 3).c_str(), number_string(r.where.x, 6).c_str(),
+                 number_string(r.where.y, 6).c_str(), r.path.empty() ? "an unnamed curve" : r.path.c_str(),
+                 r.exact ? (", " + std::to_string(r.exact) + " written exactly (no grid within the tolerance)").c_str() : "");
+}
 
 // A --margin that is finite but makes the SVG frame overflow (--margin 1e308)
 // is refused (65) before the header would say width="inf".
@@ -86,19 +100,30 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     so.precision = o.precision;
     so.overrides = ov;
     so.max_input_size = o.max_input_size;
+    if (o.max_error > 0 && format != OutputFormat::svg && format != OutputFormat::path)
+        throw Error(kExitUsage, "--max-error applies to svg and path output, not --to " + std::string(choice_name(kOutputFormats, format)));
+    MinifyReport minified;
+    so.max_error = o.max_error;
+    so.minify_report = &minified;
     if (kind == InputKind::svg && format == OutputFormat::svg) {
         // The document itself, structure kept, streamed.
         convert_svg(*in, so, open(true));
+        if (o.verbose && o.max_error > 0) say_minify(minified, o.max_error);
         return;
     }
     Output& out = open(is_streamable(format));
     WriterOptions wo;
     wo.precision = o.precision;
     wo.margin = o.margin;
+    wo.max_error = o.max_error;
     auto writer = make_writer(format, out, wo);
+    auto report_minify = [&] {
+        if (o.verbose && writer->minify_report()) say_minify(*writer->minify_report(), o.max_error);
+    };
     if (kind == InputKind::svg) {
         read_svg(*in, so, *writer);
         writer->finish();
+        report_minify();
         return;
     }
     ReportingHandler report(*writer, stderr);
@@ -109,6 +134,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     else read_curves(*in, kind, so, handler, pts);
     if (o.margin && format == OutputFormat::svg) check_margin(bounds.bounds(), *o.margin);
     writer->finish();
+    report_minify();
 }
 
 // Each input converted into its output; many inputs as batch.hpp says
@@ -160,6 +186,7 @@ void setup_convert(CLI::App& app) {
         "  splice convert --to bezier --precision 6 - < curve.pts > curve.bezier\n"
         "  splice convert --tolerance 1e-4 --verbose --to json nurbs.pts\n"
         "  splice convert --circle 0,0,10 -o circle.svg\n"
+        "  splice convert --max-error 0.01 -v figure.pts -o small.svg   # fewest bytes within 0.01\n"
         "  splice convert drawing.svg -o flat.svg          # shapes → M/L/C/Z paths\n"
         "  splice convert --basis catmull-rom --to path sketch.svg\n"
         "  splice convert *.pts -o svg/ -j 4                 # a batch: svg/NAME.svg each");
@@ -189,6 +216,10 @@ void setup_convert(CLI::App& app) {
         ->excludes(circle)
         ->excludes(ellipse);
     add_precision_option(sub, opts->precision);
+    sub->add_option("--max-error", opts->max_error,
+                    "svg and path output: the fewest bytes with every path within this Hausdorff distance (input "
+                    "units) of the exact curves, measured (-v reports the worst)")
+        ->check(positive_number());
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
     sub->add_option("--max-input-size", opts->max_input_size,

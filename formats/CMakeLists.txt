@@ -16,6 +16,7 @@ add_library(splice_formats STATIC
   src/number.cpp
   src/output.cpp
   src/path_data.cpp
+  src/min_path.cpp
   src/pts_reader.cpp
   src/pts_directives.cpp
   src/handler_thread.cpp

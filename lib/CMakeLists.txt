@@ -22,6 +22,7 @@ add_library(splice_curves STATIC
   src/offset/loops.cpp
   src/offset/stroke.cpp
   src/overlay.cpp
+  src/quantize.cpp
   src/rational.cpp
 )
 add_library(splice::curves ALIAS splice_curves)

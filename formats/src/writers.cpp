@@ -16,11 +16,13 @@ namespace {
 
 // Path data from segments: "M x y C x y x y x y … Z", the M written at a
 // subpath's first segment. Shared by the svg and path writers.
+// With a MinPathOut the segments go there, written by flush at the curve's end.
 class PathData {
 public:
-    explicit PathData(PathDataOut& d) : d_(d) {}
-    void begin(bool closed) {
-        d_.restart();
+    PathData(PathDataOut& exact, MinPathOut* min) : exact_(exact), min_(min), d_(min ? static_cast<PathSink&>(*min) : exact) {}
+    void begin(bool closed, std::string_view name) {
+        exact_.restart();
+        name_ = name;
         closed_ = closed;
         started_ = false;
     }
@@ -39,6 +41,12 @@ public:
     void end() {
         if (closed_ && started_) d_.close();
     }
+    // The end of the curve's `d`.
+    void finish_curve() {
+        end();
+        if (min_) min_->flush(exact_.out(), name_);
+    }
+    const MinifyReport* report() const { return min_ ? &min_->report() : nullptr; }
     // The flag of the subpath being written, known only at its end.
     void set_closed(bool closed) { closed_ = closed; }
     // Ends a subpath and starts another: the next segment writes its own M.
@@ -49,27 +57,33 @@ public:
     }
 
 private:
-    PathDataOut& d_;
+    PathDataOut& exact_;
+    MinPathOut* min_;
+    PathSink& d_;
+    std::string name_;
     bool closed_ = false, started_ = false;
 };
 
 class PathWriter final : public CurveWriter {
 public:
-    PathWriter(Output& out, const WriterOptions& o) : n_(out, o.precision), d_(n_) {}
-    void begin_curve(const CurveInfo& info) override { d_.begin(info.params.closed); }
+    PathWriter(Output& out, const WriterOptions& o)
+        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error) : nullptr), d_(n_, min_.get()) {}
+    void begin_curve(const CurveInfo& info) override { d_.begin(info.params.closed, info.name); }
     void segment(const CubicBezier& c) override { d_.cubic(c); }
     void line(Vec2 a, Vec2 b) override { d_.line(a, b); }
     void next_subpath(bool closed) override { d_.next(closed); }
     bool closes_late() const override { return true; }
     void subpath_closed(bool closed) override { d_.set_closed(closed); }
     void end_curve() override {
-        d_.end();
+        d_.finish_curve();
         n_.out().put('\n');
     }
     void finish() override {}
+    const MinifyReport* minify_report() const override { return d_.report(); }
 
 private:
     PathDataOut n_;
+    std::unique_ptr<MinPathOut> min_;
     PathData d_;
 };
 
@@ -78,7 +92,9 @@ public:
     // Room for the <svg> and <g> start tags, filled in by finish().
     static constexpr std::size_t kHeaderRoom = 400;
 
-    SvgWriter(Output& out, const WriterOptions& o) : n_(out, o.precision), d_(n_), margin_(o.margin) {
+    SvgWriter(Output& out, const WriterOptions& o)
+        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error) : nullptr), d_(n_, min_.get()),
+          margin_(o.margin) {
         out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
         header_at_ = out.offset();
         out.write(std::string(kHeaderRoom, ' '));
@@ -95,7 +111,7 @@ public:
         }
         write_style(info.style);
         o.write(" d=\"");
-        d_.begin(info.params.closed);
+        d_.begin(info.params.closed, info.name);
     }
     void segment(const CubicBezier& c) override {
         bounds_.add(tight_bounds(c));
@@ -110,9 +126,10 @@ public:
     bool closes_late() const override { return true; }
     void subpath_closed(bool closed) override { d_.set_closed(closed); }
     void end_curve() override {
-        d_.end();
+        d_.finish_curve();
         n_.out().write("\"/>\n");
     }
+    const MinifyReport* minify_report() const override { return d_.report(); }
     void finish() override {
         Output& o = n_.out();
         o.write("</g>\n</svg>\n");
@@ -153,6 +170,7 @@ private:
     bool y_up_ = false;
 
     PathDataOut n_;
+    std::unique_ptr<MinPathOut> min_;
     PathData d_;
     std::optional<double> margin_;
     std::size_t header_at_ = 0;

@@ -246,7 +246,7 @@ private:
     bool write_viewport_attr(const pugi::xml_node& e, const Rewrite& r, std::string_view name, std::string_view value);
     std::optional<ViewBox> geometry_bounds();
     void write_view_box(const std::optional<ViewBox>& vb);
-    void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m);
+    void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale);
     void write_children(const pugi::xml_node& e, Kind k, const Context& cc);
 
     const SvgOptions& o_;

@@ -143,7 +143,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     }
     write_start_tag(e, r);
     if (r.kind == Kind::shape) {
-        write_shape_data(e, cc, r.bake ? cc.ctm : Affine{});
+        // Unbaked, the transform written scales the coordinates as drawn.
+        write_shape_data(e, cc, r.bake ? cc.ctm : Affine{}, r.bake || r.keep ? 1 : r.total.max_scale());
         // Children of a shape are not rendered: copy them untouched.
         cc.ctm = Affine{};
     }
@@ -297,9 +298,12 @@ std::optional<ViewBox> Walker::geometry_bounds() {
 }
 
 // ` d="…"`: the shape's geometry mapped by m.
-void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m) {
+void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale) {
     out_->write(" d=\"");
-    PathDataOut pw(*out_, o_.precision);
+    PathDataOut exact(*out_, o_.precision);
+    std::optional<MinPathOut> min;
+    if (o_.max_error > 0) min.emplace(o_.max_error / std::max(drawn_scale, 1e-300));
+    PathSink& pw = min ? static_cast<PathSink&>(*min) : exact;
     FiniteSink fs(pw, [&] { overflow(e); });
     arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
     if (m.is_identity()) {
@@ -307,6 +311,21 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
     } else {
         TransformSink ts(fs, m);
         shape(e, cc, ts);
+    }
+    if (min) {
+        std::string name = e.attribute("id").value();
+        if (name.empty()) {
+            auto [line, col] = line_col(offset_of(e));
+            name = "<" + std::string(e.name()) + "> at " + std::to_string(line) + ":" + std::to_string(col);
+        }
+        min->flush(*out_, name);
+        if (MinifyReport* r = o_.minify_report) {
+            const MinifyReport& m1 = min->report();
+            double drawn = m1.distance * drawn_scale;  // in the root's units (at most)
+            if (r->paths == 0 || drawn > r->distance) r->distance = drawn, r->where = m1.where, r->path = m1.path;
+            r->paths += m1.paths;
+            r->exact += m1.exact;
+        }
     }
     out_->put('"');
 }

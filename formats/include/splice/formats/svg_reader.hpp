@@ -26,6 +26,7 @@
 #include <functional>
 #include <string>
 
+#include <splice/formats/min_path.hpp>
 #include <splice/formats/input.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/curve_handler.hpp>
@@ -37,6 +38,11 @@ struct SvgOptions {
     bool keep_transforms = false;  // SVG output: keep transform attributes, shapes in local coordinates
     double tolerance = 0;          // arc pieces within this distance (output units); 0: ≤ 90° only
     int precision = 0;             // significant digits for output numbers, 0: shortest
+    // convert_svg: > 0 writes each shape's `d` through MinPathOut (min_path.hpp)
+    // within this distance in the root's user units (with keep_transforms, in
+    // the shape's own units); the worst measured distance goes to *minify_report.
+    double max_error = 0;
+    MinifyReport* minify_report = nullptr;
     Overrides overrides;           // --basis etc.: polyline/polygon points through that basis, as in .pts
     // Inputs larger than this are refused before parsing (--max-input-size).
     std::size_t max_input_size = LineReader::kDefaultMaxInput;

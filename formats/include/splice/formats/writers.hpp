@@ -24,6 +24,7 @@
 
 #include <splice/choices.hpp>
 #include <splice/fit_points.hpp>
+#include <splice/formats/min_path.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/path_data.hpp>
 #include <splice/formats/pts_reader.hpp>
@@ -38,12 +39,15 @@ inline constexpr Choice<OutputFormat> kOutputFormats[] = {
 struct WriterOptions {
     int precision = 0;               // 0: shortest round trip
     std::optional<double> margin;    // svg frame margin (default: frame_for's)
+    double max_error = 0;            // svg, path: > 0 writes each path through MinPathOut (min_path.hpp)
 };
 
 // Closes the document; call once after the last curve, before Output::commit.
 class CurveWriter : public CurveHandler {
 public:
     virtual void finish() = 0;
+    // With WriterOptions::max_error: the worst measured distance of the paths written.
+    virtual const MinifyReport* minify_report() const { return nullptr; }
 };
 
 // Path data as it arrives, one command per call: "M x y L x y C x y x y x y Z",

@@ -1,0 +1,35 @@
+// Error bounds for writing curves with fewer digits (convert --max-error).
+//
+// Moving every control point of a cubic by at most δ moves each point of the
+// curve by at most δ (B(u) is a convex combination of the control points with
+// the same weights before and after), so the Hausdorff distance between the
+// two curves is at most δ. Rounding both coordinates to a grid of step q moves
+// a point by at most q·√2/2: that is grid_error(q).
+//
+// A cubic lies in the convex hull of its control points; when p1 and p2 are
+// within e of the chord p0p3, so is the hull, hence the curve (curve → chord
+// ≤ e); the curve runs continuously from p0 to p3, so its projection on the
+// chord's line covers the chord and every chord point has a curve point at
+// most e away (chord → curve ≤ e). chord_deviation is that e.
+//
+// These are the bounds that make the finest grid tried safe without
+// measuring; the writer still measures what it wrote (distance.hpp).
+#pragma once
+
+#include <splice/cubic_bezier.hpp>
+
+namespace splice {
+
+// The largest distance a point moves when both coordinates are rounded to
+// multiples of q.
+double grid_error(double q);
+
+// The fewest decimals d such that grid_error(10^-d) ≤ tol (tol > 0); a
+// negative d is a grid of 10^-d (d = -1: tens).
+int safe_decimals(double tol);
+
+// max(distance(p1, chord), distance(p2, chord)): a bound on the Hausdorff
+// distance between the cubic and its chord p0p3.
+double chord_deviation(const CubicBezier& c);
+
+}  // namespace splice
