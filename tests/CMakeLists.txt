@@ -176,6 +176,7 @@ add_fuzz_replay(png)
 
 # Made by make -j, then up to date, pictures as committed.
 add_splice_script_test(gallery sh gallery/check-gallery.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
+add_splice_script_test(max_error sh minify/check-max-error.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
 
 # ---- packaging: install, man page, completions (tests/install/) ------------------------
 

@@ -1,0 +1,77 @@
+#!/bin/sh
+# convert --max-error through the real binary: for each input, the output is
+# smaller than the exact output and an INDEPENDENT check (`splice distance`,
+# not the writer's own measurement) finds every path within TOL.
+# Usage: check-max-error.sh SPLICE FIGURES_DIR
+set -u
+splice=$1
+figures=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+bad() { echo "FAIL: $*"; fail=1; }
+
+# A path-heavy SVG: arcs, rects, circles, transforms, relative and smooth
+# commands, many subpaths.
+awk 'BEGIN {
+  print "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 400 400\">";
+  for (i = 0; i < 40; i++) {
+    printf "<path transform=\"rotate(%d 200 200)\" d=\"M%.6f %.6f c10.123456 -20.654321 30.111111 5.5 40.987654 0 s20.333333 10 30.121212 -5 a15.5 10.25 30 0 1 20.5 12.75 h10.333 v-7.777 l3.14159 2.71828z\"/>\n", i * 9, 100 + i * 3.3333333, 50 + i * 7.7777777;
+  }
+  for (i = 0; i < 20; i++) printf "<circle cx=\"%.7f\" cy=\"%.7f\" r=\"%.5f\"/><rect x=\"%.3f\" y=\"%.3f\" width=\"10.5\" height=\"7.25\" rx=\"2\"/>\n", 20 + i * 17.123, 300 + i, 3 + i / 7, 10 + i * 19, 360;
+  print "</svg>" }' > "$tmp/heavy.svg"
+
+as_svg() {
+  echo '<svg xmlns="http://www.w3.org/2000/svg">'
+  while IFS= read -r d; do echo "<path d=\"$d\"/>"; done < "$1"
+  echo '</svg>'
+}
+
+check() {  # NAME INPUT TOL FORMAT
+  name=$1 in=$2 tol=$3 to=$4
+  "$splice" convert --to "$to" "$in" -o "$tmp/$name.exact.$to" 2>/dev/null || { bad "$name: exact convert failed"; return; }
+  if ! "$splice" convert --to "$to" --max-error "$tol" -v "$in" -o "$tmp/$name.min.$to" 2>"$tmp/$name.err"; then
+    bad "$name: convert --max-error $tol failed: $(cat "$tmp/$name.err")"; return
+  fi
+  grep -q "worst measured distance" "$tmp/$name.err" || bad "$name: -v did not report the worst distance: $(cat "$tmp/$name.err")"
+  # The exact output is the reference: every path of the minified output
+  # within TOL of it. Path data (one `d` per line) goes in an SVG for `distance`.
+  x=$tmp/$name.exact.$to y=$tmp/$name.min.$to
+  if [ "$to" = path ]; then
+    as_svg "$x" > "$x.svg"; as_svg "$y" > "$y.svg"; x=$x.svg y=$y.svg
+  fi
+  if ! "$splice" distance "$x" "$y" --max-distance "$tol" >"$tmp/$name.dist" 2>&1; then
+    bad "$name ($to, $tol): splice distance says above TOL: $(cat "$tmp/$name.dist")"
+  fi
+  e=$(wc -c < "$tmp/$name.exact.$to") m=$(wc -c < "$tmp/$name.min.$to")
+  [ "$m" -lt "$e" ] || bad "$name ($to, $tol): $m bytes, not fewer than the exact $e"
+}
+
+for f in "$figures"/*.pts; do
+  b=$(basename "$f" .pts)
+  check "$b" "$f" 0.01 svg
+  check "$b-fine" "$f" 1e-6 path
+done
+check heavy "$tmp/heavy.svg" 0.05 svg
+check heavy-path "$tmp/heavy.svg" 0.001 path
+
+# A coarser tolerance writes fewer bytes.
+a=$(wc -c < "$tmp/spiral.min.svg")
+"$splice" convert --max-error 0.1 "$figures/spiral.pts" -o "$tmp/coarse.svg" || bad "spiral 0.1 failed"
+[ "$(wc -c < "$tmp/coarse.svg")" -lt "$a" ] || bad "TOL 0.1 is not smaller than TOL 0.01"
+
+# Without --max-error the output stays exact: absolute M/C only, every digit.
+"$splice" convert --to path "$figures/spiral.pts" -o "$tmp/plain.path"
+! grep -q '[csSlhvHV]' "$tmp/plain.path" || bad "output without --max-error has shorthands"
+grep -q '0.5019' "$tmp/plain.path" || bad "output without --max-error lost digits"
+
+# Refusals: formats without path data, non-positive or non-finite TOL.
+"$splice" convert --to bezier --max-error 0.1 "$figures/spiral.pts" >/dev/null 2>"$tmp/r.err"
+[ $? -eq 64 ] && grep -q "max-error applies to svg and path" "$tmp/r.err" || bad "--to bezier --max-error not refused: $(cat "$tmp/r.err")"
+for v in 0 -1 nan inf; do
+  "$splice" convert --max-error "$v" "$figures/spiral.pts" >/dev/null 2>&1
+  rc=$?
+  [ $rc -ne 0 ] && [ $rc -ne 70 ] || bad "--max-error $v: exit $rc"
+done
+[ $fail -eq 0 ] && echo "max-error: all checks passed"
+exit $fail
