@@ -63,6 +63,7 @@ add_splice_test(unit_frame unit/test_frame.cpp)
 add_splice_test(unit_analysis unit/test_analysis.cpp)
 add_splice_test(unit_flatten unit/test_flatten.cpp)
 add_splice_test(unit_distance unit/test_distance.cpp)
+add_splice_test(unit_quantize unit/test_quantize.cpp)
 add_splice_test(unit_numeric unit/test_numeric.cpp)  # lib/src/numeric.hpp, an internal header
 target_include_directories(unit_numeric PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 add_splice_test(unit_offset unit/test_offset.cpp)

@@ -1,0 +1,46 @@
+// lib/quantize.hpp and formats' MinPathOut: the grid bound, the chord bound,
+// and the packed text of a minified path.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include <splice/formats/min_path.hpp>
+#include <splice/quantize.hpp>
+
+using namespace splice;
+
+TEST_CASE("safe_decimals: the coarsest power of ten whose rounding error is within tol") {
+    CHECK(safe_decimals(0.01) == 2);     // 0.01·√2/2 = 0.00707 ≤ 0.01; 0.1·√2/2 > 0.01
+    CHECK(safe_decimals(0.0070) == 3);   // 0.00707 > 0.0070
+    CHECK(safe_decimals(0.71) == 0);     // 1·√2/2 = 0.7071 ≤ 0.71
+    CHECK(safe_decimals(8) == -1);       // tens: 7.07 ≤ 8
+    for (double tol : {1e-12, 3e-7, 0.5, 123.0}) {
+        int d = safe_decimals(tol);
+        CHECK(grid_error(std::pow(10.0, -d)) <= tol);
+        CHECK(grid_error(std::pow(10.0, -(d - 1))) > tol);
+    }
+}
+
+TEST_CASE("chord_deviation: the control points' distance from the chord") {
+    CHECK(chord_deviation({{0, 0}, {1, 0}, {2, 0}, {3, 0}}) == 0);
+    CHECK(chord_deviation({{0, 0}, {1, 0.5}, {2, -0.25}, {3, 0}}) == doctest::Approx(0.5));
+    CHECK(chord_deviation({{0, 0}, {-1, 0}, {3, 0}, {2, 0}}) == doctest::Approx(1));  // beyond the ends
+}
+
+TEST_CASE("MinPathOut packs numbers and picks shorthands") {
+    formats::MinPathOut m(0.01);
+    m.move_to({0.5, 0.25});
+    m.line_to({10.5, 0.25});    // horizontal
+    m.line_to({10.5, 20.25});   // vertical
+    m.close();
+    std::string d = m.minify("a");
+    CHECK(d == "M.5.25h10v20Z");  // relative is shorter here
+    CHECK(m.report().paths == 1);
+    CHECK(m.report().distance <= 0.01);
+
+    formats::MinPathOut s(0.001);
+    s.move_to({0, 0});
+    s.cubic_to({1, 1}, {2, 1}, {3, 0});
+    s.cubic_to({4, -1}, {5, -1}, {6, 0});  // first control = reflection of (2, 1) about (3, 0)
+    CHECK(s.minify("b") == "M0 0C1 1 2 1 3 0S5-1 6 0");
+}
