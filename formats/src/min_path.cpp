@@ -204,7 +204,8 @@ std::string MinPathOut::minify(std::string_view name) {
     }
     auto measure = [&](const std::string& text) {
         CubicCollector back;
-        if (text.empty() || parse_path(text, back)) return HausdorffDistance{INFINITY, {}, {}, true};
+        // Empty text is right only for an empty `d` (a grid that overflowed writes none).
+        if (text.empty() != subpaths_.empty() || parse_path(text, back)) return HausdorffDistance{INFINITY, {}, {}, true};
         if (exact.cubics.empty() && back.cubics.empty()) return HausdorffDistance{};
         return hausdorff(exact.cubics, back.cubics);
     };

@@ -55,6 +55,13 @@ done
 check heavy "$tmp/heavy.svg" 0.05 svg
 check heavy-path "$tmp/heavy.svg" 0.001 path
 
+# Empty and degenerate path data: written, not dropped, and nothing reported as infinite.
+printf '<svg xmlns="http://www.w3.org/2000/svg"><path d=""/><path d="M1 1"/><path d="M0 0Z l5.123 5"/><path d="M2 2 3 3"/></svg>' > "$tmp/edge.svg"
+"$splice" convert --max-error 0.01 -v "$tmp/edge.svg" -o "$tmp/edge.min.svg" 2>"$tmp/edge.err" || bad "edge: $(cat "$tmp/edge.err")"
+[ "$(grep -o '<path' "$tmp/edge.min.svg" | wc -l)" -eq 4 ] || bad "edge: paths lost: $(cat "$tmp/edge.min.svg")"
+! grep -q 'inf\|written exactly' "$tmp/edge.err" || bad "edge: $(cat "$tmp/edge.err")"
+"$splice" distance "$tmp/edge.svg" "$tmp/edge.min.svg" --max-distance 0.01 >/dev/null 2>&1 || bad "edge: distance above TOL"
+
 # A coarser tolerance writes fewer bytes.
 a=$(wc -c < "$tmp/spiral.min.svg")
 "$splice" convert --max-error 0.1 "$figures/spiral.pts" -o "$tmp/coarse.svg" || bad "spiral 0.1 failed"
