@@ -210,6 +210,7 @@ std::string MinPathOut::minify(std::string_view name) {
         return hausdorff(exact.cubics, back.cubics);
     };
     std::string best;
+    bool found = false;
     HausdorffDistance best_d{};
     const int d0 = safe_decimals(tol_);
     for (bool lines : {true, false}) {
@@ -217,11 +218,11 @@ std::string MinPathOut::minify(std::string_view name) {
             std::string t = write(d, lines);
             HausdorffDistance h = measure(t);
             if (!(h.distance <= tol_)) break;  // a coarser grid will not do better here
-            if (best.empty() || t.size() < best.size()) best = std::move(t), best_d = h;
+            if (!found || t.size() < best.size()) best = std::move(t), best_d = h, found = true;
         }
-        if (!best.empty()) break;
+        if (found) break;
     }
-    if (best.empty()) {
+    if (!found) {
         best = write_exact();
         best_d = measure(best);
         ++report_.exact;
