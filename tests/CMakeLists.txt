@@ -64,6 +64,7 @@ add_splice_test(unit_analysis unit/test_analysis.cpp)
 add_splice_test(unit_flatten unit/test_flatten.cpp)
 add_splice_test(unit_distance unit/test_distance.cpp)
 add_splice_test(unit_animation unit/test_animation.cpp)
+add_splice_test(unit_quantize unit/test_quantize.cpp)
 add_splice_test(unit_numeric unit/test_numeric.cpp)  # lib/src/numeric.hpp, an internal header
 target_include_directories(unit_numeric PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 add_splice_test(unit_offset unit/test_offset.cpp)
@@ -193,6 +194,7 @@ add_fuzz_replay(include_files)
 
 # Made by make -j, then up to date, pictures as committed.
 add_splice_script_test(gallery sh gallery/check-gallery.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
+add_splice_script_test(max_error sh minify/check-max-error.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
 
 # ---- packaging: install, man page, completions (tests/install/) ------------------------
 

@@ -23,15 +23,27 @@ using test::Size;
 TEST_CASE("render: size rules, and the same pixels as rsvg-convert on convert's SVG") {
     test::TempDir dir;
     auto png = dir.file("d.png"), svg = dir.file("d.svg"), ref = dir.file("ref.png");
-    REQUIRE(test::run({"render", kDemo, "-o", png, "--width", "400"}).status == 0);
+    // At the natural size the default pen (1.5 pt) is the same in both.
+    REQUIRE(test::run({"render", kDemo, "-o", png}).status == 0);
+    REQUIRE(test::run({"convert", kDemo, "-o", svg}).status == 0);
+    REQUIRE(sh("rsvg-convert '" + svg + "' -o '" + ref + "'") == 0);
+    auto natural = test::run({"compare", png, ref});
+    CHECK(natural.status == 0);
+    CHECK(natural.out.rfind("equal: 0 pixels differ", 0) == 0);
+    // At another size render keeps the pen 1.5 pt on the output while an SVG
+    // viewer scales the SVG's with the picture; a pen in input units scales in
+    // both, so there the pixels are the same at any size.
+    std::string pen = dir.write("pen.pts", "stroke-width 2.5\n" + test::slurp(kDemo));
+    REQUIRE(test::run({"render", pen, "-o", png, "--width", "400"}).status == 0);
     Size s = png_size(png);
     CHECK(s.w == 400);
-    REQUIRE(test::run({"convert", kDemo, "-o", svg}).status == 0);
+    REQUIRE(test::run({"convert", pen, "-o", svg}).status == 0);
     REQUIRE(sh("rsvg-convert -w 400 '" + svg + "' -o '" + ref + "'") == 0);
     CHECK(png_size(ref).h == s.h);
     auto r = test::run({"compare", png, ref});
     CHECK(r.status == 0);
     CHECK(r.out.rfind("equal: 0 pixels differ", 0) == 0);
+    REQUIRE(test::run({"convert", kDemo, "-o", svg}).status == 0);
     // --height alone keeps the aspect ratio; both stretch to exactly W x H
     // (rsvg-convert without -a), with -a they fit inside; all as rsvg-convert
     // sizes convert's SVG (its width and height: the larger side 512 px).

@@ -135,7 +135,10 @@ TEST_CASE("the y-up directive flips render and convert like --y-up") {
     CHECK(test::slurp(a) != test::slurp(c));
     REQUIRE(test::run({"convert", up, "-o", svg}).status == 0);
     CHECK(test::slurp(svg).find("transform=\"matrix(1 0 0 -1 0 ") != std::string::npos);
-    REQUIRE(test::sh("rsvg-convert -w 200 '" + svg + "' -o '" + c + "'") == 0);
+    // convert's SVG against render at the natural size, where the default pen
+    // (1.5 pt on the output) is the same in both.
+    REQUIRE(test::run({"render", up, "-o", a}).status == 0);
+    REQUIRE(test::sh("rsvg-convert '" + svg + "' -o '" + c + "'") == 0);
     CHECK(test::run({"compare", a, c}).status == 0);
     auto late = test::run({"render", dir.write("late.pts", "curve a\ny-up\n0 0\n1 1\n"), "-o", c});
     CHECK(late.status == 65);
