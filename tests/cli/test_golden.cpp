@@ -374,6 +374,8 @@ TEST_CASE("golden: long case names are refused where they stand; a stage that ca
         CHECK(WEXITSTATUS(st) == 74);
         CHECK(test::slurp(dir.file("err")).find("<stdout>: write error: No space left on device") != std::string::npos);
     }
+}
+
 TEST_CASE("golden: a case's input may include what sits beside the manifest, run from anywhere") {
     test::TempDir dir, elsewhere;
     sh("mkdir -p '" + dir.file("sub") + "'");
