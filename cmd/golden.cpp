@@ -123,7 +123,7 @@ void refuse_overwriting_inputs(const Manifest& m, const GoldenOptions& o) {
     }
     // In the words of every command's refusal (compare --diff, -o).
     auto refuse = [&](const std::string& target) {
-        if (!keep.hit(target).empty()) throw Error(kExitCantCreate, target + ": refusing to overwrite the input file");
+        if (!keep.hit(target).empty()) throw Error(kExitUsage, target + ": refusing to overwrite the input file");
     };
     if (!o.junit.empty()) refuse(o.junit);
     if (!o.depfile.empty()) refuse(o.depfile);

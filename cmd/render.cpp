@@ -204,7 +204,8 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
         if (c.info.style.width) file_width = c.info.style.width, file_height = c.info.style.height;
     Scene scene = build_scene(std::move(doc), so);
     // Framed as convert's SVG: whole px at the natural size, the frame grown to match.
-    if (!scene.axes && !scene.grid) scene.frame = natural_view(scene.frame).frame;
+    // (A plot or a figure with text is laid out by add_axes, from the data frame.)
+    if (!scene.axes && !scene.grid && !scene.texts.any()) scene.frame = natural_view(scene.frame).frame;
     size.default_side = kDefaultSide;  // the width and height convert's SVG says
     if (file_width && !o.width && !o.height) {
         size.width = size_px(*file_width, t.dpi);

@@ -41,8 +41,9 @@ TEST_CASE("golden: check, failure lines, report, JUnit, xfail, shards, update") 
     dir.write("MANIFEST", "# a user's suite\n"
                           "one   " + inputs + "/bezier-cubic.pts render --width 60\n"
                           "two   " + inputs + "/bspline.pts      render --width 60 --stroke #c00\n"
-                          "three " + inputs + "/catmull.pts      convert | render --width 60  [expect=four channel-tolerance=2]\n"
-                          "four  " + inputs + "/catmull.pts      render --width 60\n");
+                          // convert's SVG and the .pts agree at the natural size (the default pen is 1.5 pt there in both)
+                          "three " + inputs + "/catmull.pts      convert | render  [expect=four channel-tolerance=2]\n"
+                          "four  " + inputs + "/catmull.pts      render\n");
     auto m = dir.file("MANIFEST"), out = dir.file("out");
     auto first = test::run({"golden", "check", m, "--out", out});
     CHECK(first.status == 1);  // no references yet
@@ -316,13 +317,13 @@ TEST_CASE("golden: nothing a run writes may land on the manifest, a reference or
     auto dep2 = test::run({"golden", "check", dir.file("DEP2"), "--out", dir.file("out")}, "", dir.path());
     CHECK(dep2.status == 65);
     CHECK(dep2.err.find("would overwrite " + dir.file("one.png")) != std::string::npos);
-    // golden's own --depfile, like --junit: 73.
+    // golden's own --depfile, like --junit: 64, as every refusal to overwrite an input.
     auto own = test::run({"golden", "check", m, "--out", dir.file("out"), "--depfile", dir.file("one.png")});
-    CHECK(own.status == 73);
+    CHECK(own.status == 64);
     CHECK(own.err == "splice: " + dir.file("one.png") + ": refusing to overwrite the input file\n");
     // Where the reference does not exist yet too (refuse_overwriting saw existing files only).
     sh("rm -f '" + dir.file("two.png") + "'");
-    CHECK(test::run({"golden", "check", m, "--out", dir.file("out"), "--junit", dir.file("two.png")}).status == 73);
+    CHECK(test::run({"golden", "check", m, "--out", dir.file("out"), "--junit", dir.file("two.png")}).status == 64);
     CHECK(!std::ifstream(dir.file("two.png")).good());
     CHECK(test::slurp(dir.file("one.png")) == before);
 }

@@ -441,7 +441,7 @@ TEST_CASE("did you mean: commands, choices and .pts directives as for options (o
     CHECK(b.err.find(":1:7: unknown basis \"catmul-rom\"") != std::string::npos);
     CHECK(b.err.find("; did you mean catmull-rom?\n") != std::string::npos);
     // --help still lists the choices (CLI11 described IsMember so; so does one_of).
-    CHECK(test::run({"convert", "--help"}).out.find("--to TEXT:{svg,path,bezier,json}") != std::string::npos);
+    CHECK(test::run({"convert", "--help"}).out.find("--to TEXT:{svg,path,bezier,json,css,smil,waapi}") != std::string::npos);
 }
 
 TEST_CASE("render -h without a value is the height asking for one; -v alone points at --version") {
