@@ -82,7 +82,6 @@ constexpr std::size_t kOnePath = 12000;  // about what pdflatex's main memory ho
 class Writer {
 public:
     Writer(const Scene& scene, const RenderTarget& t, const TikzOptions& o) : scene_(scene), t_(t), o_(o) {
-        const Frame& f = scene.frame;
         ux_ = 72.0 / t.dpi;
         uy_ = 72.0 / t.y_dpi();
         sx_ = t.canvas.scale;
