@@ -1,6 +1,7 @@
 #include "render_options.hpp"
 
 #include <cmath>
+#include <cctype>
 #include <cstring>
 #include <optional>
 
@@ -22,22 +23,21 @@ std::string trim(std::string s) {
     return s.substr(i);
 }
 
-// The number and the px per unit at `dpi`, or nullopt.
+// rsvg-convert's page lengths in px at `dpi`, or nullopt: the lengths of
+// formats/length.hpp (parse_length, a bare number px), with a blank allowed
+// between the number and its unit and the pica (pc, 12 pt), as rsvg-convert
+// reads them.
 std::optional<double> css_length(const std::string& text, double dpi) {
-    static const struct {
-        const char* unit;
-        double per_inch;  // units per inch; 0: px
-    } kUnits[] = {{"px", 0}, {"in", 1}, {"cm", 2.54}, {"mm", 25.4}, {"pt", 72}, {"pc", 6}};
     std::string t = trim(text);
-    for (const auto& u : kUnits) {
-        std::size_t n = std::strlen(u.unit);
-        if (t.size() > n && t.compare(t.size() - n, n, u.unit) == 0) {
-            auto v = parse_number(trim(t.substr(0, t.size() - n)));
-            if (!v) return std::nullopt;
-            return u.per_inch == 0 ? *v : *v * dpi / u.per_inch;
-        }
+    std::size_t unit = t.size();
+    while (unit > 0 && std::isalpha(static_cast<unsigned char>(t[unit - 1]))) --unit;
+    std::string number = trim(t.substr(0, unit)), suffix = t.substr(unit);
+    if (suffix == "pc") {
+        auto v = parse_number(number);
+        return v ? std::optional<double>(*v * dpi / 6) : std::nullopt;
     }
-    return parse_number(t);
+    auto l = parse_length(number + suffix, LengthUnit::px);
+    return l ? std::optional<double>(l->px(dpi)) : std::nullopt;
 }
 
 }  // namespace
