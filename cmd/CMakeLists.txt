@@ -11,6 +11,7 @@ add_executable(splice
   messages.cpp
   output_names.cpp
   output_options.cpp
+  progress.cpp
   spawn.cpp
   signals.cpp
   render.cpp

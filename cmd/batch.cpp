@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
-#include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <cstring>
@@ -21,89 +20,13 @@
 #include <splice/formats/input.hpp>
 
 #include "messages.hpp"
+#include "progress.hpp"
 #include "validators.hpp"
 
 namespace splice::cmd {
 namespace {
 
 using namespace splice::formats;
-using Clock = std::chrono::steady_clock;
-
-// "1m05s", "42s".
-std::string duration_text(double seconds) {
-    long long s = static_cast<long long>(seconds + 0.5);
-    char buf[32];
-    if (s >= 3600) std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, s / 60 % 60);
-    else if (s >= 60) std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
-    else std::snprintf(buf, sizeof buf, "%llds", s);
-    return buf;
-}
-
-// stderr for a batch: error lines, and the progress line when stderr is a
-// terminal. One mutex orders both, so an error erases the bar first and the
-// next tick draws it again below.
-class Progress {
-public:
-    Progress(std::size_t total, bool quiet) : total_(total), enabled_(!quiet && isatty(STDERR_FILENO) == 1) {
-        if (enabled_) ticker_ = std::thread([this] { tick(); });
-    }
-    ~Progress() {
-        {
-            std::lock_guard<std::mutex> lock(m_);
-            stop_ = true;
-        }
-        cv_.notify_all();
-        if (ticker_.joinable()) ticker_.join();
-        erase();
-    }
-    void done_one() { done_.fetch_add(1, std::memory_order_relaxed); }
-    // A usage error (64) comes from the options, so the same line would
-    // follow for every input: it is printed once (the count of failed
-    // inputs still decides the status). Data errors name their input.
-    void error(const std::string& message, int code) {
-        std::lock_guard<std::mutex> lock(m_);
-        if (code == kExitUsage && !usage_said_.insert(message).second) return;
-        erase();
-        std::fprintf(stderr, "splice: %s\n", one_line(message).c_str());
-        std::fflush(stderr);
-    }
-
-private:
-    std::set<std::string> usage_said_;
-    void erase() {
-        if (!drawn_) return;
-        std::fputs("\r\033[K", stderr);
-        std::fflush(stderr);
-        drawn_ = false;
-    }
-    void tick() {
-        std::unique_lock<std::mutex> lock(m_);
-        const auto start = Clock::now();
-        while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
-            double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-            if (elapsed < 1.0) continue;
-            std::size_t done = done_.load(std::memory_order_relaxed);
-            double rate = done / elapsed;
-            constexpr int kWidth = 24;
-            int filled = static_cast<int>(kWidth * static_cast<double>(done) / static_cast<double>(total_));
-            std::string bar(static_cast<std::size_t>(filled), '=');
-            if (filled < kWidth) bar += '>';
-            bar.resize(kWidth, ' ');
-            std::string eta = rate > 0 ? duration_text(static_cast<double>(total_ - done) / rate) : "?";
-            std::fprintf(stderr, "\r[%s] %zu/%zu  %.1f/s  ETA %s\033[K", bar.c_str(), done, total_, rate, eta.c_str());
-            std::fflush(stderr);
-            drawn_ = true;
-        }
-    }
-
-    const std::size_t total_;
-    const bool enabled_;
-    std::atomic<std::size_t> done_{0};
-    std::mutex m_;
-    std::condition_variable cv_;
-    bool stop_ = false, drawn_ = false;
-    std::thread ticker_;
-};
 
 // The first failure in input order.
 class FirstFailure {
@@ -310,7 +233,7 @@ void Depfile::require_file_output(const std::string& depfile, const std::string&
 // printed as it happens. Returns the first failed input's status, or 0.
 int run_file_batch(const std::vector<std::string>& inputs, const BatchOptions& options,
                    const std::function<void(std::size_t)>& job) {
-    Progress progress(inputs.size(), options.quiet);
+    ProgressLine progress(inputs.size(), options.quiet);
     FirstFailure first;
     parallel_for(0, inputs.size(), job_count(options.jobs, inputs.size()), [&](std::size_t i) {
         try {
@@ -448,7 +371,7 @@ private:
     std::mutex m_;
     std::condition_variable cv_;
     std::size_t next_job_ = 0, next_print_ = 0;
-    Progress progress_;
+    ProgressLine progress_;
     FirstFailure first_;
 };
 
