@@ -19,7 +19,7 @@ DESTDIR   ?=
 # Debian 12 packages the build and the tests need.
 DEB_PACKAGES := g++ cmake make pkg-config libcairo2-dev librsvg2-dev libcli11-dev doctest-dev \
                 libpugixml-dev libfmt-dev fonts-dejavu-core librsvg2-bin libpng-dev libfreetype-dev libpoppler-glib-dev \
-                libspng-dev libdeflate-dev chromium python3 texlive-latex-base texlive-pictures poppler-utils
+                libspng-dev libdeflate-dev chromium firefox-esr python3 texlive-latex-base texlive-pictures poppler-utils
 
 FUZZ_SECONDS ?= 60
 FUZZ_TARGETS ?= pts path_data svg png xml_prepare include_files depfile

@@ -3,8 +3,9 @@
 
 For each animation curve (single cubics, a long generated chain, the
 gallery's theta.pts) and each format, splice writes the animation; a page
-runs it in headless Chromium (and Firefox ESR when installed: values come
-back through a screenshot, see firefox_values), seeks it to many times
+runs it in headless Chromium and in headless Firefox ESR (driven over its
+Marionette protocol, see Firefox below; `make test` installs both), seeks it
+to many times
 (Web Animations' currentTime, SMIL's setCurrentTime), reads the animated
 value and writes it into the DOM; the values must agree with
 `splice sample --function` at the same times:
@@ -15,12 +16,16 @@ value and writes it into the DOM; the values must agree with
 Usage: animation.py SPLICE SOURCE_DIR WORK_DIR
 """
 import json
+import math
 import os
 import random
 import re
 import shutil
+import socket
 import subprocess
 import sys
+import tempfile
+import time
 
 SPLICE, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 EXACT_TOL = 2e-5   # of the value range
@@ -165,6 +170,111 @@ def chromium_values(html_path):
     return json.loads(m.group(1))
 
 
+class Firefox:
+    """Headless Firefox driven over Marionette, the protocol geckodriver
+    speaks to it: length-prefixed JSON commands on a local socket. Firefox
+    has no --dump-dom, so the page's result is read with a script."""
+
+    def __init__(self, exe):
+        self.profile = tempfile.mkdtemp(prefix="splice-firefox-")
+        with open(os.path.join(self.profile, "user.js"), "w") as f:
+            f.write('user_pref("marionette.port", 0);\n')  # any free port, written to the profile
+        self.proc = subprocess.Popen([exe, "--headless", "--marionette", "--no-remote", "--profile", self.profile],
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.sock, self.buf, self.id = None, b"", 0
+        port_file = os.path.join(self.profile, "MarionetteActivePort")
+        deadline = time.time() + 120
+        while True:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"firefox exited with status {self.proc.returncode} before Marionette started")
+            if time.time() > deadline:
+                raise RuntimeError("firefox: Marionette did not start within 120 s")
+            try:
+                port = int(open(port_file).read().strip())
+                self.sock = socket.create_connection(("127.0.0.1", port), timeout=120)
+                break
+            except (OSError, ValueError):
+                time.sleep(0.1)
+        self.read()  # the server's greeting
+        self.call("WebDriver:NewSession", {"capabilities": {}})
+
+    def read(self):
+        while b":" not in self.buf:
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                raise RuntimeError("firefox closed the Marionette connection")
+            self.buf += chunk
+        n, rest = self.buf.split(b":", 1)
+        n = int(n)
+        while len(rest) < n:
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                raise RuntimeError("firefox closed the Marionette connection")
+            rest += chunk
+        self.buf = rest[n:]
+        return json.loads(rest[:n])
+
+    def call(self, name, params):
+        self.id += 1
+        msg = json.dumps([0, self.id, name, params]).encode()
+        self.sock.sendall(str(len(msg)).encode() + b":" + msg)
+        while True:
+            r = self.read()
+            if r[0] == 1 and r[1] == self.id:
+                if r[2]:
+                    raise RuntimeError(f"firefox: {name}: {r[2]}")
+                return r[3]
+
+    def values(self, html_path):
+        self.call("WebDriver:Navigate", {"url": "file://" + os.path.abspath(html_path)})
+        deadline = time.time() + 120
+        while True:
+            text = self.call("WebDriver:ExecuteScript",
+                             {"script": "return document.getElementById('result').textContent", "args": []})["value"]
+            if text.startswith("["):
+                return json.loads(text)
+            if text != "pending" or time.time() > deadline:
+                raise RuntimeError("firefox: no result in the page: " + text[:200])
+            time.sleep(0.1)
+
+    def close(self):
+        try:
+            self.call("Marionette:Quit", {})
+        except Exception:
+            pass
+        try:
+            self.proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        shutil.rmtree(self.profile, ignore_errors=True)
+
+
+def firefox_smil_times(text, ts):
+    """The times Firefox's SMIL computes for seeks to ts: Gecko keeps SMIL
+    clock values (begin, dur and setCurrentTime's argument) as whole
+    milliseconds, so the animation is exact in Firefox only to 1 ms (measured:
+    a seek to 0.5335 s and one to 0.53399 s read the same value, and dur
+    12.1356 s plays as 12.136 s). The keySplines are checked at the times
+    Firefox actually uses."""
+    begin = float(re.search(r'begin="([-0-9.e]+)s"', text).group(1))
+    dur = float(re.search(r'dur="([-0-9.e]+)s"', text).group(1))
+    ms = lambda s: math.floor(s * 1000 + 0.5)
+    out = []
+    for t in ts:
+        f = min(max((ms(t) - ms(begin)) / ms(dur), 0.0), 1.0)
+        out.append(begin + f * dur)
+    return out
+
+
+def firefox_exe():
+    exe = shutil.which("firefox-esr") or shutil.which("firefox")
+    if not exe:
+        print("animation: firefox-esr is not installed (make test installs it: apt-get install firefox-esr)")
+        sys.exit(1)
+    return exe
+
+
 def main():
     os.makedirs(WORK, exist_ok=True)
     cases = []
@@ -174,6 +284,7 @@ def main():
         cases.append({"name": name, "path": path, "times": ts, "expected": vals,
                       "range": max(vals) - min(vals) or 1})
     worst = {}
+    pages = {}
     for fmt in ("css", "smil", "waapi"):
         done = []
         for c in cases:
@@ -182,20 +293,28 @@ def main():
                 args += ["--tolerance", str(LINEAR_TOL)]
             r = run(args)
             done.append(dict(c, text=r.stdout, linear="linear(" in r.stdout, report=r.stderr.strip()))
-        html = write(f"anim-{fmt}.html", page(fmt, done))
-        got = chromium_values(html)
-        for c, vals in zip(done, got):
-            allowed = EXACT_TOL * c["range"] + (LINEAR_TOL if c["linear"] else 0)
-            errs = [abs(a - b) for a, b in zip(vals, c["expected"])]
-            e = max(errs)
-            worst[(fmt, c["name"])] = (e, allowed, len(errs))
-            if e > allowed or len(vals) != len(c["expected"]):
-                i = errs.index(e)
-                failures.append(f"chromium {fmt} {c['name']}: |browser - sample| = {e:.3g} at t = "
-                                f"{c['times'][i]:.6g} (browser {vals[i]:.6g}, sample {c['expected'][i]:.6g}), "
-                                f"allowed {allowed:.3g}; {c['report']}")
-    for (fmt, name), (e, allowed, n) in sorted(worst.items()):
-        print(f"chromium {fmt:5} {name:9} {n:3} times: worst {e:.2e} (allowed {allowed:.2e})")
+        pages[fmt] = (write(f"anim-{fmt}.html", page(fmt, done)), done)
+    firefox = Firefox(firefox_exe())
+    try:
+        for browser in ("chromium", "firefox"):
+            for fmt, (html, done) in pages.items():
+                got = chromium_values(html) if browser == "chromium" else firefox.values(html)
+                for c, vals in zip(done, got):
+                    if browser == "firefox" and fmt == "smil":
+                        c = dict(c, expected=expected(c["path"], firefox_smil_times(c["text"], c["times"])))
+                    allowed = EXACT_TOL * c["range"] + (LINEAR_TOL if c["linear"] else 0)
+                    errs = [abs(a - b) for a, b in zip(vals, c["expected"])]
+                    e = max(errs)
+                    worst[(browser, fmt, c["name"])] = (e, allowed, len(errs))
+                    if e > allowed or len(vals) != len(c["expected"]):
+                        i = errs.index(e)
+                        failures.append(f"{browser} {fmt} {c['name']}: |browser - sample| = {e:.3g} at t = "
+                                        f"{c['times'][i]:.6g} (browser {vals[i]:.6g}, sample {c['expected'][i]:.6g}), "
+                                        f"allowed {allowed:.3g}; {c['report']}")
+    finally:
+        firefox.close()
+    for (browser, fmt, name), (e, allowed, n) in sorted(worst.items()):
+        print(f"{browser:8} {fmt:5} {name:9} {n:3} times: worst {e:.2e} (allowed {allowed:.2e})")
     for f in failures:
         print("FAIL " + f)
     sys.exit(1 if failures else 0)
