@@ -213,6 +213,9 @@ add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/check-insta
 add_splice_script_test(completions bash install/check-completions.sh $<TARGET_FILE:splice>
          ${PROJECT_BINARY_DIR}/share/bash-completion/completions/splice ${PROJECT_BINARY_DIR}/share/man/man1/splice.1)
 
-# ---- browsers: convert --to css|smil|waapi played in headless Chromium (tests/browser/) ----
+# ---- browsers: convert's output in headless Chromium and Firefox ESR (tests/browser/) ----
 add_splice_script_test(browser_animation python3 browser/animation.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}
                        ${CMAKE_CURRENT_BINARY_DIR}/browser-animation)
+# convert's SVG screenshot in both browsers against render's PNG of the same figure.
+add_splice_script_test(browser_svg_size python3 browser/svg_size.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures
+                       ${CMAKE_CURRENT_BINARY_DIR}/browser-svg-size)

@@ -20,12 +20,11 @@ import math
 import os
 import random
 import re
-import shutil
-import socket
 import subprocess
 import sys
-import tempfile
-import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import browsers  # noqa: E402
 
 SPLICE, SOURCE, WORK = sys.argv[1], sys.argv[2], sys.argv[3]
 EXACT_TOL = 2e-5   # of the value range
@@ -156,10 +155,7 @@ window.addEventListener('load', () => main().catch(e => {{
 
 
 def chromium_values(html_path):
-    exe = shutil.which("chromium") or shutil.which("chromium-browser")
-    if not exe:
-        print("animation: chromium is not installed (make test installs it: apt-get install chromium)")
-        sys.exit(1)
+    exe = browsers.chromium_exe()
     dom = subprocess.run(
         [exe, "--headless=new", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=60000",
          "--dump-dom", "file://" + os.path.abspath(html_path)],
@@ -168,86 +164,6 @@ def chromium_values(html_path):
     if not m or not m.group(1).startswith("["):
         raise RuntimeError("chromium: no result in the page: " + (m.group(1)[:200] if m else dom[-300:]))
     return json.loads(m.group(1))
-
-
-class Firefox:
-    """Headless Firefox driven over Marionette, the protocol geckodriver
-    speaks to it: length-prefixed JSON commands on a local socket. Firefox
-    has no --dump-dom, so the page's result is read with a script."""
-
-    def __init__(self, exe):
-        self.profile = tempfile.mkdtemp(prefix="splice-firefox-")
-        with open(os.path.join(self.profile, "user.js"), "w") as f:
-            f.write('user_pref("marionette.port", 0);\n')  # any free port, written to the profile
-        self.proc = subprocess.Popen([exe, "--headless", "--marionette", "--no-remote", "--profile", self.profile],
-                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        self.sock, self.buf, self.id = None, b"", 0
-        port_file = os.path.join(self.profile, "MarionetteActivePort")
-        deadline = time.time() + 120
-        while True:
-            if self.proc.poll() is not None:
-                raise RuntimeError(f"firefox exited with status {self.proc.returncode} before Marionette started")
-            if time.time() > deadline:
-                raise RuntimeError("firefox: Marionette did not start within 120 s")
-            try:
-                port = int(open(port_file).read().strip())
-                self.sock = socket.create_connection(("127.0.0.1", port), timeout=120)
-                break
-            except (OSError, ValueError):
-                time.sleep(0.1)
-        self.read()  # the server's greeting
-        self.call("WebDriver:NewSession", {"capabilities": {}})
-
-    def read(self):
-        while b":" not in self.buf:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                raise RuntimeError("firefox closed the Marionette connection")
-            self.buf += chunk
-        n, rest = self.buf.split(b":", 1)
-        n = int(n)
-        while len(rest) < n:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                raise RuntimeError("firefox closed the Marionette connection")
-            rest += chunk
-        self.buf = rest[n:]
-        return json.loads(rest[:n])
-
-    def call(self, name, params):
-        self.id += 1
-        msg = json.dumps([0, self.id, name, params]).encode()
-        self.sock.sendall(str(len(msg)).encode() + b":" + msg)
-        while True:
-            r = self.read()
-            if r[0] == 1 and r[1] == self.id:
-                if r[2]:
-                    raise RuntimeError(f"firefox: {name}: {r[2]}")
-                return r[3]
-
-    def values(self, html_path):
-        self.call("WebDriver:Navigate", {"url": "file://" + os.path.abspath(html_path)})
-        deadline = time.time() + 120
-        while True:
-            text = self.call("WebDriver:ExecuteScript",
-                             {"script": "return document.getElementById('result').textContent", "args": []})["value"]
-            if text.startswith("["):
-                return json.loads(text)
-            if text != "pending" or time.time() > deadline:
-                raise RuntimeError("firefox: no result in the page: " + text[:200])
-            time.sleep(0.1)
-
-    def close(self):
-        try:
-            self.call("Marionette:Quit", {})
-        except Exception:
-            pass
-        try:
-            self.proc.wait(timeout=30)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
-        shutil.rmtree(self.profile, ignore_errors=True)
 
 
 def firefox_smil_times(text, ts):
@@ -265,14 +181,6 @@ def firefox_smil_times(text, ts):
         f = min(max((ms(t) - ms(begin)) / ms(dur), 0.0), 1.0)
         out.append(begin + f * dur)
     return out
-
-
-def firefox_exe():
-    exe = shutil.which("firefox-esr") or shutil.which("firefox")
-    if not exe:
-        print("animation: firefox-esr is not installed (make test installs it: apt-get install firefox-esr)")
-        sys.exit(1)
-    return exe
 
 
 def main():
@@ -294,7 +202,7 @@ def main():
             r = run(args)
             done.append(dict(c, text=r.stdout, linear="linear(" in r.stdout, report=r.stderr.strip()))
         pages[fmt] = (write(f"anim-{fmt}.html", page(fmt, done)), done)
-    firefox = Firefox(firefox_exe())
+    firefox = browsers.Firefox(browsers.firefox_exe())
     try:
         for browser in ("chromium", "firefox"):
             for fmt, (html, done) in pages.items():
