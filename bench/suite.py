@@ -264,6 +264,15 @@ def main(argv):
     else:
         t.skip("flatten", f"{fb} not built (cmake -DSPLICE_BUILD_BENCH=ON)")
 
+    # End to end, as the issue measured it: the corpus's cubic_1e5.svg (3 decimals, a small kink
+    # at every joint) as Bézier text, flattened at 0.1 by `splice flatten`, optimal against subdivide.
+    bez = f"{w}/c1e5.bez"
+    sh(f"{splice} convert {corpus}/cubic_1e5.svg --to bezier -o {bez}")
+    a = median_s(f"{splice} flatten {bez} --flatness 0.1 --method optimal -o {w}/flat.txt", 2 * runs, w)
+    b = median_s(f"{splice} flatten {bez} --flatness 0.1 --method subdivide -o {w}/flat.txt", 2 * runs, w)
+    t.add("`flatten --method optimal` end to end, cubic_1e5.svg at 3 decimals, flatness 0.1", ms(a),
+          f"`--method subdivide` {ms(b)}", f"{a / b:.2f}×", "≤ 1.0× subdivide", a / b <= 1.0)
+
     # 1000 small figures: one batch `render *.pts -o DIR/ -j 2` against 1000 rsvg-convert runs
     # on the same figures as SVG (convert's, made beforehand, not timed).
     name = "1000 small figures → PNG in one `render -j 2`"
