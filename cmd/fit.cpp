@@ -20,6 +20,7 @@
 #include "commands.hpp"
 #include "output_options.hpp"
 #include "output_names.hpp"
+#include "progress.hpp"
 #include "tolerance_floor.hpp"
 #include "validators.hpp"
 
@@ -39,6 +40,7 @@ struct FitCmdOptions {
     bool json = false;
     bool verbose = false;
     int precision = 0;
+    bool quiet = false;
     std::vector<std::string> include_path;
 };
 
@@ -48,6 +50,7 @@ struct FitInput {
     std::vector<Vec2> points;
     bool closed = false;
     std::vector<CubicBezier> original;  // SVG / Bézier text: the path the fit must stay near
+    std::vector<std::size_t> cubic_of;  // with `original`: the cubic each point was flattened from
     std::size_t owner = 0;              // the input curve it belongs to
 };
 
@@ -56,7 +59,7 @@ class PointsHandler final : public CurveHandler {
 public:
     std::vector<FitInput> curves;
     void begin_curve(const CurveInfo& info) override {
-        curves.push_back({info.name, {}, info.params.closed, {}, curves.size()});
+        curves.push_back({info.name, {}, info.params.closed, {}, {}, curves.size()});
     }
     void control_point(std::span<const double> r) override { curves.back().points.push_back({r[0], r[1]}); }
     void segment(const CubicBezier&) override {}
@@ -67,19 +70,83 @@ public:
 // The share of the tolerance spent on flattening an SVG path, and on its arcs.
 constexpr double kFlattenShare = 0.05, kArcShare = 0.01;
 
-FitData fit_input(const FitInput& src, const FitDataOptions& base) {
+// Indices 0 … size-1 around `at` (±1), wrapping when closed, into `list`.
+void add_around(std::vector<std::size_t>& list, std::size_t at, std::size_t size, bool closed) {
+    list.push_back(at);
+    if (at > 0) list.push_back(at - 1);
+    else if (closed) list.push_back(size - 1);
+    if (at + 1 < size) list.push_back(at + 1);
+    else if (closed) list.push_back(0);
+}
+
+void sort_unique(std::vector<std::size_t>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+// The Hausdorff distance between the fit and the original path, measured
+// piece by piece: each fitted segment against the original cubics its points
+// were flattened from (and their neighbours), each original cubic against the
+// segments fitted to its points (and theirs). A part of a set is never nearer
+// than the whole, so each one-sided distance is at least the one measured
+// against everything; the work is linear in the path, where one index over a
+// path that crosses itself everywhere (random cubics in a box) met about √n
+// cubics per query. Without the fit's sources: the global measure.
+double distance_to_path(const FitData& f, const FitInput& src) {
+    const std::size_t n = src.points.size(), m = src.original.size(), segs = f.segments.size();
+    if (f.sources.size() != segs || src.cubic_of.size() != n || n == 0)
+        return hausdorff(f.segments, src.original).distance;
+    std::vector<std::vector<std::size_t>> near_path(segs), near_fit(m);
+    for (std::size_t i = 0; i < segs; ++i) {
+        const auto [first, count] = f.sources[i];
+        std::size_t last = m;
+        for (std::size_t k = 0; k < count; ++k) {
+            std::size_t c = src.cubic_of[(first + k) % n];
+            if (c == last) continue;
+            last = c;
+            add_around(near_path[i], c, m, f.closed);
+            if (near_fit[c].empty() || near_fit[c].back() != i) near_fit[c].push_back(i);
+        }
+    }
+    for (auto& l : near_path) sort_unique(l);
+    for (auto& l : near_fit) {
+        std::vector<std::size_t> padded;
+        for (std::size_t i : l) add_around(padded, i, segs, f.closed);
+        sort_unique(padded);
+        l = std::move(padded);
+    }
+    const double to_path = directed_distance_near(f.segments, src.original, near_path).distance;
+    const double to_fit = directed_distance_near(src.original, f.segments, near_fit).distance;
+    return std::max(to_path, to_fit);
+}
+
+// Progress units of one input: its points for each pass of fit_points, and
+// once more for the measure against an SVG path.
+std::size_t work_of(const FitInput& src, const FitDataOptions& o) {
+    std::size_t n = src.points.size();
+    return n * (o.continuity == FitContinuity::g1 ? 1 : 2) + (src.original.empty() ? 0 : n);
+}
+
+// `progress(done, total)` reports within this input (total: work_of, growing
+// by as much again for each tighter refit).
+FitData fit_input(const FitInput& src, const FitDataOptions& base, const ProgressFn& progress) {
     FitDataOptions fo = base;
     fo.closed = base.closed || src.closed;
-    if (src.original.empty()) return fit_points(src.points, fo);
+    if (src.original.empty()) return fit_points(src.points, fo, progress);
     // Against the original path: the fit of the polyline is within TOL' of it,
     // the polyline within the flattening bound of the path (triangle
     // inequality); the result is then measured against the path itself and
     // refitted tighter in the rare case that measure is above the budget.
     const double budget = base.tolerance * (1 - kArcShare);
+    const std::size_t work = work_of(src, base), fitting = work - src.points.size();
     fo.tolerance = budget - base.tolerance * kFlattenShare;
     for (int attempt = 0;; ++attempt, fo.tolerance *= 0.8) {
-        FitData f = fit_points(src.points, fo);
-        f.max_error = hausdorff(f.segments, src.original).distance;
+        const std::size_t at = static_cast<std::size_t>(attempt) * work, total = at + work;
+        ProgressFn within;
+        if (progress) within = [&](std::size_t done, std::size_t all) { progress(at + done * fitting / std::max<std::size_t>(all, 1), total); };
+        FitData f = fit_points(src.points, fo, within);
+        f.max_error = distance_to_path(f, src);
+        if (progress) progress(total, total);
         if (f.max_error <= budget || attempt == 5) {
             f.met = f.met && f.max_error <= budget;
             return f;
@@ -90,6 +157,46 @@ FitData fit_input(const FitInput& src, const FitDataOptions& base) {
 // As flatten and offset: a tolerance double precision cannot resolve is refused.
 void check_floor(const FitCmdOptions& o, const Rect& box) {
     check_tolerance_floor("--tolerance", o.tolerance, tolerance_scale(box));
+}
+
+// How many points flattening a path within `tolerance` takes, as its lower
+// bound predicts (the count it reaches is within a few per cent above).
+double predicted_points(const FitInput& s, double tolerance) {
+    return flatten_lower_bound(s.original, tolerance) + static_cast<double>(s.original.size()) + 1;
+}
+
+// A path is flattened within 5 % of TOL before it is fitted, into about
+// ∫ √(κ / (8·0.05·TOL)) ds points: as TOL nears the floor, a single arc
+// becomes millions of points (an arc of 100 at 1e-10: 3.5e6, minutes of
+// fitting), each fitted piece spanning more of them (∝ TOL^(-1/3)). Refused
+// (64, naming the path and the smallest TOL that keeps within the budget)
+// when that count exceeds max(kMinPointBudget, kPointsPerCubic × cubics) over
+// the input: a path of many cubics may have many points, one arc may not.
+constexpr double kMinPointBudget = 1e6, kPointsPerCubic = 256;
+void check_point_budget(const FitCmdOptions& o, const std::vector<FitInput>& inputs, double flat_tolerance) {
+    double points = 0, cubics = 0, worst_share = 0;
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        double p = predicted_points(inputs[i], flat_tolerance);
+        points += p;
+        cubics += static_cast<double>(inputs[i].original.size());
+        if (p > worst_share) worst_share = p, worst = i;
+    }
+    const double budget = std::max(kMinPointBudget, kPointsPerCubic * cubics);
+    if (!(points > budget)) return;
+    // The count grows as TOL^(-1/2) (plus a few per cubic): the tolerance whose count meets the budget.
+    const double fixed = 2 * cubics + 2 * static_cast<double>(inputs.size());
+    const double ratio = std::max(1.0, (points - fixed) / std::max(budget - fixed, 1.0));
+    double enough = o.tolerance * ratio * ratio * 1.05;
+    const double e = std::pow(10.0, std::floor(std::log10(enough)) - 1);
+    enough = std::ceil(enough / e) * e;
+    const FitInput& w = inputs[worst];
+    std::string which = w.name.empty() ? "path " + std::to_string(w.owner + 1) : "path \"" + w.name + "\"";
+    usage_error(formats::display_name(o.input) + ": " + which + ": --tolerance " + number_string(o.tolerance, 6) +
+                " would flatten the input into " + number_string(points, 2) + " points (at most " +
+                number_string(budget, 2) + " for " + number_string(cubics, 6) +
+                " cubics) before fitting: too fine to fit in reasonable time; the smallest that works is " +
+                number_string(enough, 2));
 }
 
 std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::string>& names) {
@@ -131,8 +238,14 @@ std::vector<FitInput> read_inputs(const FitCmdOptions& o, std::vector<std::strin
             if (s.original.empty()) continue;
             s.closed = sp.closed;
             s.owner = names.size() - 1;
-            for (const auto& v : flatten(s.original, fl)) s.points.push_back(v.p);
             out.push_back(std::move(s));
+        }
+    }
+    check_point_budget(o, out, fl.tolerance);  // before flattening anything
+    for (auto& s : out) {
+        for (const auto& v : flatten(s.original, fl)) {
+            s.points.push_back(v.p);
+            s.cubic_of.push_back(std::min(v.pos.segment, s.original.size() - 1));
         }
     }
     return out;
@@ -152,6 +265,12 @@ int run_fit(const FitCmdOptions& o) {
     std::vector<FittedCurve> curves;
     for (const auto& n : names) curves.push_back({n, {}});
     const bool from_path = !inputs.empty() && !inputs.front().original.empty();
+    // The progress line (on a terminal, after a second): points fitted over all inputs.
+    std::size_t work = 0;
+    for (const auto& s : inputs) work += work_of(s, fo);
+    std::optional<ProgressLine> line;
+    line.emplace(work, o.quiet);
+    std::size_t done_before = 0;  // the work of the inputs fitted (refits count again)
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const FitInput& s = inputs[i];
         if (auto d = check_fit_input(s.points, fo)) {
@@ -159,13 +278,21 @@ int run_fit(const FitCmdOptions& o) {
             throw Error(kExitData, where + d->message +
                                        (d->index >= 0 ? " (point " + std::to_string(d->index + 1) + ")" : std::string()));
         }
-        FitData f = fit_input(s, fo);
+        const std::size_t own = work_of(s, fo);
+        std::size_t spent = own;
+        FitData f = fit_input(s, fo, [&](std::size_t done, std::size_t total) {
+            spent = std::max(total, own);
+            line->update(done_before + done, work + spent - own);
+        });
+        done_before += spent;
+        work += spent - own;
         if (!f.met)
             throw Error(kExitData, "could not fit within --tolerance " + number_string(o.tolerance) +
                                        " (worst measured " + number_string(f.max_error, 6) + "); try a larger tolerance" +
                                        (fo.continuity != FitContinuity::g1 ? " or --continuity g1" : ""));
         curves[s.owner].parts.push_back(std::move(f));
     }
+    line.reset();  // erased before anything is written
     std::size_t segments = 0;
     double worst = 0;
     for (const auto& c : curves)
@@ -252,6 +379,7 @@ void setup_fit(CLI::App& app) {
         ->check(one_of(to));
     add_json_flag(sub, opts->json, kCurvesSchema, "the same as --to json");
     sub->add_flag("-v,--verbose", opts->verbose, "report segments and the worst measured distance on stderr");
+    sub->add_flag("-q,--quiet", opts->quiet, "no progress line on a terminal for a long fit");
     add_precision_option(sub, opts->precision);
     add_include_path_option(sub, opts->include_path);
     sub->callback([opts] { g_status = naming_input(formats::display_name(opts->input), [&] { return run_fit(*opts); }); });

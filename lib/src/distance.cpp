@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "scale.hpp"
@@ -299,14 +300,16 @@ NearestPoint nearest_point(const CubicBezier& c0, Vec2 p0) {
     return best;
 }
 
-DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+namespace {
+
+// h(A → B) as directed_distance measures it (sampled, the peaks polished),
+// with `nearest(k, p)` the nearest point of B to the point p of A's cubic k.
+template <class NearestOf>
+DirectedDistance sampled_directed(std::span<const CubicBezier> a, NearestOf&& nearest) {
     DirectedDistance r;
-    if (a.empty()) return r;
-    if (b.empty()) { r.distance = kInf; return r; }
-    NearestIndex index(b);
-    auto d_at = [&](const CubicBezier& c, double u, Vec2* at = nullptr, Vec2* near = nullptr) {
-        Vec2 p = c.eval(u);
-        Nearest n = index.query(p);
+    auto d_at = [&](std::size_t k, double u, Vec2* at = nullptr, Vec2* near = nullptr) {
+        Vec2 p = a[k].eval(u);
+        Nearest n = nearest(k, p);
         if (at) { *at = p; *near = n.point; }
         return n.distance;
     };
@@ -337,7 +340,7 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
         d.resize(static_cast<std::size_t>(n) + 1);
         for (int i = 0; i <= n; ++i) {
             Vec2 at, near;
-            d[i] = d_at(c, static_cast<double>(i) / n, &at, &near);
+            d[i] = d_at(k, static_cast<double>(i) / n, &at, &near);
             if (d[i] > best) { best = d[i]; r = {d[i], at, near}; }
         }
         for (int i = 0; i <= n; ++i) {
@@ -355,7 +358,7 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
     // Golden-section search for the local maximum around each of the best sampled peaks.
     const double g = 0.5 * (std::sqrt(5.0) - 1);
     for (const Candidate& cand : top) {
-        const CubicBezier& c = a[cand.cubic];
+        const std::size_t c = cand.cubic;
         double lo = std::max(0.0, cand.u - cand.h), hi = std::min(1.0, cand.u + cand.h);
         double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
         double f1 = d_at(c, x1), f2 = d_at(c, x2);
@@ -368,6 +371,61 @@ DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<con
         if (v > best) { best = v; r = {v, at, near}; }
     }
     return r;
+}
+
+// Few cubics: each tried in turn (the one nearest last time first), the
+// control box pruning the rest; more: a NearestIndex of them.
+constexpr std::size_t kDirectNear = 16;
+
+}  // namespace
+
+DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b) {
+    if (a.empty()) return {};
+    if (b.empty()) return {kInf, {}, {}};
+    NearestIndex index(b);
+    return sampled_directed(a, [&](std::size_t, Vec2 p) { return index.query(p); });
+}
+
+DirectedDistance directed_distance_near(std::span<const CubicBezier> a, std::span<const CubicBezier> b,
+                                        std::span<const std::vector<std::size_t>> near) {
+    if (a.empty()) return {};
+    // The candidates of the cubic last asked about (the samples come cubic by
+    // cubic, and neighbours often share their lists).
+    const std::vector<std::size_t>* listed = nullptr;
+    std::vector<CubicBezier> local;
+    std::vector<Rect> boxes;
+    std::optional<NearestIndex> index;
+    std::size_t last_best = 0;
+    auto nearest = [&](std::size_t k, Vec2 p) {
+        const std::vector<std::size_t>& want = near[k];
+        if (!listed || want != *listed) {
+            listed = &near[k];
+            local.clear();
+            boxes.clear();
+            for (std::size_t i : want) local.push_back(b[i]), boxes.push_back(control_bounds(b[i]));
+            index.reset();
+            if (local.size() > kDirectNear) index.emplace(local);
+            last_best = 0;
+        }
+        Nearest best;
+        if (local.empty()) return best;  // nothing to be near: +infinity
+        if (index) {
+            best = index->query(p);
+        } else {
+            auto visit = [&](std::size_t i) {
+                if (box_distance(boxes[i], p) >= best.distance) return;
+                NearestPoint np = nearest_point(local[i], p);
+                if (np.distance < best.distance) best = {np.distance, local[i].eval(np.u), i};
+            };
+            visit(last_best);
+            for (std::size_t i = 0; i < local.size(); ++i)
+                if (i != last_best) visit(i);
+            last_best = best.index;
+        }
+        best.index = want[best.index];
+        return best;
+    };
+    return sampled_directed(a, nearest);
 }
 
 double points_to_curves(std::span<const Vec2> points, std::span<const CubicBezier> b) {

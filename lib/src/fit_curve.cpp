@@ -98,7 +98,8 @@ double deviation(const CubicBezier& c, const RationalBezier& f, double a, double
     return std::max(to_f, to_c);
 }
 
-FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<CubicBezier>& out) {
+FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<CubicBezier>& out,
+                     const ProgressFn& progress) {
     FitResult r;
     if (f.is_polynomial() && f.degree() >= 1 && f.degree() <= 3) {
         out.push_back(Bezier{f.points}.to_cubic());
@@ -113,6 +114,7 @@ FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<Cubi
     // Depth-first over parameter intervals, left half first, so output is in curve order.
     // Depth is bounded: 2^-48 of the parameter range is below what a double resolves near 1.
     constexpr int kMaxDepth = 48;
+    constexpr std::size_t kProgressUnits = 1000;
     struct Interval {
         double a, b;
         int depth;
@@ -148,6 +150,7 @@ FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<Cubi
         r.max_error = std::max(r.max_error, e);
         out.push_back(c);
         ++r.count;
+        if (progress) progress(static_cast<std::size_t>(iv.b * kProgressUnits), kProgressUnits);
     }
     return r;
 }

@@ -38,6 +38,7 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include <splice/cubic_bezier.hpp>
 
@@ -57,6 +58,16 @@ struct DirectedDistance {
 };
 // Empty B: infinite distance; empty A: 0.
 DirectedDistance directed_distance(std::span<const CubicBezier> a, std::span<const CubicBezier> b);
+
+// h(A → B) measured locally: each cubic a[k] against the cubics of B listed
+// in near[k] (indices into b) alone, sampled and polished as
+// directed_distance. The distance to a part of B is at least the distance to
+// all of it, so every sample's distance is at least its true one; the work
+// grows with the lists' lengths, not with how crowded B is around A (the
+// global index meets every cubic near a query point: about √n of them when n
+// cubics cross one box). An empty list: +infinity at that cubic.
+DirectedDistance directed_distance_near(std::span<const CubicBezier> a, std::span<const CubicBezier> b,
+                                        std::span<const std::vector<std::size_t>> near);
 
 // h(points → B): the largest distance from any of the points to B, each
 // point's nearest point on B exact (nearest_point), found through the grid

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include <splice/cubic_bezier.hpp>
+#include <splice/progress.hpp>
 #include <splice/rational.hpp>
 
 namespace splice {
@@ -64,7 +65,10 @@ struct FitResult {
 
 // Appends cubics approximating f within `tolerance` to `out`, in order.
 // Degree ≤ 3 polynomial curves are converted exactly instead (elevation).
-FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<CubicBezier>& out);
+// `progress` (may be empty) is told how much of f's parameter range is
+// fitted, in thousandths (done of 1000).
+FitResult fit_cubics(const RationalBezier& f, double tolerance, std::vector<CubicBezier>& out,
+                     const ProgressFn& progress = {});
 
 // Samples f at kFitSamples + 1 evenly spaced parameters into `box`
 // (used for the default tolerance: the curve's own box, not its control polygon's).

@@ -55,6 +55,7 @@
 #include <splice/choices.hpp>
 #include <splice/cubic_bezier.hpp>
 #include <splice/diagnostic.hpp>
+#include <splice/progress.hpp>
 
 namespace splice {
 
@@ -79,6 +80,15 @@ struct FitData {
     // empty when closed: uniform periodic, segment i on points i-1..i+2).
     std::vector<Vec2> control;
     std::vector<double> knots;
+    // For each segment, the input points it stands for: `count` of them from
+    // index `first` of fit_points' input (wrapping past the end when closed).
+    // The segment was certified against the polyline through them (and the
+    // points it fits among them), so a caller can measure each segment
+    // against what those points came from alone (cmd/fit.cpp: an SVG path).
+    struct Source {
+        std::size_t first = 0, count = 0;
+    };
+    std::vector<Source> sources;
 };
 
 // Non-finite points or tolerance: a Diagnostic ("point" with its index, or
@@ -86,8 +96,10 @@ struct FitData {
 // points are fitted).
 MaybeDiagnostic check_fit_input(std::span<const Vec2> points, const FitDataOptions& options);
 
-// Precondition: check_fit_input found nothing.
-FitData fit_points(std::span<const Vec2> points, const FitDataOptions& options);
+// Precondition: check_fit_input found nothing. `progress` (may be empty) is
+// told how far the fit is: done of total, in input points reached (doubled
+// for c1 and c2: the spline's rounds count the points of the spans that pass).
+FitData fit_points(std::span<const Vec2> points, const FitDataOptions& options, const ProgressFn& progress = {});
 
 // The two one-sided distances of the guarantee, measured independently of
 // the fit: every point against the curve (points_to_curves, exact nearest

@@ -32,7 +32,7 @@ EndBinding next_start(const CubicBezier& c, FitContinuity k) {
 // The greedy reach (internal.hpp): doubling until the first miss after a
 // fit, then bisection between the reach and the miss.
 bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding start, bool seam,
-             const CubicBezier* seam_with, std::vector<FittedPiece>& out) {
+             const CubicBezier* seam_with, std::vector<FittedPiece>& out, const Reached& progress) {
     const std::size_t last = q.size() - 1;
     const std::size_t first = out.size();
     std::size_t s = 0, prev_s = 0;
@@ -74,6 +74,7 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding st
                 if (!refit) continue;
                 EndBinding trial = next_start(refit->c, k);
                 if (fit_one_cubic(q.subspan(s, 2), trial, end_for(s + 1), tol)) {
+                    refit->from = out.back().from;
                     out.back() = *refit;
                     start = trial;
                     retried = true;
@@ -86,7 +87,7 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding st
             // Not even the next point: bind nothing at the start (a corner) as a last resort.
             met = false;
             good = fit_one_cubic(q.subspan(s, 2), EndBinding{}, end_for(s + 1), tol);
-            if (!good) good = FittedPiece{CubicBezier::line(q[s], q[s + 1]), distance(q[s], q[s + 1])};
+            if (!good) good = FittedPiece{CubicBezier::line(q[s], q[s + 1]), distance(q[s], q[s + 1]), {}};
             lo = s + 1;
         } else {
             // Bisection between the reach and the miss.
@@ -96,7 +97,9 @@ bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding st
                 else hi = mid;
             }
         }
+        good->from = {s, lo - s + 1};
         out.push_back(*good);
+        if (progress) progress(lo);
         prev_s = s, prev_start = start;
         start = next_start(good->c, k);
         s = lo;

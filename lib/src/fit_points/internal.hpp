@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <span>
 #include <vector>
@@ -27,6 +28,7 @@ std::vector<std::size_t> find_corners(std::span<const Vec2> p, bool closed, doub
 struct Runs {
     std::vector<Vec2> seq;
     std::vector<std::size_t> cuts;
+    std::size_t rotation = 0;  // seq[i] is p[(rotation + i) % p.size()]
 };
 Runs split_at_corners(const std::vector<Vec2>& p, const std::vector<std::size_t>& corners, bool closed);
 
@@ -39,10 +41,18 @@ struct EndBinding {
     Vec2 v;  // direction: unit vector into the piece; fixed: the control point
 };
 
-// One fitted cubic of the greedy reach and its measured worst distance (both sides).
+// The points a piece was fitted to and certified against: `count` points
+// from `first` (indices of the sequence at hand, wrapping when it is a loop).
+struct Source {
+    std::size_t first = 0, count = 0;
+};
+
+// One fitted cubic of the greedy reach, its measured worst distance (both
+// sides) and its points (indices of fit_run's q).
 struct FittedPiece {
     CubicBezier c;
     double error = 0;
+    Source from;
 };
 
 // Whether every point of c is within tol of the polyline q (the certificate
@@ -65,8 +75,12 @@ EndBinding next_start(const CubicBezier& c, FitContinuity k);
 // piece ends bound to *seam_with (G1: its start tangent; C1: its handle), or
 // to the run's own first piece when seam_with is null. False when a piece
 // could not be fitted within the tolerance (it is then bound to nothing at its start).
+// How many points of the sequence at hand a fit has reached (may be empty).
+using Reached = std::function<void(std::size_t)>;
+
+// `progress` is told how many points of q are reached.
 bool fit_run(std::span<const Vec2> q, double tol, FitContinuity k, EndBinding start, bool seam,
-             const CubicBezier* seam_with, std::vector<FittedPiece>& out);
+             const CubicBezier* seam_with, std::vector<FittedPiece>& out, const Reached& progress = {});
 
 // ---- C2 (spline.cpp) ----------------------------------------------------------
 
@@ -79,10 +93,15 @@ struct CubicSpline {
 // Fits p (open, or closed: the loop) by a C2 cubic B-spline certified within
 // tol, starting from `start_spans` spans; `uniform`: knots evenly spaced
 // (what C1 output needs). False when refinement does not converge.
-bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, bool uniform, FitData& out);
+// out.sources gets each piece's points (indices of p); `progress` is told
+// after each round how many points lie in the spans that passed.
+bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, bool uniform, FitData& out,
+            const Reached& progress = {});
 
 // C2 with corners: each run its own clamped spline (starting from its G1
 // piece count), joined with a triple knot at each corner.
-bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, bool uniform, FitData& out);
+// out.sources: indices of r.seq.
+bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, bool uniform, FitData& out,
+                 const Reached& progress = {});
 
 }  // namespace splice::detail

@@ -87,6 +87,7 @@ Runs split_at_corners(const std::vector<Vec2>& p, const std::vector<std::size_t>
     Runs r;
     if (closed) {
         std::size_t c0 = corners.front();
+        r.rotation = c0;
         for (std::size_t i = 0; i <= p.size(); ++i) r.seq.push_back(p[(c0 + i) % p.size()]);
         for (std::size_t c : corners) r.cuts.push_back((c + p.size() - c0) % p.size());
         r.cuts.push_back(p.size());

@@ -257,6 +257,8 @@ void newton_parameters(std::span<const Vec2> p, const std::vector<CubicBezier>& 
 // The spline's pieces checked against their points, as fit_c2 measures them.
 struct PieceCheck {
     std::vector<bool> bad;
+    std::vector<Source> sources;  // each piece's points (indices of p)
+    std::size_t passed_points = 0;  // the points of the pieces that pass
     double worst = 0;
     bool all = true;
 };
@@ -265,7 +267,7 @@ struct PieceCheck {
 // within tol of it, and it within tol of its part of the polyline (from the
 // point before its first to the one after its last); `w` grows to the distances met.
 bool piece_passes(std::span<const Vec2> p, const std::vector<double>& t, const Domain& dom, const CubicBezier& c,
-                  double a, double b, const std::vector<std::size_t>& members, double tol, double& w) {
+                  double a, double b, const std::vector<std::size_t>& members, double tol, double& w, Source& src) {
     const std::size_t n = p.size();
     std::size_t lo = n, hi = 0;
     for (std::size_t i : members) lo = std::min(lo, i), hi = std::max(hi, i);
@@ -290,9 +292,11 @@ bool piece_passes(std::span<const Vec2> p, const std::vector<double>& t, const D
         double ti = i < n ? t[i] : static_cast<double>(dom.spans);
         u.push_back(std::clamp((ti - a) / (b - a), 0.0, 1.0));
     }
+    src = {from, std::min(to, dom.closed ? n : n - 1) - from + 1};  // index n: p[0] again
     if (dom.closed && from == 0 && lo == 0) {  // the piece after the seam also touches the last edge
         q.insert(q.begin(), p[n - 1]);
         u.insert(u.begin(), 0.0);
+        src = {n - 1, src.count + 1};
     }
     std::sort(u.begin(), u.end());
     return q.size() >= 2 && curve_near_polyline(c, q, u, tol, w);
@@ -311,12 +315,16 @@ PieceCheck check_pieces(std::span<const Vec2> p, const std::vector<double>& t, c
         members[j].push_back(i);
         if (j > 0 && t[i] == bounds[j]) members[j - 1].push_back(i);
     }
+    r.sources.resize(pieces.size());
     for (std::size_t j = 0; j < pieces.size(); ++j) {
         double w = 0;
-        if (!piece_passes(p, t, dom, pieces[j], bounds[j], bounds[j + 1], members[j], tol, w))
+        if (!piece_passes(p, t, dom, pieces[j], bounds[j], bounds[j + 1], members[j], tol, w, r.sources[j]))
             r.bad[j] = true, r.all = false;
+        else
+            r.passed_points += members[j].size();
         r.worst = std::max(r.worst, w);
     }
+    r.passed_points = std::min(r.passed_points, p.size());
     return r;
 }
 
@@ -346,12 +354,14 @@ bool refine(Domain& dom, const std::vector<bool>& bad, bool uniform, std::size_t
 // `uniform`: knots evenly spaced (refined by adding spans everywhere), so that
 // the pieces are C2 in each segment's own parameter too (what C1 output needs);
 // otherwise knots are added only in the spans that miss (C2 in the spline's parameter).
-bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, bool uniform, FitData& out) {
+bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_spans, bool uniform, FitData& out,
+            const Reached& progress) {
     const std::size_t n = p.size();
     auto s = arc_lengths(p, closed);
     Domain dom{closed, s.back(), 0, {}};
     if (!(dom.total > 0)) return false;
     dom.make_uniform(std::max<std::size_t>(start_spans, closed ? 3 : 1));
+    std::size_t reached = 0;
     for (int round = 0; round < 40; ++round) {
         CubicSpline sp;
         std::vector<double> t;
@@ -364,8 +374,11 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
             newton_parameters(p, pieces, dom.bounds(), closed, t);
         }
         const PieceCheck check = check_pieces(p, t, dom, pieces, tol);
+        if (progress && check.passed_points > reached) progress(reached = check.passed_points);
         if (check.all) {
             out.segments = pieces;
+            out.sources.clear();
+            for (Source src : check.sources) out.sources.push_back({src.first, src.count});
             out.control = sp.control;
             out.knots = sp.knots;
             out.max_error = check.worst;
@@ -378,14 +391,20 @@ bool fit_c2(std::span<const Vec2> p, bool closed, double tol, std::size_t start_
 
 // C2 with corners: each run its own clamped spline, joined into one with a
 // knot of multiplicity 3 at each corner (C0 there, C2 elsewhere).
-bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, bool uniform, FitData& out) {
+bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_counts, bool uniform, FitData& out,
+                 const Reached& progress) {
     std::vector<Vec2> control;
     std::vector<double> knots(4, 0.0);
+    std::vector<FitData::Source> sources;
     double offset = 0, worst = 0;
     for (std::size_t i = 0; i + 1 < r.cuts.size(); ++i) {
-        std::span<const Vec2> run(r.seq.data() + r.cuts[i], r.cuts[i + 1] - r.cuts[i] + 1);
+        const std::size_t at = r.cuts[i];
+        std::span<const Vec2> run(r.seq.data() + at, r.cuts[i + 1] - at + 1);
         FitData part;
-        if (!fit_c2(run, false, tol, g1_counts[i], uniform, part)) return false;
+        Reached within;
+        if (progress) within = [&](std::size_t done) { progress(at + done); };
+        if (!fit_c2(run, false, tol, g1_counts[i], uniform, part, within)) return false;
+        for (auto src : part.sources) sources.push_back({at + src.first, src.count});
         worst = std::max(worst, part.max_error);
         std::size_t from = control.empty() ? 0 : 1;  // the corner point is shared
         control.insert(control.end(), part.control.begin() + static_cast<std::ptrdiff_t>(from), part.control.end());
@@ -399,6 +418,7 @@ bool fit_c2_runs(const Runs& r, double tol, const std::vector<std::size_t>& g1_c
     if (out.segments.empty()) return false;
     out.control = control;
     out.knots = knots;
+    out.sources = sources;
     out.max_error = worst;
     return true;
 }
