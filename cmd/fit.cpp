@@ -172,7 +172,7 @@ double predicted_points(const FitInput& s, double tolerance) {
 // (64, naming the path and the smallest TOL that keeps within the budget)
 // when that count exceeds max(kMinPointBudget, kPointsPerCubic × cubics) over
 // the input: a path of many cubics may have many points, one arc may not.
-constexpr double kMinPointBudget = 1e6, kPointsPerCubic = 256;
+constexpr double kMinPointBudget = 2e5, kPointsPerCubic = 256;
 void check_point_budget(const FitCmdOptions& o, const std::vector<FitInput>& inputs, double flat_tolerance) {
     double points = 0, cubics = 0, worst_share = 0;
     std::size_t worst = 0;

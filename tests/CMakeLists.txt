@@ -124,6 +124,8 @@ add_splice_cli_test(cli_curve_options cli/test_curve_options.cpp)
 add_splice_cli_test(cli_analysis cli/test_analysis_cli.cpp)
 add_splice_cli_test(cli_fit cli/test_fit.cpp)
 add_splice_cli_test(cli_fit_noise cli/test_fit_noise.cpp)  # "noise smaller than TOL makes no corner"
+# fit's progress line on a terminal (a pseudo-terminal), not with --quiet nor into a file
+add_splice_script_test(cli_fit_progress python3 cli/check_fit_progress.py $<TARGET_FILE:splice>)
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
 add_splice_cli_test(cli_tikz cli/test_tikz.cpp)  # render -f tikz, set by pdflatex, against the PNG

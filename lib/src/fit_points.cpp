@@ -58,7 +58,9 @@ void sources_to_input(std::vector<FitData::Source>& sources, const std::vector<s
     const std::size_t n = index.size();
     for (auto& src : sources) {
         if (src.count == 0) continue;
-        std::size_t first = index[src.first % n], last = index[(src.first + src.count - 1) % n];
+        // The last kept point stands for its dropped repeats too (up to the next kept one).
+        const std::size_t j = (src.first + src.count - 1) % n;
+        std::size_t first = index[src.first % n], last = j + 1 < n ? index[j + 1] - 1 : input_size - 1;
         if (src.count >= n) src = {first, input_size};
         else if (closed && last < first) src = {first, last + input_size - first + 1};
         else src = {first, last - first + 1};

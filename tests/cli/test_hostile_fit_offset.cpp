@@ -95,3 +95,23 @@ TEST_CASE("offset --miter-limit: no 300-digit bound in --help or in the refusal 
     CHECK(run({"offset", hostile("arc.svg"), "--distance", "1", "--tolerance", "0.01", "--outline", "--miter-limit", "0.5"})
               .status == 64);
 }
+
+TEST_CASE("fit of a path refuses a tolerance that would flatten it into too many points, naming the smallest that works") {
+    test::TempDir d;
+    const std::string out = d.file("o.svg");
+    // An arc of 100 at 1e-10 (above the floor) is 3.5e6 points when flattened
+    // at 5 % of it: minutes of fitting before. Refused at once, 64.
+    auto r = run({"fit", hostile("arc.svg"), "--tolerance", "1e-10", "-o", out}, "", "", 20);
+    check_refused(r, out, "--tolerance 1e-10 would flatten the input into 3.5e+06 points");
+    CHECK(r.err.find("arc.svg: path 1: ") != std::string::npos);
+    std::smatch m;
+    REQUIRE(std::regex_search(r.err, m, std::regex("the smallest that works is ([0-9.e+-]+)")));
+    const double enough = std::stod(m[1].str());
+    CHECK(enough > 1e-10);
+    CHECK(enough < 1e-7);
+    // The tolerance it names is accepted and the fit meets it.
+    auto ok = run({"fit", hostile("arc.svg"), "--tolerance", m[1].str(), "-v", "-o", out}, "", "", 60);
+    CAPTURE(ok.err);
+    CHECK(ok.status == 0);
+    CHECK(ok.err.find("segments, worst measured distance") != std::string::npos);
+}

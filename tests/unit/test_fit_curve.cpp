@@ -10,6 +10,8 @@
 #include <vector>
 
 #include <splice/bezier.hpp>
+#include <splice/fit_curve.hpp>
+#include <splice/rational.hpp>
 
 #include "unit/bases_support.hpp"
 
@@ -134,4 +136,20 @@ TEST_CASE("random NURBS, rational Bézier and high-degree Bézier meet the toler
             CHECK(static_cast<double>(counts[2]) / static_cast<double>(counts[0]) <= 40.0);
         }
     }
+}
+
+TEST_CASE("fit_cubics reports its progress in thousandths of the parameter range, ending at 1000") {
+    RationalBezier f{{{0, 0}, {30, 80}, {60, -40}, {90, 70}, {120, 0}, {150, 30}}, {1, 2, 0.5, 1, 3, 1}};
+    std::vector<std::pair<std::size_t, std::size_t>> seen;
+    std::vector<CubicBezier> out, plain;
+    FitResult r = fit_cubics(f, 1e-4, out, [&](std::size_t done, std::size_t total) { seen.emplace_back(done, total); });
+    REQUIRE(r.met);
+    REQUIRE(r.count > 3);
+    CHECK(seen.size() == static_cast<std::size_t>(r.count));  // once per cubic
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+        CHECK(seen[i].second == 1000);
+        if (i > 0) CHECK(seen[i].first >= seen[i - 1].first);
+    }
+    CHECK(seen.back().first == 1000);
+    CHECK(fit_cubics(f, 1e-4, plain).count == r.count);
 }

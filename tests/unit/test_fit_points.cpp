@@ -2,6 +2,7 @@
 // independently of the fit's own certificate; corners, seams, continuity.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <cmath>
@@ -53,6 +54,29 @@ void check_guarantee(const std::vector<Vec2>& pts, const FitData& f, double tol,
     // Joints shared exactly; the seam closes exactly.
     for (std::size_t i = 1; i < f.segments.size(); ++i) CHECK(f.segments[i - 1].p3 == f.segments[i].p0);
     if (f.closed) CHECK(f.segments.back().p3 == f.segments.front().p0);
+    // Each segment's sources: input points in order, together all of them, and
+    // the segment within tol of the polyline through its own (what fit of an
+    // SVG path measures each segment against).
+    REQUIRE(f.sources.size() == f.segments.size());
+    std::vector<bool> covered(pts.size(), false);
+    for (std::size_t i = 0; i < f.segments.size(); ++i) {
+        const auto [first, count] = f.sources[i];
+        CAPTURE(i);
+        CAPTURE(first);
+        CAPTURE(count);
+        REQUIRE(first < pts.size());
+        REQUIRE(count >= 1);
+        REQUIRE(count <= pts.size() + 1);
+        if (!f.closed) REQUIRE(first + count <= pts.size());
+        std::vector<CubicBezier> own;
+        for (std::size_t k = 0; k < count; ++k) {
+            covered[(first + k) % pts.size()] = true;
+            if (k + 1 < count) own.push_back(CubicBezier::line(pts[(first + k) % pts.size()], pts[(first + k + 1) % pts.size()]));
+        }
+        if (own.empty()) own.push_back(CubicBezier::line(pts[first], pts[first]));
+        CHECK(directed_distance(std::span(&f.segments[i], 1), own).distance <= slack);
+    }
+    CHECK(std::count(covered.begin(), covered.end(), false) == 0);
 }
 
 FitData fit(const std::vector<Vec2>& pts, double tol, FitContinuity k = FitContinuity::g1, bool closed = false,
@@ -301,4 +325,28 @@ TEST_CASE("measure_fit agrees with the fit's own measure") {
     auto e = measure_fit(f.segments, pts, false);
     CHECK(e.worst() <= 0.3 * (1 + 1e-9));
     CHECK(e.worst() == doctest::Approx(f.max_error).epsilon(0.05));
+}
+
+TEST_CASE("fit_points reports its progress: done ≤ total, never back, ending at total (n points; 2n for c2)") {
+    const auto pts = walk(3000, 0.5);
+    for (FitContinuity k : {FitContinuity::g1, FitContinuity::c2}) {
+        CAPTURE(static_cast<int>(k));
+        FitDataOptions o;
+        o.tolerance = 0.05;
+        o.continuity = k;
+        std::vector<std::pair<std::size_t, std::size_t>> seen;
+        FitData f = fit_points(pts, o, [&](std::size_t done, std::size_t total) { seen.emplace_back(done, total); });
+        REQUIRE(f.met);
+        REQUIRE(seen.size() >= 3);  // reported along the way, not only at the end
+        const std::size_t total = pts.size() * (k == FitContinuity::g1 ? 1 : 2);
+        for (std::size_t i = 0; i < seen.size(); ++i) {
+            CHECK(seen[i].second == total);
+            CHECK(seen[i].first <= seen[i].second);
+            if (i > 0) CHECK(seen[i].first >= seen[i - 1].first);
+        }
+        CHECK(seen.back().first == total);
+        // The same fit as without a callback.
+        FitData plain = fit_points(pts, o);
+        CHECK(plain.segments.size() == f.segments.size());
+    }
 }

@@ -3,6 +3,7 @@
 // that both one-sided distances are within the tolerance.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <splice/distance.hpp>
 
@@ -51,15 +52,38 @@ bool curve_near_polyline(const CubicBezier& c, std::span<const Vec2> q, std::spa
         };
         double best = HUGE_VAL;
         scan(j > 4 ? j - 4 : 0, std::min(last, j + 3), best);
-        if (best > 0.25 * tol2) scan(j > 64 ? j - 64 : 0, std::min(last, j + 63), best);
+        if (best > tol2) scan(j > 64 ? j - 64 : 0, std::min(last, j + 63), best);
         return std::sqrt(best);
+    };
+    auto near_segment = [&](const CubicBezier& piece, Vec2 a, Vec2 b, double r2) {
+        return segment_distance2(piece.p0, a, b) <= r2 && segment_distance2(piece.p1, a, b) <= r2 &&
+               segment_distance2(piece.p2, a, b) <= r2 && segment_distance2(piece.p3, a, b) <= r2;
     };
     auto within_edge = [&](const CubicBezier& piece, std::size_t e) {
         if (last == 0) return false;
-        for (std::size_t k = e > 0 ? e - 1 : 0; k <= std::min(last - 1, e + 1); ++k) {
-            if (segment_distance2(piece.p0, q[k], q[k + 1]) <= tol2 && segment_distance2(piece.p1, q[k], q[k + 1]) <= tol2 &&
-                segment_distance2(piece.p2, q[k], q[k + 1]) <= tol2 && segment_distance2(piece.p3, q[k], q[k + 1]) <= tol2)
-                return true;
+        for (std::size_t k = e > 0 ? e - 1 : 0; k <= std::min(last - 1, e + 1); ++k)
+            if (near_segment(piece, q[k], q[k + 1], tol2)) return true;
+        // Across a vertex: the chord from q[i] to q[j] and h, the largest
+        // distance of q[i..j] from its line. The polyline between them lies in
+        // the band of half-width h around that line and crosses the
+        // perpendicular at every point of the chord, so each point of the
+        // chord is within h of the polyline; a piece within tol − h of the
+        // chord (convexity, as above) is within tol of the polyline. This
+        // certifies short pieces that straddle a vertex, which otherwise
+        // halve down to the Lipschitz bound (~log(edge/tol) levels at every
+        // vertex: most of the work at fine tolerances).
+        const std::size_t lo = e > 0 ? e - 1 : 0, hi = std::min(last, e + 2);
+        for (auto [i, j] : {std::pair{lo, std::min(last, e + 1)}, std::pair{e, hi}, std::pair{lo, hi}}) {
+            if (j < i + 2) continue;
+            Vec2 d = q[j] - q[i];
+            double dd = dot(d, d), h2 = 0;
+            if (!(dd > 0)) continue;
+            for (std::size_t k = i + 1; k < j; ++k) {
+                double off = cross(q[k] - q[i], d);
+                h2 = std::max(h2, off * off / dd);
+            }
+            double r = tol - std::sqrt(h2);
+            if (r > 0 && near_segment(piece, q[i], q[j], r * r)) return true;
         }
         return false;
     };
