@@ -97,18 +97,34 @@ double distance_to_path(const FitData& f, const FitInput& src) {
     if (f.sources.size() != segs || src.cubic_of.size() != n || n == 0)
         return hausdorff(f.segments, src.original).distance;
     std::vector<std::vector<std::size_t>> near_path(segs), near_fit(m);
+    // Segment i against the cubics its points lie on and those its chords span
+    // (a chord of the flattening may span a few short cubics, which then hold
+    // no point of their own), and each of those cubics against segment i.
+    std::size_t last = m;  // the cubic last added for the segment at hand
+    auto add = [&](std::size_t i, std::size_t c) {
+        if (c == last) return;
+        last = c;
+        add_around(near_path[i], c, m, f.closed);
+        if (near_fit[c].empty() || near_fit[c].back() != i) near_fit[c].push_back(i);
+    };
     for (std::size_t i = 0; i < segs; ++i) {
         const auto [first, count] = f.sources[i];
-        std::size_t last = m;
-        for (std::size_t k = 0; k < count; ++k) {
-            std::size_t c = src.cubic_of[(first + k) % n];
-            if (c == last) continue;
-            last = c;
-            add_around(near_path[i], c, m, f.closed);
-            if (near_fit[c].empty() || near_fit[c].back() != i) near_fit[c].push_back(i);
+        last = m;
+        std::size_t at = src.cubic_of[first % n];
+        add(i, at);
+        for (std::size_t k = 1; k < count; ++k) {
+            std::size_t next = src.cubic_of[(first + k) % n];
+            if (!f.closed && next < at) std::swap(at, next);  // (never: the points run forward)
+            for (std::size_t steps = 0; at != next && steps < m; ++steps) {
+                at = at + 1 < m ? at + 1 : 0;
+                add(i, at);
+            }
+            at = next;
         }
     }
     for (auto& l : near_path) sort_unique(l);
+    for (std::size_t c = 0; c < m; ++c)  // (every cubic is met above; an empty list would measure +infinity)
+        if (near_fit[c].empty()) return hausdorff(f.segments, src.original).distance;
     for (auto& l : near_fit) {
         std::vector<std::size_t> padded;
         for (std::size_t i : l) add_around(padded, i, segs, f.closed);

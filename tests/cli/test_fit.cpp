@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <tuple>
 
 #include "support.hpp"
 
@@ -135,6 +136,28 @@ TEST_CASE("fit: an SVG path simplified within the tolerance of the original path
     REQUIRE(p.status == 0);
     CHECK(std::count(p.out.begin(), p.out.end(), '\n') == 2);  // one line per shape
     CHECK(std::count(p.out.begin(), p.out.end(), 'M') == 3);   // the path keeps its two subpaths
+}
+
+TEST_CASE("fit: a path with cubics so short that the flattening's chords span them") {
+    // The path is measured against the fit piece by piece; a short cubic holds
+    // no flattened point of its own, and must be measured all the same (it was
+    // once "worst measured inf"). golden/inputs/figure.svg is the docs' example.
+    test::TempDir d;
+    std::string svg = d.write("short.svg",
+                              "<svg xmlns='http://www.w3.org/2000/svg'><path d='M0 0 C30 40 60 40 90 0 "
+                              "C90.001 0 90.002 0.001 90.003 0 C120 -40 150 -40 180 0 C150 60 30 60 0 0 Z'/></svg>");
+    const std::string figure = std::string(SPLICE_SOURCE_DIR) + "/golden/inputs/figure.svg";
+    for (auto [in, tol, k] : {std::tuple{svg, "0.5", "g1"}, std::tuple{svg, "0.05", "c2"}, std::tuple{figure, "0.1", "g1"},
+                              std::tuple{figure, "0.01", "c2"}}) {
+        CAPTURE(in);
+        CAPTURE(tol);
+        auto r = test::run({"fit", in, "--tolerance", tol, "--continuity", k, "--to", "bezier", "-o", d.file("fit.bezier")});
+        CAPTURE(r.err);
+        REQUIRE(r.status == 0);
+        auto m = test::run({"distance", in, d.file("fit.bezier"), "--max-distance", tol, "--tolerance", "1e-7"});
+        INFO(m.out);
+        CHECK(m.status == 0);
+    }
 }
 
 TEST_CASE("fit: degenerate and extreme inputs") {
