@@ -4,12 +4,13 @@ same run, on the corpus of gen_corpus.py; prints medians, the ratio to the
 peer, the target and whether it holds.  Absolute times on a shared machine
 drift, so every target is a ratio measured here, now.
 
-usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--runs N]
+usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--fit-only] [--runs N]
   BUILD_DIR   holds splice, the graphics modules (libsplice-rsvg.so, libsplice-poppler.so), bench/flatten_bench
   --corpus    corpus directory (made by bench/gen_corpus.py when missing;
               default BUILD_DIR/bench-corpus)
   --work      scratch directory (default: a temporary one)
   --quick     1e6 instead of 1e7 points, no 1e6-cubic renders (minutes less)
+  --fit-only  only the rows of fit's growth (fit_growth_rows)
 
 Peers: rsvg-convert (Debian librsvg2-bin), numpy (python3-numpy), and the npm
 packages @resvg/resvg-js, odiff-bin, pixelmatch, installed by this script
@@ -121,6 +122,30 @@ class Table:
         return "\n".join(lines)
 
 
+def fit_growth_rows(t, splice, w, runs):
+    """`fit` grows about linearly with its input: 1e4 and 1e5 pieces of bench/fit_inputs.py's
+    seeded inputs (a curly walk of cubics, random cubics in one box, noisy points for c2), the
+    ratio of the times (a quadratic part would make it near 100×; random cubics in a box made
+    a global nearest-point search grow as n^1.4)."""
+    sys.path.insert(0, HERE)
+    import fit_inputs
+    for k in ("1e4", "1e5"):
+        n = int(float(k))
+        fit_inputs.write("curly", n, f"{w}/curly_{k}.svg")
+        fit_inputs.write("box", n, f"{w}/box_{k}.svg")
+        fit_inputs.write("noisy", n, f"{w}/noisy_{k}.txt")
+    for label, make in (
+            ("`fit` of a curly walk of cubics (SVG), 1e4 → 1e5 cubics",
+             lambda k: f"{splice} fit {w}/curly_{k}.svg --tolerance 0.5 -o {w}/fit.svg"),
+            ("`fit --tolerance 5` of random cubics in a 1000² box, 1e4 → 1e5 cubics",
+             lambda k: f"{splice} fit {w}/box_{k}.svg --tolerance 5 -o {w}/fit.svg"),
+            ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
+             lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg")):
+        a = median_s(make("1e4"), max(2, runs // 2), w)
+        b = median_s(make("1e5"), max(1, runs // 5), w)
+        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+
+
 def ms(s):
     return f"{s * 1e3:.1f} ms" if s < 1 else f"{s:.2f} s"
 
@@ -133,6 +158,7 @@ def main(argv):
     build = os.path.abspath(args[0])
     opt = {"--corpus": os.path.join(build, "bench-corpus"), "--work": None, "--runs": "5"}
     quick = "--quick" in args
+    fit_only = "--fit-only" in args
     for k in opt:
         if k in args:
             opt[k] = args[args.index(k) + 1]
@@ -142,6 +168,14 @@ def main(argv):
         return 0
     work = opt["--work"] or tempfile.mkdtemp(prefix="splice-suite-")
     os.makedirs(work, exist_ok=True)  # a --work folder that does not exist yet
+    if fit_only:
+        t = Table()
+        fit_growth_rows(t, os.path.join(build, "splice"), work, runs)
+        print()
+        print(t.markdown())
+        if not opt["--work"]:
+            shutil.rmtree(work, ignore_errors=True)
+        return 0
     corpus = os.path.abspath(opt["--corpus"])
     ensure_corpus(corpus, quick)
     splice = os.path.join(build, "splice")
@@ -303,23 +337,10 @@ def main(argv):
         with open(path, "w") as f:
             f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
 
-    def noisy_points(path, n, seed=20261225):
-        rng = random.Random(seed)
-        x = y = a = 0.0
-        with open(path, "w") as f:
-            for _ in range(n):
-                a += (rng.random() - 0.5) * 0.1
-                x += math.cos(a)
-                y += math.sin(a)
-                f.write(f"{x + rng.gauss(0, 0.05):.4f} {y + rng.gauss(0, 0.05):.4f}\n")
-
     for k in ("1e4", "1e5"):
         walk_svg(f"{w}/walk_{k}.svg", int(float(k)))
-        noisy_points(f"{w}/noisy_{k}.txt", int(float(k)))
+    fit_growth_rows(t, splice, w, runs)
     for label, make in (
-            ("`fit` of an SVG path, 1e4 → 1e5 cubics", lambda k: f"{splice} fit {w}/walk_{k}.svg --tolerance 0.5 -o {w}/fit.svg"),
-            ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
-             lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg"),
             ("`offset` of an SVG path, 1e4 → 1e5 cubics",
              lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 4 --tolerance 0.01 -o {w}/off.svg"),
             ("`offset --outline --dash 2,1`, 1e4 → 1e5 cubics",
