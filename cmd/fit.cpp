@@ -159,7 +159,10 @@ FitData fit_input(const FitInput& src, const FitDataOptions& base, const Progres
     for (int attempt = 0;; ++attempt, fo.tolerance *= 0.8) {
         const std::size_t at = static_cast<std::size_t>(attempt) * work, total = at + work;
         ProgressFn within;
-        if (progress) within = [&](std::size_t done, std::size_t all) { progress(at + done * fitting / std::max<std::size_t>(all, 1), total); };
+        if (progress)
+            within = [&](std::size_t done, std::size_t all) {
+                progress(at + done * fitting / std::max<std::size_t>(all, 1), total);
+            };
         FitData f = fit_points(src.points, fo, within);
         f.max_error = distance_to_path(f, src);
         if (progress) progress(total, total);
