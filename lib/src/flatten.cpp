@@ -168,9 +168,13 @@ ChainPosition parameter_midpoint(ChainPosition a, ChainPosition b) {
 // One cubic of a run as optimal's hot loop reads it, in one place.
 constexpr int kNodes = 8;  // the density table's pieces per cubic
 struct CubicInfo {
-    Vec2 p0, l1, l2, l3;  // start and legs L1 = V1 − V0, L2 = V2 − V1, L3 = V3 − V2
+    // Start, first leg L1 = V1 − V0 and the differences M2 = L2 − L1,
+    // M3 = L3 − 2L2 + L1 (L2 = V2 − V1, L3 = V3 − V2): the power form
+    // Q(u) = V0 + 3L1·u + 3M2·u² + M3·u³, Q'/3 = L1 + 2M2·u + M3·u², Q''/6 = M2 + M3·u.
+    Vec2 p0, l1, m2, m3;
     double G[kNodes + 1];  // the density integral ∫₀^u √|k| du at u = i / kNodes (below)
     double ig[kNodes];     // 1/√|k| on each piece: parameter per unit of density
+    bool run_end;          // a corner (or the chain's end) follows: no chord crosses it
 };
 
 // Optimal's window of set-up cubics: cubic k at ring[k & kRingMask].
@@ -201,22 +205,21 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
     len2 = dot(d, d);
     if (!(len2 > 0)) return -1;
     double hmax = 0;
+    double h0 = cross(d, ring[ka & kRingMask].p0 - pa);  // h at the piece's u = 0
     for (std::size_t k = ka;; ++k) {
         const CubicInfo* const c = &ring[k & kRingMask];
         const bool last = k == kb;
         const double u0 = k == ka ? ua : 0, u1 = last ? ub : 1;
+        // h'/3 = x1 + 2·qb·u + qa·u², in the power form's differences
+        const double x1 = cross(d, c->l1), qb = cross(d, c->m2), qa = cross(d, c->m3);
         if (u1 > u0) {
-            const Vec2 l1 = c->l1, l2 = c->l2, l3 = c->l3;
-            const double g1 = dot(d, l1), g2 = dot(d, l2), g3 = dot(d, l3);
-            if (std::min(g1, std::min(g2, g3)) < 0) {  // p'/3 = g1 + 2(g2 − g1)u + (g1 − 2g2 + g3)u²
-                const double B = g2 - g1, A = g3 - g2 - B;
+            // p'/3 = g1 + 2Bu + Au²; its Bernstein coefficients g1, g1 + B, g1 + 2B + A
+            const double g1 = dot(d, c->l1), B = dot(d, c->m2), A = dot(d, c->m3);
+            if (std::min(g1, std::min(g1 + B, g1 + 2 * B + A)) < 0) {
                 auto dp = [&](double u) { return g1 + u * (2 * B + u * A); };
                 if (dp(u0) < 0 || dp(u1) < 0) return -1;
                 if (A > 0 && -B > A * u0 && -B < A * u1 && g1 * A < B * B) return -1;
             }
-            const double x1 = cross(d, l1), x2 = cross(d, l2), x3 = cross(d, l3), h0 = cross(d, c->p0 - pa);
-            const double qb = x2 - x1, qa = x3 - x2 - qb;  // h'/3 = x1 + 2·qb·u + qa·u²
-            if (!last) hmax = std::max(hmax, std::fabs(h0 + x1 + x2 + x3));  // h(1), the joint
             // The zeros of h', clamped into [u0, u1]: every candidate is then a
             // point of the piece, where |h| is at most its maximum, and the maximum
             // itself is among them (at an end, or at a zero inside). No branches:
@@ -229,8 +232,42 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
             hmax = std::max(hmax, std::max(h1, h2));
         }
         if (last) break;
+        h0 += 3 * (x1 + qb) + qa;  // h(1): the joint, and the next piece's h(0)
+        hmax = std::max(hmax, std::fabs(h0));
     }
     return hmax * hmax;
+}
+
+// A corner is a vertex of every polyline: the joint's tangent turns back, or
+// by more than the angle a chord across it could absorb. A turn θ between
+// cubics whose chords are at most ℓ long moves a chord across the joint by
+// at most about θ·ℓ/2, so a turn below TOL/ℓ (what rounding a file's numbers
+// to a few decimals leaves) uses at most half of the tolerance, and the exact
+// check decides where chords may pass it. The limit is kept within
+// [kCornerAngle, kSharpAngle]: a turn above 0.1 rad is always a corner.
+// In squares, without a square root or a sine (optimal's set-up runs it at
+// every joint): ta, tb the end tangents (not zero), la2, lb2 the squared
+// chords, tol2 = TOL².
+bool is_corner(Vec2 ta, Vec2 tb, double la2, double lb2, double tol2) {
+    const double l2 = std::max(la2, lb2);
+    const double y = std::clamp(l2 > 0 ? tol2 / l2 : kSharpAngle * kSharpAngle, kCornerAngle * kCornerAngle,
+                                kSharpAngle * kSharpAngle);  // limit²
+    // sin²(limit) = (1 − cos 2·limit)/2 by its series in y = limit² ≤ 0.01
+    // (the next term is below 1e-19 of it)
+    const double s2 = y * (1 - y * (1.0 / 3 - y * (2.0 / 45 - y * (1.0 / 315 - y * (2.0 / 14175 - y * (2.0 / 467775))))));
+    // angle > limit  ⟺  turned back, or |ta × tb|² > sin²(limit)·|ta|²|tb|²
+    const double d = dot(ta, tb), x = cross(ta, tb);
+    return d <= 0 || x * x > s2 * dot(ta, ta) * dot(tb, tb);
+}
+bool is_corner(const CubicBezier& a, const CubicBezier& b, double tol) {
+    if (!(a.p3 == b.p0)) return true;
+    Vec2 ta = a.p3 - a.p2, tb = b.p1 - b.p0;  // the end tangents when the handles are not degenerate
+    if (ta == Vec2{} || tb == Vec2{}) {
+        ta = end_tangent(a, true);
+        tb = end_tangent(b, false);
+        if (ta == Vec2{} || tb == Vec2{}) return false;
+    }
+    return is_corner(ta, tb, dot(a.p3 - a.p0, a.p3 - a.p0), dot(b.p3 - b.p0, b.p3 - b.p0), tol * tol);
 }
 
 // ---- optimal: greedy chords, predicted by equal density -------------------
@@ -266,15 +303,16 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
 class Optimal {
 public:
     Optimal(const UnitChain& chain, double tol, std::vector<Vertex>& out)
-        : chain_(chain), tol2_(tol * tol), aim_(8 * kTarget * tol), step_(std::sqrt(aim_)), short2_(kShort * kShort * tol * tol),
+        : chain_(chain), tol_(tol), tol2_(tol * tol), aim_(8 * kTarget * tol), step_(std::sqrt(aim_)), short2_(kShort * kShort * tol * tol),
           root_aim_(std::sqrt(kTarget * tol)), aim2_(kTarget * kTarget * tol * tol), bias_scale_(root_aim_ / step_), out_(out),
           halve_budget_(100000 + 64 * chain.size()) {}
 
-    void run(std::size_t first, std::size_t last) {
-        last_ = last;
-        ready_ = first;
-        ChainPosition a{first, 0};
-        Vec2 pa = chain_[first].p0;  // the run's start (not on any hot path)
+    // The whole chain, run by run: a corner ends a run (the set-up finds them).
+    void run() {
+        last_ = chain_.size() - 1;
+        ready_ = 0;
+        ChainPosition a{0, 0};
+        Vec2 pa = chain_[0].p0;  // the run's start (not on any hot path)
         double ga = 0;  // G at a, within a's cubic
         Bias bias;
         for (;;) {
@@ -323,7 +361,14 @@ public:
                 out_.push_back({pgood, good});
                 learn(bias, a, good, lo, elo2);
             }
-            if (good_at_end) return;
+            if (good_at_end) {  // the run's end: the chain's, or a corner's (the next run starts after it)
+                if (good.segment == last_) return;
+                a = {good.segment + 1, 0};
+                pa = ring_[a.segment & kRingMask].p0;
+                ga = 0;
+                bias = Bias{};
+                continue;
+            }
             a = good;
             pa = pgood;
             ga = glo;
@@ -381,8 +426,8 @@ private:
         at_end = false;
         ChainPosition b = walk(a, ga, step, g, at_end);
         if (!(a.segment < b.segment || (a.segment == b.segment && a.u < b.u))) {
-            b = a.u < 1 || a.segment == last_ ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
-            at_end = b.segment == last_;
+            b = a.u < 1 || ring_[a.segment & kRingMask].run_end ? ChainPosition{a.segment, 1} : ChainPosition{a.segment + 1, 1};
+            at_end = ring_[b.segment & kRingMask].run_end;
         }
         pb = point(b);
         halve(a, pa, b, pb, 0);
@@ -391,43 +436,80 @@ private:
     }
 
     // Per cubic: start, legs, and the density table G(u) = ∫₀^u g, g = √|k|,
-    // k = |Q' × Q''| / |Q'| taken at the pieces' midpoints (piecewise constant).
-    // Set up cubics ready_ .. min(k + kChunk, last_) when k is not yet: a window
-    // that stays in cache (the chords reach at most kMaxHops + 1 cubics ahead).
+    // k = |Q' × Q''| / |Q'| taken at the pieces' midpoints (piecewise constant);
+    // and whether the joint before it is a corner (the previous cubic then ends
+    // a run). Set up cubics ready_ .. min(k + kChunk, last_) when k is not yet: a
+    // window that stays in cache (the chords reach at most kMaxHops + 1 cubics
+    // ahead). One pass over the chain for all of it: each cubic is read once.
     void ensure(std::size_t k) {
         if (k < ready_) return;
         const std::size_t to = std::min(k + kChunk, last_);
         for (k = ready_; k <= to; ++k) {
             const CubicBezier c = chain_[k];
-            const Vec2 l1 = c.p1 - c.p0, l2 = c.p2 - c.p1, l3 = c.p3 - c.p2;
+            const Vec2 l1 = c.p1 - c.p0, l2 = c.p2 - c.p1, l3 = c.p3 - c.p2, m2 = l2 - l1, m3 = l3 - l2 - m2;
             CubicInfo& ci = ring_[k & kRingMask];
             ci.p0 = c.p0;
             ci.l1 = l1;
-            ci.l2 = l2;
-            ci.l3 = l3;
+            ci.m2 = m2;
+            ci.m3 = m3;
+            ci.run_end = k == last_;
+            const Vec2 chord = c.p3 - c.p0;
+            const double chord2 = dot(chord, chord);
+            if (k > 0) {
+                // Most joints turn by far less than the limit: sin²(limit) ≥ 0.99·limit²
+                // ≥ 0.99·min(TOL²/ℓ², 0.01) settles them without a division.
+                const double x = cross(prev_leg_, l1), ll = std::max(prev_chord2_, chord2);
+                const bool smooth = prev_end_ == c.p0 && dot(prev_leg_, l1) > 0 &&
+                                    x * x * ll <= 0.99 * std::min(tol2_, 0.01 * ll) * dot(prev_leg_, prev_leg_) * dot(l1, l1);
+                ring_[(k - 1) & kRingMask].run_end =
+                    !smooth && (!(prev_end_ == c.p0) || (prev_leg_ == Vec2{} || l1 == Vec2{} ? is_corner(chain_[k - 1], c, tol_)
+                                                                                               : is_corner(prev_leg_, l1, prev_chord2_, chord2, tol2_)));
+            }
+            prev_end_ = c.p3;
+            prev_leg_ = l3;
+            prev_chord2_ = chord2;
             // √|k| at the midpoints of n equal pieces, n = kNodes / 2 first; a cubic that
             // takes more than kFine chords gets all kNodes (its chords are many, so the
             // table's steps matter; elsewhere they would only cost set-up time).
             constexpr int kHalf = kNodes / 2;
-            double g[kNodes], total = 0;
-            for (int q = 0; q < kHalf; ++q) total += (g[q] = density(l1, l2, l3, (q + 0.5) / kHalf));
+            double g[kNodes], ig[kNodes];
+            densities<kHalf>(l1, m2, m3, g, ig);
+            const double total = (g[0] + g[1]) + (g[2] + g[3]);
             ci.G[0] = 0;
             double G = 0;
             if (total / kHalf > kFine * step_) {
-                for (int q = 0; q < kNodes; ++q) g[q] = density(l1, l2, l3, (q + 0.5) / kNodes);
-                for (int q = 0; q < kNodes; ++q) {
-                    ci.G[q + 1] = G += g[q] / kNodes;
-                    ci.ig[q] = 1 / g[q];
-                }
+                densities<kNodes>(l1, m2, m3, g, ci.ig);
+                for (int q = 0; q < kNodes; ++q) ci.G[q + 1] = G += g[q] / kNodes;
             } else {  // each half-size piece twice
                 for (int q = 0; q < kHalf; ++q) {
                     ci.G[2 * q + 1] = G + g[q] / kNodes;
                     ci.G[2 * q + 2] = G += g[q] / kHalf;
-                    ci.ig[2 * q] = ci.ig[2 * q + 1] = 1 / g[q];
+                    ci.ig[2 * q] = ci.ig[2 * q + 1] = ig[q];
                 }
             }
         }
         ready_ = to + 1;
+    }
+
+    // g = √|k| at the midpoints of n equal pieces, from the power form, and 1/g:
+    // what density() computes (g = 0 where there is no tangent or it is ∞),
+    // written as loops over arrays without branches, which the compiler runs
+    // two or four lanes at a time.
+    template <int n>
+    [[gnu::noinline]] static void densities(Vec2 l1, Vec2 m2, Vec2 m3, double* __restrict g, double* __restrict ig) {
+        double d1x[n], d1y[n], d2x[n], d2y[n];
+        for (int q = 0; q < n; ++q) {
+            const double u = (q + 0.5) / n;
+            d1x[q] = l1.x + u * (2 * m2.x + u * m3.x);  // Q'/3
+            d1y[q] = l1.y + u * (2 * m2.y + u * m3.y);
+            d2x[q] = m2.x + u * m3.x;  // Q''/6
+            d2y[q] = m2.y + u * m3.y;
+        }
+        for (int q = 0; q < n; ++q) {
+            const double v = std::sqrt(6 * std::fabs(d1x[q] * d2y[q] - d1y[q] * d2x[q]) / std::sqrt(d1x[q] * d1x[q] + d1y[q] * d1y[q]));
+            g[q] = v < 1e150 ? v : 0.0;
+            ig[q] = 1 / g[q];
+        }
     }
 
     // G at a position (the rare path: after halving).
@@ -445,10 +527,10 @@ private:
         const CubicInfo* c = &ring_[k & kRingMask];
         double t = ga + step;
         for (int hops = 0; t >= c->G[kNodes]; ++hops) {
-            if (k == last_) {
+            if (c->run_end) {
                 at_end = true;
                 gb = c->G[kNodes];
-                return {last_, 1};
+                return {k, 1};
             }
             if (hops == kMaxHops) {
                 gb = c->G[kNodes];
@@ -463,7 +545,7 @@ private:
         gb = t;
         const double u = static_cast<double>(q) / kNodes + (t - g0) * c->ig[q];
         if (!(u < 1)) {  // rounded onto the cubic's end: the run's end is the end
-            at_end = k == last_;
+            at_end = c->run_end;
             return {k, 1};
         }
         return {k, u};
@@ -474,9 +556,8 @@ private:
     Vec2 point(ChainPosition p) const {
         if (p.u == 1) return chain_.end(p.segment);
         const CubicInfo& c = ring_[p.segment & kRingMask];
-        const Vec2 c1 = 3.0 * c.l1, c2 = 3.0 * (c.l2 - c.l1), c3 = c.l3 - 2.0 * c.l2 + c.l1;
         const double u = p.u;
-        return c.p0 + u * (c1 + u * (c2 + u * c3));
+        return c.p0 + u * (3.0 * c.l1 + u * (3.0 * c.m2 + u * c.m3));
     }
 
     bool passes(Err e) const { return e.n <= tol2_ * e.d; }
@@ -504,34 +585,14 @@ private:
     }
 
     const UnitChain& chain_;
-    double tol2_, aim_, step_, short2_, root_aim_, aim2_, bias_scale_;
+    double tol_, tol2_, aim_, step_, short2_, root_aim_, aim2_, bias_scale_;
     std::vector<Vertex>& out_;
     std::vector<CubicInfo> ring_ = std::vector<CubicInfo>(kRingSize);
     std::size_t last_ = 0, ready_ = 0;
     std::size_t halve_budget_;
+    Vec2 prev_end_{}, prev_leg_{};  // the cubic before ready_: its end, its last leg L3
+    double prev_chord2_ = 0;        // and its chord's square
 };
-
-// A corner is a vertex of every polyline: the joint's tangent turns back, or
-// by more than the angle a chord across it could absorb. A turn θ between
-// cubics whose chords are at most ℓ long moves a chord across the joint by
-// at most about θ·ℓ/2, so a turn below TOL/ℓ (what rounding a file's numbers
-// to a few decimals leaves) uses at most half of the tolerance, and the exact
-// check decides where chords may pass it. The limit is kept within
-// [kCornerAngle, kSharpAngle]: a turn above 0.1 rad is always a corner.
-bool is_corner(const CubicBezier& a, const CubicBezier& b, double tol) {
-    if (!(a.p3 == b.p0)) return true;
-    Vec2 ta = a.p3 - a.p2, tb = b.p1 - b.p0;  // the end tangents when the handles are not degenerate
-    if (ta == Vec2{} || tb == Vec2{}) {
-        ta = end_tangent(a, true);
-        tb = end_tangent(b, false);
-        if (ta == Vec2{} || tb == Vec2{}) return false;
-    }
-    const double la = norm(a.p3 - a.p0), lb = norm(b.p3 - b.p0), l = std::max(la, lb);
-    const double limit = std::clamp(l > 0 ? tol / l : kSharpAngle, kCornerAngle, kSharpAngle);
-    // angle > limit  ⟺  turned back, or |ta × tb| > sin(limit)·|ta||tb|
-    const double d = dot(ta, tb), x = cross(ta, tb), s = std::sin(limit);
-    return d <= 0 || x * x > s * s * dot(ta, ta) * dot(tb, tb);
-}
 
 }  // namespace
 
@@ -609,18 +670,7 @@ static void flatten_unit(const UnitChain& chain, const FlattenOptions& o, double
             halve(chain[k], k, 0, 1, 0, [tol](const CubicBezier& c) { return willcocks_unit(c) <= tol; }, out);
         return;
     case FlattenMethod::optimal: {
-        Optimal opt(chain, tol, out);
-        std::size_t first = 0;
-        CubicBezier prev = chain[0];
-        for (std::size_t k = 1; k <= chain.size(); ++k) {
-            const bool end = k == chain.size();
-            const CubicBezier next = end ? prev : chain[k];
-            if (end || is_corner(prev, next, tol)) {
-                opt.run(first, k - 1);
-                first = k;
-            }
-            prev = next;
-        }
+        Optimal(chain, tol, out).run();
         return;
     }
     }
