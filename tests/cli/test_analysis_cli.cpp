@@ -345,3 +345,28 @@ TEST_CASE("flatten --method optimal crosses the kinks rounding leaves, keeps rea
     for (const auto& v : rows) has = has || (v.size() == 2 && v[0] == 30 && v[1] == 0);
     CHECK(has);
 }
+
+// The corner rule's edge (README: a turn above TOL/ℓ, ℓ the longer chord of the
+// two cubics, clamped to [1e-6, 0.1] rad, is a corner): two straight cubics of
+// length ℓ turning by θ. Just below the limit one chord passes the joint (it is
+// ℓ·sin(θ/2) ≈ TOL/2 from it at most); just above it, the joint is a vertex.
+TEST_CASE("flatten --method optimal: a turn just above TOL/l is a vertex, just below it is crossed") {
+    test::TempDir dir;
+    auto segments = [&](double l, double theta) {
+        const double c = std::cos(theta), s = std::sin(theta);
+        char text[512];
+        std::snprintf(text, sizeof text, "0 0 %.17g 0 %.17g 0 %.17g 0\n%.17g 0 %.17g %.17g %.17g %.17g %.17g %.17g\n", l / 3,
+                      2 * l / 3, l, l, l + c * l / 3, s * l / 3, l + 2 * c * l / 3, 2 * s * l / 3, l + c * l, s * l);
+        std::string in = dir.write("turn.bezier", text);
+        auto r = test::run({"flatten", in, "--flatness", "0.1", "--method", "optimal", "--to", "info"});
+        REQUIRE(r.status == 0);
+        CHECK(std::stod(r.out.substr(r.out.find("deviation ") + 10)) <= 0.1);
+        return std::stoi(r.out.substr(r.out.find(": ") + 2));
+    };
+    // ℓ = 10: the limit is TOL/ℓ = 0.01 rad
+    CHECK(segments(10, 0.0099) == 1);
+    CHECK(segments(10, 0.0101) == 2);
+    // ℓ = 0.5: TOL/ℓ = 0.2 is clamped to 0.1 rad
+    CHECK(segments(0.5, 0.099) == 1);
+    CHECK(segments(0.5, 0.101) == 2);
+}
