@@ -23,6 +23,7 @@ add_library(splice_formats STATIC
   src/path_data.cpp
   src/min_path.cpp
   src/pts_reader.cpp
+  src/pts_figure.cpp
   src/pts_directives.cpp
   src/handler_thread.cpp
   src/text.cpp
