@@ -99,7 +99,7 @@ Canvas plan_canvas(double nw, double nh, const SizeOptions& o, const std::string
     Canvas c;
     Size2 n{nw, nh};
     if (o.default_side) {  // the larger side exactly, the other as convert's SVG computes it
-        NaturalView v = natural_view(Frame{0, 0, nw, nh, 1}, *o.default_side);
+        NaturalView v = natural_view(Frame{0, 0, nw, nh}, *o.default_side);
         n = Size2{v.width, v.height};
     }
     Size2 f = final_size(n, o);

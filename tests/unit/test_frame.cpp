@@ -22,7 +22,6 @@ TEST_CASE("default margin is 5 % of the larger side; explicit margins are kept")
     CHECK(f.y == -10);
     CHECK(f.width == 220);
     CHECK(f.height == 120);
-    CHECK(f.stroke_width == 1);
     Frame g = frame_for(box(0, 0, 200, 100), 0.0);
     CHECK(g.width == 200);
     CHECK(g.height == 100);
@@ -38,13 +37,12 @@ TEST_CASE("degenerate bounds: a point, a horizontal line") {
     CHECK(z.width == 1);  // never a zero-size picture
 }
 
-TEST_CASE("stroke width: 1 unit, or 1 % of a small frame rounded to 3 digits, always finite") {
-    CHECK(frame_for(box(0, 0, 1, 1)).stroke_width == 0.011);
-    CHECK(frame_for(box(0, 0, 1000, 10)).stroke_width == 1);
+TEST_CASE("frames of a few subnormals are finite and not empty") {
     for (double s : {1e-300, 1e-310, 5e-324, 1e-10, 7.0, 99.0}) {
         Frame f = frame_for(box(0, 0, s, s));
         CAPTURE(s);
-        CHECK(std::isfinite(f.stroke_width));
-        CHECK(f.stroke_width > 0);
+        CHECK(f.is_finite());
+        CHECK(f.width > 0);
+        CHECK(f.height > 0);
     }
 }

@@ -53,7 +53,7 @@ Subpath walk(int n, double step, bool closed = false) {
 
 Scene scene_of(std::vector<Subpath> sps, Color c, double width, bool y_up = false) {
     Scene s;
-    s.frame = {0, 0, kSide, kSide, 1};
+    s.frame = {0, 0, kSide, kSide};
     s.y_up = y_up;
     SceneItem it;
     it.subpaths = std::move(sps);

@@ -20,7 +20,7 @@ sf::RenderTarget target() {
 }
 sf::Scene scene() {
     sf::Scene s;
-    s.frame = splice::Frame{0, 0, 100, 50, 1};
+    s.frame = splice::Frame{0, 0, 100, 50};
     return s;
 }
 sf::SceneItem text(const std::string& t, double align) {

@@ -3,9 +3,8 @@
 //
 // The frame is the curves' tight bounds grown by a margin on every side. The
 // default margin is 5 % of the bounds' larger side (1 unit when the curves
-// are a single point). The default stroke is 1 unit wide, or 1 % of the
-// frame's larger side (rounded to 3 significant digits) when that side is
-// under 100 units, so that curves in small coordinates stay visible.
+// are a single point). The pen is not the frame's: it is a size on the output
+// (formats/length.hpp), whatever the coordinates.
 #pragma once
 
 #include <optional>
@@ -16,7 +15,6 @@ namespace splice {
 
 struct Frame {
     double x = 0, y = 0, width = 0, height = 0;
-    double stroke_width = 1;
     // False when the curves span more than the double range (a circle of
     // radius 1e308): such a frame cannot be written or drawn.
     bool is_finite() const;
