@@ -50,7 +50,6 @@ struct ConvertOptions {
     AnimationOptions animation;
     std::optional<std::string> unit;
     std::optional<bool> y_up;  // set only when --y-up is given (true, or --y-up=false)
-    bool y_up_flag = false;
     std::vector<double> frame;  // --frame X0,Y0,X1,Y1
     double max_error = 0;  // 0: exact
 };
@@ -286,7 +285,7 @@ void setup_convert(CLI::App& app) {
         ->check(positive_number());
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
-    auto* y_up = sub->add_flag("--y-up", opts->y_up_flag,
+    add_y_up_flag(sub, opts->y_up,
                   "SVG: y grows upwards, as render --y-up (over the file's `y-up`; --y-up=false: down)");
     add_frame_option(sub, opts->frame);
     sub->add_option("--max-input-size", opts->max_input_size,
@@ -297,9 +296,7 @@ void setup_convert(CLI::App& app) {
     sub->add_flag("--keep-transforms", opts->keep_transforms,
                   "SVG output from SVG input: keep transform attributes instead of applying them to coordinates");
     add_batch_options(sub, opts->batch);
-    sub->callback([opts, y_up] {
-        if (y_up->count()) opts->y_up = opts->y_up_flag;
-        g_status = run_convert(*opts); });
+    sub->callback([opts] { g_status = run_convert(*opts); });
 }
 
 }  // namespace splice::cmd

@@ -1,5 +1,7 @@
 #include "output_options.hpp"
 
+#include <memory>
+
 #include "validators.hpp"
 
 namespace splice::cmd {
@@ -24,6 +26,16 @@ void add_json_flag(CLI::App* sub, bool& json, std::string_view schema, std::stri
     std::string help = "write JSON (schema " + std::string(schema) + ") instead";
     if (!note.empty()) help += "; " + std::string(note);
     sub->add_flag("--json", json, help);
+}
+
+void add_y_up_flag(CLI::App* sub, std::optional<bool>& y_up, const std::string& help) {
+    // The bool only gives CLI11's flag its value check ("--y-up=maybe" is
+    // refused); `each` sees every occurrence in order, so the last one wins.
+    auto flag = std::make_shared<bool>(false);
+    sub->add_flag("--y-up", *flag, help)->each([flag, &y_up](const std::string& value) {
+        bool v = true;
+        if (CLI::detail::lexical_cast(value, v)) y_up = v;
+    });
 }
 
 }  // namespace splice::cmd

@@ -4,6 +4,7 @@
 // command writes under the name -o gives is output_names.hpp's.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -26,5 +27,10 @@ void add_precision_option(CLI::App* sub, int& precision, PrecisionDefault by_def
 // --json: JSON of `schema` instead of the command's usual output; `note`
 // ("" for none) says more.
 void add_json_flag(CLI::App* sub, bool& json, std::string_view schema, std::string_view note = {});
+
+// --y-up[=false] (render, convert): y grows upwards. `y_up` is set only when
+// the flag is given (true, or the value after '='; the last one wins), so
+// unset leaves the file's `y-up` and the commands' defaults in charge.
+void add_y_up_flag(CLI::App* sub, std::optional<bool>& y_up, const std::string& help);
 
 }  // namespace splice::cmd

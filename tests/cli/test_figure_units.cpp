@@ -289,6 +289,20 @@ TEST_CASE("axes point up unless the file says y-up false; convert --y-up as rend
     CHECK(c.out.find("matrix(1 0 0 -1") == std::string::npos);
     c = test::run({"convert", plain});
     CHECK(c.out.find("matrix(1 0 0 -1") != std::string::npos);
+    // One flag for both commands (output_options' add_y_up_flag): the last one given wins, a bad value is refused.
+    c = test::run({"convert", plain, "--y-up", "--y-up=false"});
+    CHECK(c.out.find("matrix(1 0 0 -1") == std::string::npos);
+    write(plain, scaled(1));
+    c = test::run({"convert", plain, "--y-up=no", "--y-up"});
+    CHECK(c.out.find("matrix(1 0 0 -1") != std::string::npos);
+    REQUIRE(test::run({"render", plain, "-o", a, "--y-up=false", "--y-up=yes"}).status == 0);
+    CHECK(identical(a, b));
+    for (const char* cmd : {"render", "convert"}) {
+        auto bad = test::run({cmd, plain, "--y-up=maybe", "-o", dir.file("bad.out")});
+        CHECK(bad.status == 64);
+        CHECK(bad.err.find("--y-up") != std::string::npos);
+        CHECK_FALSE(std::ifstream(dir.file("bad.out")).good());
+    }
 }
 
 TEST_CASE("the README's PDF round trip holds on plots: grid and ticks on whole pixels") {
