@@ -51,7 +51,6 @@ struct RenderOptions {
     std::string page_width, page_height, left, top;     // rsvg-convert's page, lengths
     std::string background, stroke, fill, dash;
     std::optional<bool> y_up;  // set only when --y-up is given (true, or --y-up=false)
-    bool y_up_flag = false;
     std::vector<double> frame;  // --frame X0,Y0,X1,Y1
     bool tikz_document = false;
     std::vector<std::string> show;
@@ -271,7 +270,7 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     place_on_page(o, t);
     VectorSize natural = kind == InputKind::svg ? svg_size(data, name, t) : pdf_size(data, name, t.dpi);
     t.canvas = plan_canvas(natural.width, natural.height, size, name);
-    check_drawable(t, Frame{0, 0, natural.width, natural.height, 1}, name);
+    check_drawable(t, Frame{0, 0, natural.width, natural.height}, name);
     deliver(o, output, [&] { return kind == InputKind::svg ? render_svg(data, name, t) : render_pdf(data, name, t); });
 }
 
@@ -390,9 +389,9 @@ void setup_render(CLI::App& app) {
                     "background color: #rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS name (default transparent)");
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
-    auto* y_up = sub->add_flag("--y-up", o->y_up_flag,
-                  "y grows upwards (mathematical plots; the default with axes or grid; --y-up=false: down); labels stay "
-                  "upright");
+    add_y_up_flag(sub, o->y_up,
+                  "y grows upwards (mathematical plots; the default with axes or grid; --y-up=false: down); labels "
+                  "stay upright");
     add_frame_option(sub, o->frame);
     sub->add_option("--show", o->show, "constructions to draw, comma-separated (repeatable): " + std::string(show_names()))
         ->allow_extra_args(false);
@@ -448,9 +447,7 @@ void setup_render(CLI::App& app) {
         ->check(positive_whole_number<long long>());
     add_curve_options(sub, o->curve);
     add_batch_options(sub, o->batch);
-    sub->callback([o, y_up] {
-        if (y_up->count()) o->y_up = o->y_up_flag;
-        g_status = run_renders(*o); });
+    sub->callback([o] { g_status = run_renders(*o); });
 }
 
 }  // namespace splice::cmd
