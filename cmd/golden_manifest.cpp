@@ -283,6 +283,17 @@ std::vector<std::string> case_includes(const Manifest& m, const GoldenCase& c) {
         BoundsHandler nothing;
         PtsOptions options;
         options.dependencies = &included;
+        // The folders the first stage reads includes from, as the runner
+        // gives them: the manifest's, then the stage's own --include-path
+        // (both spellings, as written: relative to where golden runs).
+        options.include_path.push_back(m.dir);
+        const auto& st = c.stages.front();
+        for (std::size_t i = 1; i < st.size(); ++i) {
+            constexpr std::string_view kOption = "--include-path";
+            if (st[i] == kOption && i + 1 < st.size()) options.include_path.push_back(st[++i]);
+            else if (st[i].size() > kOption.size() && st[i].compare(0, kOption.size() + 1, std::string(kOption) + "=") == 0)
+                options.include_path.push_back(st[i].substr(kOption.size() + 1));
+        }
         read_pts(reader, Overrides{}, nothing, options);
     } catch (const Error&) {
         // The run reports it; the includes read before the error are listed.

@@ -395,3 +395,24 @@ TEST_CASE("golden: a case's input may include what sits beside the manifest, run
     std::string said = far.out + far.err + test::slurp(elsewhere.file("out2/b.stage1.log"));
     CHECK(said.find("--include-path DIR") != std::string::npos);
 }
+
+TEST_CASE("golden list sees the includes a stage's own --include-path and the manifest's folder allow") {
+    test::TempDir dir, shared, elsewhere;  // run from `elsewhere`: neither folder is the working directory
+    sh("mkdir -p '" + dir.file("sub") + "'");
+    auto far = shared.write("far.pts", "stroke-width 3\n");
+    dir.write("near.pts", "stroke red\n");
+    dir.write("sub/a.pts", "include " + far + "\n0 0\n10 5\n20 0\n");
+    dir.write("sub/b.pts", "include " + far + "\n0 0\n10 5\n20 0\n");
+    dir.write("sub/c.pts", "include ../near.pts\n0 0\n10 5\n20 0\n");
+    auto m = dir.write("MANIFEST", "a sub/a.pts render --include-path " + shared.path() + " --width 40\n"
+                                   "b sub/b.pts render --include-path=" + shared.path() + " --width 40\n"
+                                   "c sub/c.pts render --width 40\n");
+    // What the stages read (they run: the includes are allowed there) is what the list names.
+    auto up = test::run({"golden", "update", m, "--out", dir.file("out")}, "", elsewhere.path());
+    CHECK(up.status == 0);
+    auto list = test::run({"golden", "list", m}, "", elsewhere.path());
+    CHECK(list.status == 0);
+    CHECK(list.out == "a: " + dir.file("sub/a.pts") + " " + far + " -> " + dir.file("a.png") + "\n" +
+                          "b: " + dir.file("sub/b.pts") + " " + far + " -> " + dir.file("b.png") + "\n" +
+                          "c: " + dir.file("sub/c.pts") + " " + dir.file("sub/../near.pts") + " -> " + dir.file("c.png") + "\n");
+}
