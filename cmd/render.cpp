@@ -68,7 +68,7 @@ struct RenderOptions {
 Paint paint_option(const std::string& text, const char* option) {
     auto p = parse_paint(text);
     if (!p)
-        throw Error(kExitUsage, std::string(option) + ": expected a color (#rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS "
+        throw Error(kExitUsage, std::string(option) + ": expected a color (#rgb, #rrggbb, #rrggbbaa, rgb(), hsl(), a CSS "
                                                       "name) or none, found " + quote(text));
     return *p;
 }
@@ -386,7 +386,7 @@ void setup_render(CLI::App& app) {
         ->check(positive_number())
         ->excludes(dpi);
     sub->add_option("-b,--background-color,--background", o->background,
-                    "background color: #rgb, #rrggbb, #rrggbbaa, rgb(), rgba(), a CSS name (default transparent)");
+                    "background color: #rgb, #rrggbb, #rrggbbaa, rgb(), hsl(), a CSS name (default transparent)");
     sub->add_option("--margin", o->margin, "margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
     add_y_up_flag(sub, o->y_up,

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <splice/ascii.hpp>
 
@@ -118,49 +121,123 @@ void skip_blanks(std::string_view& s) {
     while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
 }
 
+// The arguments of a CSS colour function, 3 or 4 of them: separated by
+// commas ("255, 0, 0, 0.5"), or by blanks with a slash before the fourth
+// ("255 0 0 / 50%"). nullopt for any other arrangement.
+std::optional<std::vector<std::string_view>> css_arguments(std::string_view args) {
+    std::vector<std::string_view> out;
+    bool commas = false, slash = false;
+    skip_blanks(args);
+    while (!args.empty()) {
+        if (out.size() == 4) return std::nullopt;
+        std::size_t i = 0;
+        while (i < args.size() && !is_blank(args[i]) && args[i] != ',' && args[i] != '/') ++i;
+        if (i == 0) return std::nullopt;
+        out.push_back(args.substr(0, i));
+        args.remove_prefix(i);
+        skip_blanks(args);
+        if (args.empty()) break;
+        char sep = args.front();
+        if (sep == ',') {
+            if (out.size() == 1) commas = true;
+            else if (!commas) return std::nullopt;
+            if (out.size() == 4) return std::nullopt;
+            args.remove_prefix(1);
+        } else if (sep == '/') {
+            if (commas || out.size() != 3) return std::nullopt;
+            slash = true;
+            args.remove_prefix(1);
+        } else if (commas || out.size() == 3) {
+            return std::nullopt;  // blank-separated needs '/' before the alpha
+        }
+        skip_blanks(args);
+        if (args.empty()) return std::nullopt;  // a trailing separator
+    }
+    if (out.size() < 3 || (slash && out.size() != 4)) return std::nullopt;
+    return out;
+}
+
+// One whole argument as a CSS number (css_number), nothing after it.
+std::optional<double> css_argument(std::string_view a, bool& percent) {
+    auto v = css_number(a, percent);
+    if (!v || !a.empty()) return std::nullopt;
+    return v;
+}
+
+// An alpha: 0-1 or a percentage, clamped.
+std::optional<double> css_alpha(std::string_view a) {
+    bool percent = false;
+    auto v = css_argument(a, percent);
+    if (!v) return std::nullopt;
+    return std::clamp(percent ? *v / 100 : *v, 0.0, 1.0);
+}
+
 // CSS Color 4 rgb()/rgba() (the names are aliases): three channels, all
 // numbers (0-255) or all percentages, then an optional alpha (0-1 or a
 // percentage); separated by commas ("rgb(255, 0, 0, 0.5)") or by spaces
 // with a slash before the alpha ("rgb(255 0 0 / 50%)"). Out-of-range values
 // are clamped, as CSS says.
 std::optional<Color> parse_rgb_function(std::string_view args) {
+    auto a = css_arguments(args);
+    if (!a) return std::nullopt;
     double v[4] = {0, 0, 0, 1};
-    int n = 0;
-    bool commas = false, slash = false, first_percent = false;
-    skip_blanks(args);
-    while (!args.empty()) {
-        if (n == 4) return std::nullopt;
+    bool first_percent = false;
+    for (std::size_t n = 0; n < 3; ++n) {
         bool percent = false;
-        auto x = css_number(args, percent);
+        auto x = css_argument((*a)[n], percent);
         if (!x) return std::nullopt;
-        if (n < 3) {
-            if (n == 0) first_percent = percent;
-            else if (percent != first_percent) return std::nullopt;
-            v[n] = std::clamp(percent ? *x / 100 : *x / 255, 0.0, 1.0);
-        } else {
-            v[3] = std::clamp(percent ? *x / 100 : *x, 0.0, 1.0);
-        }
-        ++n;
-        skip_blanks(args);
-        if (args.empty()) break;
-        char sep = args.front();
-        if (sep == ',') {
-            if (n == 1) commas = true;
-            else if (!commas) return std::nullopt;
-            if (n == 4) return std::nullopt;
-            args.remove_prefix(1);
-        } else if (sep == '/') {
-            if (commas || n != 3) return std::nullopt;
-            slash = true;
-            args.remove_prefix(1);
-        } else if (commas || n == 3) {
-            return std::nullopt;  // space-separated needs '/' before the alpha
-        }
-        skip_blanks(args);
-        if (args.empty()) return std::nullopt;  // a trailing separator
+        if (n == 0) first_percent = percent;
+        else if (percent != first_percent) return std::nullopt;
+        v[n] = std::clamp(percent ? *x / 100 : *x / 255, 0.0, 1.0);
     }
-    if (n < 3 || (slash && n != 4)) return std::nullopt;
+    if (a->size() == 4) {
+        auto alpha = css_alpha((*a)[3]);
+        if (!alpha) return std::nullopt;
+        v[3] = *alpha;
+    }
     return Color{v[0], v[1], v[2], v[3]};
+}
+
+// CSS Color 4 hsl()/hsla() (aliases): a hue (a number of degrees, or an
+// angle in deg, rad, grad or turn), saturation and lightness as percentages
+// (or bare numbers on the same 0-100 scale), an optional alpha; the same
+// separators as rgb(). Saturation and lightness are clamped to 0-100 %, the
+// hue taken modulo 360°; converted to sRGB by CSS Color 4's hslToRgb.
+std::optional<Color> parse_hsl_function(std::string_view args) {
+    auto a = css_arguments(args);
+    if (!a) return std::nullopt;
+    std::string_view h = (*a)[0];
+    double per_unit = 1;  // degrees per unit of the hue
+    for (auto [unit, k] : {std::pair<std::string_view, double>{"deg", 1}, {"grad", 0.9}, {"rad", 180 / std::numbers::pi}, {"turn", 360}})
+        if (h.size() > unit.size() && ascii_iequals(h.substr(h.size() - unit.size()), unit)) {
+            h.remove_suffix(unit.size());
+            per_unit = k;
+            break;
+        }
+    bool percent = false;
+    auto hue = css_argument(h, percent);
+    if (!hue || percent) return std::nullopt;
+    double sl[2];
+    for (std::size_t n = 1; n < 3; ++n) {
+        auto x = css_argument((*a)[n], percent);
+        if (!x) return std::nullopt;
+        sl[n - 1] = std::clamp(*x / 100, 0.0, 1.0);
+    }
+    double deg = std::fmod(*hue * per_unit, 360.0);
+    if (deg < 0) deg += 360;
+    if (!std::isfinite(deg)) return std::nullopt;
+    auto f = [&](double n) {
+        double k = std::fmod(n + deg / 30, 12.0);
+        double amount = sl[0] * std::min(sl[1], 1 - sl[1]);
+        return sl[1] - amount * std::max(-1.0, std::min({k - 3, 9 - k, 1.0}));
+    };
+    Color c{f(0), f(8), f(4), 1};
+    if (a->size() == 4) {
+        auto alpha = css_alpha((*a)[3]);
+        if (!alpha) return std::nullopt;
+        c.a = *alpha;
+    }
+    return c;
 }
 
 }  // namespace
@@ -170,7 +247,9 @@ std::optional<Color> parse_color(std::string_view text) {
     if (text[0] == '#') return parse_hex(text.substr(1));
     if (text.back() == ')') {
         std::string head = ascii_lower(text.substr(0, std::min<std::size_t>(text.find('('), text.size())));
-        if (head == "rgb" || head == "rgba") return parse_rgb_function(text.substr(head.size() + 1, text.size() - head.size() - 2));
+        std::string_view args = text.substr(head.size() + 1, text.size() - head.size() - 2);
+        if (head == "rgb" || head == "rgba") return parse_rgb_function(args);
+        if (head == "hsl" || head == "hsla") return parse_hsl_function(args);
         return std::nullopt;
     }
     std::string name = ascii_lower(text);

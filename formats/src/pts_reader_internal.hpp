@@ -415,7 +415,7 @@ private:
 
     void paint(const Directive& row, Settings& s) {
         auto p = parse_paint(tokens_[1].text);
-        if (!p) fail(pos_of(tokens_[1]), "expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found " +
+        if (!p) fail(pos_of(tokens_[1]), "expected a color (#rgb, #rrggbb, #rrggbbaa, rgb(), hsl(), a CSS name) or none, found " +
                                              quote(tokens_[1].text));
         (std::string_view(row.name) == "stroke" ? s.style.stroke : s.style.fill) = *p;
     }

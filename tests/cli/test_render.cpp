@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "support.hpp"
 
@@ -186,6 +187,32 @@ TEST_CASE("stroke rgb(255, 0, 0) in a .pts draws as --stroke 'rgb(255, 0, 0)' do
     CHECK(open.err == "splice: " + dir.file("o.pts") + ":1:11: expected ')' to close \"rgb(\"\n");
     // Points keep their one comma.
     REQUIRE(test::run({"convert", dir.write("p.pts", "0,0\n10,20\n30,10\n40,30\n"), "--to", "path"}).status == 0);
+}
+
+TEST_CASE("hsl() colours: in a .pts, on the command line and as -b, the same colour as rgb()") {
+    test::TempDir dir;
+    const std::string points = "0 0\n10 20\n30 10\n40 30\n";
+    auto h = dir.write("h.pts", "stroke hsl(0, 100%, 50%)\nfill hsla(240deg 100% 50% / 0.5)\n" + points);
+    auto b = dir.write("b.pts", points);
+    REQUIRE(test::run({"render", h, "-b", "hsl(120 100% 25%)", "-o", dir.file("h.png")}).status == 0);
+    REQUIRE(test::run({"render", b, "--stroke", "hsl(0,100%,50%)", "--fill", "hsla(240, 100%, 50%, 50%)", "-b",
+                       "hsl(0.3333333333turn 100% 25%)", "-o", dir.file("o.png")})
+                .status == 0);
+    REQUIRE(test::run({"render", b, "--stroke", "rgb(255,0,0)", "--fill", "rgba(0, 0, 255, 0.5)", "-b", "rgb(0 127.5 0)",
+                       "-o", dir.file("r.png")})
+                .status == 0);
+    CHECK(test::run({"compare", dir.file("h.png"), dir.file("r.png")}).status == 0);
+    CHECK(test::run({"compare", dir.file("o.png"), dir.file("r.png")}).status == 0);
+    // convert writes the colour into its SVG as hex.
+    auto svg = test::run({"convert", h});
+    CHECK(svg.out.find("stroke=\"#ff0000\"") != std::string::npos);
+    auto bad = test::run({"render", dir.write("bad.pts", "stroke hsl(10%, 100%, 50%)\n" + points), "-o", dir.file("bad.png")});
+    CHECK(bad.status == 65);
+    CHECK(bad.err.rfind("splice: " + dir.file("bad.pts") + ":1:8: expected a color", 0) == 0);
+    CHECK_FALSE(std::ifstream(dir.file("bad.png")).good());
+    auto opt = test::run({"render", b, "--stroke", "hsl(0, 100%)", "-o", dir.file("bad.png")});
+    CHECK(opt.status == 64);
+    CHECK(opt.err.find("--stroke") != std::string::npos);
 }
 
 TEST_CASE("render to a terminal refuses to write PNG or PDF bytes there (64), and says to use -o") {

@@ -71,8 +71,39 @@ TEST_CASE("colors: CSS rgb() and rgba(), as rsvg-convert -b takes them") {
     CHECK_FALSE(parse_color("rgb(100%, 2, 3)"));         // all numbers or all percentages
     CHECK_FALSE(parse_color("rgb(1, 2, 3,)"));
     CHECK_FALSE(parse_color("rgb(a, b, c)"));
-    CHECK_FALSE(parse_color("hsl(0, 100%, 50%)"));
+    CHECK_FALSE(parse_color("foo(0, 100%, 50%)"));
     CHECK_FALSE(parse_color("rgb(1, 2, 3"));
+}
+
+TEST_CASE("colors: CSS hsl() and hsla(), CSS Color 4's conversion") {
+    auto near = [](std::optional<Color> c, double r, double g, double b, double a = 1) {
+        REQUIRE(c);
+        CHECK(c->r == doctest::Approx(r));
+        CHECK(c->g == doctest::Approx(g));
+        CHECK(c->b == doctest::Approx(b));
+        CHECK(c->a == doctest::Approx(a));
+    };
+    near(parse_color("hsl(0, 100%, 50%)"), 1, 0, 0);
+    near(parse_color("hsl(120 100% 50%)"), 0, 1, 0);
+    near(parse_color("HSL(240deg, 100%, 50%)"), 0, 0, 1);
+    near(parse_color("hsl(0.5turn 100% 25%)"), 0, 0.5, 0.5);       // teal
+    near(parse_color("hsl(200grad, 100%, 50%)"), 0, 1, 1);         // 180 deg
+    near(parse_color("hsl(3.14159265358979rad 100% 50%)"), 0, 1, 1);
+    near(parse_color("hsl(-120, 100%, 50%)"), 0, 0, 1);            // the hue turns
+    near(parse_color("hsl(480, 100%, 50%)"), 0, 1, 0);
+    near(parse_color("hsl(30, 100%, 50%)"), 1, 0.5, 0);            // orange
+    near(parse_color("hsl(0, 0%, 50%)"), 0.5, 0.5, 0.5);           // grey: no saturation
+    near(parse_color("hsl(0 150% 120%)"), 1, 1, 1);                // clamped to 100 %
+    near(parse_color("hsla(120, 100%, 50%, 0.25)"), 0, 1, 0, 0.25);
+    near(parse_color("hsl(120 100% 50% / 50%)"), 0, 1, 0, 0.5);
+    near(parse_color("hsla(120 100% 50%)"), 0, 1, 0);               // an alias: the alpha may be left out
+    CHECK_FALSE(parse_color("hsl(0, 100%)"));
+    CHECK_FALSE(parse_color("hsl(0 100% 50% 0.5)"));               // '/' before the alpha
+    CHECK_FALSE(parse_color("hsl(0, 100% 50%)"));                  // commas or blanks, not both
+    CHECK_FALSE(parse_color("hsl(10%, 100%, 50%)"));               // a hue is no percentage
+    CHECK_FALSE(parse_color("hsl(10px, 100%, 50%)"));              // nor a length
+    CHECK_FALSE(parse_color("hsl(a, b, c)"));
+    CHECK_FALSE(parse_color("hsl(0, 100%, 50%,)"));
 }
 
 TEST_CASE("canvas sizes follow rsvg-convert's rules") {
@@ -214,7 +245,7 @@ TEST_CASE(".pts style directives: values, comments after colors, errors with pos
     CHECK(test::read_text("dash none\n0 0\n1 1\n2 0\n")[0].info.style.dash->empty());
     int st = 0;
     CHECK(test::error_of("stroke blu\n0 0\n1 1\n", &st) ==
-          "t.pts:1:8: expected a color (#rgb, #rrggbb, #rrggbbaa, a CSS name) or none, found \"blu\"");
+          "t.pts:1:8: expected a color (#rgb, #rrggbb, #rrggbbaa, rgb(), hsl(), a CSS name) or none, found \"blu\"");
     CHECK(st == kExitData);
     CHECK(test::error_of("stroke-width 0\n0 0\n1 1\n") == "t.pts:1:14: stroke-width must be positive, found \"0\"");
     CHECK(test::error_of("dash 0 0\n0 0\n1 1\n") ==
