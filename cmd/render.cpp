@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <splice/basis.hpp>
@@ -55,6 +56,7 @@ struct RenderOptions {
     bool tikz_document = false;
     std::vector<std::string> show;
     std::optional<std::string> title, xlabel, ylabel, font, font_size, palette, theme;
+    std::optional<std::string> marker_size, label_size;  // lengths, as font_size
     long long max_pixels = 100'000'000;
     int png_compression = kDefaultPngCompression;
     std::size_t max_input_size = LineReader::kDefaultMaxInput;
@@ -187,11 +189,14 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     so.figure.xlabel = o.xlabel;
     so.figure.ylabel = o.ylabel;
     so.figure.font = o.font;
-    if (o.font_size) {
-        so.figure.font_size = parse_font_size(*o.font_size);
-        if (!so.figure.font_size)
-            throw Error(kExitUsage, "--font-size: expected a positive size up to 10000 with a unit px, pt, mm, cm or in "
-                                    "(10pt), found " + quote(*o.font_size));
+    for (auto [text, size, option] : {std::tuple{&o.font_size, &so.figure.font_size, "--font-size"},
+                                      std::tuple{&o.marker_size, &so.figure.marker_size, "--marker-size"},
+                                      std::tuple{&o.label_size, &so.figure.label_size, "--label-size"}}) {
+        if (!*text) continue;
+        *size = parse_font_size(**text);
+        if (!*size)
+            throw Error(kExitUsage, std::string(option) + ": expected a positive size up to 10000 with a unit px, pt, mm, cm "
+                                                          "or in (10pt), found " + quote(**text));
     }
     if (o.palette) so.figure.palette = parse_choice(kPaletteChoices, *o.palette, true);
     if (o.theme) so.figure.theme = parse_choice(kThemeChoices, *o.theme, true);
@@ -236,6 +241,7 @@ void render_document(const RenderOptions& o, LineReader& in, InputKind kind, Ren
     else if (!o.frame.empty()) only_pts = "--frame";
     else if (!o.stroke.empty() || !o.fill.empty() || !o.dash.empty() || o.stroke_width) only_pts = "style options";
     else if (o.title || o.xlabel || o.ylabel || o.font || o.font_size || o.palette || o.theme) only_pts = "text and theme options";
+    else if (o.marker_size || o.label_size) only_pts = "--marker-size and --label-size";
     else if (o.curve.any()) only_pts = "basis options";
     if (t.format == RenderFormat::tikz)
         throw Error(kExitUsage, name + ": TikZ is written from control points (.pts or Bézier text); " +
@@ -425,6 +431,11 @@ void setup_render(CLI::App& app) {
     sub->add_option("--font-size", o->font_size,
                     "size of tick labels, axis titles and texts: 10pt, 4mm, 14px (default a 32nd of the smaller side; "
                     "the title is 1.2 times it)");
+    sub->add_option("--marker-size", o->marker_size,
+                    "--show's markers: a joint square's side, 6pt by default (2mm, 10px; dots, handles and construction "
+                    "lines scale with it; a file's `marker-size` wins)");
+    sub->add_option("--label-size", o->label_size,
+                    "font size of --show labels: 9pt by default (3mm, 16px; a file's `label-size` wins)");
     sub->add_option("--palette", o->palette, "tab10: curves without a stroke take matplotlib's ten colours in turn")
         ->transform(one_of(choice_names(kPaletteChoices), true));
     sub->add_option("--theme", o->theme,

@@ -32,9 +32,11 @@ std::span<const PtsDirectiveHelp> pts_directive_help() {
         {"xlabel", "TEXT", "the x axis's title, below the plot"},
         {"ylabel", "TEXT", "the y axis's title, left of the plot, upright along it"},
         {"text", "X Y TEXT [ANCHOR]", "TEXT at the point (X, Y); ANCHOR after a \"quoted\" TEXT: center (default), north, west, north-east..."},
-        {"legend", "[CORNER]", "a legend of the named curves inside the plot's top-right (default), top-left, bottom-right or bottom-left"},
+        {"legend", "[CORNER]", "a legend of the named curves inside the plot's top-right (default), top-left, bottom-right, bottom-left or best (the emptiest)"},
         {"font", "NAME", "the font of every text, a fontconfig name (\"Latin Modern Roman\", \"DejaVu Sans:bold\"; default DejaVu Sans)"},
         {"font-size", "SIZE", "the size of tick labels, axis titles and texts (10pt, 4mm, 14px; the title is 1.2 times it)"},
+        {"marker-size", "SIZE", "--show's markers: a joint square's side (default 6pt); dots, handles and construction lines scale with it"},
+        {"label-size", "SIZE", "the font size of --show labels (default 9pt, 12px)"},
         {"palette", "NAME", "tab10: curves without a stroke take matplotlib's ten colours in turn; none: the default colour"},
         {"theme", "T", "auto (from the background's luminance), light or dark: axes, labels and the default curve colour"},
     };

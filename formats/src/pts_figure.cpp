@@ -112,12 +112,14 @@ void Reader::legend(const Directive&, Settings&) {
     figure_.legend = c;
 }
 
-void Reader::font_size(const Directive&, Settings&) {
+// font-size, marker-size, label-size: a size on the output.
+void Reader::font_size(const Directive& row, Settings&) {
     auto v = parse_font_size(tokens_[1].text);
     if (!v)
         fail(pos_of(tokens_[1]), "expected a positive size up to 10000 with a unit px, pt, mm, cm or in (10pt), found " +
                                      quote(tokens_[1].text));
-    figure_.font_size = *v;
+    std::string_view name = row.name;
+    (name == "font-size" ? figure_.font_size : name == "marker-size" ? figure_.marker_size : figure_.label_size) = *v;
 }
 
 void Reader::palette(const Directive&, Settings&) {

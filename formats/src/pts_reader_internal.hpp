@@ -1,6 +1,7 @@
 // The .pts reader's Reader class, shared by pts_reader.cpp (the curves,
 // points and includes) and pts_figure.cpp (the figure's directives:
-// title, xlabel, ylabel, text, legend, font, font-size, palette, theme).
+// title, xlabel, ylabel, text, legend, font, font-size, marker-size,
+// label-size, palette, theme).
 // Internal to formats/src; the interface is pts_reader.hpp.
 #pragma once
 
@@ -263,6 +264,8 @@ private:
             {"legend", Arity::optional_one, Where::figure, &R::legend},
             {"font", Arity::some, Where::text, &R::font},
             {"font-size", Arity::one, Where::figure, &R::font_size},
+            {"marker-size", Arity::one, Where::figure, &R::font_size},
+            {"label-size", Arity::one, Where::figure, &R::font_size},
             {"palette", Arity::one, Where::figure, &R::palette},
             {"theme", Arity::one, Where::figure, &R::theme},
         };
@@ -477,7 +480,7 @@ private:
     void font(const Directive& row, Settings&);
     void note(const Directive&, Settings&);
     void legend(const Directive&, Settings&);
-    void font_size(const Directive&, Settings&);
+    void font_size(const Directive& row, Settings&);
     void palette(const Directive&, Settings&);
     void theme(const Directive&, Settings&);
 

@@ -28,9 +28,12 @@ const Color kWhite{1, 1, 1, 1};
 const Color kLevels[] = {{0.53, 0.53, 0.53, 1}, {0.12, 0.47, 0.71, 1}, {0.17, 0.63, 0.17, 1},
                          {0.58, 0.40, 0.74, 1}, {1.0, 0.50, 0.05, 1}, {0.55, 0.34, 0.29, 1}};
 
-constexpr double kLabelSize = 6;  // label font size in lecture units (12 px: 9 pt)
-// The lecture elements' unit: the default pen, fixed on the output (px).
+// The lecture elements' unit: the default pen, fixed on the output (px);
+// marker-size (a joint square's side, 4 units) scales it.
 constexpr double kUnit = kDefaultPenPx;
+constexpr double kMarkerUnits = 4;                     // a joint square's side: 8 px, 6 pt
+constexpr double kLabelPx = 6 * kUnit;                 // --show labels: 12 px, 9 pt
+constexpr double kNoteFontPx = kDefaultSide / 32;      // the default text size at the natural size's larger side
 
 // matplotlib's default colour cycle ("tab10"), for `palette tab10`.
 const Color kTab10[] = {{0x1f / 255., 0x77 / 255., 0xb4 / 255., 1}, {0xff / 255., 0x7f / 255., 0x0e / 255., 1},
@@ -58,6 +61,8 @@ Figure merged(const Figure& options, const Figure& file) {
         f.font_where = file.font_where;
     }
     if (file.font_size) f.font_size = file.font_size;
+    if (file.marker_size) f.marker_size = file.marker_size;
+    if (file.label_size) f.label_size = file.label_size;
     if (file.palette) f.palette = file.palette;
     if (file.theme) f.theme = file.theme;
     return f;
@@ -156,6 +161,34 @@ void add_rect(Rect& r, const Subpath& s) {
     for (const auto& seg : s.segments) r.add(seg.line ? control_bounds(seg.c) : tight_bounds(seg.c));
 }
 
+// A text's width in em, for room and boxes (Cairo measures it again to
+// align it): code points times DejaVu Sans's widest common letters.
+double text_em(const std::string& s) {
+    double n = 0;
+    for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
+    return 0.62 * n;
+}
+
+// A legend entry's name without one pair of quotes around it (`curve "sin x"`).
+std::string shown_name(const std::string& name) {
+    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') return name.substr(1, name.size() - 2);
+    return name;
+}
+
+void anchor_text(SceneItem& it, TextAnchor a) {
+    switch (a) {
+    case TextAnchor::center: it.align = 0.5, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::north: it.align = 0.5, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::south: it.align = 0.5, it.valign = SceneItem::VAlign::bottom; break;
+    case TextAnchor::east: it.align = 1, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::west: it.align = 0, it.valign = SceneItem::VAlign::middle; break;
+    case TextAnchor::north_east: it.align = 1, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::north_west: it.align = 0, it.valign = SceneItem::VAlign::top; break;
+    case TextAnchor::south_east: it.align = 1, it.valign = SceneItem::VAlign::bottom; break;
+    case TextAnchor::south_west: it.align = 0, it.valign = SceneItem::VAlign::bottom; break;
+    }
+}
+
 class Builder {
 public:
     Builder(const Document& doc, const SceneOptions& o, Document* movable = nullptr)
@@ -169,6 +202,8 @@ public:
         for (const auto& c : doc.curves)
             if (!fixed_ && c.info.style.frame) fixed_ = c.info.style.frame;
         figure_ = merged(o.figure, doc.figure);
+        if (figure_.marker_size) unit_px_ = figure_.marker_size->px(o.dpi) / kMarkerUnits;
+        label_px_ = figure_.label_size ? figure_.label_size->px(o.dpi) : kLabelPx;
     }
 
     Scene build() {
@@ -177,7 +212,7 @@ public:
         if (fixed_) base = pinned();
         side_ = std::max(base.width, base.height);
         // Input units per lecture unit at the default size (for the labels' room).
-        unit_in_input_ = kUnit * side_ / kDefaultSide;
+        unit_in_input_ = unit_px_ * side_ / kDefaultSide;
         Rect all = curves;
         Scene s;
         s.y_up = y_up_;
@@ -190,6 +225,7 @@ public:
             if (s.axes || s.grid) s.data = base;
         } else {
             overlays(all, /*measure=*/true);
+            note_bounds(all);
             s.frame = frame_for(all, o_.margin);
             if (s.axes || s.grid) {
                 s.data = plot_frame(all, s.frame);
@@ -197,7 +233,7 @@ public:
             }
         }
         if (!(s.axes || s.grid)) s.data = s.frame;  // the legend's corners, when there are no axes
-        u_ = kUnit;
+        u_ = unit_px_;
         items_ = &s.items;
         underlays();
         curves_items();
@@ -377,9 +413,10 @@ private:
     void label_bounds(const std::vector<Vec2>& p, Rect& bounds) const {
         double u = unit_in_input_;
         double up = y_up_ ? 1 : -1;
+        const double label_em = label_px_ / unit_px_;  // the label size in lecture units
         for (std::size_t i = 0; i < p.size(); ++i) {
             double chars = 1 + std::to_string(i).size();
-            bounds.add(p[i] + Vec2{3 * u + 0.65 * kLabelSize * u * chars, up * (3 * u + 0.75 * kLabelSize * u)});
+            bounds.add(p[i] + Vec2{3 * u + 0.65 * label_em * u * chars, up * (3 * u + 0.75 * label_em * u)});
         }
     }
 
@@ -394,11 +431,39 @@ private:
             it.dy = -3 * u_;
             it.text.assign(1, bezier ? 'V' : 'P');
             it.text += std::to_string(i);
-            it.font_size = kLabelSize * u_;
+            it.font_size = label_px_;
             it.pen_px = true;
             it.font = text_->font;
             it.color = text_->dark ? text_->text : kLabel;
             items_->push_back(std::move(it));
+        }
+    }
+
+    // Room for the free texts (`text X Y …`): each one's anchor point and
+    // the box its text covers, at the font size (or the default's at the
+    // natural size: a 32nd of 512 px, at least what a smaller side gives),
+    // measured as label_bounds is, in px at the natural size of the frame
+    // made so far; twice, as the room itself makes the frame larger.
+    void note_bounds(Rect& bounds) const {
+        if (figure_.notes.empty()) return;
+        const double font = figure_.font_size ? figure_.font_size->px(o_.dpi) : kNoteFontPx;
+        for (int pass = 0; pass < 2; ++pass) {
+            Frame f = frame_for(bounds, o_.margin);
+            const double per_px = std::max(f.width, f.height) / kDefaultSide;  // input units per px
+            for (const FigureNote& n : figure_.notes) {
+                bounds.add(n.at);
+                SceneItem it;
+                anchor_text(it, n.anchor);
+                const double w = text_em(n.text) * font;
+                // Device-down offsets of the box's top and bottom from the point.
+                const double top = it.valign == SceneItem::VAlign::top      ? 0
+                                   : it.valign == SceneItem::VAlign::middle ? -0.38 * font
+                                   : it.valign == SceneItem::VAlign::bottom ? -font
+                                                                            : -0.76 * font;
+                const double down = y_up_ ? -per_px : per_px;
+                for (double dx : {-it.align * w, (1 - it.align) * w})
+                    for (double dy : {top, top + font}) bounds.add(n.at + Vec2{dx * per_px, dy * down});
+            }
         }
     }
 
@@ -429,6 +494,7 @@ private:
     const SceneOptions& o_;
     std::optional<CurveStyle::Region> fixed_;
     double unit_in_input_ = 1;
+    double unit_px_ = kUnit, label_px_ = kLabelPx;  // marker-size / 4 and label-size, in px
     Document* movable_;  // the same document, when its segments may be moved into the scene
     std::vector<SceneItem>* items_ = nullptr;
     Figure figure_;
@@ -480,34 +546,6 @@ double text_width(const std::string& s, double font) { return static_cast<double
 }  // namespace
 
 namespace {
-
-// A text's width in em, for room and boxes (Cairo measures it again to
-// align it): code points times DejaVu Sans's widest common letters.
-double text_em(const std::string& s) {
-    double n = 0;
-    for (unsigned char ch : s) n += (ch & 0xC0) != 0x80;
-    return 0.62 * n;
-}
-
-// A legend entry's name without one pair of quotes around it (`curve "sin x"`).
-std::string shown_name(const std::string& name) {
-    if (name.size() >= 2 && name.front() == '"' && name.back() == '"') return name.substr(1, name.size() - 2);
-    return name;
-}
-
-void anchor_text(SceneItem& it, TextAnchor a) {
-    switch (a) {
-    case TextAnchor::center: it.align = 0.5, it.valign = SceneItem::VAlign::middle; break;
-    case TextAnchor::north: it.align = 0.5, it.valign = SceneItem::VAlign::top; break;
-    case TextAnchor::south: it.align = 0.5, it.valign = SceneItem::VAlign::bottom; break;
-    case TextAnchor::east: it.align = 1, it.valign = SceneItem::VAlign::middle; break;
-    case TextAnchor::west: it.align = 0, it.valign = SceneItem::VAlign::middle; break;
-    case TextAnchor::north_east: it.align = 1, it.valign = SceneItem::VAlign::top; break;
-    case TextAnchor::north_west: it.align = 0, it.valign = SceneItem::VAlign::top; break;
-    case TextAnchor::south_east: it.align = 1, it.valign = SceneItem::VAlign::bottom; break;
-    case TextAnchor::south_west: it.align = 0, it.valign = SceneItem::VAlign::bottom; break;
-    }
-}
 
 Subpath box(double x0, double y0, double x1, double y1) { return polyline({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, true); }
 
@@ -632,10 +670,45 @@ void add_axes(Scene& sc, Canvas& c) {
         double names = 0;
         for (const auto& e : tx_.entries) names = std::max(names, text_em(shown_name(e.name)) * font);
         const double bw = in + sample + 0.5 * font + names + in, bh = 2 * in + line * static_cast<double>(tx_.entries.size()) - 0.4 * font;
-        const bool right_side = *tx_.legend == LegendCorner::top_right || *tx_.legend == LegendCorner::bottom_right;
-        const bool top_side = *tx_.legend == LegendCorner::top_right || *tx_.legend == LegendCorner::top_left;
-        const Vec2 corner{right_side ? d.x + d.width : d.x, top_side ? roof : base};
-        const double x0 = right_side ? -inset - bw : inset, y0 = top_side ? inset : -inset - bh;  // px from the corner
+        auto dev = [&](Vec2 v) {  // a curve point on the canvas, px
+            return Vec2{(v.x - f.x) * sx, sc.y_up ? (f.y + f.height - v.y) * sy : (v.y - f.y) * sy};
+        };
+        struct Placed {
+            Vec2 corner;
+            double x0, y0;  // the box's top left, px from the corner
+        };
+        auto place = [&](LegendCorner where) {
+            const bool right_side = where == LegendCorner::top_right || where == LegendCorner::bottom_right;
+            const bool top_side = where == LegendCorner::top_right || where == LegendCorner::top_left;
+            return Placed{{right_side ? d.x + d.width : d.x, top_side ? roof : base},
+                          right_side ? -inset - bw : inset,
+                          top_side ? inset : -inset - bh};
+        };
+        LegendCorner where = *tx_.legend;
+        if (where == LegendCorner::best) {
+            // The corner whose box covers the fewest of 17 samples per piece of
+            // every path drawn so far (curves and --show's lines; not markers).
+            long long fewest = -1;
+            for (LegendCorner c : {LegendCorner::top_right, LegendCorner::top_left, LegendCorner::bottom_left,
+                                   LegendCorner::bottom_right}) {
+                const Placed p = place(c);
+                const Vec2 o = dev(p.corner) + Vec2{p.x0, p.y0};
+                long long n = 0;
+                for (const SceneItem& it : sc.items) {
+                    if (it.kind != SceneItem::Kind::path || it.marker) continue;
+                    for (const Subpath& sp : it.subpaths)
+                        for (const Segment& seg : sp.segments)
+                            for (int i = 0; i <= 16; ++i) {
+                                const Vec2 q = dev(seg.c.eval(i / 16.0));
+                                n += q.x >= o.x && q.x <= o.x + bw && q.y >= o.y && q.y <= o.y + bh;
+                            }
+                }
+                if (fewest < 0 || n < fewest) fewest = n, where = c;
+            }
+        }
+        const Placed placed = place(where);
+        const Vec2 corner = placed.corner;
+        const double x0 = placed.x0, y0 = placed.y0;  // px from the corner
         SceneItem frame_box = stroked({box(x0, y0, x0 + bw, y0 + bh)}, tx_.legend_edge, 1.0);
         frame_box.fill = paint(tx_.legend_fill);
         frame_box.marker = true;

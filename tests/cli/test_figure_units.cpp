@@ -247,8 +247,11 @@ TEST_CASE("convert writes whole-pixel sizes and a viewBox without binary noise; 
         CHECK(png_size(png).w == static_cast<int>(w));
         CHECK(png_size(png).h == static_cast<int>(h));
         REQUIRE(sh("rsvg-convert '" + svg + "' -o '" + ref + "'") == 0);
-        // Measured: 21 (continuity) and 11 (closed-loops) edge pixels differ from librsvg's
-        // drawing of the SVG since the frame is whole-pixel (0 before); not yet explained.
+        // 21 (continuity) and 11 (closed-loops) edge pixels differ, by a few levels of alpha:
+        // render strokes in px (the pen is a length on the output), librsvg strokes the SVG's
+        // 0.027-unit pen under its 74x scale, and Cairo's stroker tessellates the two slightly
+        // differently. The same SVG with its coordinates in px (viewBox 0 0 W H, stroke-width 2)
+        // drawn by rsvg-convert is pixel-identical to render's PNG (measured; the note of issue 20).
         auto r = test::run({"compare", png, ref, "--max-diff-pixels", "32", "--threshold", "0.02"});
         CHECK_MESSAGE(r.status == 0, name, r.out);
     }
@@ -317,4 +320,61 @@ TEST_CASE("the README's PDF round trip holds on plots: grid and ticks on whole p
     // Text and the curve's antialiasing differ a little between Cairo and poppler; the lines do not.
     auto r = test::run({"compare", png, back, "--threshold", "0.1", "--max-diff-pixels", "2400"});
     CHECK_MESSAGE(r.status == 0, r.out);
+}
+
+TEST_CASE("marker-size and label-size take a unit, as directives and as options; the picture stays scale-free") {
+    test::TempDir dir;
+    const std::string show = "points,polygon,joints,labels";
+    std::string pts = dir.file("f.pts");
+    auto render = [&](const std::string& text, const std::string& png, std::vector<std::string> extra = {}) {
+        write(pts, text);
+        std::vector<std::string> args{"render", pts, "-o", dir.file(png), "--show", show};
+        args.insert(args.end(), extra.begin(), extra.end());
+        auto r = test::run(args);
+        REQUIRE_MESSAGE(r.status == 0, r.err);
+        return dir.file(png);
+    };
+    const std::string d = render(scaled(1), "d.png");
+    // The defaults are 6 pt markers and 9 pt labels.
+    CHECK(identical(d, render(scaled(1), "d2.png", {"--marker-size", "6pt", "--label-size", "12px"})));
+    CHECK(identical(d, render("marker-size 8\nlabel-size 9pt\n" + scaled(1), "d3.png")));  // a bare number is px
+    // Each changes the picture; a unit means the same in the file and as an option.
+    const std::string m = render("marker-size 12pt\n" + scaled(1), "m.png");
+    CHECK_FALSE(identical(d, m));
+    CHECK(identical(m, render(scaled(1), "m2.png", {"--marker-size", "16px"})));
+    CHECK(identical(m, render(scaled(1), "m3.png", {"--marker-size", "0.1666666666666667in"})));
+    const std::string l = render("label-size 4mm\n" + scaled(1), "l.png");
+    CHECK_FALSE(identical(d, l));
+    CHECK_FALSE(identical(m, l));
+    CHECK(identical(l, render(scaled(1), "l2.png", {"--label-size", "0.4cm"})));
+    // The file wins over the option, as for font-size.
+    CHECK(identical(m, render("marker-size 12pt\n" + scaled(1), "m4.png", {"--marker-size", "3pt"})));
+    // Scale invariance with both sizes set: ×1e-3, ×1, ×1e3 give the same pixels.
+    const std::string head = "marker-size 3mm\nlabel-size 14pt\n";
+    const std::string s0 = render(head + scaled(1e-3), "s0.png"), s1 = render(head + scaled(1), "s1.png"),
+                      s2 = render(head + scaled(1e3), "s2.png");
+    CHECK(identical(s0, s1));
+    CHECK(identical(s2, s1));
+    CHECK_FALSE(identical(s1, d));
+    // Bad values: located in the file (65), named on the command line (64); no picture.
+    for (auto [text, said] : {std::pair<std::string, std::string>{"marker-size 3furlongs\n", ":1:13: expected a positive size"},
+                              {"label-size -2pt\n", ":1:12: expected a positive size"},
+                              {"marker-size 0\n", ":1:13: expected a positive size"},
+                              {"label-size\n", ":1:11: directive \"label-size\" needs a value"},
+                              {"0 0\n1 1\nmarker-size 2pt 3pt\n", ":3:17: unexpected \"3pt\""}}) {
+        write(pts, text + scaled(1));
+        auto r = test::run({"render", pts, "-o", dir.file("bad.png"), "--show", show});
+        CHECK(r.status == 65);
+        CHECK_MESSAGE(r.err.rfind("splice: " + pts + said, 0) == 0, r.err);
+        CHECK(test::one_line_error(r));
+        CHECK_FALSE(std::ifstream(dir.file("bad.png")).good());
+    }
+    write(pts, scaled(1));
+    for (const char* option : {"--marker-size", "--label-size"})
+        for (const char* value : {"12furlongs", "0", "-1pt", "1e9pt"}) {
+            auto r = test::run({"render", pts, "-o", dir.file("bad.png"), option, value});
+            CHECK(r.status == 64);
+            CHECK_MESSAGE(r.err.find(std::string(option) + ": expected a positive size") != std::string::npos, r.err);
+            CHECK_FALSE(std::ifstream(dir.file("bad.png")).good());
+        }
 }

@@ -178,3 +178,72 @@ TEST_CASE("render: free text at a point, fonts and sizes; bad ones are located e
     CHECK(test::run({"render", plain, "-o", a, "--font-size", "big"}).status == 64);
     CHECK(test::run({"render", std::string(SPLICE_SOURCE_DIR) + "/golden/inputs/figure.svg", "-o", a, "--title", "T"}).status == 64);
 }
+
+TEST_CASE("render: free text outside the curves is framed in, whole; a pinned frame keeps it out") {
+    test::TempDir dir;
+    const std::string curve = "0 0\n1 1\n2 0\n3 1\n";
+    // The texts' dark grey (0.25), not the black curve.
+    auto text_ink = [](int r, int g, int b, int a) { return a > 128 && r > 40 && r < 90 && std::abs(r - g) < 6 && std::abs(r - b) < 6; };
+    struct Box {
+        int x0, y0, x1, y1;
+        long long n;
+    };
+    auto ink_box = [&](const std::string& png) {
+        sf::Image im = pixels(png);
+        Box b{im.width, im.height, -1, -1, 0};
+        for (int y = 0; y < im.height; ++y)
+            for (int x = 0; x < im.width; ++x) {
+                const std::uint8_t* p = &im.rgba[(static_cast<std::size_t>(y) * im.width + x) * 4];
+                if (!text_ink(p[0], p[1], p[2], p[3])) continue;
+                b.x0 = std::min(b.x0, x), b.y0 = std::min(b.y0, y), b.x1 = std::max(b.x1, x), b.y1 = std::max(b.y1, y), ++b.n;
+            }
+        return std::pair{b, std::pair{im.width, im.height}};
+    };
+    // Far right (west: the text starts there), far left (east: it ends there), far above in y-up, below.
+    for (const std::string note : {"text 10 0.5 \"far to the right\" west", "text -6 0.5 \"far left\" east",
+                                   "y-up\ntext 1.5 4 \"above\" south", "text 1.5 -3 \"centred below\"",
+                                   "text 1.5 -3 \"north of it\" north-east"}) {
+        CAPTURE(note);
+        auto pts = dir.write("n.pts", note.substr(0, note.find("text")) + curve + note.substr(note.find("text")) + "\n");
+        auto png = dir.file("n.png");
+        auto r = test::run({"render", pts, "-o", png});
+        REQUIRE_MESSAGE(r.status == 0, r.err);
+        auto [b, size] = ink_box(png);
+        CHECK(b.n > 20);  // drawn, not cut off...
+        CHECK(b.x0 > 0);  // ...and whole: clear of every edge
+        CHECK(b.y0 > 0);
+        CHECK(b.x1 < size.first - 1);
+        CHECK(b.y1 < size.second - 1);
+        // With axes the text grows the plot's data frame too (the tick labels share its colour, so compare).
+        auto bare = dir.write("bare.pts", note.substr(0, note.find("text")) + curve);
+        REQUIRE(test::run({"render", pts, "-o", png, "--show", "axes", "-w", "400", "-h", "300"}).status == 0);
+        REQUIRE(test::run({"render", bare, "-o", dir.file("bare.png"), "--show", "axes", "-w", "400", "-h", "300"}).status == 0);
+        CHECK_FALSE(same(png, dir.file("bare.png")));
+    }
+    // A pinned frame is the drawn region: the text outside it stays out.
+    auto pinned = dir.write("p.pts", "frame -0.5 -0.5 3.5 1.5\n" + curve + "text 10 0.5 \"far to the right\" west\n");
+    REQUIRE(test::run({"render", pinned, "-o", dir.file("p.png")}).status == 0);
+    CHECK(ink_box(dir.file("p.png")).first.n == 0);
+}
+
+TEST_CASE("render: legend best takes the corner the curves leave empty") {
+    test::TempDir dir;
+    // Along the top and the right edge: the bottom-left corner is empty; along the bottom and the right: the top-left.
+    const std::string top_right = "curve \"edge\"\n0 1\n1.3 1\n2.7 1\n4 1\n4 0.3\n4 -0.3\n4 -1\n",
+                      bottom_right = "curve \"edge\"\n0 -1\n1.3 -1\n2.7 -1\n4 -1\n4 -0.3\n4 0.3\n4 1\n";
+    for (auto [curve, empty] : {std::pair{top_right, "bottom-left"}, std::pair{bottom_right, "top-left"}}) {
+        CAPTURE(empty);
+        auto best = dir.write("best.pts", "basis bezier-spline\nlegend best\n" + curve);
+        auto fixed = dir.write("fixed.pts", "basis bezier-spline\nlegend " + std::string(empty) + "\n" + curve);
+        auto other = dir.write("other.pts", "basis bezier-spline\nlegend top-right\n" + curve);
+        for (auto [pts, png] : {std::pair{best, "best.png"}, std::pair{fixed, "fixed.png"}, std::pair{other, "other.png"}}) {
+            auto r = test::run({"render", pts, "-o", dir.file(png), "--show", "axes", "-w", "320", "-h", "240"});
+            REQUIRE_MESSAGE(r.status == 0, r.err);
+        }
+        CHECK(same(dir.file("best.png"), dir.file("fixed.png")));
+        CHECK_FALSE(same(dir.file("best.png"), dir.file("other.png")));
+    }
+    auto bad = test::run({"render", dir.write("bad.pts", "legend bestest\n0 0\n1 1\n"), "-o", dir.file("bad.png")});
+    CHECK(bad.status == 65);
+    CHECK(bad.err.find("bad.pts:1:8: expected a corner (top-right, top-left, bottom-right, bottom-left or best)") != std::string::npos);
+}
