@@ -439,19 +439,23 @@ private:
         }
     }
 
-    // Room for the free texts (`text X Y …`): each one's anchor point and
-    // the box its text covers, at the font size (or the default's at the
-    // natural size: a 32nd of 512 px, at least what a smaller side gives),
-    // measured as label_bounds is, in px at the natural size of the frame
-    // made so far; twice, as the room itself makes the frame larger.
+    // Room for the free texts (`text X Y …`) that the frame made so far
+    // does not hold: such a text's anchor point and the box its text
+    // covers, at the font size (or the default's at the natural size: a
+    // 32nd of its smaller side), measured as
+    // label_bounds is, in px at the natural size of that frame; twice, as
+    // the room itself makes the frame larger. A text inside leaves the
+    // frame as it was.
     void note_bounds(Rect& bounds) const {
         if (figure_.notes.empty()) return;
-        const double font = figure_.font_size ? figure_.font_size->px(o_.dpi) : kNoteFontPx;
         for (int pass = 0; pass < 2; ++pass) {
             Frame f = frame_for(bounds, o_.margin);
-            const double per_px = std::max(f.width, f.height) / kDefaultSide;  // input units per px
+            const double side = std::max(f.width, f.height);
+            const double per_px = side / kDefaultSide;  // input units per px
+            // The default size is a 32nd of the canvas's smaller side: of 512 px times the frame's aspect.
+            const double font = figure_.font_size ? figure_.font_size->px(o_.dpi)
+                                                  : kNoteFontPx * std::min(f.width, f.height) / side;
             for (const FigureNote& n : figure_.notes) {
-                bounds.add(n.at);
                 SceneItem it;
                 anchor_text(it, n.anchor);
                 const double w = text_em(n.text) * font;
@@ -461,8 +465,13 @@ private:
                                    : it.valign == SceneItem::VAlign::bottom ? -font
                                                                             : -0.76 * font;
                 const double down = y_up_ ? -per_px : per_px;
+                Rect box;
+                box.add(n.at);
                 for (double dx : {-it.align * w, (1 - it.align) * w})
-                    for (double dy : {top, top + font}) bounds.add(n.at + Vec2{dx * per_px, dy * down});
+                    for (double dy : {top, top + font}) box.add(n.at + Vec2{dx * per_px, dy * down});
+                const bool inside = box.min.x >= f.x && box.max.x <= f.x + f.width && box.min.y >= f.y &&
+                                    box.max.y <= f.y + f.height;
+                if (!inside) bounds.add(box);
             }
         }
     }

@@ -209,7 +209,7 @@ TEST_CASE("render: free text outside the curves is framed in, whole; a pinned fr
         auto r = test::run({"render", pts, "-o", png});
         REQUIRE_MESSAGE(r.status == 0, r.err);
         auto [b, size] = ink_box(png);
-        CHECK(b.n > 20);  // drawn, not cut off...
+        CHECK(b.n > 3);   // drawn, not cut off (a 6 px text on a wide picture is a few dark pixels)...
         CHECK(b.x0 > 0);  // ...and whole: clear of every edge
         CHECK(b.y0 > 0);
         CHECK(b.x1 < size.first - 1);
