@@ -21,3 +21,38 @@ double chord_deviation(const CubicBezier& c) {
 }
 
 }  // namespace splice
+
+#include <algorithm>
+#include <queue>
+
+namespace splice {
+
+double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at) {
+    struct Piece {
+        CubicBezier d;
+        double u0, u1, upper;
+        bool operator<(const Piece& o) const { return upper < o.upper; }
+    };
+    auto upper = [](const CubicBezier& d) {
+        return std::max({length(d.p0), length(d.p1), length(d.p2), length(d.p3)});
+    };
+    CubicBezier d{a.p0 - b.p0, a.p1 - b.p1, a.p2 - b.p2, a.p3 - b.p3};
+    double lower = length(d.p0), where = 0;
+    if (length(d.p3) > lower) lower = length(d.p3), where = 1;
+    std::priority_queue<Piece> heap;
+    heap.push({d, 0, 1, upper(d)});
+    for (int i = 0; i < 400; ++i) {
+        Piece p = heap.top();
+        if (p.upper <= lower * (1 + 1e-6)) break;
+        heap.pop();
+        auto [l, r] = p.d.split(0.5);
+        double um = 0.5 * (p.u0 + p.u1), m = length(l.p3);
+        if (m > lower) lower = m, where = um;
+        heap.push({l, p.u0, um, upper(l)});
+        heap.push({r, um, p.u1, upper(r)});
+    }
+    if (at) *at = where;
+    return std::max(lower, heap.top().upper);
+}
+
+}  // namespace splice

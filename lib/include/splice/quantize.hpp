@@ -33,3 +33,16 @@ int safe_decimals(double tol);
 double chord_deviation(const CubicBezier& c);
 
 }  // namespace splice
+
+namespace splice {
+
+// A bound on the Hausdorff distance between two cubics from their common
+// parametrisation: max over u in [0, 1] of |a(u) - b(u)| (every point a(u)
+// has b(u) that near, and back). The difference a - b is a cubic; its
+// largest norm is found by branch and bound on de Casteljau halves (a
+// piece's control points bound it, its end points are attained), so the
+// value returned is an upper bound within a relative 1e-6 of the maximum,
+// never below it. `at` receives the u where the attained maximum lies.
+double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at = nullptr);
+
+}  // namespace splice

@@ -1,21 +1,28 @@
 // Path data in the fewest bytes within a distance (convert --max-error).
 //
-// MinPathOut collects one `d` (M/L/C/Z as a PathSink) and flush() writes it:
-// every coordinate rounded to a grid of 10^-d (integers on the grid, so
-// relative coordinates are taken from the ROUNDED previous point and errors
-// do not accumulate), each command absolute or relative, whichever is
-// shorter, H/V for a horizontal/vertical line, S when the first control is
-// exactly (on the grid) the reflection of the previous second control, L for
-// a cubic whose chord_deviation (quantize.hpp) fits in what rounding leaves
-// of the budget, implicit repeated commands, and numbers packed as SVG
-// allows (`.5`, `-` and a second `.` as separators).
+// MinPathOut collects one `d` (M/L/C/Z as a PathSink) and flush() writes it.
+// Every point is written with the shortest numbers that keep it within a
+// budget of the exact point, each number chosen on its own (the fewest
+// decimals that land in the interval the budget leaves, after the other
+// coordinate took its share): the end points within r = the tolerance, the
+// control points within (4r - e)/3 where e is how far the segment's ends
+// moved (the curve then moves by at most r: quantize.hpp). Offsets of
+// relative commands are taken from where the reader puts the previous point,
+// so errors do not accumulate. Each command is the shortest of: absolute or
+// relative; L, H or V for a line (and for a cubic whose chord_deviation fits
+// in what its start left of the budget); C, or S when the reflected control
+// point lies within the control budget; implicit repeated commands; Z for a
+// closing line; numbers packed as SVG allows (`.5`, `-` and a second `.` as
+// separators).
 //
-// The grid: the coarsest of safe_decimals(tol) (safe by quantize.hpp's bound)
-// and up to two coarser ones whose MEASURED Hausdorff distance (distance.hpp,
-// written text parsed back by parse_path against the exact segments) is
-// within tol. If even the safe grid measures above tol (rounding of the
-// doubles themselves, at a tol near 1e-16 of the coordinates), the path is
-// written exactly (shortest round trip) instead.
+// The text is then read back (parse_path) and bounded segment by segment
+// against the exact segments: parametric_distance (quantize.hpp), or chord
+// deviation plus end movement for a cubic written as a line; that bound is
+// ≥ the Hausdorff distance and is what report() gives. If it exceeds the
+// tolerance (a reader's rounding at a tolerance near 1e-16 of the
+// coordinates) the budget is halved, up to four times, then the path is
+// written exactly (shortest round trip). With `measure`, the Hausdorff
+// distance of every path written (distance.hpp) is measured as well (-v).
 #pragma once
 
 #include <string>
@@ -33,16 +40,19 @@ struct MinifyReport {
     Vec2 where;              // the point where it is attained
     std::string path;        // the curve name (or element) of that path
     long long paths = 0;     // paths written
-    long long exact = 0;     // of them, written exactly (no grid fits)
+    long long exact = 0;     // of them, written exactly (no budget proved itself)
+    double hausdorff = -1;   // with `measure`: the largest Hausdorff distance measured
 };
 
 class MinPathOut final : public PathSink {
 public:
-    explicit MinPathOut(double max_error) : tol_(max_error) {}
+    explicit MinPathOut(double max_error, bool measure = false) : tol_(max_error), measure_(measure) {}
     void move_to(Vec2 p) override;
     void line_to(Vec2 p) override;
     void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) override;
     void close() override;
+    // y → sum - y on what is collected (a y-up figure written without a flip transform).
+    void flip_y(double sum);
     // Writes the collected `d`, measures it, adds it to report() under
     // `name`, and starts the next path.
     void flush(Output& out, std::string_view name);
@@ -61,10 +71,11 @@ private:
         bool closed = false;
     };
     Subpath& current();
-    std::string write(int decimals, bool lines) const;
+    std::string write(double r) const;
     std::string write_exact() const;
 
     double tol_;
+    bool measure_;
     std::vector<Subpath> subpaths_;
     MinifyReport report_;
 };
