@@ -61,8 +61,9 @@ void say_minify(const MinifyReport& r, double tol) {
         std::fprintf(stderr, "max-error %s: no paths written\n", number_string(tol).c_str());
         return;
     }
-    std::fprintf(stderr, "max-error %s: %lld paths, worst measured distance %s at (%s, %s) in %s%s\n",
-                 number_string(tol).c_str(), r.paths, number_string(r.distance, 3).c_str(), number_string(r.where.x, 6).c_str(),
+    std::string measured = r.hausdorff >= 0 ? number_string(r.hausdorff, 3) + " (Hausdorff), " : "";
+    std::fprintf(stderr, "max-error %s: %lld paths, worst measured distance %sproved bound %s at (%s, %s) in %s%s\n",
+                 number_string(tol).c_str(), r.paths, measured.c_str(), number_string(r.distance, 3).c_str(), number_string(r.where.x, 6).c_str(),
                  number_string(r.where.y, 6).c_str(), r.path.empty() ? "an unnamed curve" : r.path.c_str(),
                  r.exact ? (", " + std::to_string(r.exact) + " written exactly (no grid within the tolerance)").c_str() : "");
 }
@@ -157,6 +158,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     MinifyReport minified;
     so.max_error = o.max_error;
     so.minify_report = &minified;
+    so.measure_max_error = o.verbose;
     if (kind == InputKind::svg && format == OutputFormat::svg) {
         // The document itself, structure kept, streamed.
         convert_svg(*in, so, open(true));
@@ -170,6 +172,7 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     wo.y_up = o.y_up;
     if (!o.frame.empty()) wo.frame = frame_option(o.frame);
     wo.max_error = o.max_error;
+    wo.measure_max_error = o.verbose;
     auto writer = make_writer(format, out, wo);
     auto report_minify = [&] {
         if (o.verbose && writer->minify_report()) say_minify(*writer->minify_report(), o.max_error);

@@ -133,6 +133,16 @@ std::optional<PointChoice> choose_point(Vec2 target, double r, Vec2 origin) {
     return PointChoice{std::move(nx->text), std::move(ny->text), at, distance(at, target)};
 }
 
+// `target` on the grid 10^-d as an offset from `origin`.
+std::optional<PointChoice> round_point(Vec2 target, Vec2 origin, int d) {
+    double scale = std::pow(10.0, d);
+    double kx = std::round((target.x - origin.x) * scale), ky = std::round((target.y - origin.y) * scale);
+    if (!(std::fabs(kx) < kMaxUnits && std::fabs(ky) < kMaxUnits)) return std::nullopt;
+    std::string x = grid_number(static_cast<I>(kx), d), y = grid_number(static_cast<I>(ky), d);
+    Vec2 at{origin.x + std::strtod(x.c_str(), nullptr), origin.y + std::strtod(y.c_str(), nullptr)};
+    return PointChoice{std::move(x), std::move(y), at, distance(at, target)};
+}
+
 // Segments with their kind; a closed subpath's closing line when its end
 // is not its start.
 class SegmentCollector final : public PathSink {
@@ -167,6 +177,11 @@ private:
 };
 
 }  // namespace
+
+std::string shortest_decimal_in(double lo, double hi, double target) {
+    auto n = shortest_in(lo, hi, target);
+    return n ? n->text : number_string(target);
+}
 
 MinPathOut::Subpath& MinPathOut::current() {
     if (subpaths_.empty() || subpaths_.back().closed) {
@@ -253,17 +268,42 @@ std::string MinPathOut::write(double r) const {
             } else {
                 double dev = chord_deviation({exact_cur, seg.c1, seg.c2, seg.p});
                 if (dev + e0 <= r) offer_line(r - dev);
+                const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
+                const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
                 for (bool rel : {false, true}) {
                     Vec2 o = rel ? cur : zero;
                     char d = rel ? 'a' - 'A' : 0;
                     auto p = choose_point(seg.p, r, o);
                     if (!p) continue;
+                    // Control points on a grid of 10^-d1 and 10^-d2, the
+                    // coarsest pair (fewest digits in all) whose parametric
+                    // distance from the exact segment is within r: errors
+                    // along the curve cost less than the per-point budget
+                    // below assumes.
+                    Vec2 reflected = smooth ? 2.0 * cur - prev_c2 : cur;
+                    for (int sum = 2 * dc; sum <= 2 * dc + 6; ++sum) {
+                        bool found = false;
+                        for (int d1 = dc; d1 <= dc + 3; ++d1) {
+                            int d2 = sum - d1;
+                            if (d2 < dc || d2 > dc + 3) continue;
+                            auto q1 = round_point(seg.c1, o, d1), q2 = round_point(seg.c2, o, d2);
+                            if (!q1 || !q2) continue;
+                            if (parametric_distance(exact_seg, {cur, q1->at, q2->at, p->at}) <= r) {
+                                offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+                                found = true;
+                            }
+                            if (parametric_distance(exact_seg, {cur, reflected, q2->at, p->at}) <= r) {
+                                offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+                                found = true;
+                            }
+                        }
+                        if (found) break;
+                    }
                     // Control points may move by c when the ends move by at
                     // most e ≤ r: the curve moves by at most max(e, e/4 + 3c/4).
                     double c = (4 * r - std::max(e0, p->error)) / 3;
                     auto q2 = choose_point(seg.c2, c, o);
                     if (!q2) continue;
-                    Vec2 reflected = smooth ? 2.0 * cur - prev_c2 : cur;
                     if (distance(reflected, seg.c1) <= c)
                         offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
                     if (auto q1 = choose_point(seg.c1, c, o))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <splice/formats/errors.hpp>
@@ -67,7 +68,7 @@ private:
 class PathWriter final : public CurveWriter {
 public:
     PathWriter(Output& out, const WriterOptions& o)
-        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error) : nullptr), d_(n_, min_.get()) {}
+        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error, o.measure_max_error) : nullptr), d_(n_, min_.get()) {}
     void begin_curve(const CurveInfo& info) override { d_.begin(info.params.closed, info.name); }
     void segment(const CubicBezier& c) override { d_.cubic(c); }
     void line(Vec2 a, Vec2 b) override { d_.line(a, b); }
@@ -93,7 +94,7 @@ public:
     static constexpr std::size_t kHeaderRoom = 400;
 
     SvgWriter(Output& out, const WriterOptions& o)
-        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error) : nullptr), d_(n_, min_.get()),
+        : n_(out, o.precision), min_(o.max_error > 0 ? std::make_unique<MinPathOut>(o.max_error, o.measure_max_error) : nullptr), d_(n_, min_.get()),
           margin_(o.margin) {
         y_up_option_ = o.y_up;
         frame_ = o.frame;
@@ -213,6 +214,143 @@ private:
     PathData d_;
     std::optional<double> margin_;
     std::size_t header_at_ = 0;
+    Rect bounds_;
+};
+
+// #rrggbb, or #rgb when each pair repeats its digit.
+std::string short_hex(const Color& c) {
+    std::string h = to_hex(Color{c.r, c.g, c.b, 1});
+    if (h.size() == 7 && h[1] == h[2] && h[3] == h[4] && h[5] == h[6]) return std::string{'#', h[1], h[3], h[5]};
+    return h;
+}
+
+// convert --max-error's SVG: only what a reader needs to draw the same
+// picture. No XML declaration, comments, version or padding; the pen and
+// paint shared by all paths on <svg> itself (no <g>), colors as #rgb where
+// they can be, stroke-linejoin only when some subpath has a joint; a y-up
+// figure's flip applied to the coordinates (no transform); viewBox edges
+// and the pen width the shortest numbers within the tolerance (outwards for
+// the view, so nothing drawn leaves it). The curves are held until finish(),
+// which knows the frame, then each `d` is written by MinPathOut.
+class MinSvgWriter final : public CurveWriter {
+public:
+    MinSvgWriter(Output& out, const WriterOptions& o)
+        : out_(out), min_(o.max_error, o.measure_max_error), tol_(o.max_error), margin_(o.margin), y_up_option_(o.y_up),
+          frame_(o.frame) {}
+    void begin_curve(const CurveInfo& info) override {
+        if (info.style.y_up) y_up_ = *info.style.y_up;
+        if (!frame_) frame_ = info.style.frame;
+        if (info.style.width) width_ = info.style.width, height_ = info.style.height;
+        curves_.push_back({info.name, info.style, {}});
+        closed_ = info.params.closed;
+        started_ = false;
+        segments_ = 0;
+    }
+    void segment(const CubicBezier& c) override {
+        bounds_.add(tight_bounds(c));
+        start(c.p0);
+        curves_.back().ops.push_back({'C', c.p1, c.p2, c.p3});
+    }
+    void line(Vec2 a, Vec2 b) override {
+        bounds_.add(a);
+        bounds_.add(b);
+        start(a);
+        curves_.back().ops.push_back({'L', {}, {}, b});
+    }
+    void next_subpath(bool closed) override {
+        end();
+        closed_ = closed;
+        started_ = false;
+        segments_ = 0;
+    }
+    bool closes_late() const override { return true; }
+    void subpath_closed(bool closed) override { closed_ = closed; }
+    void end_curve() override { end(); }
+    const MinifyReport* minify_report() const override { return &min_.report(); }
+    void finish() override {
+        Frame f = frame_for(bounds_, margin_);
+        if (frame_) f = Frame{frame_->x0, frame_->y0, frame_->x1 - frame_->x0, frame_->y1 - frame_->y0, 1};
+        if (!f.is_finite())
+            throw Error(kExitData, out_.name() + ": arithmetic overflow: the curves span more than the double range, "
+                                                "so no SVG frame (viewBox) can hold them");
+        SvgFrame s = svg_frame(f, width_, height_);
+        const Frame& v = s.view;
+        // Outwards by at most tol: x0, y0 down, x1, y1 up.
+        std::string x0 = shortest_decimal_in(v.x - tol_, v.x, v.x), y0 = shortest_decimal_in(v.y - tol_, v.y, v.y);
+        double ax = std::strtod(x0.c_str(), nullptr), ay = std::strtod(y0.c_str(), nullptr);
+        double w = v.x + v.width - ax, h = v.y + v.height - ay;
+        double pen = kDefaultPenPx / s.pen_scale;
+        out_.write("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + s.width + "\" height=\"" + s.height + "\" viewBox=\"" +
+                   x0 + ' ' + y0 + ' ' + shortest_decimal_in(w, w + tol_, w) + ' ' + shortest_decimal_in(h, h + tol_, h) +
+                   "\"" + (s.stretched ? " preserveAspectRatio=\"none\"" : "") +
+                   " fill=\"none\" stroke=\"#000\" stroke-width=\"" + shortest_decimal_in(pen - tol_, pen + tol_, pen) +
+                   "\" stroke-linecap=\"round\"" + (joints_ ? " stroke-linejoin=\"round\"" : "") + ">");
+        const bool flip = y_up_option_.value_or(y_up_);
+        for (const Curve& c : curves_) {
+            out_.write("<path");
+            if (!c.name.empty()) out_.write(" id=\"" + xml_escape(c.name) + "\"");
+            write_style(c.style, s.pen_scale);
+            out_.write(" d=\"");
+            for (const Op& op : c.ops) {
+                switch (op.kind) {
+                case 'M': min_.move_to(op.p); break;
+                case 'L': min_.line_to(op.p); break;
+                case 'C': min_.cubic_to(op.c1, op.c2, op.p); break;
+                default: min_.close(); break;
+                }
+            }
+            if (flip) min_.flip_y(2 * v.y + v.height);
+            min_.flush(out_, c.name);
+            out_.write("\"/>");
+        }
+        out_.write("</svg>\n");
+    }
+
+private:
+    struct Op {
+        char kind;  // M L C Z
+        Vec2 c1, c2, p;
+    };
+    struct Curve {
+        std::string name;
+        CurveStyle style;
+        std::vector<Op> ops;
+    };
+    void start(Vec2 p) {
+        if (!started_) curves_.back().ops.push_back({'M', {}, {}, p});
+        started_ = true;
+        if (++segments_ > 1) joints_ = true;
+    }
+    void end() {
+        if (closed_ && started_) curves_.back().ops.push_back({'Z', {}, {}, {}}), joints_ = true;
+    }
+    void write_style(const CurveStyle& st, double pen_scale) {
+        auto paint = [&](const char* name, const std::optional<Paint>& p) {
+            if (!p) return;
+            out_.write(std::string(" ") + name + "=\"" + (p->none ? std::string("none") : short_hex(p->color)) + "\"");
+            if (!p->none && p->color.a < 1) out_.write(std::string(" ") + name + "-opacity=\"" + number_string(p->color.a) + "\"");
+        };
+        paint("stroke", st.stroke);
+        paint("fill", st.fill);
+        auto user = [&](const Length& l) { return number_string(l.on_output() ? l.user(pen_scale) : l.value); };
+        if (st.stroke_width) out_.write(" stroke-width=\"" + user(*st.stroke_width) + "\"");
+        if (st.dash) {
+            std::string d;
+            for (const Length& v : *st.dash) d += (d.empty() ? "" : " ") + user(v);
+            out_.write(" stroke-dasharray=\"" + (d.empty() ? std::string("none") : d) + "\"");
+        }
+    }
+
+    Output& out_;
+    MinPathOut min_;
+    double tol_;
+    std::optional<double> margin_;
+    std::optional<bool> y_up_option_;
+    std::optional<CurveStyle::Region> frame_;
+    std::optional<Length> width_, height_;
+    bool y_up_ = false, closed_ = false, started_ = false, joints_ = false;
+    long long segments_ = 0;
+    std::vector<Curve> curves_;
     Rect bounds_;
 };
 
@@ -342,30 +480,37 @@ std::string svg_length(const Length& l) {
 
 std::string svg_document_open(const Frame& f, bool y_up) { return svg_document_open(f, y_up, {}, {}).text; }
 
+SvgFrame svg_frame(const Frame& frame, const std::optional<Length>& width, const std::optional<Length>& height) {
+    NaturalView v = natural_view(frame);
+    SvgFrame r{v.frame, number_string(v.width), number_string(v.height), false, v.scale};
+    if (width && height) {  // stretched into W x H, as render -w W -h H; pens at the larger side's scale
+        r.width = svg_length(*width);
+        r.height = svg_length(*height);
+        r.stretched = true;
+        r.view = frame;
+        r.pen_scale = frame.width >= frame.height ? width->px() / frame.width : height->px() / frame.height;
+    }
+    return r;
+}
+
 SvgOpening svg_document_open(const Frame& frame, bool y_up, const std::optional<Length>& width,
                              const std::optional<Length>& height) {
-    NaturalView v = natural_view(frame);
-    Frame f = v.frame;
-    std::string w = number_string(v.width), h = number_string(v.height), aspect;
-    double pen = v.scale;
-    if (width && height) {  // stretched into W x H, as render -w W -h H; pens at the larger side's scale
-        w = svg_length(*width);
-        h = svg_length(*height);
-        aspect = " preserveAspectRatio=\"none\"";
-        f = frame;
-        pen = f.width >= f.height ? width->px() / f.width : height->px() / f.height;
-    }
+    SvgFrame s = svg_frame(frame, width, height);
+    const Frame& f = s.view;
     std::string flip = y_up ? " transform=\"matrix(1 0 0 -1 0 " + number_string(2 * f.y + f.height) + ")\"" : "";
-    return {"<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + w + "\" height=\"" + h +
+    return {"<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + s.width + "\" height=\"" + s.height +
                 "\" viewBox=\"" + number_string(f.x) + ' ' + number_string(f.y) + ' ' + number_string(f.width) + ' ' +
-                number_string(f.height) + "\"" + aspect + ">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" +
-                number_string(kDefaultPenPx / pen) + "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">",
-            pen};
+                number_string(f.height) + "\"" + (s.stretched ? " preserveAspectRatio=\"none\"" : "") +
+                ">\n<g fill=\"none\" stroke=\"#000000\" stroke-width=\"" + number_string(kDefaultPenPx / s.pen_scale) +
+                "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"" + flip + ">",
+            s.pen_scale};
 }
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options) {
     switch (format) {
-    case OutputFormat::svg: return std::make_unique<SvgWriter>(out, options);
+    case OutputFormat::svg:
+        if (options.max_error > 0) return std::make_unique<MinSvgWriter>(out, options);
+        return std::make_unique<SvgWriter>(out, options);
     case OutputFormat::path: return std::make_unique<PathWriter>(out, options);
     case OutputFormat::bezier: return std::make_unique<BezierWriter>(out, options);
     case OutputFormat::json: return std::make_unique<JsonWriter>(out, options);

@@ -302,7 +302,7 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
     out_->write(" d=\"");
     PathDataOut exact(*out_, o_.precision);
     std::optional<MinPathOut> min;
-    if (o_.max_error > 0) min.emplace(o_.max_error / std::max(drawn_scale, 1e-300));
+    if (o_.max_error > 0) min.emplace(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
     PathSink& pw = min ? static_cast<PathSink&>(*min) : exact;
     FiniteSink fs(pw, [&] { overflow(e); });
     arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
@@ -323,6 +323,7 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
             const MinifyReport& m1 = min->report();
             double drawn = m1.distance * drawn_scale;  // in the root's units (at most)
             if (r->paths == 0 || drawn > r->distance) r->distance = drawn, r->where = m1.where, r->path = m1.path;
+            if (m1.hausdorff >= 0) r->hausdorff = std::max(r->hausdorff, m1.hausdorff * drawn_scale);
             r->paths += m1.paths;
             r->exact += m1.exact;
         }

@@ -34,6 +34,10 @@
 
 namespace splice::formats {
 
+// The shortest decimal text of a number in [lo, hi] (of the shortest, the
+// nearest target); the number_string of target when none fits in a double.
+std::string shortest_decimal_in(double lo, double hi, double target);
+
 // The worst measured distance over the paths written, and where.
 struct MinifyReport {
     double distance = 0;

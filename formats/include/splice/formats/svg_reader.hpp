@@ -43,6 +43,7 @@ struct SvgOptions {
     // the shape's own units); the worst measured distance goes to *minify_report.
     double max_error = 0;
     MinifyReport* minify_report = nullptr;
+    bool measure_max_error = false;  // also measure each path's Hausdorff distance (convert -v)
     Overrides overrides;           // --basis etc.: polyline/polygon points through that basis, as in .pts
     // Inputs larger than this are refused before parsing (--max-input-size).
     std::size_t max_input_size = LineReader::kDefaultMaxInput;

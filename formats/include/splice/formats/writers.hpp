@@ -42,6 +42,7 @@ struct WriterOptions {
     std::optional<bool> y_up;        // svg: --y-up (over the file's `y-up`)
     std::optional<CurveStyle::Region> frame;  // svg: --frame (over the file's `frame`; no margin)
     double max_error = 0;            // svg, path: > 0 writes each path through MinPathOut (min_path.hpp)
+    bool measure_max_error = false;  // also measure each path's Hausdorff distance (convert -v)
 };
 
 // Closes the document; call once after the last curve, before Output::commit.
@@ -98,6 +99,16 @@ struct SvgOpening {
 };
 SvgOpening svg_document_open(const Frame& frame, bool y_up, const std::optional<Length>& width,
                              const std::optional<Length>& height);
+// What svg_document_open writes, in parts: the viewBox, width and height as
+// written, whether the drawing is stretched (preserveAspectRatio="none"),
+// and output px per input unit.
+struct SvgFrame {
+    Frame view;
+    std::string width, height;
+    bool stretched = false;
+    double pen_scale = 1;
+};
+SvgFrame svg_frame(const Frame& frame, const std::optional<Length>& width, const std::optional<Length>& height);
 
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options);
 
