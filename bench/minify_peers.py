@@ -67,9 +67,22 @@ def main(argv):
                     f'a15.5 10.25 30 0 1 20.5 12.75 h10.333 v-7.777 l3.14159 2.71828z"/>\n')
         h.write("</svg>\n")
     inputs.append(("heavy (300 paths, arcs, transforms)", heavy, heavy))
+    # The conformance SVGs beside the project (../shared/conformance: resvg's
+    # shapes and transform tests), when present.
+    conf = os.path.join(os.path.dirname(src), "shared", "conformance", "resvg")
+    for sub in ("shapes", "structure/transform"):
+        top = os.path.join(conf, sub)
+        if not os.path.isdir(top):
+            continue
+        for root, _, files in sorted(os.walk(top)):
+            for f in sorted(files):
+                if f.endswith(".svg"):
+                    p = os.path.join(root, f)
+                    inputs.append((os.path.relpath(p, conf), p, p))
     print("| input | TOL | splice bytes (d) | svgo bytes (d) | whole | d | splice distance | splice ms | svgo ms | time |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     fails = 0
+    met = {"whole": 0, "d": 0, "time": 0, "rows": 0}
     for name, svg, source in inputs:
         out_svgo = os.path.join(work, "o.svgo.svg")
         r = run(["node", os.path.join(here, "svgo_peer.mjs"), mods, svg, out_svgo, "5"])
@@ -88,15 +101,24 @@ def main(argv):
             times.append(time.perf_counter() - t)
         check = run([splice, "distance", svg, out, "--max-distance", repr(tol)])
         dist = distance(svg, out, splice)
+        if not ok:
+            print(f"| {name} | {tol:.3g} | splice failed: {run(cmd).stderr.strip()[:80]} |")
+            continue
         sb, vb = os.path.getsize(out), os.path.getsize(out_svgo)
         sd, vd = d_bytes(out), d_bytes(out_svgo)
         sp = statistics.median(times)
+        met["rows"] += 1
+        met["whole"] += sb <= 0.8 * vb
+        met["d"] += vd == 0 or sd <= 0.8 * vd
+        met["time"] += sp <= svgo_s
         good = ok and check.returncode == 0
         fails += not good
         mark = lambda x, lim: f"{x:.2f}×" + ("" if x <= lim else " ✗")
-        print(f"| {name} | {tol:.3g} | {sb} ({sd}) | {vb} ({vd}) | {mark(sb / vb, 0.8)} | {mark(sd / vd, 0.8)} | "
+        print(f"| {name} | {tol:.3g} | {sb} ({sd}) | {vb} ({vd}) | {mark(sb / vb, 0.8)} | {mark(sd / vd, 0.8) if vd else "-"} | "
               f"{dist:.3g}{'' if good else ' ✗ above TOL'} | {sp * 1e3:.1f} | {svgo_s * 1e3:.1f} | {mark(sp / svgo_s, 1.0)} |")
     print("target: bytes ≤ 0.8× svgo (whole file and d), distance ≤ TOL, time ≤ 1.0× svgo")
+    print(f"met on {met['rows']} files: whole {met['whole']}, d {met['d']}, time {met['time']}; "
+          f"distance above TOL: {fails}")
     return 1 if fails else 0
 
 

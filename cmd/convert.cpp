@@ -52,18 +52,18 @@ struct ConvertOptions {
     std::optional<bool> y_up;  // set only when --y-up is given (true, or --y-up=false)
     bool y_up_flag = false;
     std::vector<double> frame;  // --frame X0,Y0,X1,Y1
-    double max_error = 0;  // 0: exact
+    std::optional<std::string> max_error;  // a length (parse_length): bare = input units; unset: exact
 };
 
 // -v with --max-error: the worst measured distance of the paths written.
-void say_minify(const MinifyReport& r, double tol) {
+void say_minify(const MinifyReport& r, const std::string& tol) {
     if (r.paths == 0) {
-        std::fprintf(stderr, "max-error %s: no paths written\n", number_string(tol).c_str());
+        std::fprintf(stderr, "max-error %s: no paths written\n", tol.c_str());
         return;
     }
     std::string measured = r.hausdorff >= 0 ? number_string(r.hausdorff, 3) + " (Hausdorff), " : "";
     std::fprintf(stderr, "max-error %s: %lld paths, worst measured distance %sproved bound %s at (%s, %s) in %s%s\n",
-                 number_string(tol).c_str(), r.paths, measured.c_str(), number_string(r.distance, 3).c_str(), number_string(r.where.x, 6).c_str(),
+                 tol.c_str(), r.paths, measured.c_str(), number_string(r.distance, 3).c_str(), number_string(r.where.x, 6).c_str(),
                  number_string(r.where.y, 6).c_str(), r.path.empty() ? "an unnamed curve" : r.path.c_str(),
                  r.exact ? (", " + std::to_string(r.exact) + " written exactly (no grid within the tolerance)").c_str() : "");
 }
@@ -153,16 +153,22 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     so.precision = o.precision;
     so.overrides = ov;
     so.max_input_size = o.max_input_size;
-    if (o.max_error > 0 && format != OutputFormat::svg && format != OutputFormat::path)
+    if (o.max_error && format != OutputFormat::svg && format != OutputFormat::path)
         throw Error(kExitUsage, "--max-error applies to svg and path output, not --to " + std::string(choice_name(kOutputFormats, format)));
+    // (the option's check accepted it: a positive finite length)
+    const Length tol = o.max_error ? *parse_length(*o.max_error) : Length{};
+    if (tol.on_output() && !(format == OutputFormat::svg && kind != InputKind::svg))
+        throw Error(kExitUsage, "--max-error " + *o.max_error +
+                                    ": a length in px, pt, mm, cm or in is one at the picture's size, which only SVG "
+                                    "output from curves (not path data, not SVG input) has; give it in input units");
     MinifyReport minified;
-    so.max_error = o.max_error;
+    so.max_error = tol.on_output() ? 0 : tol.value;
     so.minify_report = &minified;
     so.measure_max_error = o.verbose;
     if (kind == InputKind::svg && format == OutputFormat::svg) {
         // The document itself, structure kept, streamed.
         convert_svg(*in, so, open(true));
-        if (o.verbose && o.max_error > 0) say_minify(minified, o.max_error);
+        if (o.verbose && o.max_error) say_minify(minified, *o.max_error);
         return;
     }
     Output& out = open(is_streamable(format));
@@ -171,11 +177,12 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     wo.margin = o.margin;
     wo.y_up = o.y_up;
     if (!o.frame.empty()) wo.frame = frame_option(o.frame);
-    wo.max_error = o.max_error;
+    if (tol.on_output()) wo.max_error_length = tol;
+    else wo.max_error = tol.value;
     wo.measure_max_error = o.verbose;
     auto writer = make_writer(format, out, wo);
     auto report_minify = [&] {
-        if (o.verbose && writer->minify_report()) say_minify(*writer->minify_report(), o.max_error);
+        if (o.verbose && writer->minify_report()) say_minify(*writer->minify_report(), *o.max_error);
     };
     if (kind == InputKind::svg) {
         read_svg(*in, so, *writer);
@@ -284,9 +291,10 @@ void setup_convert(CLI::App& app) {
         ->excludes(ellipse);
     add_precision_option(sub, opts->precision);
     sub->add_option("--max-error", opts->max_error,
-                    "svg and path output: the fewest bytes with every path within this Hausdorff distance (input "
-                    "units) of the exact curves, measured (-v reports the worst)")
-        ->check(positive_number());
+                    "svg and path output: the fewest bytes with every path within this Hausdorff distance of the "
+                    "exact curves, proved on the text written (-v also measures it); input units, or px, pt, mm, "
+                    "cm, in at the picture's size (0.1px)")
+        ->check(positive_length(LengthUnit::input));
     sub->add_option("--margin", opts->margin, "SVG margin around the curves in input units (default 5 % of the larger side)")
         ->check(non_negative_number());
     auto* y_up = sub->add_flag("--y-up", opts->y_up_flag,

@@ -235,8 +235,8 @@ std::string short_hex(const Color& c) {
 class MinSvgWriter final : public CurveWriter {
 public:
     MinSvgWriter(Output& out, const WriterOptions& o)
-        : out_(out), min_(o.max_error, o.measure_max_error), tol_(o.max_error), margin_(o.margin), y_up_option_(o.y_up),
-          frame_(o.frame) {}
+        : out_(out), min_(o.max_error, o.measure_max_error), tol_(o.max_error), tol_length_(o.max_error_length),
+          margin_(o.margin), y_up_option_(o.y_up), frame_(o.frame) {}
     void begin_curve(const CurveInfo& info) override {
         if (info.style.y_up) y_up_ = *info.style.y_up;
         if (!frame_) frame_ = info.style.frame;
@@ -275,6 +275,7 @@ public:
                                                 "so no SVG frame (viewBox) can hold them");
         SvgFrame s = svg_frame(f, width_, height_);
         const Frame& v = s.view;
+        if (tol_length_) min_.set_tolerance(tol_ = tol_length_->user(s.pen_scale));
         // Outwards by at most tol: x0, y0 down, x1, y1 up.
         std::string x0 = shortest_decimal_in(v.x - tol_, v.x, v.x), y0 = shortest_decimal_in(v.y - tol_, v.y, v.y);
         double ax = std::strtod(x0.c_str(), nullptr), ay = std::strtod(y0.c_str(), nullptr);
@@ -344,6 +345,7 @@ private:
     Output& out_;
     MinPathOut min_;
     double tol_;
+    std::optional<Length> tol_length_;
     std::optional<double> margin_;
     std::optional<bool> y_up_option_;
     std::optional<CurveStyle::Region> frame_;
@@ -509,7 +511,7 @@ SvgOpening svg_document_open(const Frame& frame, bool y_up, const std::optional<
 std::unique_ptr<CurveWriter> make_writer(OutputFormat format, Output& out, const WriterOptions& options) {
     switch (format) {
     case OutputFormat::svg:
-        if (options.max_error > 0) return std::make_unique<MinSvgWriter>(out, options);
+        if (options.max_error > 0 || options.max_error_length) return std::make_unique<MinSvgWriter>(out, options);
         return std::make_unique<SvgWriter>(out, options);
     case OutputFormat::path: return std::make_unique<PathWriter>(out, options);
     case OutputFormat::bezier: return std::make_unique<BezierWriter>(out, options);

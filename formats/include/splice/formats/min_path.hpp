@@ -55,6 +55,8 @@ public:
     void line_to(Vec2 p) override;
     void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) override;
     void close() override;
+    // The tolerance, for the paths not yet written.
+    void set_tolerance(double tol) { tol_ = tol; }
     // y → sum - y on what is collected (a y-up figure written without a flip transform).
     void flip_y(double sum);
     // Writes the collected `d`, measures it, adds it to report() under

@@ -43,6 +43,7 @@ struct WriterOptions {
     std::optional<CurveStyle::Region> frame;  // svg: --frame (over the file's `frame`; no margin)
     double max_error = 0;            // svg, path: > 0 writes each path through MinPathOut (min_path.hpp)
     bool measure_max_error = false;  // also measure each path's Hausdorff distance (convert -v)
+    std::optional<Length> max_error_length;  // svg: the tolerance as an output length, at the picture's scale
 };
 
 // Closes the document; call once after the last curve, before Output::commit.
