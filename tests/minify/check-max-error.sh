@@ -62,6 +62,44 @@ printf '<svg xmlns="http://www.w3.org/2000/svg"><path d=""/><path d="M1 1"/><pat
 ! grep -q 'inf\|written exactly' "$tmp/edge.err" || bad "edge: $(cat "$tmp/edge.err")"
 "$splice" distance "$tmp/edge.svg" "$tmp/edge.min.svg" --max-distance 0.01 >/dev/null 2>&1 || bad "edge: distance above TOL"
 
+# The short SVG: no XML declaration, padding, <g> or transform (a y-up
+# figure's flip is in the coordinates; catmull-rom is y-up), and still within
+# TOL of the exact output (checked above for every figure).
+m=$tmp/catmull-rom.min.svg
+! grep -q '<?xml\|<g\|transform=\|   ' "$m" || bad "short SVG has a declaration, group, transform or padding: $(cat "$m")"
+grep -q 'viewBox="' "$m" && grep -q 'width="512"' "$m" || bad "short SVG lost its size or viewBox: $(cat "$m")"
+
+# Shorthands through the real binary, each with the independent check and
+# fewer bytes than the exact output: S (reflected control), H and V, a cubic
+# within TOL of its chord written as a line, implicit repeats.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20"><path d="M0 0C1 1 2 1 3 0S5-1 6 0H10V5C11 5.0001 12 4.9999 13 5L14 6L15 7"/></svg>' > "$tmp/short.svg"
+check short "$tmp/short.svg" 0.001 svg
+d=$(grep -o ' d="[^"]*"' "$tmp/short.min.svg")
+case $d in *[Ss]*) ;; *) bad "no S in $d" ;; esac
+case $d in *[Hh]*) ;; *) bad "no H in $d" ;; esac
+case $d in *[Vv]*) ;; *) bad "no V in $d" ;; esac
+[ "$(printf '%s' "$d" | tr -cd 'Cc' | wc -c)" -eq 1 ] || bad "the near-straight cubic is not a line: $d"
+[ "$(printf '%s' "$d" | tr -cd 'Ll' | wc -c)" -eq 1 ] || bad "repeated L not implicit: $d"
+
+# TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
+# px over the viewBox width), checked in input units by `splice distance`.
+"$splice" convert --max-error 0.1px "$figures/spiral.pts" -o "$tmp/px.svg" || bad "--max-error 0.1px failed"
+px_tol=$(sed -n 's/.*width="\([0-9.]*\)".*viewBox="[^ ]* [^ ]* \([0-9.]*\) .*/\1 \2/p' "$tmp/px.svg" | awk '{ printf "%.9g", 0.1 * $2 / $1 }')
+"$splice" convert "$figures/spiral.pts" -o "$tmp/px.exact.svg"
+"$splice" distance "$tmp/px.exact.svg" "$tmp/px.svg" --max-distance "$px_tol" >/dev/null 2>&1 || bad "0.1px: distance above $px_tol"
+"$splice" convert --max-error "$px_tol" "$figures/spiral.pts" -o "$tmp/px.units.svg"
+[ "$(wc -c < "$tmp/px.svg")" -eq "$(wc -c < "$tmp/px.units.svg")" ] || bad "0.1px is not the same as $px_tol input units"
+"$splice" convert --max-error 0.1mm "$figures/spiral.pts" -o "$tmp/mm.svg" || bad "--max-error 0.1mm failed"
+[ "$(wc -c < "$tmp/mm.svg")" -lt "$(wc -c < "$tmp/px.svg")" ] || bad "0.1mm (0.38px) is not smaller than 0.1px"
+for to in path; do
+  "$splice" convert --to $to --max-error 0.1px "$figures/spiral.pts" >/dev/null 2>"$tmp/u.err"
+  [ $? -eq 64 ] && grep -q "picture's size" "$tmp/u.err" || bad "--to $to --max-error 0.1px not refused: $(cat "$tmp/u.err")"
+done
+"$splice" convert --max-error 0.1px "$tmp/short.svg" -o "$tmp/u.svg" 2>"$tmp/u.err"
+[ $? -eq 64 ] && [ ! -e "$tmp/u.svg" ] || bad "SVG input with --max-error 0.1px not refused: $(cat "$tmp/u.err")"
+"$splice" convert --max-error 0.1furlong "$figures/spiral.pts" -o "$tmp/u.svg" 2>"$tmp/u.err"
+[ $? -eq 64 ] && grep -q "px, pt, mm, cm or in" "$tmp/u.err" || bad "bad unit not refused: $(cat "$tmp/u.err")"
+
 # A coarser tolerance writes fewer bytes.
 a=$(wc -c < "$tmp/spiral.min.svg")
 "$splice" convert --max-error 0.1 "$figures/spiral.pts" -o "$tmp/coarse.svg" || bad "spiral 0.1 failed"

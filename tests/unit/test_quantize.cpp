@@ -44,3 +44,29 @@ TEST_CASE("MinPathOut packs numbers and picks shorthands") {
     s.cubic_to({4, -1}, {5, -1}, {6, 0});  // first control = reflection of (2, 1) about (3, 0)
     CHECK(s.minify("b") == "M0 0C1 1 2 1 3 0S5-1 6 0");
 }
+
+TEST_CASE("parametric_distance: the largest |a(u) - b(u)|, never below it") {
+    CubicBezier a{{0, 0}, {1, 0}, {2, 0}, {3, 0}};
+    CHECK(parametric_distance(a, a) == 0);
+    CubicBezier up{{0, 1}, {1, 1}, {2, 1}, {3, 1}};
+    CHECK(parametric_distance(a, up) == doctest::Approx(1));
+    // One control point moved by 1: the curve moves by 3u(1-u)², at most 4/9 (u = 1/3).
+    CubicBezier bent{{0, 0}, {1, 1}, {2, 0}, {3, 0}};
+    double u = 0;
+    double d = parametric_distance(a, bent, &u);
+    CHECK(d >= 4.0 / 9);
+    CHECK(d == doctest::Approx(4.0 / 9).epsilon(1e-6));
+    CHECK(u == doctest::Approx(1.0 / 3).epsilon(1e-2));
+    // Opposite moves of both controls partly cancel: below the per-point bound 3/4.
+    CubicBezier twist{{0, 0}, {1, 1}, {2, -1}, {3, 0}};
+    CHECK(parametric_distance(a, twist) < 0.75);
+}
+
+TEST_CASE("shortest_decimal_in: the fewest decimals in the interval, nearest the target") {
+    CHECK(formats::shortest_decimal_in(0.1234, 0.1299, 0.125) == ".125");
+    CHECK(formats::shortest_decimal_in(1.95, 2.04, 2.01) == "2");
+    CHECK(formats::shortest_decimal_in(99.5, 100.4, 100.2) == "100");
+    CHECK(formats::shortest_decimal_in(-0.0049, -0.001, -0.003) == "-.003");
+    CHECK(formats::shortest_decimal_in(-0.5, 0.5, 0.3) == "0");
+    CHECK(formats::shortest_decimal_in(1234.4, 1234.6, 1234.5) == "1234.5");
+}
