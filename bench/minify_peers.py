@@ -114,7 +114,7 @@ def main(argv):
         good = ok and check.returncode == 0
         fails += not good
         mark = lambda x, lim: f"{x:.2f}×" + ("" if x <= lim else " ✗")
-        print(f"| {name} | {tol:.3g} | {sb} ({sd}) | {vb} ({vd}) | {mark(sb / vb, 0.8)} | {mark(sd / vd, 0.8) if vd else "-"} | "
+        print(f"| {name} | {tol:.3g} | {sb} ({sd}) | {vb} ({vd}) | {mark(sb / vb, 0.8)} | {mark(sd / vd, 0.8) if vd else '-'} | "
               f"{dist:.3g}{'' if good else ' ✗ above TOL'} | {sp * 1e3:.1f} | {svgo_s * 1e3:.1f} | {mark(sp / svgo_s, 1.0)} |")
     print("target: bytes ≤ 0.8× svgo (whole file and d), distance ≤ TOL, time ≤ 1.0× svgo")
     print(f"met on {met['rows']} files: whole {met['whole']}, d {met['d']}, time {met['time']}; "
