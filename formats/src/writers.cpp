@@ -229,9 +229,10 @@ std::string short_hex(const Color& c) {
 // paint shared by all paths on <svg> itself (no <g>), colors as #rgb where
 // they can be, stroke-linejoin only when some subpath has a joint; a y-up
 // figure's flip applied to the coordinates (no transform); viewBox edges
-// and the pen width the shortest numbers within the tolerance (outwards for
-// the view, so nothing drawn leaves it). The curves are held until finish(),
-// which knows the frame, then each `d` is written by MinPathOut.
+// the shortest numbers within the tolerance (outwards, so nothing drawn
+// leaves the view), the pen width within it and within 1/200 of the pen.
+// The curves are held until finish(), which knows the frame, then each `d`
+// is written by MinPathOut.
 class MinSvgWriter final : public CurveWriter {
 public:
     MinSvgWriter(Output& out, const WriterOptions& o)
@@ -281,10 +282,12 @@ public:
         double ax = std::strtod(x0.c_str(), nullptr), ay = std::strtod(y0.c_str(), nullptr);
         double w = v.x + v.width - ax, h = v.y + v.height - ay;
         double pen = kDefaultPenPx / s.pen_scale;
+        // The pen's edge moves by at most half of this: within TOL, and within 1/200 of the pen.
+        double pen_slack = std::min(tol_, pen / 200);
         out_.write("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + s.width + "\" height=\"" + s.height + "\" viewBox=\"" +
                    x0 + ' ' + y0 + ' ' + shortest_decimal_in(w, w + tol_, w) + ' ' + shortest_decimal_in(h, h + tol_, h) +
                    "\"" + (s.stretched ? " preserveAspectRatio=\"none\"" : "") +
-                   " fill=\"none\" stroke=\"#000\" stroke-width=\"" + shortest_decimal_in(pen - tol_, pen + tol_, pen) +
+                   " fill=\"none\" stroke=\"#000\" stroke-width=\"" + shortest_decimal_in(pen - pen_slack, pen + pen_slack, pen) +
                    "\" stroke-linecap=\"round\"" + (joints_ ? " stroke-linejoin=\"round\"" : "") + ">");
         const bool flip = y_up_option_.value_or(y_up_);
         for (const Curve& c : curves_) {

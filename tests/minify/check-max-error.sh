@@ -68,6 +68,14 @@ printf '<svg xmlns="http://www.w3.org/2000/svg"><path d=""/><path d="M1 1"/><pat
 m=$tmp/catmull-rom.min.svg
 ! grep -q '<?xml\|<g\|transform=\|   ' "$m" || bad "short SVG has a declaration, group, transform or padding: $(cat "$m")"
 grep -q 'viewBox="' "$m" && grep -q 'width="512"' "$m" || bad "short SVG lost its size or viewBox: $(cat "$m")"
+# The default pen: shortened, but within 1/200 of the exact output's.
+for f in "$figures"/*.pts; do
+  b=$(basename "$f" .pts)
+  pa=$(grep -o 'stroke-width="[^"]*"' "$tmp/$b.exact.svg" | head -1 | tr -cd '0-9.e-')
+  pb=$(grep -o 'stroke-width="[^"]*"' "$tmp/$b.min.svg" | head -1 | tr -cd '0-9.e-')
+  awk -v a="$pa" -v b="$pb" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(a > 0 && d <= a / 200 * 1.000001) }' ||
+    bad "$b: pen $pb is not within 1/200 of $pa"
+done
 
 # Shorthands through the real binary, each with the independent check and
 # fewer bytes than the exact output: S (reflected control), H and V, a cubic
