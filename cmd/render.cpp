@@ -189,12 +189,12 @@ void render_curves(const RenderOptions& o, LineReader& in, InputKind kind, Rende
     so.figure.xlabel = o.xlabel;
     so.figure.ylabel = o.ylabel;
     so.figure.font = o.font;
-    for (auto [text, size, option] : {std::tuple{&o.font_size, &so.figure.font_size, "--font-size"},
-                                      std::tuple{&o.marker_size, &so.figure.marker_size, "--marker-size"},
-                                      std::tuple{&o.label_size, &so.figure.label_size, "--label-size"}}) {
+    for (auto [text, length, option] : {std::tuple{&o.font_size, &so.figure.font_size, "--font-size"},
+                                        std::tuple{&o.marker_size, &so.figure.marker_size, "--marker-size"},
+                                        std::tuple{&o.label_size, &so.figure.label_size, "--label-size"}}) {
         if (!*text) continue;
-        *size = parse_font_size(**text);
-        if (!*size)
+        *length = parse_font_size(**text);
+        if (!*length)
             throw Error(kExitUsage, std::string(option) + ": expected a positive size up to 10000 with a unit px, pt, mm, cm "
                                                           "or in (10pt), found " + quote(**text));
     }

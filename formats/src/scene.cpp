@@ -698,9 +698,9 @@ void add_axes(Scene& sc, Canvas& c) {
             // The corner whose box covers the fewest of 17 samples per piece of
             // every path drawn so far (curves and --show's lines; not markers).
             long long fewest = -1;
-            for (LegendCorner c : {LegendCorner::top_right, LegendCorner::top_left, LegendCorner::bottom_left,
+            for (LegendCorner corner : {LegendCorner::top_right, LegendCorner::top_left, LegendCorner::bottom_left,
                                    LegendCorner::bottom_right}) {
-                const Placed p = place(c);
+                const Placed p = place(corner);
                 const Vec2 o = dev(p.corner) + Vec2{p.x0, p.y0};
                 long long n = 0;
                 for (const SceneItem& it : sc.items) {
@@ -712,7 +712,7 @@ void add_axes(Scene& sc, Canvas& c) {
                                 n += q.x >= o.x && q.x <= o.x + bw && q.y >= o.y && q.y <= o.y + bh;
                             }
                 }
-                if (fewest < 0 || n < fewest) fewest = n, where = c;
+                if (fewest < 0 || n < fewest) fewest = n, where = corner;
             }
         }
         const Placed placed = place(where);

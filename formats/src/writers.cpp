@@ -270,7 +270,7 @@ public:
     const MinifyReport* minify_report() const override { return &min_.report(); }
     void finish() override {
         Frame f = frame_for(bounds_, margin_);
-        if (frame_) f = Frame{frame_->x0, frame_->y0, frame_->x1 - frame_->x0, frame_->y1 - frame_->y0, 1};
+        if (frame_) f = Frame{frame_->x0, frame_->y0, frame_->x1 - frame_->x0, frame_->y1 - frame_->y0};
         if (!f.is_finite())
             throw Error(kExitData, out_.name() + ": arithmetic overflow: the curves span more than the double range, "
                                                 "so no SVG frame (viewBox) can hold them");
