@@ -49,6 +49,7 @@
 
 #include <splice/choices.hpp>
 #include <splice/cubic_bezier.hpp>
+#include <splice/progress.hpp>
 
 namespace splice {
 
@@ -75,8 +76,11 @@ double offset_cubic(const CubicBezier& c, double distance, double tolerance, std
                     std::vector<bool>* reversed = nullptr);
 
 // The offset of a chain (consecutive cubics, each starting where the last
-// ended; `closed` when the last ends at the first's start).
-OffsetResult offset_chain(std::span<const CubicBezier> chain, bool closed, const OffsetOptions& options);
+// ended; `closed` when the last ends at the first's start). `progress`, when
+// given, hears the cubics offset and then the reversed stretches searched for
+// their loops (the total grows by their count once they are known).
+OffsetResult offset_chain(std::span<const CubicBezier> chain, bool closed, const OffsetOptions& options,
+                          const ProgressFn& progress = {});
 
 // The measured error of `fit` against the exact offset of c over [u0, u1]
 // (step 3 above).
@@ -108,7 +112,9 @@ struct StrokeOptions {
 // through the joint on the inner side; offsets keep their loops (the nonzero
 // fill covers them as the stroke does). A chain of zero length gives a disc
 // for round caps, an axis-aligned square for square caps, nothing for butt.
-OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options);
+// `progress`, when given, hears the dashes outlined (one unit when solid).
+OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options,
+                            const ProgressFn& progress = {});
 
 // Dashes: the pieces of the chain that the pattern keeps, starting "on" at
 // the chain's start (no dash offset); for a closed chain a dash running

@@ -25,6 +25,7 @@ Vec2 tangent(const CubicBezier& c, double u, bool from_right);
 struct OffsetPiece {
     CubicBezier c;
     bool reversed = false;
+    std::size_t source = 0;  // the source cubic it offsets (a corner's arc: the one before it)
 };
 
 // The raw offset of one cubic at distance d within tol: pieces between cuts,

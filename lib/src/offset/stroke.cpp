@@ -194,14 +194,22 @@ std::vector<std::vector<CubicBezier>> dash_chain(std::span<const CubicBezier> ch
     return out;
 }
 
-OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options) {
+OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options,
+                            const ProgressFn& progress) {
     OffsetResult r;
     if (chain.empty() || !(options.half_width > 0)) return r;
     if (options.dash.empty()) {
         outline_piece(chain, closed, options, r);
+        if (progress) progress(1, 1);
         return r;
     }
-    for (const auto& piece : dash_chain(chain, closed, options.dash)) outline_piece(piece, false, options, r);
+    // Progress: the dashes outlined.
+    const auto dashes = dash_chain(chain, closed, options.dash);
+    for (std::size_t i = 0; i < dashes.size(); ++i) {
+        if (progress && i % 256 == 0) progress(i, dashes.size());
+        outline_piece(dashes[i], false, options, r);
+    }
+    if (progress) progress(dashes.size(), dashes.size());
     return r;
 }
 
