@@ -19,6 +19,7 @@
 #include "commands.hpp"
 #include "output_options.hpp"
 #include "output_names.hpp"
+#include "progress.hpp"
 #include "render_options.hpp"
 #include "tolerance_floor.hpp"
 #include "validators.hpp"
@@ -34,7 +35,7 @@ struct OffsetCmdOptions {
     std::string to;
     double distance = 0;
     CurveOptions curve;
-    bool keep_loops = false, outline = false, verbose = false;
+    bool keep_loops = false, outline = false, verbose = false, quiet = false;
     std::string join, cap, dash;
     std::optional<double> miter_limit;
     int precision = 0;
@@ -50,9 +51,25 @@ void check_options(const OffsetCmdOptions& o) {
     if (o.outline && !(o.distance != 0)) usage_error("--outline needs a non-zero --distance (the stroke is 2·|D| wide)");
 }
 
+// Progress over a whole run, in source cubics: a chain of L cubics reporting
+// `done` of `total` of its own units counts L·done/total.
+struct RunProgress {
+    ProgressLine& line;
+    std::size_t base = 0, total = 0;
+    ProgressFn for_chain(std::size_t cubics) {
+        return [this, cubics](std::size_t done, std::size_t of) {
+            line.update(base + (of > 0 ? cubics * std::min(done, of) / of : 0), total);
+        };
+    }
+    void advance(std::size_t cubics) {
+        base += cubics;
+        line.update(base, total);
+    }
+};
+
 // The offset (or outline) of every subpath of one curve.
 CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, const StrokeOptions& so,
-                          const std::vector<double>& dash) {
+                          const std::vector<double>& dash, RunProgress& progress) {
     CurveRecord out;
     out.info = in.info;
     if (o.outline) {
@@ -76,12 +93,20 @@ CurveRecord offset_record(const CurveRecord& in, const OffsetCmdOptions& o, cons
     for (const auto& sp : in.subpaths) {
         auto chain = cubics_of(sp);
         if (o.outline) {
-            emit(stroke_outline(chain, sp.closed, so));
+            emit(stroke_outline(chain, sp.closed, so, progress.for_chain(chain.size())));
         } else if (dash.empty()) {
-            emit(offset_chain(chain, sp.closed, oo));
+            emit(offset_chain(chain, sp.closed, oo, progress.for_chain(chain.size())));
         } else {
-            for (const auto& piece : dash_chain(chain, sp.closed, dash)) emit(offset_chain(piece, false, oo));
+            const auto pieces = dash_chain(chain, sp.closed, dash);
+            const std::size_t base = progress.base;
+            for (std::size_t i = 0; i < pieces.size(); ++i) {
+                emit(offset_chain(pieces[i], false, oo));
+                progress.base = base + chain.size() * (i + 1) / pieces.size();
+                progress.line.update(progress.base, progress.total);
+            }
+            progress.base = base;
         }
+        progress.advance(chain.size());
     }
     out.accuracy = acc;
     return out;
@@ -136,15 +161,23 @@ int run_offset(const OffsetCmdOptions& o) {
     if (!o.cap.empty()) so.cap = *parse_choice(kCaps, o.cap);
     so.miter_limit = o.miter_limit.value_or(4);
     so.dash = dash;
+    // A long run shows a progress line on a terminal (none with --quiet), counting source cubics.
+    std::size_t cubics = 0;
+    for (const auto& rec : in.curves)
+        for (const auto& sp : rec.subpaths) cubics += sp.segments.size();
+    std::optional<ProgressLine> line;
+    line.emplace(cubics, o.quiet);
+    RunProgress progress{*line, 0, cubics};
     Document doc;
     for (const auto& rec : in.curves) {
-        doc.curves.push_back(offset_record(rec, o, so, dash));
+        doc.curves.push_back(offset_record(rec, o, so, dash, progress));
         for (const auto& sp : doc.curves.back().subpaths)
             for (const auto& s : sp.segments)
                 if (!is_finite(s.c.p0) || !is_finite(s.c.p1) || !is_finite(s.c.p2) || !is_finite(s.c.p3))
                     throw Error(kExitData, curve_label(rec, doc.curves.size() - 1) +
                                                ": the offset leaves the double range (coordinates near 1.8e308)");
     }
+    line.reset();  // erased before anything is written
     Output out(o.output, is_streamable(format), o.input);
     WriterOptions wo;
     wo.precision = o.precision;
@@ -197,6 +230,7 @@ void setup_offset(CLI::App& app) {
     sub->add_option("--cap", opts->cap, "outline open ends: " + choice_list(kCaps) + " (default butt)")
         ->check(one_of(choice_names(kCaps)));
     sub->add_option("--dash", opts->dash, "dash pattern applied first, lengths in input units, e.g. 6,3 (as render)");
+    sub->add_flag("-q,--quiet", opts->quiet, "no progress line on a terminal for a long offset");
     sub->add_flag("-v,--verbose", opts->verbose, "print one line per curve to stderr: segments, tolerance, measured worst error");
     add_precision_option(sub, opts->precision);
     sub->callback(

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <unistd.h>
 
 #include "batch.hpp"
@@ -60,9 +61,12 @@ void ProgressLine::erase() {
 void ProgressLine::tick() {
     std::unique_lock<std::mutex> lock(m_);
     const auto start = Clock::now();
+    // SPLICE_PROGRESS_AFTER=SECONDS draws from the first tick after that (tests: 0).
+    double after = 1.0;
+    if (const char* env = std::getenv("SPLICE_PROGRESS_AFTER")) after = std::max(0.0, std::atof(env));
     while (!cv_.wait_for(lock, std::chrono::milliseconds(200), [this] { return stop_; })) {
         double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-        if (elapsed < 1.0) continue;
+        if (elapsed < after) continue;
         const std::size_t total = total_.load(std::memory_order_relaxed);
         const std::size_t done = std::min(done_.load(std::memory_order_relaxed), total);
         if (total == 0) continue;

@@ -4,7 +4,8 @@
 // --quiet or when stderr is not a terminal. Error lines go through it too,
 // so one mutex orders them and an error erases the bar first (the next tick
 // draws it again below). A batch counts inputs; fit and offset count the
-// pieces lib/ reports through splice::ProgressFn.
+// pieces lib/ reports through splice::ProgressFn. The environment variable
+// SPLICE_PROGRESS_AFTER=SECONDS moves the first draw (tests set 0).
 #pragma once
 
 #include <atomic>

@@ -143,6 +143,8 @@ add_splice_cli_test(cli_option_checks cli/test_option_checks.cpp)
 add_splice_cli_test(cli_hostile cli/test_hostile.cpp)
 add_splice_cli_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
 add_splice_cli_test(cli_hostile_fit_offset cli/test_hostile_fit_offset.cpp)  # fit/offset/flatten limits (tests/hostile/fit/)
+# offset of 2,000 random cubics finishes; its progress line on a terminal only (a pty)
+add_splice_script_test(cli_offset_progress python3 cli/offset_progress.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR})
 add_splice_cli_test(cli_signals cli/test_signals.cpp)
 # Outputs: never over what a run reads, committed with their depfile, no
 # temporary left by a signal at any moment (a preloaded mkstemp sends it).
