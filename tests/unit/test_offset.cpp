@@ -392,3 +392,103 @@ TEST_CASE("loops of a closed offset, across the seam too, are removed and the re
     CHECK(box.width() > 50);     // and it is the inner loop, not a scrap of it
     CHECK(box.height() > 50);
 }
+
+namespace {
+
+// The output sampled as a polyline (each cubic at 33 points).
+std::vector<Vec2> polyline_of(const std::vector<CubicBezier>& out) {
+    std::vector<Vec2> pts;
+    for (const auto& q : out)
+        for (int j = pts.empty() ? 0 : 1; j <= 32; ++j) pts.push_back(q.eval(j / 32.0));
+    return pts;
+}
+
+// The points where the polyline crosses itself (segments not next to each other).
+std::vector<Vec2> self_crossings_of(const std::vector<Vec2>& pts) {
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+        for (std::size_t j = i + 2; j + 1 < pts.size(); ++j) {
+            if (i == 0 && j + 2 == pts.size()) continue;  // a closed polyline's first and last meet
+            Vec2 a = pts[i], b = pts[i + 1], c = pts[j], d = pts[j + 1];
+            double den = cross(b - a, d - c);
+            if (den == 0) continue;
+            double s = cross(c - a, d - c) / den, t = cross(c - a, b - a) / den;
+            if (s > 0 && s < 1 && t > 0 && t < 1) out.push_back(a + s * (b - a));
+        }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("a smooth tight turn: the swallowtail past its cusps is removed, the rest kept and joined") {
+    // cli_offset's tight cubic: its curvature radius falls below 15 at the turn.
+    std::vector<CubicBezier> c{{{0, 0}, {120, 0}, {-40, 60}, {80, 60}}};
+    const double d = 15, tol = 0.01;
+    REQUIRE(offset_cusps(c[0], d).size() == 2);
+    OffsetResult kept = offset_chain(c, false, {d, tol, true});
+    OffsetResult r = offset_chain(c, false, {d, tol, false});
+    REQUIRE(r.paths.size() == 1);
+    const auto& s = r.paths[0].segments;
+    for (std::size_t i = 1; i < s.size(); ++i) CHECK(s[i].p0 == s[i - 1].p3);
+    double m = INFINITY, mk = INFINITY;
+    for (Vec2 p : polyline_of(s)) m = std::min(m, to_output(c, p));
+    for (Vec2 p : polyline_of(kept.paths[0].segments)) mk = std::min(mk, to_output(c, p));
+    CHECK(mk < d - 1);       // the raw offset's swallowtail comes close to the curve
+    CHECK(m >= d - 2 * tol);  // what is left does not
+    CHECK(self_crossings_of(polyline_of(s)).empty());
+    // Both ends are the exact offset's ends.
+    CHECK(distance(s.front().p0, Vec2{0, 15}) < 1e-9);
+    CHECK(distance(s.back().p3, Vec2{80, 75}) < 1e-9);
+}
+
+TEST_CASE("a figure-eight keeps its own crossing and both lobes; only its corners' loops go") {
+    // A bowtie of lines crossing at the origin, closed: the left lobe runs counter-clockwise
+    // (its left offset is inside, with loops at its corners B and A), the right one clockwise
+    // (offset outside, arcs at D and C). Under the old rule every crossing closed a loop, so the
+    // crossing of the two diagonals' offsets near the origin made the whole left lobe a loop
+    // holding reversed arcs, and it was removed.
+    const Vec2 A{-40, -20}, B{-40, 20}, C{40, -20}, D{40, 20};
+    std::vector<CubicBezier> bow{CubicBezier::line(A, D), CubicBezier::line(D, C), CubicBezier::line(C, B),
+                                 CubicBezier::line(B, A)};
+    const double d = 3, tol = 1e-3;
+    OffsetResult r = offset_chain(bow, true, {d, tol, false});
+    OffsetResult kept = offset_chain(bow, true, {d, tol, true});
+    REQUIRE(r.paths.size() == 1);
+    CHECK(r.paths[0].closed);
+    const auto pts = polyline_of(r.paths[0].segments);
+    auto nearest = [&](Vec2 q) {
+        double best = INFINITY;
+        for (Vec2 p : pts) best = std::min(best, distance(p, q));
+        return best;
+    };
+    // Both lobes are there: the left one's inner offset of B→A (x = −37), the right one's outer
+    // offset of D→C (x = 43), with the arcs of radius 3 round D and C.
+    CHECK(nearest({-37, 0}) < 0.3);
+    CHECK(nearest({43, 0}) < 0.3);
+    CHECK(nearest(D + Vec2{3 / std::sqrt(2.0), 3 / std::sqrt(2.0)}) < 0.3);
+    // The figure's own crossing is kept: the offset crosses itself near the origin.
+    auto xs = self_crossings_of(pts);
+    REQUIRE(!xs.empty());
+    for (Vec2 x : xs) CHECK(distance(x, Vec2{0, 0}) < 4 * d);
+    // The corners' loops are gone: away from the origin nothing comes closer than D to the
+    // figure, as the raw offset's loops at B and A do.
+    double m = INFINITY, mk = INFINITY;
+    for (Vec2 p : pts)
+        if (distance(p, Vec2{0, 0}) > 4 * d) m = std::min(m, to_output(bow, p));
+    for (Vec2 p : polyline_of(kept.paths[0].segments))
+        if (distance(p, Vec2{0, 0}) > 4 * d) mk = std::min(mk, to_output(bow, p));
+    CHECK(mk < d - 1);
+    CHECK(m >= d - 2 * tol);
+    // The other side: the right lobe inside, the left outside; the same holds.
+    OffsetResult l = offset_chain(bow, true, {-d, tol, false});
+    REQUIRE(l.paths.size() == 1);
+    const auto lp = polyline_of(l.paths[0].segments);
+    auto lnear = [&](Vec2 q) {
+        double best = INFINITY;
+        for (Vec2 p : lp) best = std::min(best, distance(p, q));
+        return best;
+    };
+    CHECK(lnear({37, 0}) < 0.3);
+    CHECK(lnear({-43, 0}) < 0.3);
+    CHECK(!self_crossings_of(lp).empty());
+}
