@@ -32,14 +32,20 @@
 //     parallel curve of a corner); on the inner side of a corner that arc is
 //     a reversed stretch too.
 //
-// Loops (unless keep_loops): every point where the offset crosses itself
+// Loops (unless keep_loops): a point where the offset crosses itself
 // delimits a loop, the part between its two passages (on a closed offset the
 // shorter of the two parts, which may run across the seam). A loop is removed
 // when it contains a reversed stretch; loops are taken smallest first, a loop
 // containing loops already taken replaces them, one partly overlapping them
-// is left. Crossings that enclose no reversed stretch (an offset of a curve
-// that itself loops) are kept; a reversed stretch that closes no loop (near
-// an open end) is kept.
+// is left. Only the crossings found near a reversed stretch are candidates
+// (loops.cpp, closing_crossings): outward from each stretch, the first
+// window (1, 2, 4, … pieces each side) where the offset before it crosses
+// the offset after it, twice as wide once more, then wider while the pieces
+// gained lie within 2|D| of the stretch or inside the |D| band of the source
+// and the source makes no loop of its own wider than 2|D|. So the offsets of
+// the source's own crossings (a figure-eight's) are kept, and the work grows
+// with the stretches and their windows, not with all the crossings. A
+// reversed stretch that closes no loop (near an open end) is kept.
 // D = 0 gives the source back; zero-length segments are skipped; no output
 // coordinate is ever NaN (non-finite input is the caller's to refuse).
 #pragma once
