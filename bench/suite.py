@@ -4,12 +4,14 @@ same run, on the corpus of gen_corpus.py; prints medians, the ratio to the
 peer, the target and whether it holds.  Absolute times on a shared machine
 drift, so every target is a ratio measured here, now.
 
-usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--runs N]
+usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--runs N] [--only WORD]
   BUILD_DIR   holds splice, the graphics modules (libsplice-rsvg.so, libsplice-poppler.so), bench/flatten_bench
   --corpus    corpus directory (made by bench/gen_corpus.py when missing;
               default BUILD_DIR/bench-corpus)
   --work      scratch directory (default: a temporary one)
   --quick     1e6 instead of 1e7 points, no 1e6-cubic renders (minutes less)
+  --only WORD only the rows of fit and offset against their input's size whose label holds
+              WORD (e.g. `--only offset`); no corpus needed
 
 Peers: rsvg-convert (Debian librsvg2-bin), numpy (python3-numpy), and the npm
 packages @resvg/resvg-js, odiff-bin, pixelmatch, installed by this script
@@ -125,13 +127,69 @@ def ms(s):
     return f"{s * 1e3:.1f} ms" if s < 1 else f"{s:.2f} s"
 
 
+def growth_rows(t, splice, w, runs, only=None):
+    """The rows of fit and offset against the size of their input (issue 21): 1e4 and 1e5
+    pieces, the ratio of the times; `only`: the rows whose label holds that word."""
+    # fit and offset grow about linearly with their input: 1e4 and 1e5 pieces, the ratio of
+    # the times (a quadratic part would make it near 100×). Inputs: a smooth random walk of
+    # cubics as an SVG path (fit simplifies it, offset offsets it), and noisy samples of a
+    # walk for `fit --continuity c2`.
+    def walk_svg(path, n, seed=20261225):
+        rng = random.Random(seed)
+        x = y = a = 0.0
+        parts = ["M 0 0"]
+        for _ in range(n):
+            q = []
+            for _ in range(3):
+                a += (rng.random() - 0.5) * 0.3
+                x += 3 * math.cos(a)
+                y += 3 * math.sin(a)
+                q.append(f"{x:.3f} {y:.3f}")
+            parts.append("C " + " ".join(q))
+        with open(path, "w") as f:
+            f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
+
+    def noisy_points(path, n, seed=20261225):
+        rng = random.Random(seed)
+        x = y = a = 0.0
+        with open(path, "w") as f:
+            for _ in range(n):
+                a += (rng.random() - 0.5) * 0.1
+                x += math.cos(a)
+                y += math.sin(a)
+                f.write(f"{x + rng.gauss(0, 0.05):.4f} {y + rng.gauss(0, 0.05):.4f}\n")
+
+    sys.path.insert(0, HERE)
+    from offset_growth import random_cubics
+    for k in ("1e4", "1e5"):
+        walk_svg(f"{w}/walk_{k}.svg", int(float(k)))
+        noisy_points(f"{w}/noisy_{k}.txt", int(float(k)))
+        random_cubics(f"{w}/random_{k}.svg", int(float(k)))
+    for label, make in (
+            ("`fit` of an SVG path, 1e4 → 1e5 cubics", lambda k: f"{splice} fit {w}/walk_{k}.svg --tolerance 0.5 -o {w}/fit.svg"),
+            ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
+             lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg"),
+            ("`offset` of an SVG path, 1e4 → 1e5 cubics",
+             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 4 --tolerance 0.01 -o {w}/off.svg"),
+            ("`offset --outline --dash 2,1`, 1e4 → 1e5 cubics",
+             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 1 --tolerance 0.01 --outline --dash 2,1 -o {w}/dash.svg"),
+            ("`offset` of random cubics in a box (bench/offset_growth.py), 1e4 → 1e5 cubics",
+             lambda k: f"{splice} offset {w}/random_{k}.svg --distance 2 --tolerance 0.01 -o {w}/off.svg")):
+        if only and only not in label:
+            continue
+        a = median_s(make("1e4"), max(2, runs // 2), w)
+        b = median_s(make("1e5"), max(1, runs // 5), w)
+        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+
+
+
 def main(argv):
     args = argv[1:]
     if not args or args[0].startswith("-"):
         print(__doc__)
         return 64
     build = os.path.abspath(args[0])
-    opt = {"--corpus": os.path.join(build, "bench-corpus"), "--work": None, "--runs": "5"}
+    opt = {"--corpus": os.path.join(build, "bench-corpus"), "--work": None, "--runs": "5", "--only": None}
     quick = "--quick" in args
     for k in opt:
         if k in args:
@@ -143,10 +201,15 @@ def main(argv):
     work = opt["--work"] or tempfile.mkdtemp(prefix="splice-suite-")
     os.makedirs(work, exist_ok=True)  # a --work folder that does not exist yet
     corpus = os.path.abspath(opt["--corpus"])
-    ensure_corpus(corpus, quick)
     splice = os.path.join(build, "splice")
     t = Table()
     w = work
+    if opt["--only"]:  # only rows of the growth table
+        growth_rows(t, splice, w, runs, opt["--only"])
+        print()
+        print(t.markdown())
+        return 0
+    ensure_corpus(corpus, quick)
 
     # start-up: convert a 10-point .pts to an SVG file, against a C++ hello world
     with open(os.path.join(w, "ten.pts"), "w") as f:
@@ -284,49 +347,7 @@ def main(argv):
     else:
         t.skip(name, "rsvg-convert missing (apt-get install librsvg2-bin)")
 
-    # fit and offset grow about linearly with their input: 1e4 and 1e5 pieces, the ratio of
-    # the times (a quadratic part would make it near 100×). Inputs: a smooth random walk of
-    # cubics as an SVG path (fit simplifies it, offset offsets it), and noisy samples of a
-    # walk for `fit --continuity c2`.
-    def walk_svg(path, n, seed=20261225):
-        rng = random.Random(seed)
-        x = y = a = 0.0
-        parts = ["M 0 0"]
-        for _ in range(n):
-            q = []
-            for _ in range(3):
-                a += (rng.random() - 0.5) * 0.3
-                x += 3 * math.cos(a)
-                y += 3 * math.sin(a)
-                q.append(f"{x:.3f} {y:.3f}")
-            parts.append("C " + " ".join(q))
-        with open(path, "w") as f:
-            f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
-
-    def noisy_points(path, n, seed=20261225):
-        rng = random.Random(seed)
-        x = y = a = 0.0
-        with open(path, "w") as f:
-            for _ in range(n):
-                a += (rng.random() - 0.5) * 0.1
-                x += math.cos(a)
-                y += math.sin(a)
-                f.write(f"{x + rng.gauss(0, 0.05):.4f} {y + rng.gauss(0, 0.05):.4f}\n")
-
-    for k in ("1e4", "1e5"):
-        walk_svg(f"{w}/walk_{k}.svg", int(float(k)))
-        noisy_points(f"{w}/noisy_{k}.txt", int(float(k)))
-    for label, make in (
-            ("`fit` of an SVG path, 1e4 → 1e5 cubics", lambda k: f"{splice} fit {w}/walk_{k}.svg --tolerance 0.5 -o {w}/fit.svg"),
-            ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
-             lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg"),
-            ("`offset` of an SVG path, 1e4 → 1e5 cubics",
-             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 4 --tolerance 0.01 -o {w}/off.svg"),
-            ("`offset --outline --dash 2,1`, 1e4 → 1e5 cubics",
-             lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 1 --tolerance 0.01 --outline --dash 2,1 -o {w}/dash.svg")):
-        a = median_s(make("1e4"), max(2, runs // 2), w)
-        b = median_s(make("1e5"), max(1, runs // 5), w)
-        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+    growth_rows(t, splice, w, runs)
 
     print()
     print(t.markdown())
