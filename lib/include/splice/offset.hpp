@@ -32,14 +32,20 @@
 //     parallel curve of a corner); on the inner side of a corner that arc is
 //     a reversed stretch too.
 //
-// Loops (unless keep_loops): every point where the offset crosses itself
+// Loops (unless keep_loops): a point where the offset crosses itself
 // delimits a loop, the part between its two passages (on a closed offset the
 // shorter of the two parts, which may run across the seam). A loop is removed
 // when it contains a reversed stretch; loops are taken smallest first, a loop
 // containing loops already taken replaces them, one partly overlapping them
-// is left. Crossings that enclose no reversed stretch (an offset of a curve
-// that itself loops) are kept; a reversed stretch that closes no loop (near
-// an open end) is kept.
+// is left. Only the crossings found near a reversed stretch are candidates
+// (loops.cpp, closing_crossings): outward from each stretch, the first
+// window (1, 2, 4, … pieces each side) where the offset before it crosses
+// the offset after it, twice as wide once more, then wider while the pieces
+// gained lie within 2|D| of the stretch or inside the |D| band of the source
+// and the source makes no loop of its own wider than 2|D|. So the offsets of
+// the source's own crossings (a figure-eight's) are kept, and the work grows
+// with the stretches and their windows, not with all the crossings. A
+// reversed stretch that closes no loop (near an open end) is kept.
 // D = 0 gives the source back; zero-length segments are skipped; no output
 // coordinate is ever NaN (non-finite input is the caller's to refuse).
 #pragma once
@@ -49,6 +55,7 @@
 
 #include <splice/choices.hpp>
 #include <splice/cubic_bezier.hpp>
+#include <splice/progress.hpp>
 
 namespace splice {
 
@@ -75,8 +82,11 @@ double offset_cubic(const CubicBezier& c, double distance, double tolerance, std
                     std::vector<bool>* reversed = nullptr);
 
 // The offset of a chain (consecutive cubics, each starting where the last
-// ended; `closed` when the last ends at the first's start).
-OffsetResult offset_chain(std::span<const CubicBezier> chain, bool closed, const OffsetOptions& options);
+// ended; `closed` when the last ends at the first's start). `progress`, when
+// given, hears the cubics offset and then the reversed stretches searched for
+// their loops (the total grows by their count once they are known).
+OffsetResult offset_chain(std::span<const CubicBezier> chain, bool closed, const OffsetOptions& options,
+                          const ProgressFn& progress = {});
 
 // The measured error of `fit` against the exact offset of c over [u0, u1]
 // (step 3 above).
@@ -108,7 +118,9 @@ struct StrokeOptions {
 // through the joint on the inner side; offsets keep their loops (the nonzero
 // fill covers them as the stroke does). A chain of zero length gives a disc
 // for round caps, an axis-aligned square for square caps, nothing for butt.
-OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options);
+// `progress`, when given, hears the dashes outlined (one unit when solid).
+OffsetResult stroke_outline(std::span<const CubicBezier> chain, bool closed, const StrokeOptions& options,
+                            const ProgressFn& progress = {});
 
 // Dashes: the pieces of the chain that the pattern keeps, starting "on" at
 // the chain's start (no dash offset); for a closed chain a dash running
