@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Seeded inputs for the growth rows of `splice fit` (bench/suite.py, bench/RESULTS.md).
+"""Seeded inputs for the growth rows of `splice fit` and `splice offset` (bench/suite.py,
+bench/offset_growth.py, bench/RESULTS.md).
 
 usage: bench/fit_inputs.py KIND N OUT [--seed S]
   box     an SVG path of N cubics whose control points are random in one fixed
@@ -31,7 +32,7 @@ def box_svg(n, seed=SEED, side=1000.0):
 
 
 def walk_svg(n, seed=SEED, turn=0.6, step=3.0):
-    """bench/suite.py's walk of cubics; `turn` is the largest turn per control point."""
+    """A walk of cubics; `turn` is the largest turn per control point."""
     rng = random.Random(seed)
     x = y = a = 0.0
     parts = ["M 0 0"]

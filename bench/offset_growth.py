@@ -10,45 +10,25 @@ Inputs, one SVG path each (a chain: every cubic starts where the last ended):
   random  cubics with random control points in one fixed 1000 × 1000 box (seed 21): the chain
           crosses itself about n² times and is tight at many places;
   curly   a random walk of cubics, turns of ±0.6 rad per 3 units (seed 20261225), as
-          bench/suite.py's walk_svg with a larger turn.
+          bench/suite.py's walk with a larger turn (both from bench/fit_inputs.py).
 The offset options default to `--distance 2 --tolerance 0.01` (as bench/RESULTS.md's rows).
 --write-only writes the inputs into --work and prints their paths (for other benches and tests).
 """
-import math
 import os
-import random
 import subprocess
 import sys
 import tempfile
 
-
-def random_cubics(path, n, seed=21, size=1000.0):
-    rng = random.Random(seed)
-    pt = lambda: f"{rng.uniform(0, size):.3f} {rng.uniform(0, size):.3f}"
-    parts = ["M " + pt()]
-    for _ in range(n):
-        parts.append("C " + " ".join(pt() for _ in range(3)))
-    write_svg(path, parts)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fit_inputs  # noqa: E402  (the seeded generators, one for every bench)
 
 
-def curly_walk(path, n, seed=20261225, turn=0.6):
-    rng = random.Random(seed)
-    x = y = a = 0.0
-    parts = ["M 0 0"]
-    for _ in range(n):
-        q = []
-        for _ in range(3):
-            a += (rng.random() - 0.5) * 2 * turn
-            x += 3 * math.cos(a)
-            y += 3 * math.sin(a)
-            q.append(f"{x:.3f} {y:.3f}")
-        parts.append("C " + " ".join(q))
-    write_svg(path, parts)
+def random_cubics(path, n, seed=21):
+    fit_inputs.write("box", n, path, seed)
 
 
-def write_svg(path, parts):
-    with open(path, "w") as f:
-        f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
+def curly_walk(path, n, seed=fit_inputs.SEED):
+    fit_inputs.write("curly", n, path, seed)
 
 
 KINDS = {"random": random_cubics, "curly": curly_walk}

@@ -123,6 +123,16 @@ class Table:
         return "\n".join(lines)
 
 
+def growth_row(t, label, make, runs, w, only=None):
+    """One row of the growth table: make(k) is the command at 1e4 and 1e5 pieces; the ratio of
+    the median times against ≤ 15× (a quadratic part would make it near 100×)."""
+    if only and only not in label:
+        return
+    a = median_s(make("1e4"), max(2, runs // 2), w)
+    b = median_s(make("1e5"), max(1, runs // 5), w)
+    t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+
+
 def fit_growth_rows(t, splice, w, runs, only=None):
     """`fit` grows about linearly with its input: 1e4 and 1e5 pieces of bench/fit_inputs.py's
     seeded inputs (a curly walk of cubics, random cubics in one box, noisy points for c2), the
@@ -142,11 +152,7 @@ def fit_growth_rows(t, splice, w, runs, only=None):
              lambda k: f"{splice} fit {w}/box_{k}.svg --tolerance 5 -o {w}/fit.svg"),
             ("`fit --continuity c2`, 1e4 → 1e5 noisy points",
              lambda k: f"{splice} fit {w}/noisy_{k}.txt --tolerance 0.2 --continuity c2 -o {w}/fit2.svg")):
-        if only and only not in label:
-            continue
-        a = median_s(make("1e4"), max(2, runs // 2), w)
-        b = median_s(make("1e5"), max(1, runs // 5), w)
-        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+        growth_row(t, label, make, runs, w, only)
 
 
 def ms(s):
@@ -160,26 +166,12 @@ def growth_rows(t, splice, w, runs, only=None):
     # an SVG path and on random cubics in a box (bench/offset_growth.py), the input whose
     # crossings made the old loop rule quadratic.
     fit_growth_rows(t, splice, w, runs, only)
-    def walk_svg(path, n, seed=20261225):
-        rng = random.Random(seed)
-        x = y = a = 0.0
-        parts = ["M 0 0"]
-        for _ in range(n):
-            q = []
-            for _ in range(3):
-                a += (rng.random() - 0.5) * 0.3
-                x += 3 * math.cos(a)
-                y += 3 * math.sin(a)
-                q.append(f"{x:.3f} {y:.3f}")
-            parts.append("C " + " ".join(q))
-        with open(path, "w") as f:
-            f.write('<svg xmlns="http://www.w3.org/2000/svg"><path d="' + " ".join(parts) + '"/></svg>\n')
-
     sys.path.insert(0, HERE)
-    from offset_growth import random_cubics
+    import fit_inputs
     for k in ("1e4", "1e5"):
-        walk_svg(f"{w}/walk_{k}.svg", int(float(k)))
-        random_cubics(f"{w}/random_{k}.svg", int(float(k)))
+        with open(f"{w}/walk_{k}.svg", "w") as f:
+            f.write(fit_inputs.walk_svg(int(float(k)), turn=0.15))
+        fit_inputs.write("box", int(float(k)), f"{w}/random_{k}.svg", seed=21)  # offset_growth.py's random
     for label, make in (
             ("`offset` of an SVG path, 1e4 → 1e5 cubics",
              lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 4 --tolerance 0.01 -o {w}/off.svg"),
@@ -187,11 +179,7 @@ def growth_rows(t, splice, w, runs, only=None):
              lambda k: f"{splice} offset {w}/walk_{k}.svg --distance 1 --tolerance 0.01 --outline --dash 2,1 -o {w}/dash.svg"),
             ("`offset` of random cubics in a box (bench/offset_growth.py), 1e4 → 1e5 cubics",
              lambda k: f"{splice} offset {w}/random_{k}.svg --distance 2 --tolerance 0.01 -o {w}/off.svg")):
-        if only and only not in label:
-            continue
-        a = median_s(make("1e4"), max(2, runs // 2), w)
-        b = median_s(make("1e5"), max(1, runs // 5), w)
-        t.add(label, f"{ms(a)} → {ms(b)}", "linear: 10×", f"{b / a:.1f}×", "≤ 15×", b / a <= 15)
+        growth_row(t, label, make, runs, w, only)
 
 
 def main(argv):
