@@ -11,6 +11,7 @@ add_library(splice_formats STATIC
   src/depfile.cpp
   src/image_diff.cpp
   src/scene.cpp
+  src/axes.cpp
   src/canvas.cpp
   src/figure.cpp
   src/errors.cpp
