@@ -16,6 +16,7 @@ add_library(splice_curves STATIC
   src/fit_points/polyline.cpp
   src/fit_points/spline.cpp
   src/flatten.cpp
+  src/flatten_optimal.cpp
   src/frame.cpp
   src/interpolate.cpp
   src/nurbs.cpp
@@ -37,7 +38,7 @@ target_link_libraries(splice_curves PRIVATE $<BUILD_INTERFACE:splice_warnings>)
 set_target_properties(splice_curves PROPERTIES OUTPUT_NAME splice-curves EXPORT_NAME curves)
 install(TARGETS splice_curves EXPORT spliceTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/splice DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
-# flatten.cpp's hot loops take square roots of values they know are not negative (or
+# flatten.cpp's and flatten_optimal.cpp's hot loops take square roots of values they know are not negative (or
 # NaN, which they test for themselves) and never read errno: without errno, std::sqrt
 # is one instruction instead of one plus a test and a call that is never taken.
-set_source_files_properties(src/flatten.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(src/flatten.cpp src/flatten_optimal.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
