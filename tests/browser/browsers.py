@@ -16,20 +16,21 @@ import tempfile
 import time
 
 
+def installed(package, *names):
+    """The first of names on PATH; without one, the test fails naming the package."""
+    for name in names:
+        if shutil.which(name):
+            return shutil.which(name)
+    print(f"{package} is not installed (make test installs it: apt-get install {package})")
+    sys.exit(1)
+
+
 def chromium_exe():
-    exe = shutil.which("chromium") or shutil.which("chromium-browser")
-    if not exe:
-        print("chromium is not installed (make test installs it: apt-get install chromium)")
-        sys.exit(1)
-    return exe
+    return installed("chromium", "chromium", "chromium-browser")
 
 
 def firefox_exe():
-    exe = shutil.which("firefox-esr") or shutil.which("firefox")
-    if not exe:
-        print("firefox-esr is not installed (make test installs it: apt-get install firefox-esr)")
-        sys.exit(1)
-    return exe
+    return installed("firefox-esr", "firefox-esr", "firefox")
 
 
 def chromium_screenshot(url, width, height, out):
