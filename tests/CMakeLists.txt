@@ -125,7 +125,7 @@ add_splice_cli_test(cli_analysis cli/test_analysis_cli.cpp)
 add_splice_cli_test(cli_fit cli/test_fit.cpp)
 add_splice_cli_test(cli_fit_noise cli/test_fit_noise.cpp)  # "noise smaller than TOL makes no corner"
 # fit's progress line on a terminal (a pseudo-terminal), not with --quiet nor into a file
-add_splice_script_test(cli_fit_progress python3 cli/check_fit_progress.py $<TARGET_FILE:splice>)
+add_splice_script_test(cli_fit_progress python3 cli/progress_line.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR} fit)
 add_splice_cli_test(cli_offset cli/test_offset.cpp)
 add_splice_cli_test(cli_render cli/test_render.cpp)
 add_splice_cli_test(cli_tikz cli/test_tikz.cpp)  # render -f tikz, set by pdflatex, against the PNG
@@ -146,7 +146,7 @@ add_splice_cli_test(cli_hostile cli/test_hostile.cpp)
 add_splice_cli_test(cli_hostile_svg_png cli/test_hostile_svg_png.cpp)
 add_splice_cli_test(cli_hostile_fit_offset cli/test_hostile_fit_offset.cpp)  # fit/offset/flatten limits (tests/hostile/fit/)
 # offset of 2,000 random cubics finishes; its progress line on a terminal only (a pty)
-add_splice_script_test(cli_offset_progress python3 cli/offset_progress.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR})
+add_splice_script_test(cli_offset_progress python3 cli/progress_line.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR} offset)
 add_splice_cli_test(cli_signals cli/test_signals.cpp)
 # Outputs: never over what a run reads, committed with their depfile, no
 # temporary left by a signal at any moment (a preloaded mkstemp sends it).
