@@ -9,9 +9,12 @@ distance`); TOL = max(that distance, 1e-4 of the drawing's larger side);
 splice convert --max-error TOL from the same original (the .pts for a figure,
 the SVG itself otherwise), checked by `splice distance --max-distance TOL`.
 Bytes of the whole file and of the `d` data alone, against the target
-≤ 0.8× svgo's; time of one splice process against svgo's optimize() in-process
-(node start-up not counted), medians of 5. svgo missing: skipped with its
-install command.
+≤ 0.8× svgo's; time of one splice process (median of 5, its start-up counted)
+against svgo's optimize() in-process, node's start-up and svgo's import not
+counted: both svgo's first call (what one `svgo in.svg` pays beyond node's
+start: svgo's code not yet compiled by the JIT) and its warm median of 5 (svgo
+inside a long-running process). svgo missing: skipped with its install
+command.
 """
 import os, re, statistics, subprocess, sys, tempfile, time
 
@@ -21,6 +24,13 @@ src = os.path.dirname(here)
 
 def run(cmd):
     return subprocess.run(cmd, capture_output=True, text=True)
+
+
+def timed(cmd):
+    """Seconds of one run of cmd, as a shell or make runs it (spawn to exit)."""
+    t = time.perf_counter()
+    subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return time.perf_counter() - t
 
 
 def d_bytes(path):
@@ -79,26 +89,23 @@ def main(argv):
                 if f.endswith(".svg"):
                     p = os.path.join(root, f)
                     inputs.append((os.path.relpath(p, conf), p, p))
-    print("| input | TOL | splice bytes (d) | svgo bytes (d) | whole | d | splice distance | splice ms | svgo ms | time |")
+    print("| input | TOL | splice bytes (d) | svgo bytes (d) | whole | d | splice distance | splice ms | svgo ms first / warm | time vs first / warm |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     fails = 0
-    met = {"whole": 0, "d": 0, "time": 0, "rows": 0}
+    met = {"whole": 0, "d": 0, "time": 0, "warm": 0, "rows": 0}
     for name, svg, source in inputs:
         out_svgo = os.path.join(work, "o.svgo.svg")
         r = run(["node", os.path.join(here, "svgo_peer.mjs"), mods, svg, out_svgo, "5"])
         if r.returncode != 0:
             print(f"| {name} | svgo failed: {r.stderr.strip()[:80]} |")
             continue
-        svgo_s = float(r.stdout.strip())
+        svgo_first, svgo_s = (float(x) for x in r.stdout.split())
         tol = max(distance(svg, out_svgo, splice), 1e-4 * extent(svg))
         tol = float(f"{tol:.3g}") if tol > 0 else 1e-4
         out = os.path.join(work, "o.splice.svg")
         cmd = [splice, "convert", "--max-error", repr(tol), source, "-o", out]
-        times = []
-        for _ in range(5):
-            t = time.perf_counter()
-            ok = run(cmd).returncode == 0
-            times.append(time.perf_counter() - t)
+        ok = run(cmd).returncode == 0
+        times = [timed(cmd) for _ in range(5)]
         check = run([splice, "distance", svg, out, "--max-distance", repr(tol)])
         dist = distance(svg, out, splice)
         if not ok:
@@ -110,14 +117,19 @@ def main(argv):
         met["rows"] += 1
         met["whole"] += sb <= 0.8 * vb
         met["d"] += vd == 0 or sd <= 0.8 * vd
-        met["time"] += sp <= svgo_s
+        met["time"] += sp <= svgo_first
+        met["warm"] += sp <= svgo_s
         good = ok and check.returncode == 0
         fails += not good
         mark = lambda x, lim: f"{x:.2f}×" + ("" if x <= lim else " ✗")
         print(f"| {name} | {tol:.3g} | {sb} ({sd}) | {vb} ({vd}) | {mark(sb / vb, 0.8)} | {mark(sd / vd, 0.8) if vd else '-'} | "
-              f"{dist:.3g}{'' if good else ' ✗ above TOL'} | {sp * 1e3:.1f} | {svgo_s * 1e3:.1f} | {mark(sp / svgo_s, 1.0)} |")
+              f"{dist:.3g}{'' if good else ' ✗ above TOL'} | {sp * 1e3:.1f} | {svgo_first * 1e3:.1f} / {svgo_s * 1e3:.1f} | "
+              f"{mark(sp / svgo_first, 1.0)} / {mark(sp / svgo_s, 1.0)} |")
+    floor = statistics.median(timed(["/bin/true"]) for _ in range(20))
     print("target: bytes ≤ 0.8× svgo (whole file and d), distance ≤ TOL, time ≤ 1.0× svgo")
-    print(f"met on {met['rows']} files: whole {met['whole']}, d {met['d']}, time {met['time']}; "
+    print(f"a process that does nothing (/bin/true), timed the same way as splice: {floor * 1e3:.2f} ms")
+    print(f"met on {met['rows']} files: whole {met['whole']}, d {met['d']}, time vs svgo's first call {met['time']}, "
+          f"vs its warm median {met['warm']}; "
           f"distance above TOL: {fails}")
     return 1 if fails else 0
 

@@ -1,5 +1,9 @@
 // svgo's default preset on one SVG, in-process: writes the result to OUT and
-// prints the median seconds of RUNS optimize() calls (node start-up excluded).
+// prints the seconds of the first optimize() call (what one `svgo in.svg` pays
+// once node has started and svgo is imported: its code is not yet compiled
+// by the JIT) and the median of RUNS calls (warm: svgo inside a long-running
+// process, e.g. a bundler's plugin). Node's start-up and the import are not
+// counted in either.
 // Usage: node bench/svgo_peer.mjs NODE_MODULES IN OUT RUNS
 import { readFileSync, writeFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
@@ -15,5 +19,6 @@ for (let i = 0; i < Number(runs); i++) {
   times.push(Number(process.hrtime.bigint() - t) / 1e9);
 }
 writeFileSync(output, out);
+const first = times[0];
 times.sort((a, b) => a - b);
-console.log(times[Math.floor(times.length / 2)]);
+console.log(first, times[Math.floor(times.length / 2)]);
