@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 
 #include <splice/formats/errors.hpp>
@@ -284,10 +285,16 @@ public:
         double pen = kDefaultPenPx / s.pen_scale;
         // The pen's edge moves by at most half of this: within TOL, and within 1/200 of the pen.
         double pen_slack = std::min(tol_, pen / 200);
+        // The stroke most paths draw with goes on <svg> (a path without one draws black).
+        std::map<std::string, int> strokes;
+        for (const Curve& c : curves_) ++strokes[stroke_of(c.style)];
+        if (!strokes.empty())
+            shared_stroke_ = std::max_element(strokes.begin(), strokes.end(),
+                                              [](const auto& a, const auto& b) { return a.second < b.second; })->first;
         out_.write("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + s.width + "\" height=\"" + s.height + "\" viewBox=\"" +
                    x0 + ' ' + y0 + ' ' + shortest_decimal_in(w, w + tol_, w) + ' ' + shortest_decimal_in(h, h + tol_, h) +
                    "\"" + (s.stretched ? " preserveAspectRatio=\"none\"" : "") +
-                   " fill=\"none\" stroke=\"#000\" stroke-width=\"" + shortest_decimal_in(pen - pen_slack, pen + pen_slack, pen) +
+                   " fill=\"none\" stroke=\"" + shared_stroke_ + "\" stroke-width=\"" + shortest_decimal_in(pen - pen_slack, pen + pen_slack, pen) +
                    "\" stroke-linecap=\"round\"" + (joints_ ? " stroke-linejoin=\"round\"" : "") + ">");
         const bool flip = y_up_option_.value_or(y_up_);
         for (const Curve& c : curves_) {
@@ -328,13 +335,17 @@ private:
     void end() {
         if (closed_ && started_) curves_.back().ops.push_back({'Z', {}, {}, {}}), joints_ = true;
     }
+    static std::string paint_value(const Paint& p) { return p.none ? std::string("none") : short_hex(p.color); }
+    static std::string stroke_of(const CurveStyle& st) { return st.stroke ? paint_value(*st.stroke) : "#000"; }
     void write_style(const CurveStyle& st, double pen_scale) {
         auto paint = [&](const char* name, const std::optional<Paint>& p) {
             if (!p) return;
-            out_.write(std::string(" ") + name + "=\"" + (p->none ? std::string("none") : short_hex(p->color)) + "\"");
+            out_.write(std::string(" ") + name + "=\"" + paint_value(*p) + "\"");
             if (!p->none && p->color.a < 1) out_.write(std::string(" ") + name + "-opacity=\"" + number_string(p->color.a) + "\"");
         };
-        paint("stroke", st.stroke);
+        if (std::string stroke = stroke_of(st); stroke != shared_stroke_) out_.write(" stroke=\"" + stroke + "\"");
+        if (st.stroke && !st.stroke->none && st.stroke->color.a < 1)
+            out_.write(" stroke-opacity=\"" + number_string(st.stroke->color.a) + "\"");
         paint("fill", st.fill);
         auto user = [&](const Length& l) { return number_string(l.on_output() ? l.user(pen_scale) : l.value); };
         if (st.stroke_width) out_.write(" stroke-width=\"" + user(*st.stroke_width) + "\"");
@@ -356,6 +367,7 @@ private:
     bool y_up_ = false, closed_ = false, started_ = false, joints_ = false;
     long long segments_ = 0;
     std::vector<Curve> curves_;
+    std::string shared_stroke_ = "#000";
     Rect bounds_;
 };
 

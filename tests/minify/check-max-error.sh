@@ -77,6 +77,22 @@ for f in "$figures"/*.pts; do
     bad "$b: pen $pb is not within 1/200 of $pa"
 done
 
+# The short SVG draws the same picture (librsvg, `splice render`): at a TOL of
+# 1/50 px the PNGs of the exact and the short SVG are equal but for a few
+# anti-aliased edge pixels; a figure whose curves mostly share a colour (hoisted
+# onto <svg>) beside one drawn in the default black, which must then say so.
+printf 'basis bezier\ncurve a\nstroke #d62728\n0 0\n1 2\n2 2\n3 0\ncurve b\nstroke #d62728\n0 1\n1 3\n2 3\n3 1\ncurve c\n0 2\n1 4\n2 4\n3 2\n' > "$tmp/mixed.pts"
+for f in "$tmp/mixed.pts" "$figures"/*.pts; do
+  b=$(basename "$f" .pts)
+  "$splice" convert "$f" -o "$tmp/$b.look.svg" && "$splice" convert --max-error 0.02px "$f" -o "$tmp/$b.look.min.svg" &&
+    "$splice" render "$tmp/$b.look.svg" -o "$tmp/$b.look.png" && "$splice" render "$tmp/$b.look.min.svg" -o "$tmp/$b.look.min.png" ||
+    { bad "$b: convert or render failed"; continue; }
+  "$splice" compare "$tmp/$b.look.min.png" "$tmp/$b.look.png" --threshold 0.1 --ignore-antialiasing --max-diff-pixels 8 >"$tmp/$b.look.txt" ||
+    bad "$b: the short SVG draws another picture: $(cat "$tmp/$b.look.txt")"
+done
+grep -q '<path id="c" stroke="#000"' "$tmp/mixed.look.min.svg" && grep -q '<svg [^>]*stroke="#d62728"' "$tmp/mixed.look.min.svg" ||
+  bad "mixed strokes: the shared one is not on <svg> or the black one lost its colour: $(cat "$tmp/mixed.look.min.svg")"
+
 # Shorthands through the real binary, each with the independent check and
 # fewer bytes than the exact output: S (reflected control), H and V, a cubic
 # within TOL of its chord written as a line, implicit repeats.
