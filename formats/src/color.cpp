@@ -285,4 +285,20 @@ std::string to_hex(const Color& c) {
     return s;
 }
 
+std::optional<std::string> shortest_color(std::string_view text) {
+    auto c = parse_color(text);
+    if (!c || c->a != 1) return std::nullopt;
+    std::uint32_t rgb = 0;
+    for (double v : {c->r, c->g, c->b}) {
+        double b = v * 255;
+        if (std::fabs(b - std::round(b)) > 1e-9) return std::nullopt;
+        rgb = rgb << 8 | static_cast<std::uint32_t>(std::lround(b));
+    }
+    std::string best = to_hex(*c);
+    if (best[1] == best[2] && best[3] == best[4] && best[5] == best[6]) best = {'#', best[1], best[3], best[5]};
+    for (const Named& n : kNamed)
+        if (n.rgb == rgb && std::string_view(n.name).size() < best.size()) best = n.name;
+    return best;
+}
+
 }  // namespace splice::formats

@@ -9,6 +9,7 @@
 //   svg_shapes.cpp    path, rect, circle, ellipse, line, polyline, polygon as M/L/C/Z
 //   svg_sinks.cpp     PathSink adapters: transform, overflow check, into a CurveHandler
 //   svg_rewrite.cpp   document mode: the SVG written again with shapes as <path>
+//   svg_short.cpp     document mode under --max-error: what the short document drops
 // Before them, xml_prepare.cpp prepares the bytes (xml_prepare.hpp) and
 // line_index.hpp turns offsets into the lines and columns of messages.
 #pragma once
@@ -174,6 +175,11 @@ struct Context {
     bool dashed = false;
     // Inherited marker properties (start, mid, end) other than none.
     bool markers[3] = {false, false, false};
+    // The short document (--max-error, svg_short.cpp): inherited properties
+    // whose value is not the initial one (a bit per property), and whether
+    // whitespace and text are content here.
+    unsigned nondefault = 0;
+    bool verbatim = false;
 };
 
 struct Rewrite;  // svg_rewrite.cpp
@@ -250,6 +256,27 @@ private:
     void write_view_box(const std::optional<ViewBox>& vb);
     void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale);
     void write_children(const pugi::xml_node& e, Kind k, const Context& cc);
+    std::string min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
+                               MinifyReport& report);
+    void add_to_report(const MinifyReport& m1, double drawn_scale);
+    std::string shape_name(const pugi::xml_node& e) const;
+    bool bare_group(const pugi::xml_node& e, const Rewrite& r, unsigned parent) const;
+
+    // svg_short.cpp: the short document (--max-error).
+    struct ShapeElement {
+        std::string attrs;  // the geometry attributes, each with its leading space
+        double bound = 0;   // how far any point of the outline moved, at most
+        Vec2 where;
+    };
+    void short_prepare();
+    bool kept_id(const pugi::xml_node& e) const;
+    bool short_drops_element(const pugi::xml_node& e);
+    bool has_kept_id_within(const pugi::xml_node& e);
+    bool draws_children(const pugi::xml_node& e);
+    void short_inherit(const pugi::xml_node& e, Context& cc);
+    bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
+    std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
+    std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Affine& m, double tol) const;
 
     const SvgOptions& o_;
     std::string file_;
@@ -272,6 +299,13 @@ private:
     long long expansions_ = 0;
     bool in_use_ = false;
     std::unordered_set<const void*> no_bake_;
+    // The short document (svg_short.cpp).
+    bool short_ = false;
+    bool keep_ids_ = false;       // a <style>, <script>, animation or handler may find any id
+    bool keep_defaults_ = false;  // a <style> may set what an attribute overrides
+    std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;
+    std::unordered_set<const void*> use_tree_;  // drawn by a <use>: inherits from it
+    std::unordered_map<const void*, bool> draws_memo_;
 };
 
 }  // namespace splice::formats::svg

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstring>
 
 #include <splice/formats/errors.hpp>
 #include <splice/formats/number.hpp>
@@ -11,21 +12,24 @@
 
 namespace splice::formats::svg {
 
+constexpr const char* kUnmark = " marker-start=\"none\" marker-mid=\"none\" marker-end=\"none\"";
+
 void Walker::document(Output& out) {
     out_ = &out;
     if (!o_.keep_transforms) mark_use_ancestors();
-    out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    if (o_.max_error > 0) short_prepare();
+    if (!short_) out.write("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     for (auto n : doc_.children()) {
         if (n.type() == pugi::node_element) {
             Context ctx;
             ctx.vp = viewport_of(n, ctx);
             ctx.font_size = font_size_of(n, ctx.font_size, ctx.vp);
             write_element(n, ctx, true);
-        } else {
+        } else if (!short_) {
             write_node(n);
         }
     }
-    out.put('\n');
+    if (!short_) out.put('\n');
 }
 
 // Ancestors of elements a <use> refers to: their transforms must stay
@@ -55,8 +59,23 @@ void Walker::write_number(double v) {
 }
 
 void Walker::write_matrix(const Affine& m) {
-    out_->write(" transform=\"matrix(");
     double v[6] = {m.a, m.b, m.c, m.d, m.e, m.f};
+    if (short_ && m.b == 0 && m.c == 0) {
+        // The same matrix, shorter: translate(e f) or scale(a d), the second number dropped when it may be.
+        bool move = m.a == 1 && m.d == 1, scale = m.e == 0 && m.f == 0;
+        if (move || scale) {
+            out_->write(move ? " transform=\"translate(" : " transform=\"scale(");
+            double x = move ? m.e : m.a, y = move ? m.f : m.d;
+            write_number(x);
+            if (move ? y != 0 : y != x) {
+                out_->put(' ');
+                write_number(y);
+            }
+            out_->write(")\"");
+            return;
+        }
+    }
+    out_->write(" transform=\"matrix(");
     for (int i = 0; i < 6; ++i) {
         if (i) out_->put(' ');
         write_number(v[i]);
@@ -73,11 +92,13 @@ void Walker::write_node(const pugi::xml_node& n) {
         out_->write("]]>");
         break;
     case pugi::node_comment:
+        if (short_) break;
         out_->write("<!--");
         out_->write(n.value());
         out_->write("-->");
         break;
     case pugi::node_pi:
+        if (short_) break;
         out_->write("<?");
         out_->write(n.name());
         if (*n.value()) {
@@ -124,6 +145,8 @@ struct Rewrite {
     bool bake = false;    // the transforms go into the coordinates
     bool wrap = false;    // a nested <svg> in a <g> with the ancestors' transforms
     bool unmark = false;  // a rect, circle or ellipse as a <path> blocks inherited markers
+    bool as_element = false;         // short document: a shape kept as its own element
+    unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
     Affine total;         // ancestors' and own transform
     std::optional<double> new_stroke_width;
 };
@@ -132,17 +155,54 @@ struct Rewrite {
 // coordinates must still be mapped by (the transforms of baked ancestors).
 void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     if (++ctx.depth > kMaxDepth) throw Error(kExitData, file_ + ": elements nested deeper than 1024 levels");
+    if (short_ && !root && short_drops_element(e)) return;
     std::string_view name = e.name();
     if (name == "style") check_style_sheet(e);
     Context cc = ctx;
     Rewrite r = plan(e, ctx, root, cc);
+    r.parent_nondefault = ctx.nondefault;
+    if (short_) short_inherit(e, cc);
+    if (short_ && name == "g" && !root && bare_group(e, r, ctx.nondefault)) {
+        write_children(e, r.kind, cc);
+        return;
+    }
+    // Short document: a shape's path, or its own element when that is shorter.
+    std::string d;
+    MinifyReport path_report, element_report;
+    std::optional<ShapeElement> element;
+    if (short_ && r.kind == Kind::shape) {
+        Affine m = r.bake ? cc.ctm : Affine{};
+        double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
+        d = min_shape_data(e, cc, m, drawn, path_report);
+        element = short_shape_element(e, m, o_.max_error / std::max(drawn, 1e-300));
+        std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
+        if (element && name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark) {
+            r.as_element = true;
+            r.unmark = false;
+            element_report.distance = element->bound;
+            element_report.where = element->where;
+            element_report.path = shape_name(e);
+            element_report.paths = 1;
+        }
+        if (r.as_element) add_to_report(element_report, drawn);
+        else add_to_report(path_report, drawn);
+    }
     if (r.wrap) {
         out_->write("<g");
         write_matrix(ctx.ctm);
         out_->put('>');
     }
     write_start_tag(e, r);
-    if (r.kind == Kind::shape) {
+    if (short_ && r.kind == Kind::shape) {
+        if (r.as_element) {
+            out_->write(element->attrs);
+        } else {
+            out_->write(" d=\"");
+            out_->write(d);
+            out_->put('"');
+        }
+        cc.ctm = Affine{};
+    } else if (r.kind == Kind::shape) {
         // Unbaked, the transform written scales the coordinates as drawn.
         write_shape_data(e, cc, r.bake ? cc.ctm : Affine{}, r.bake || r.keep ? 1 : r.total.max_scale());
         // Children of a shape are not rendered: copy them untouched.
@@ -154,7 +214,7 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         out_->put('>');
         write_children(e, r.kind, cc);
         out_->write("</");
-        out_->write(r.kind == Kind::shape ? "path" : name);
+        out_->write(r.kind == Kind::shape && !r.as_element ? "path" : name);
         out_->put('>');
     }
     if (r.wrap) out_->write("</g>");
@@ -205,8 +265,8 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
     std::string_view name = e.name();
     bool shape = r.kind == Kind::shape;
     out_->put('<');
-    out_->write(shape ? "path" : name);
-    if (r.unmark) out_->write(" marker-start=\"none\" marker-mid=\"none\" marker-end=\"none\"");
+    out_->write(shape && !r.as_element ? "path" : name);
+    if (r.unmark) out_->write(kUnmark);
     for (auto a : e.attributes()) {
         std::string_view an = a.name();
         if (shape && is_geometry_attribute(name, an)) continue;
@@ -214,7 +274,8 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
         if (r.unmark && (an == "marker-start" || an == "marker-mid" || an == "marker-end")) continue;
         if (an == "transform" && !r.keep && !r.root) continue;  // baked, or rewritten below as the total
         if (name == "svg" && write_viewport_attr(e, r, an, a.value())) continue;
-        write_attr(an, a.value());
+        if (!short_) write_attr(an, a.value());
+        else if (!short_drops_attribute(e, a, r.parent_nondefault)) write_attr(an, short_value(e, an, a.value()));
     }
     bool as_is = r.keep || r.bake || r.wrap;
     if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.total);
@@ -300,11 +361,29 @@ std::optional<ViewBox> Walker::geometry_bounds() {
 // ` d="…"`: the shape's geometry mapped by m.
 void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale) {
     out_->write(" d=\"");
-    PathDataOut exact(*out_, o_.precision);
-    std::optional<MinPathOut> min;
-    if (o_.max_error > 0) min.emplace(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
-    PathSink& pw = min ? static_cast<PathSink&>(*min) : exact;
-    FiniteSink fs(pw, [&] { overflow(e); });
+    if (o_.max_error > 0) {
+        MinifyReport report;
+        out_->write(min_shape_data(e, cc, m, drawn_scale, report));
+        add_to_report(report, drawn_scale);
+    } else {
+        PathDataOut exact(*out_, o_.precision);
+        FiniteSink fs(exact, [&] { overflow(e); });
+        arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
+        if (m.is_identity()) {
+            shape(e, cc, fs);
+        } else {
+            TransformSink ts(fs, m);
+            shape(e, cc, ts);
+        }
+    }
+    out_->put('"');
+}
+
+// The shape's `d` through MinPathOut, and what it proved in `report`.
+std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
+                                   MinifyReport& report) {
+    MinPathOut min(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
+    FiniteSink fs(min, [&] { overflow(e); });
     arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
     if (m.is_identity()) {
         shape(e, cc, fs);
@@ -312,27 +391,51 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
         TransformSink ts(fs, m);
         shape(e, cc, ts);
     }
-    if (min) {
-        std::string name = e.attribute("id").value();
-        if (name.empty()) {
-            auto [line, col] = line_col(offset_of(e));
-            name = "<" + std::string(e.name()) + "> at " + std::to_string(line) + ":" + std::to_string(col);
-        }
-        min->flush(*out_, name);
-        if (MinifyReport* r = o_.minify_report) {
-            const MinifyReport& m1 = min->report();
-            double drawn = m1.distance * drawn_scale;  // in the root's units (at most)
-            if (r->paths == 0 || drawn > r->distance) r->distance = drawn, r->where = m1.where, r->path = m1.path;
-            if (m1.hausdorff >= 0) r->hausdorff = std::max(r->hausdorff, m1.hausdorff * drawn_scale);
-            r->paths += m1.paths;
-            r->exact += m1.exact;
-        }
+    std::string text = min.minify(shape_name(e));
+    report = min.report();
+    return text;
+}
+
+// The shape's id, else its element and place, for the -v report.
+std::string Walker::shape_name(const pugi::xml_node& e) const {
+    std::string name = e.attribute("id").value();
+    if (name.empty()) {
+        auto [line, col] = line_col(offset_of(e));
+        name = "<" + std::string(e.name()) + "> at " + std::to_string(line) + ":" + std::to_string(col);
     }
-    out_->put('"');
+    return name;
+}
+
+// Adds one shape's proof (in its own units, drawn at most drawn_scale) to the run's report.
+void Walker::add_to_report(const MinifyReport& m1, double drawn_scale) {
+    MinifyReport* r = o_.minify_report;
+    if (!r) return;
+    double drawn = m1.distance * drawn_scale;  // in the root's units (at most)
+    if (r->paths == 0 || drawn > r->distance) r->distance = drawn, r->where = m1.where, r->path = m1.path;
+    if (m1.hausdorff >= 0) r->hausdorff = std::max(r->hausdorff, m1.hausdorff * drawn_scale);
+    r->paths += m1.paths;
+    r->exact += m1.exact;
+}
+
+// A <g> that the short document leaves out, its children in its place: no
+// attribute left, no transform written, nothing that counts its children
+// (<switch>, <clipPath>, CSS selectors).
+bool Walker::bare_group(const pugi::xml_node& e, const Rewrite& r, unsigned parent) const {
+    if (keep_defaults_ || r.wrap) return false;
+    std::string_view up = e.parent().name();
+    if (up == "switch" || up == "clipPath") return false;
+    if (!(r.keep || r.bake) && !r.total.is_identity()) return false;
+    for (auto a : e.attributes()) {
+        std::string_view an = a.name();
+        if (an == "transform" && !r.keep) continue;
+        if (!short_drops_attribute(e, a, parent)) return false;
+    }
+    return true;
 }
 
 void Walker::write_children(const pugi::xml_node& e, Kind k, const Context& cc) {
     for (auto c : e.children()) {
+        if (short_ && !cc.verbatim && c.type() == pugi::node_pcdata && trim(c.value()).empty()) continue;
         if (c.type() == pugi::node_element) {
             Context child = cc;
             if (k == Kind::reference || k == Kind::shape) child.ctm = Affine{};

@@ -34,4 +34,10 @@ std::optional<Paint> parse_paint(std::string_view text);
 // "#rrggbbaa" (or "#rrggbb" when opaque): how colors are written back.
 std::string to_hex(const Color& c);
 
+// The shortest spelling of an opaque colour whose components are whole
+// bytes: "#rgb", "#rrggbb" or a CSS name shorter than both ("red", "tan");
+// nullopt when `text` is not such a colour (translucent, between bytes,
+// "currentColor", a url, none).
+std::optional<std::string> shortest_color(std::string_view text);
+
 }  // namespace splice::formats
