@@ -276,7 +276,8 @@ private:
     void short_inherit(const pugi::xml_node& e, Context& cc);
     bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
     std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
-    std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Affine& m, double tol) const;
+    std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
+                                                    double tol);
 
     const SvgOptions& o_;
     std::string file_;

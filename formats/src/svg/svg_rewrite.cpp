@@ -174,7 +174,7 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         Affine m = r.bake ? cc.ctm : Affine{};
         double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
         d = min_shape_data(e, cc, m, drawn, path_report);
-        element = short_shape_element(e, m, o_.max_error / std::max(drawn, 1e-300));
+        element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
         std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
         if (element && name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark) {
             r.as_element = true;
@@ -186,6 +186,10 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         }
         if (r.as_element) add_to_report(element_report, drawn);
         else add_to_report(path_report, drawn);
+        // A path of moves alone draws nothing (without markers, or children that animate it).
+        if (!r.as_element && path_report.paths == 0 && !kept_id(e) && !e.first_child() && !keep_defaults_ && !cc.markers[0] &&
+            !cc.markers[1] && !cc.markers[2])
+            return;
     }
     if (r.wrap) {
         out_->write("<g");
@@ -383,7 +387,17 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
 std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
                                    MinifyReport& report) {
     MinPathOut min(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
-    FiniteSink fs(min, [&] { overflow(e); });
+    // Whether anything but moves reaches the path.
+    struct Count final : PathSink {
+        PathSink& next;
+        bool drawn = false;
+        explicit Count(PathSink& n) : next(n) {}
+        void move_to(Vec2 p) override { next.move_to(p); }
+        void line_to(Vec2 p) override { drawn = true, next.line_to(p); }
+        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, next.cubic_to(a, b, p); }
+        void close() override { drawn = true, next.close(); }
+    } count(min);
+    FiniteSink fs(count, [&] { overflow(e); });
     arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
     if (m.is_identity()) {
         shape(e, cc, fs);
@@ -393,6 +407,7 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
     }
     std::string text = min.minify(shape_name(e));
     report = min.report();
+    if (!count.drawn) report.paths = 0;  // moves alone: nothing drawn
     return text;
 }
 

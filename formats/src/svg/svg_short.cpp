@@ -19,6 +19,7 @@
 #include <splice/ascii.hpp>
 #include <splice/formats/color.hpp>
 #include <splice/formats/min_path.hpp>
+#include <splice/formats/text.hpp>
 
 namespace splice::formats::svg {
 namespace {
@@ -238,6 +239,10 @@ bool Walker::short_drops_element(const pugi::xml_node& e) {
     pugi::xml_node parent = e.parent();
     if (parent && std::string_view(parent.name()) == "defs" && needs_reference(name) && !has_kept_id_within(e))
         return true;
+    // A shape's children are not drawn: only animations and its title and description mean something.
+    if (parent && kind_of(parent.name()) == Kind::shape && !is_animation(name) && name != "title" && name != "desc" &&
+        !has_kept_id_within(e))
+        return true;
     // An empty group or <defs> (a group with a filter may draw a flood).
     if ((name == "g" || name == "defs") && !kept_id(e) && !e.attribute("filter") && !style_property(e, "filter") &&
         !draws_children(e))
@@ -321,17 +326,36 @@ std::string Walker::short_value(const pugi::xml_node& e, std::string_view an, st
 // mapped by `m` (identity or a positive axis-aligned scale with a
 // translation); nullopt when it must be a path (units, percentages, auto,
 // invalid values, another transform).
-std::optional<Walker::ShapeElement> Walker::short_shape_element(const pugi::xml_node& e, const Affine& m,
-                                                                double tol) const {
+std::optional<Walker::ShapeElement> Walker::short_shape_element(const pugi::xml_node& e, const Context& cc,
+                                                                const Affine& m, double tol) {
     std::string_view name = e.name();
     if (!(m.b == 0 && m.c == 0 && m.a > 0 && m.d > 0)) return std::nullopt;
+    // A length with units or a percentage is written as it is (untransformed only).
+    std::unordered_map<std::string_view, std::string_view> verbatim;
+    bool failed = false;
     auto get = [&](const char* attr, bool required) -> std::optional<double> {
         auto a = e.attribute(attr);
         if (!a) return required ? std::nullopt : std::optional<double>(0.0);
-        return plain_number(a.value());
+        if (auto v = plain_number(a.value())) return v;
+        Axis axis = attr[0] == 'r' && attr[1] == 0 ? Axis::other
+                    : (attr[0] == 'x' || attr[0] == 'w' || std::string_view(attr) == "cx" || std::string_view(attr) == "rx")
+                        ? Axis::x
+                        : Axis::y;
+        auto v = length(e, attr, axis, cc);
+        if (!v || !m.is_identity()) return failed = true, std::nullopt;
+        verbatim[attr] = trim(a.value());
+        return v;
     };
     ShapeElement out;
     auto write = [&](const char* attr, const std::string& text) {
+        if (auto it = verbatim.find(attr); it != verbatim.end()) {
+            out.attrs += ' ';
+            out.attrs += attr;
+            out.attrs += "=\"";
+            out.attrs += xml_escape_verbatim(it->second, XmlPlace::attribute);
+            out.attrs += '"';
+            return;
+        }
         if (text == "0") return;  // the initial value of every attribute written here
         out.attrs += ' ';
         out.attrs += attr;
@@ -339,53 +363,59 @@ std::optional<Walker::ShapeElement> Walker::short_shape_element(const pugi::xml_
         out.attrs += text;
         out.attrs += '"';
     };
-    auto pick = [](double v, double lo, double hi, double& got) {
+    // The shortest text in [lo, hi] and its value (a verbatim attribute: its exact value).
+    auto pick = [&](const char* attr, double v, double lo, double hi, double& got) {
+        if (verbatim.count(attr)) return got = v, std::string();
         std::string s = shortest_decimal_in(lo, hi, v);
         got = std::strtod(s.c_str(), nullptr);
         return s;
     };
-    auto exact = [&](double v, double& got) { return pick(v, v, v, got); };
+    auto exact = [&](const char* attr, double v, double& got) { return pick(attr, v, v, v, got); };
     if (name == "circle") {
         if (m.a != m.d) return std::nullopt;
         auto cx = get("cx", false), cy = get("cy", false), r = get("r", true);
-        if (!cx || !cy || !r || !(*r > 0)) return std::nullopt;
+        if (failed || !cx || !cy || !r || !(*r > 0)) return std::nullopt;
         double X = m.a * *cx + m.e, Y = m.d * *cy + m.f, R = m.a * *r, x, y, rr;
         double bc = 0.35 * tol, br = 0.5 * tol;
-        std::string tx = pick(X, X - bc, X + bc, x), ty = pick(Y, Y - bc, Y + bc, y);
-        std::string tr = pick(R, std::max(R - br, R / 2), R + br, rr);
+        std::string tx = pick("cx", X, X - bc, X + bc, x), ty = pick("cy", Y, Y - bc, Y + bc, y);
+        std::string tr = pick("r", R, std::max(R - br, R / 2), R + br, rr);
         out.bound = std::hypot(x - X, y - Y) + std::fabs(rr - R);
         out.where = {X + R, Y};
         write("cx", tx), write("cy", ty), write("r", tr);
     } else if (name == "ellipse") {
         auto cx = get("cx", false), cy = get("cy", false), rx = get("rx", true), ry = get("ry", true);
-        if (!cx || !cy || !rx || !ry || !(*rx > 0) || !(*ry > 0)) return std::nullopt;
+        if (failed || !cx || !cy || !rx || !ry || !(*rx > 0) || !(*ry > 0)) return std::nullopt;
         double X = m.a * *cx + m.e, Y = m.d * *cy + m.f, A = m.a * *rx, B = m.d * *ry, x, y, a, b;
         double q = 0.999 * tol / (2 * std::sqrt(2.0));
-        std::string tx = pick(X, X - q, X + q, x), ty = pick(Y, Y - q, Y + q, y);
-        std::string ta = pick(A, std::max(A - q, A / 2), A + q, a), tb = pick(B, std::max(B - q, B / 2), B + q, b);
+        std::string tx = pick("cx", X, X - q, X + q, x), ty = pick("cy", Y, Y - q, Y + q, y);
+        std::string ta = pick("rx", A, std::max(A - q, A / 2), A + q, a);
+        std::string tb = pick("ry", B, std::max(B - q, B / 2), B + q, b);
         out.bound = std::hypot(std::fabs(x - X) + std::fabs(a - A), std::fabs(y - Y) + std::fabs(b - B));
         out.where = {X + A, Y};
         write("cx", tx), write("cy", ty), write("rx", ta), write("ry", tb);
     } else if (name == "rect") {
         auto x0 = get("x", false), y0 = get("y", false), w0 = get("width", true), h0 = get("height", true);
-        if (!x0 || !y0 || !w0 || !h0 || !(*w0 > 0) || !(*h0 > 0)) return std::nullopt;
+        if (failed || !x0 || !y0 || !w0 || !h0 || !(*w0 > 0) || !(*h0 > 0)) return std::nullopt;
         double X = m.a * *x0 + m.e, Y = m.d * *y0 + m.f, W = m.a * *w0, H = m.d * *h0, x, y, w, h;
-        bool round = e.attribute("rx") || e.attribute("ry");
-        if (round) {
+        if (e.attribute("rx") || e.attribute("ry")) {
             // Rounded corners: the numbers stay exact.
             auto rx = get("rx", false), ry = get("ry", false);
-            if (!rx || !ry || *rx < 0 || *ry < 0) return std::nullopt;
-            std::string tx = exact(X, x), ty = exact(Y, y), tw = exact(W, w), th = exact(H, h);
+            if (failed || !rx || !ry || *rx < 0 || *ry < 0) return std::nullopt;
+            std::string tx = exact("x", X, x), ty = exact("y", Y, y), tw = exact("width", W, w),
+                        th = exact("height", H, h);
             write("x", tx), write("y", ty), write("width", tw), write("height", th);
             double r;
-            if (e.attribute("rx")) out.attrs += " rx=\"" + exact(m.a * *rx, r) + "\"";
-            if (e.attribute("ry")) out.attrs += " ry=\"" + exact(m.d * *ry, r) + "\"";
-            out.bound = std::max({std::fabs(x - X), std::fabs(y - Y), std::fabs(x + w - X - W), std::fabs(y + h - Y - H)}) * 2;
+            if (e.attribute("rx")) write("rx", exact("rx", m.a * *rx, r));
+            if (e.attribute("ry")) write("ry", exact("ry", m.d * *ry, r));
+            out.bound = 0;
+            if (!(x == X && y == Y && w == W && h == H)) return std::nullopt;
         } else {
             double q = 0.999 * tol / std::sqrt(2.0);
-            std::string tx = pick(X, X - q, X + q, x), ty = pick(Y, Y - q, Y + q, y);
-            std::string tw = pick(X + W - x, std::max(X + W - q - x, W / 2), X + W + q - x, w);
-            std::string th = pick(Y + H - y, std::max(Y + H - q - y, H / 2), Y + H + q - y, h);
+            std::string tx = pick("x", X, X - q, X + q, x), ty = pick("y", Y, Y - q, Y + q, y);
+            std::string tw = pick("width", X + W - x, std::max(X + W - q - x, W / 2), X + W + q - x, w);
+            std::string th = pick("height", Y + H - y, std::max(Y + H - q - y, H / 2), Y + H + q - y, h);
+            if (verbatim.count("width")) w = W;  // written as it is: its edge moves with x
+            if (verbatim.count("height")) h = H;
             out.bound = std::hypot(std::max(std::fabs(x - X), std::fabs(x + w - X - W)),
                                    std::max(std::fabs(y - Y), std::fabs(y + h - Y - H)));
             write("x", tx), write("y", ty), write("width", tw), write("height", th);
