@@ -199,6 +199,8 @@ add_fuzz_replay(include_files)
 # Made by make -j, then up to date, pictures as committed.
 add_splice_script_test(gallery sh gallery/check-gallery.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
 add_splice_script_test(max_error sh minify/check-max-error.sh $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/examples/figures)
+add_splice_script_test(short_svg python3 minify/check_short_svg.py $<TARGET_FILE:splice> ${PROJECT_SOURCE_DIR}/tests/minify/short-svg
+                       ${PROJECT_SOURCE_DIR}/../shared/conformance/resvg)
 
 # ---- packaging: install, man page, completions (tests/install/) ------------------------
 

@@ -176,7 +176,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         d = min_shape_data(e, cc, m, drawn, path_report);
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
         std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
-        if (element && name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark) {
+        // Under CSS, selectors may name the element: it stays whenever it can.
+        if (element && (keep_defaults_ || name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
             r.as_element = true;
             r.unmark = false;
             element_report.distance = element->bound;

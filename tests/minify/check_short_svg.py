@@ -1,0 +1,150 @@
+#!/usr/bin/env python3
+"""The short document of `convert --max-error` for SVG input, through the real binary.
+
+Usage: check_short_svg.py SPLICE CASES_DIR [CONFORMANCE_DIR]
+
+For every SVG of CASES_DIR (committed hostile cases) and of CONFORMANCE_DIR's
+shapes/ and structure/ (resvg's tests beside the project; skipped when absent):
+convert --max-error TOL (TOL = 1e-4 of the viewBox's larger side, as
+bench/minify_peers.py uses at least), then
+  1. the output is well-formed XML;
+  2. `splice distance ORIG MIN --max-distance TOL` passes (every curve within
+     TOL, an independent check of the geometry);
+  3. `splice render` (librsvg) of both gives the same PNG within the stated
+     limits: a pixel counts as different when a channel differs by more than
+     CHANNEL (anti-aliased edges shift by at most TOL); at most PIXELS differ;
+  4. it is not larger than the input;
+and, without --max-error, the output is the same as before this mode existed
+(the XML declaration and comments are still there: the exact mode is untouched).
+Then the hostile cases' own expectations (ids used by <use>/url(), CSS,
+inherited values, xml:space, text content, editors' data) are checked.
+"""
+import os, re, subprocess, sys, tempfile
+import xml.dom.minidom
+
+CHANNEL = 64   # largest channel difference of an edge pixel that still counts as equal
+PIXELS = 40    # differing pixels allowed per picture (of 40 000 at 200×200)
+
+splice, cases = sys.argv[1], sys.argv[2]
+conf = sys.argv[3] if len(sys.argv) > 3 else ""
+tmp = tempfile.mkdtemp(prefix="splice-short-svg-")
+fails = []
+
+
+def run(*cmd):
+    return subprocess.run(list(cmd), capture_output=True, text=True)
+
+
+def tol_of(path):
+    m = re.search(r'viewBox="([^"]*)"', open(path, encoding="utf-8").read())
+    side = max(float(x) for x in m.group(1).replace(",", " ").split()[2:]) if m else 100
+    return f"{1e-4 * side:.3g}"
+
+
+def check(path):
+    name = os.path.basename(path)
+    tol = tol_of(path)
+    out = os.path.join(tmp, name)
+    r = run(splice, "convert", "--max-error", tol, path, "-o", out)
+    if r.returncode != 0:
+        fails.append(f"{path}: convert --max-error failed: {r.stderr.strip()}")
+        return None
+    text = open(out, encoding="utf-8").read()
+    try:
+        xml.dom.minidom.parseString(text.encode("utf-8"))
+    except Exception as e:
+        fails.append(f"{path}: output is not well-formed XML: {e}")
+    d = run(splice, "distance", path, out, "--max-distance", tol)
+    if d.returncode != 0 and "no curves" not in d.stderr:
+        fails.append(f"{path}: distance above TOL {tol}: {d.stdout.strip()[-160:]} {d.stderr.strip()[-160:]}")
+    a, b = os.path.join(tmp, "a.png"), os.path.join(tmp, "b.png")
+    ra, rb = run(splice, "render", path, "-o", a), run(splice, "render", out, "-o", b)
+    if (ra.returncode == 0) != (rb.returncode == 0):
+        fails.append(f"{path}: render of the original {'worked' if ra.returncode == 0 else 'failed'}, "
+                     f"of the short one not: {rb.stderr.strip()}")
+    elif ra.returncode == 0:
+        limits = ["--channel-tolerance", str(CHANNEL), "--max-diff-pixels", str(PIXELS)]
+        c = run(splice, "compare", b, a, *limits)
+        if c.returncode != 0:
+            # Where the exact conversion already reads the input otherwise than
+            # librsvg (invalid data), the short one must match the exact one.
+            x, xa = os.path.join(tmp, "exact-" + name), os.path.join(tmp, "x.png")
+            if run(splice, "convert", path, "-o", x).returncode == 0 and run(splice, "render", x, "-o", xa).returncode == 0 \
+                    and run(splice, "compare", xa, a, *limits).returncode != 0:
+                print(f"NOTE: {path}: the exact conversion already renders otherwise than the original; "
+                      "the short one is compared with it")
+                c = run(splice, "compare", b, xa, *limits)
+        if c.returncode != 0:
+            fails.append(f"{path}: renders differ beyond {PIXELS} pixels (channel tolerance {CHANNEL}): {c.stdout.strip()}")
+    if os.path.getsize(out) > os.path.getsize(path):
+        fails.append(f"{path}: short output ({os.path.getsize(out)} B) larger than the input ({os.path.getsize(path)} B)")
+    return text
+
+
+inputs = sorted(os.path.join(cases, f) for f in os.listdir(cases) if f.endswith(".svg"))
+if conf and os.path.isdir(conf):
+    for sub in ("shapes", "structure"):
+        for root, _, files in sorted(os.walk(os.path.join(conf, sub))):
+            inputs += [os.path.join(root, f) for f in sorted(files) if f.endswith(".svg")]
+else:
+    print(f"conformance SVGs absent ({conf or 'not given'}): only the committed cases")
+short = {}
+for p in inputs:
+    short[p] = check(p)
+
+# The exact mode is untouched: declaration, comments and ids as they were.
+e = os.path.join(tmp, "exact.svg")
+editor = os.path.join(cases, "editor.svg")
+if run(splice, "convert", editor, "-o", e).returncode != 0:
+    fails.append("editor.svg: exact convert failed")
+else:
+    t = open(e, encoding="utf-8").read()
+    for want in ('<?xml version="1.0" encoding="UTF-8"?>', "<!-- Created with Inkscape", "<metadata", 'id="path10"'):
+        if want not in t:
+            fails.append(f"editor.svg: the exact output lost {want!r}")
+
+
+def expect(case, ok, what):
+    text = short.get(os.path.join(cases, case))
+    if text is not None and not ok(text):
+        fails.append(f"{case}: {what}: {text}")
+
+
+# ids: kept when used (href, url(), CSS), dropped otherwise.
+expect("use-and-gradient.svg", lambda t: all(f'id="{i}"' in t for i in ("base", "grad", "dot")), "a used id was dropped")
+expect("use-and-gradient.svg", lambda t: 'id="unused"' not in t and 'id="uses"' not in t and 'id="e"' not in t,
+       "an id nothing refers to stayed")
+# What a <use> draws keeps its initial values (they override the <use>'s).
+expect("use-and-gradient.svg", lambda t: re.search(r'<circle id="dot" fill="#000" stroke-width="1"', t), "the used circle lost its own fill or stroke-width")
+expect("use-and-gradient.svg", lambda t: 'stop-color="red"' in t and 'stop-color="#00f"' in t and 'stroke="#000"' in t,
+       "colours not in their shortest form")
+expect("use-and-gradient.svg", lambda t: "<ellipse" in t and "<?xml" not in t and "<!--" not in t, "ellipse not kept, or declaration/comment left")
+# Inherited: a child's initial value overriding its parent's stays; one that overrides nothing goes.
+expect("inherit.svg", lambda t: '<path fill="#000" stroke="none"' in t, "the child's fill/stroke over its parent's were dropped")
+expect("inherit.svg", lambda t: 'stroke-width="1" stroke-linejoin="miter"' in t, "the child's stroke-width/linejoin over its parent's were dropped")
+expect("inherit.svg", lambda t: '<circle visibility="visible"' in t, "visibility=visible inside a hidden group was dropped")
+expect("inherit.svg", lambda t: re.search(r'<g style="fill: orange"><path fill="#000"', t), "fill over a style-set fill dropped")
+expect("inherit.svg", lambda t: 'opacity="1"' not in t and 'display="inline"' not in t and 'fill-rule' not in t and
+       'stroke-width="1.0"' not in t and '<path stroke="#000" d="M5 195' in t, "initial values that override nothing stayed")
+# CSS: ids, element names and initial values all stay.
+expect("style.svg", lambda t: 'id="a"' in t and 'id="c"' in t and "<style>" in t, "ids or the sheet lost under CSS")
+expect("style.svg", lambda t: t.count("<rect") == 2 and t.count('fill="#000"') == 3 and t.count("<g") == 2,
+       "shapes, groups or initial values changed under CSS selectors")
+# Text: content and xml:space regions as they were.
+expect("text-space.svg", lambda t: "<title>  Text  content and xml:space </title>" in t and
+       "Whitespace in text, title and desc is content.\n  </desc>" in t, "title/desc text changed")
+expect("text-space.svg", lambda t: ">Hello <tspan" in t and "</tspan> world<" in t and ">  two   spaces  <" in t and
+       "<g xml:space=\"preserve\">\n    <text" in t and "> a <tspan> b </tspan> c <" in t and "<![CDATA[<cdata> & text]]>" in t,
+       "text content or preserved whitespace changed")
+# Editors' data, metadata, namespaces, comments, processing instructions: gone.
+expect("editor.svg", lambda t: not re.search(r"inkscape|sodipodi|metadata|rdf|xmlns:dc|xmlns:cc|xmlns:svg|<\?|<!--|<defs|version=", t),
+       "editor data, metadata, unused namespaces, PIs or comments left")
+expect("editor.svg", lambda t: "<circle" in t and "<rect" in t and 'ry="10"' in t, "circle or rounded rect not kept as elements")
+# Structure: <switch>'s and <clipPath>'s groups stay; bare groups, empty groups go; a filtered empty group stays.
+expect("structure.svg", lambda t: "<switch><g><circle" in t and 'clip-path="url(#clip)"><path' in t and 'filter="url(#f)"' in t and
+       t.count("<g") == 4 and "<title>a rect with a child</title></path>" in t, "groups collapsed wrongly, or a shape's child kept")
+
+for f in fails:
+    print("FAIL:", f)
+print(f"{len(inputs)} SVGs checked, {len(fails)} failures")
+sys.exit(1 if fails else 0)
