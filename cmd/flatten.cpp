@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <splice/flatten.hpp>
+#include <splice/quantize.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/formats/output.hpp>
 #include <splice/formats/analysis_writers.hpp>
@@ -37,6 +38,37 @@ struct FlattenCmdOptions : Inputs {
     int precision = 0;
 };
 
+// The grid the vertices are written on (precision 0): the coarsest decimal
+// grid q = 10^-d whose rounding moves a vertex by at most 1% of TOL (both
+// coordinates by q/2, grid_error(q), plus the rounding of the arithmetic, at
+// most 2^-50 of the largest coordinate each), so that the numbers are short;
+// the method aims at TOL minus that move (`reserve`) and the polyline written
+// is still within TOL of the curve (each point of it moves by at most what its
+// segment's ends move). None (reserve 0, the vertices' shortest round trip)
+// when the grid would be finer than doubles resolve at that size.
+constexpr double kVertexReserve = 0.01;
+
+struct VertexGrid {
+    double q = 0;        // the grid step; 0: none
+    double scale = 0;    // 10^d when d > 0 (x = round(x·10^d) / 10^d), else 0 (x = round(x/q)·q)
+    double reserve = 0;  // the largest move of a vertex
+    double snap(double x) const { return scale > 0 ? std::round(x * scale) / scale : std::round(x / q) * q; }
+};
+
+VertexGrid vertex_grid(double tolerance, double size) {
+    VertexGrid g;
+    double slack = std::sqrt(2.0) * std::ldexp(size, -50);
+    double room = kVertexReserve * tolerance - slack;
+    if (!(room > 0.5 * kVertexReserve * tolerance) || !std::isfinite(size)) return g;
+    int d = safe_decimals(room);
+    double q = std::pow(10.0, -d);
+    if (!(size / q < 0x1p50)) return g;
+    g.q = q;
+    g.scale = d > 0 ? std::pow(10.0, d) : 0;
+    g.reserve = grid_error(q) + slack;
+    return g;
+}
+
 struct Stats {
     std::size_t segments = 0;
     double bound = 0, worst = 0;
@@ -49,11 +81,14 @@ int run_flatten(const FlattenCmdOptions& o) {
         usage_error("--epsilon must be a number of at least 1e-12 (the ratio test cannot resolve less)");
     check_output_name(kFlattenOutputs, o.output, o.to);
     Document doc = load(o.input, o.curve, o.pts);
-    check_tolerance_floor("--flatness", o.flatness, tolerance_scale(doc.bounds()));
+    double size = tolerance_scale(doc.bounds());
+    check_tolerance_floor("--flatness", o.flatness, size);
+    // --precision N writes N digits as asked (no grid, no reserve).
+    VertexGrid grid = o.precision == 0 ? vertex_grid(o.flatness, size) : VertexGrid{};
 
     FlattenOptions fo;
     fo.method = *parse_flatten_method(o.method);
-    fo.tolerance = o.flatness;
+    fo.tolerance = o.flatness - grid.reserve;
     fo.epsilon = o.epsilon;
     bool report = o.to == "info";
     std::vector<PolylineCurve> curves;
@@ -67,6 +102,8 @@ int run_flatten(const FlattenCmdOptions& o) {
             auto chain = cubics_of(sp);
             if (chain.empty()) continue;
             auto poly = flatten(chain, fo);
+            if (grid.q > 0)
+                for (auto& v : poly) v.p = {grid.snap(v.p.x), grid.snap(v.p.y)};
             st.segments += poly.size() - 1;
             if (report || o.verbose) {
                 st.bound += flatten_lower_bound(chain, o.flatness);

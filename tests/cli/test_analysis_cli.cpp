@@ -370,3 +370,48 @@ TEST_CASE("flatten --method optimal: a turn just above TOL/l is a vertex, just b
     CHECK(segments(0.5, 0.099) == 1);
     CHECK(segments(0.5, 0.101) == 2);
 }
+
+// Issue 22 part 3: flatten writes each vertex on the coarsest decimal grid
+// that moves it by at most 1% of TOL (here 0.001 at TOL 0.1: at most 3
+// decimals), and aims at TOL minus that move, so that the polyline written is
+// still within TOL: `splice distance` measures it against the curve (as a
+// degree-1 spline); --precision 17 writes the vertices as computed.
+TEST_CASE("flatten writes short vertices that stay within TOL") {
+    test::TempDir dir;
+    std::string in = dir.write("c.pts", "10 80\n40 20\n90 30\n120 90\n170 100\n200 40\n230 60.5\n");
+    auto decimals = [](const std::string& text) {  // the most digits after a point in any number
+        std::size_t most = 0, run = 0;
+        bool frac = false;
+        for (char ch : text) {
+            if (ch == '.') frac = true, run = 0;
+            else if (frac && ch >= '0' && ch <= '9') most = std::max(most, ++run);
+            else frac = false;
+        }
+        return most;
+    };
+    for (const std::string m : {"optimal", "subdivide", "flatness"}) {
+        CAPTURE(m);
+        auto t = test::run({"flatten", in, "--flatness", "0.1", "--method", m});
+        REQUIRE(t.status == 0);
+        CHECK(decimals(t.out) <= 3);
+        CHECK(decimals(t.out) >= 1);
+        auto r = test::rows(t.out);
+        REQUIRE(r.size() > 10);
+        CHECK(r.front() == std::vector<double>{10, 80});
+        CHECK(r.back() == std::vector<double>{230, 60.5});
+        std::string poly = dir.write("p.pts", "basis bezier-spline\ndegree 1\n" + t.out);
+        auto d = test::run({"distance", in, poly, "--max-distance", "0.1"});
+        CHECK(d.status == 0);
+        if (m == "optimal") CHECK(value_after(d.out, "distance ") > 0.09);  // its chords use TOL, not a safe fraction
+        auto info = test::run({"flatten", in, "--flatness", "0.1", "--method", m, "--to", "info"});
+        REQUIRE(info.status == 0);
+        CHECK(value_after(info.out, "deviation ") <= 0.1);
+        auto exact = test::run({"flatten", in, "--flatness", "0.1", "--method", m, "--precision", "17"});
+        REQUIRE(exact.status == 0);
+        CHECK(decimals(exact.out) > 6);
+    }
+    // TOL 0.025: grid_error(10^-3) = 7.1e-4 is over 1% of it, so 4 decimals.
+    auto fine = test::run({"flatten", in, "--flatness", "0.025"});
+    REQUIRE(fine.status == 0);
+    CHECK(decimals(fine.out) == 4);
+}
