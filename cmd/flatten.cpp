@@ -160,7 +160,9 @@ void setup_flatten(CLI::App& app) {
         "  flatness   the notes' test: control polygon / chord < 1 + eps, eps chosen per piece so\n"
         "             that the distance is proven <= TOL (or fixed with --epsilon: no guarantee)\n"
         "Output: text (x y per vertex, blank line between polylines), svg, json; --to info prints\n"
-        "the segment count, the lower bound and the worst measured deviation instead.\n\n"
+        "the segment count, the lower bound and the worst measured deviation instead. Vertices are\n"
+        "written on the coarsest decimal grid that moves them by at most 1% of TOL (3 decimals at\n"
+        "--flatness 0.1), and every method aims at TOL minus that move: what is written is within TOL.\n\n"
         "Examples:\n"
         "  splice flatten examples/demo.pts --flatness 0.1\n"
         "  splice flatten curve.pts --flatness 0.05 --method subdivide --to svg -o curve-lines.svg\n"
@@ -180,7 +182,7 @@ void setup_flatten(CLI::App& app) {
         ->check(positive_number());
     sub->add_flag("-v,--verbose", opts->verbose, "report count, lower bound and worst measured deviation on stderr");
     add_curve_options(sub, opts->curve);
-    add_precision_option(sub, opts->precision);
+    add_precision_option(sub, opts->precision, PrecisionDefault::flatten_grid);
     sub->callback(
         [opts] { g_status = run_each_input(*opts, opts->to == "json", run_flatten); });
 }

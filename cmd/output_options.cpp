@@ -14,11 +14,13 @@ void add_output_option(CLI::App* sub, std::string& output, bool folders) {
 }
 
 void add_precision_option(CLI::App* sub, int& precision, PrecisionDefault by_default) {
-    sub->add_option("--precision", precision,
-                    by_default == PrecisionDefault::shortest
-                        ? "significant digits (1-17); default: the shortest form that reads back exactly"
-                        : "significant digits (1-17); default: 8 in text, in JSON the shortest form that reads back "
-                          "exactly")
+    const char* help =
+        by_default == PrecisionDefault::shortest ? "significant digits (1-17); default: the shortest form that reads back exactly"
+        : by_default == PrecisionDefault::flatten_grid
+            ? "significant digits (1-17) of the vertices as computed; default: each vertex on the coarsest decimal grid "
+              "that moves it by at most 1% of --flatness (the method aims at the rest)"
+            : "significant digits (1-17); default: 8 in text, in JSON the shortest form that reads back exactly";
+    sub->add_option("--precision", precision, help)
         ->check(whole_number_between(1, 17));
 }
 

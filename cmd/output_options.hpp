@@ -18,8 +18,9 @@ namespace splice::cmd {
 void add_output_option(CLI::App* sub, std::string& output, bool folders = false);
 
 // Where --precision 0 (not given) leaves a number: the shortest form that
-// reads back exactly, or, in the text tables of info and distance, 8 digits.
-enum class PrecisionDefault { shortest, eight_in_text };
+// reads back exactly, or, in the text tables of info and distance, 8 digits,
+// or (flatten) the vertex grid of cmd/flatten.cpp.
+enum class PrecisionDefault { shortest, eight_in_text, flatten_grid };
 
 // --precision N: significant digits, 1 to 17.
 void add_precision_option(CLI::App* sub, int& precision, PrecisionDefault by_default = PrecisionDefault::shortest);
