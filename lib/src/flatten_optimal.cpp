@@ -44,27 +44,78 @@ constexpr std::size_t kRingSize = 512, kRingMask = kRingSize - 1;
 // need not wait for a division (−1 when the projection is not monotone: the
 // caller then uses chord_error, which bounds the overshoot as well).
 // The chord from (ka, ua) to (kb, ub) of a run (ka ≤ kb), its cubics in the ring.
-double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa, std::size_t kb, double ub, Vec2 pb,
+// Two doubles in the two lanes of a vector register (SSE2's, on x86-64):
+// monotone_error2 checks two pieces at once, lane by lane with the very
+// operations of the one-piece code, so the two give the same values.
+using Lanes = double __attribute__((vector_size(16)));
+using LaneBits = long long __attribute__((vector_size(16)));
+inline Lanes lanes_min(Lanes a, Lanes b) { return b < a ? b : a; }  // std::min(a, b), lane by lane (NaN rule too)
+inline Lanes lanes_max(Lanes a, Lanes b) { return a < b ? b : a; }  // std::max(a, b)
+inline Lanes lanes_abs(Lanes a) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneBits>(a) & ~reinterpret_cast<LaneBits>(Lanes{-0.0, -0.0}));
+}
+inline Lanes lanes_copysign(Lanes mag, Lanes sign) {  // |mag| with sign's sign bit
+    const LaneBits s = reinterpret_cast<LaneBits>(Lanes{-0.0, -0.0});
+    return reinterpret_cast<Lanes>((reinterpret_cast<LaneBits>(mag) & ~s) | (reinterpret_cast<LaneBits>(sign) & s));
+}
+
+// The projection test of one piece (see above): false when p' < 0 somewhere on [u0, u1].
+inline bool projection_monotone(double g1, double B, double A, double u0, double u1) {
+    auto dp = [&](double u) { return g1 + u * (2 * B + u * A); };
+    if (dp(u0) < 0 || dp(u1) < 0) return false;
+    return !(A > 0 && -B > A * u0 && -B < A * u1 && g1 * A < B * B);
+}
+
+[[gnu::noinline]] double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa, std::size_t kb, double ub, Vec2 pb,
                        double& len2) {
     const Vec2 d = pb - pa;
     len2 = dot(d, d);
     if (!(len2 > 0)) return -1;
     double hmax = 0;
     double h0 = cross(d, ring[ka & kRingMask].p0 - pa);  // h at the piece's u = 0
-    for (std::size_t k = ka;; ++k) {
+    std::size_t k = ka;
+    // Two pieces k, k + 1 at a time (lane 0, lane 1); h0 is carried across
+    // the joint between them as in the one-piece loop below.
+    const Lanes dx{d.x, d.x}, dy{d.y, d.y};
+    Lanes hmax2{0, 0};
+    for (; k < kb; k += 2) {
+        const CubicInfo* const c0 = &ring[k & kRingMask];
+        const CubicInfo* const c1 = &ring[(k + 1) & kRingMask];
+        const Lanes u0{k == ka ? ua : 0, 0}, u1{1, k + 1 == kb ? ub : 1};
+        const Lanes l1x{c0->l1.x, c1->l1.x}, l1y{c0->l1.y, c1->l1.y}, m2x{c0->m2.x, c1->m2.x}, m2y{c0->m2.y, c1->m2.y},
+            m3x{c0->m3.x, c1->m3.x}, m3y{c0->m3.y, c1->m3.y};
+        const Lanes x1 = dx * l1y - dy * l1x, qb = dx * m2y - dy * m2x, qa = dx * m3y - dy * m3x;
+        const Lanes g1 = dx * l1x + dy * l1y, B = dx * m2x + dy * m2y, A = dx * m3x + dy * m3y;
+        const Lanes mono = lanes_min(g1, lanes_min(g1 + B, g1 + 2 * B + A));
+        if (mono[0] < 0 || mono[1] < 0) {  // rare: the one-piece test, lane by lane
+            for (int i = 0; i < 2; ++i)
+                if (u1[i] > u0[i] && mono[i] < 0 && !projection_monotone(g1[i], B[i], A[i], u0[i], u1[i])) return -1;
+        }
+        const double hj = h0 + (3 * (x1[0] + qb[0]) + qa[0]);  // h at the joint between them
+        const Lanes h0s{h0, hj};
+        // detail::clamped_quadratic_roots, lane by lane
+        const Lanes disc = qb * qb - qa * x1, dm = lanes_max(disc, Lanes{0, 0});
+        const Lanes q = -(qb + lanes_copysign(Lanes{std::sqrt(dm[0]), std::sqrt(dm[1])}, qb));
+        const Lanes r1 = lanes_max(u0, lanes_min(q / qa, u1)), r2 = lanes_max(u0, lanes_min(x1 / q, u1));
+        const Lanes h1 = lanes_abs(h0s + r1 * (3 * x1 + r1 * (3 * qb + r1 * qa)));
+        const Lanes h2 = lanes_abs(h0s + r2 * (3 * x1 + r2 * (3 * qb + r2 * qa)));
+        // A lane whose piece is empty (u1 ≤ u0) adds nothing, as in the loop below.
+        const Lanes live = reinterpret_cast<Lanes>((u0 < u1) & reinterpret_cast<LaneBits>(lanes_max(h1, h2)));
+        hmax2 = lanes_max(hmax2, live);
+        hmax = std::max(hmax, std::fabs(hj));
+        h0 = hj + (3 * (x1[1] + qb[1]) + qa[1]);  // h(1) of piece k + 1
+        if (k + 1 < kb) hmax = std::max(hmax, std::fabs(h0));
+    }
+    hmax = std::max(hmax, std::max(hmax2[0], hmax2[1]));
+    if (k == kb) {  // the last piece alone
         const CubicInfo* const c = &ring[k & kRingMask];
-        const bool last = k == kb;
-        const double u0 = k == ka ? ua : 0, u1 = last ? ub : 1;
+        const double u0 = k == ka ? ua : 0, u1 = ub;
         // h'/3 = x1 + 2·qb·u + qa·u², in the power form's differences
         const double x1 = cross(d, c->l1), qb = cross(d, c->m2), qa = cross(d, c->m3);
         if (u1 > u0) {
             // p'/3 = g1 + 2Bu + Au²; its Bernstein coefficients g1, g1 + B, g1 + 2B + A
             const double g1 = dot(d, c->l1), B = dot(d, c->m2), A = dot(d, c->m3);
-            if (std::min(g1, std::min(g1 + B, g1 + 2 * B + A)) < 0) {
-                auto dp = [&](double u) { return g1 + u * (2 * B + u * A); };
-                if (dp(u0) < 0 || dp(u1) < 0) return -1;
-                if (A > 0 && -B > A * u0 && -B < A * u1 && g1 * A < B * B) return -1;
-            }
+            if (std::min(g1, std::min(g1 + B, g1 + 2 * B + A)) < 0 && !projection_monotone(g1, B, A, u0, u1)) return -1;
             // The zeros of h', clamped into [u0, u1]: every candidate is then a
             // point of the piece, where |h| is at most its maximum, and the maximum
             // itself is among them (at an end, or at a zero inside). No branches:
@@ -76,9 +127,6 @@ double monotone_error2(const CubicInfo* ring, std::size_t ka, double ua, Vec2 pa
             const double h2 = std::fabs(h0 + r2 * (3 * x1 + r2 * (3 * qb + r2 * qa)));
             hmax = std::max(hmax, std::max(h1, h2));
         }
-        if (last) break;
-        h0 += 3 * (x1 + qb) + qa;  // h(1): the joint, and the next piece's h(0)
-        hmax = std::max(hmax, std::fabs(h0));
     }
     return hmax * hmax;
 }
