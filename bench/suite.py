@@ -11,7 +11,8 @@ usage: bench/suite.py BUILD_DIR [--corpus DIR] [--work DIR] [--quick] [--runs N]
   --work      scratch directory (default: a temporary one)
   --quick     1e6 instead of 1e7 points, no 1e6-cubic renders (minutes less)
   --only WORD only the rows of fit and offset against their input's size whose label holds
-              WORD (e.g. `--only fit`, `--only offset`); no corpus needed
+              WORD (e.g. `--only fit`, `--only offset`; no corpus needed), and flatten's end-to-end
+              row when its label does (`--only optimal`: cubic_1e5.svg only)
 
 Peers: rsvg-convert (Debian librsvg2-bin), numpy (python3-numpy), and the npm
 packages @resvg/resvg-js, odiff-bin, pixelmatch, installed by this script
@@ -159,6 +160,19 @@ def ms(s):
     return f"{s * 1e3:.1f} ms" if s < 1 else f"{s:.2f} s"
 
 
+FLATTEN_END_TO_END = "`flatten --method optimal` end to end, cubic_1e5.svg at 3 decimals, flatness 0.1"
+
+
+def flatten_end_to_end_row(t, splice, corpus, w, runs):
+    """End to end, as the issue measured it: the corpus's cubic_1e5.svg (3 decimals, a small kink
+    at every joint) as Bézier text, flattened at 0.1 by `splice flatten`, optimal against subdivide."""
+    bez = f"{w}/c1e5.bez"
+    sh(f"{splice} convert {corpus}/cubic_1e5.svg --to bezier -o {bez}")
+    a = median_s(f"{splice} flatten {bez} --flatness 0.1 --method optimal -o {w}/flat.txt", 2 * runs, w)
+    b = median_s(f"{splice} flatten {bez} --flatness 0.1 --method subdivide -o {w}/flat.txt", 2 * runs, w)
+    t.add(FLATTEN_END_TO_END, ms(a), f"`--method subdivide` {ms(b)}", f"{a / b:.2f}×", "≤ 1.0× subdivide", a / b <= 1.0)
+
+
 def growth_rows(t, splice, w, runs, only=None):
     """The rows of fit and offset against the size of their input (issue 21): 1e4 and 1e5
     pieces, the ratio of the times; `only`: the rows whose label holds that word."""
@@ -203,8 +217,12 @@ def main(argv):
     splice = os.path.join(build, "splice")
     t = Table()
     w = work
-    if opt["--only"]:  # only rows of the growth table
+    if opt["--only"]:  # only rows of the growth table, and flatten's end-to-end row
         growth_rows(t, splice, w, runs, opt["--only"])
+        if opt["--only"] in FLATTEN_END_TO_END:  # needs only cubic_1e5.svg of the corpus
+            if not os.path.exists(f"{corpus}/cubic_1e5.svg"):
+                sh(["/usr/bin/python3", os.path.join(HERE, "gen_corpus.py"), corpus, "--small"])
+            flatten_end_to_end_row(t, splice, corpus, w, runs)
         print()
         print(t.markdown())
         return 0
@@ -326,14 +344,7 @@ def main(argv):
     else:
         t.skip("flatten", f"{fb} not built (cmake -DSPLICE_BUILD_BENCH=ON)")
 
-    # End to end, as the issue measured it: the corpus's cubic_1e5.svg (3 decimals, a small kink
-    # at every joint) as Bézier text, flattened at 0.1 by `splice flatten`, optimal against subdivide.
-    bez = f"{w}/c1e5.bez"
-    sh(f"{splice} convert {corpus}/cubic_1e5.svg --to bezier -o {bez}")
-    a = median_s(f"{splice} flatten {bez} --flatness 0.1 --method optimal -o {w}/flat.txt", 2 * runs, w)
-    b = median_s(f"{splice} flatten {bez} --flatness 0.1 --method subdivide -o {w}/flat.txt", 2 * runs, w)
-    t.add("`flatten --method optimal` end to end, cubic_1e5.svg at 3 decimals, flatness 0.1", ms(a),
-          f"`--method subdivide` {ms(b)}", f"{a / b:.2f}×", "≤ 1.0× subdivide", a / b <= 1.0)
+    flatten_end_to_end_row(t, splice, corpus, w, runs)
 
     # 1000 small figures: one batch `render *.pts -o DIR/ -j 2` against 1000 rsvg-convert runs
     # on the same figures as SVG (convert's, made beforehand, not timed).
