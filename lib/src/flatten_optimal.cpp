@@ -335,7 +335,11 @@ private:
     // window that stays in cache (the chords reach at most kMaxHops + 1 cubics
     // ahead). One pass over the chain for all of it: each cubic is read once.
     void ensure(std::size_t k) {
-        if (k < ready_) return;
+        if (k >= ready_) set_up(k);
+    }
+    // Out of line: its loop gets registers of its own (inlined into run(), its
+    // values were spilled around the loop's).
+    [[gnu::noinline]] void set_up(std::size_t k) {
         const std::size_t to = std::min(k + kChunk, last_);
         for (k = ready_; k <= to; ++k) {
             const CubicBezier c = chain_[k];
