@@ -17,8 +17,14 @@
 
 namespace splice::cmd {
 
-inline formats::Document load(const std::string& input, const CurveOptions& curve, const formats::PtsOptions& pts = {}) {
-    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, curve.reader_options(pts));
+// The control-point records (CurveRecord::points) are kept only when asked
+// for (info counts them): the other commands read the curves alone, and a
+// record is a heap block each.
+enum class ControlPoints { drop, keep };
+inline formats::Document load(const std::string& input, const CurveOptions& curve, const formats::PtsOptions& pts = {},
+                              ControlPoints points = ControlPoints::drop) {
+    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, curve.reader_options(pts),
+                                  points == ControlPoints::keep);
 }
 
 // "curve 2 \"name\"" for messages (1-based, the name when there is one).

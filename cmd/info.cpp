@@ -56,7 +56,7 @@ CurveSummary summarise(const CurveRecord& rec, const ContinuityTolerance& tol) {
 
 int run_info(const InfoOptions& o) {
     check_output_name(kInfoOutputs, o.output, o.json ? "json" : "text");
-    Document doc = load(o.input, o.curve, o.pts);
+    Document doc = load(o.input, o.curve, o.pts, ControlPoints::keep);
     ContinuityTolerance tol;
     std::vector<CurveSummary> curves;
     for (const auto& c : doc.curves) curves.push_back(summarise(c, tol));

@@ -109,9 +109,9 @@ Document read_document(LineReader& in, InputKind kind, const Overrides& override
 }
 
 Document read_document(const std::string& path, const Overrides& overrides, std::size_t max_input_size,
-                       const PtsOptions& pts) {
+                       const PtsOptions& pts, bool keep_points) {
     LineReader in(path);
-    return read_document(in, sniff_input(path, in), overrides, max_input_size, pts);
+    return read_document(in, sniff_input(path, in), overrides, max_input_size, pts, keep_points);
 }
 
 }  // namespace splice::formats

@@ -78,6 +78,7 @@ Document read_document(LineReader& in, InputKind kind, const Overrides& override
                        bool keep_points = true);
 // The same for a path ("-": stdin), its kind sniffed.
 Document read_document(const std::string& path, const Overrides& overrides,
-                       std::size_t max_input_size = LineReader::kDefaultMaxInput, const PtsOptions& pts = {});
+                       std::size_t max_input_size = LineReader::kDefaultMaxInput, const PtsOptions& pts = {},
+                       bool keep_points = true);
 
 }  // namespace splice::formats
