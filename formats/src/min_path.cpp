@@ -288,11 +288,11 @@ std::string MinPathOut::write(double r) const {
                             if (d2 < dc || d2 > dc + 3) continue;
                             auto q1 = round_point(seg.c1, o, d1), q2 = round_point(seg.c2, o, d2);
                             if (!q1 || !q2) continue;
-                            if (parametric_distance(exact_seg, {cur, q1->at, q2->at, p->at}) <= r) {
+                            if (within_hausdorff_bound(exact_seg, {cur, q1->at, q2->at, p->at}, r)) {
                                 offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
                                 found = true;
                             }
-                            if (parametric_distance(exact_seg, {cur, reflected, q2->at, p->at}) <= r) {
+                            if (within_hausdorff_bound(exact_seg, {cur, reflected, q2->at, p->at}, r)) {
                                 offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
                                 found = true;
                             }
@@ -377,7 +377,7 @@ std::string MinPathOut::minify(std::string_view name) {
                 double a = distance(e.p0, w.p0), b = distance(e.p3, w.p3);
                 h = std::max(a, b), u = a >= b ? 0 : 1;
             } else {
-                h = parametric_distance(e, w, &u);
+                h = hausdorff_bound(e, w, &u);
                 if (back.segs[i].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
             }
             if (h > worst || i == 0) worst = h, where = e.eval(u);

@@ -23,36 +23,174 @@ double chord_deviation(const CubicBezier& c) {
 }  // namespace splice
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <queue>
 
 namespace splice {
+namespace {
 
-double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at) {
+double norm2(Vec2 v) { return v.x * v.x + v.y * v.y; }
+
+// A polynomial curve of degree n ≤ kMaxDegree in Bernstein form.
+constexpr int kMaxDegree = 9;
+struct Bernstein {
+    std::array<Vec2, kMaxDegree + 1> p{};
+    int n = 0;
+    std::pair<Bernstein, Bernstein> halves() const {
+        Bernstein l, r;
+        l.n = r.n = n;
+        std::array<Vec2, kMaxDegree + 1> w = p;
+        for (int k = 0; k <= n; ++k) {
+            l.p[k] = w[0];
+            r.p[n - k] = w[n - k];
+            for (int i = 0; i < n - k; ++i) w[i] = 0.5 * (w[i] + w[i + 1]);
+        }
+        return {l, r};
+    }
+};
+
+// Branch and bound for max over u of |d(u)|, on squared norms (no hypot): a
+// piece's control points bound it (convex hull), its end points are
+// attained. Stops as soon as the answer to "≤ accept?" is known: the upper
+// bound has come down to accept (returned, ≤ accept), or a point above
+// `refuse` was attained (returned, > refuse); accept = 0, refuse = ∞ run
+// to a relative 1e-6. The value returned is never below the maximum unless
+// it is above refuse.
+double bernstein_max(const Bernstein& d, double accept, double refuse, double* at) {
     struct Piece {
-        CubicBezier d;
-        double u0, u1, upper;
-        bool operator<(const Piece& o) const { return upper < o.upper; }
+        Bernstein d;
+        double u0, u1, upper2;
+        bool operator<(const Piece& o) const { return upper2 < o.upper2; }
     };
-    auto upper = [](const CubicBezier& d) {
-        return std::max({length(d.p0), length(d.p1), length(d.p2), length(d.p3)});
+    auto upper2 = [](const Bernstein& b) {
+        double m = 0;
+        for (int i = 0; i <= b.n; ++i) m = std::max(m, norm2(b.p[i]));
+        return m;
     };
-    CubicBezier d{a.p0 - b.p0, a.p1 - b.p1, a.p2 - b.p2, a.p3 - b.p3};
-    double lower = length(d.p0), where = 0;
-    if (length(d.p3) > lower) lower = length(d.p3), where = 1;
+    const double accept2 = accept * accept, refuse2 = refuse * refuse;
+    double lower2 = norm2(d.p[0]), where = 0;
+    if (norm2(d.p[d.n]) > lower2) lower2 = norm2(d.p[d.n]), where = 1;
     std::priority_queue<Piece> heap;
-    heap.push({d, 0, 1, upper(d)});
+    heap.push({d, 0, 1, upper2(d)});
     for (int i = 0; i < 400; ++i) {
-        Piece p = heap.top();
-        if (p.upper <= lower * (1 + 1e-6)) break;
+        const Piece& top = heap.top();
+        // (1 + 1e-6)² on squares.
+        if (top.upper2 <= lower2 * (1 + 2e-6) || top.upper2 <= accept2 || lower2 > refuse2) break;
+        Piece p = top;
         heap.pop();
-        auto [l, r] = p.d.split(0.5);
-        double um = 0.5 * (p.u0 + p.u1), m = length(l.p3);
-        if (m > lower) lower = m, where = um;
-        heap.push({l, p.u0, um, upper(l)});
-        heap.push({r, um, p.u1, upper(r)});
+        auto [l, r] = p.d.halves();
+        double um = 0.5 * (p.u0 + p.u1), m = norm2(l.p[l.n]);
+        if (m > lower2) lower2 = m, where = um;
+        heap.push({l, p.u0, um, upper2(l)});
+        heap.push({r, um, p.u1, upper2(r)});
     }
     if (at) *at = where;
-    return std::max(lower, heap.top().upper);
+    return std::sqrt(lower2 > refuse2 ? lower2 : std::max(lower2, heap.top().upper2));
+}
+
+Bernstein difference(const CubicBezier& a, const CubicBezier& b) {
+    Bernstein d;
+    d.n = 3;
+    d.p = {a.p0 - b.p0, a.p1 - b.p1, a.p2 - b.p2, a.p3 - b.p3};
+    return d;
+}
+
+// b(φ(u)) in Bernstein form of degree 9, for φ the cubic with Bernstein
+// coefficients (0, h1, h2, 1), 0 ≤ h1 ≤ h2 ≤ 1. In the homogeneous monomials
+// u^k(1-u)^(n-k) the product of polynomials is a convolution; φ and 1 - φ
+// have non-negative coefficients there, so each coefficient of the result
+// is a convex combination of b's control points (no cancellation).
+Bernstein compose(const CubicBezier& b, double h1, double h2) {
+    using Poly = std::array<double, kMaxDegree + 1>;
+    auto mul = [](const Poly& f, int nf, const Poly& g, int ng) {
+        Poly r{};
+        for (int i = 0; i <= nf; ++i)
+            for (int j = 0; j <= ng; ++j) r[i + j] += f[i] * g[j];
+        return r;
+    };
+    const Poly phi{0, 3 * h1, 3 * h2, 1}, rest{1, 3 * (1 - h1), 3 * (1 - h2), 0};
+    Poly phi2 = mul(phi, 3, phi, 3), rest2 = mul(rest, 3, rest, 3);
+    Poly phi3 = mul(phi2, 6, phi, 3), rest3 = mul(rest2, 6, rest, 3);
+    // B_i³(φ) = C(3,i) φ^i (1-φ)^(3-i).
+    const std::array<Poly, 4> basis{rest3, mul(phi, 3, rest2, 6), mul(phi2, 6, rest, 3), phi3};
+    const std::array<Vec2, 4> ctrl{b.p0, b.p1, b.p2, b.p3};
+    const double binom3[4] = {1, 3, 3, 1};
+    const double binom9[10] = {1, 9, 36, 84, 126, 126, 84, 36, 9, 1};
+    Bernstein r;
+    r.n = 9;
+    for (int k = 0; k <= 9; ++k) {
+        Vec2 v{};
+        for (int i = 0; i < 4; ++i) v += (binom3[i] * basis[i][k]) * ctrl[i];
+        r.p[k] = v / binom9[k];
+    }
+    return r;
+}
+
+// The φ = u + u(1-u)(α(1-u) + βu) that best absorbs the error along b, to
+// first order (a - b∘φ ≈ (a - b) - (φ - u)·b'): least squares over samples,
+// a few rounds reweighted towards the largest residuals (the bound is a
+// maximum). Returns (h1, h2) = (1/3 + α/3, 2/3 + β/3), clamped monotone.
+std::pair<double, double> fit_phi(const CubicBezier& a, const CubicBezier& b) {
+    constexpr int kSamples = 15;
+    Vec2 e[kSamples], g1[kSamples], g2[kSamples];
+    double w[kSamples];
+    for (int j = 0; j < kSamples; ++j) {
+        double u = (j + 1) / (kSamples + 1.0), s = 1 - u;
+        Vec2 db = b.derivative(u);
+        e[j] = a.eval(u) - b.eval(u);
+        g1[j] = (u * s * s) * db;
+        g2[j] = (u * u * s) * db;
+        w[j] = 1;
+    }
+    double al = 0, be = 0;
+    for (int round = 0; round < 4; ++round) {
+        double m11 = 0, m12 = 0, m22 = 0, r1 = 0, r2 = 0;
+        for (int j = 0; j < kSamples; ++j) {
+            m11 += w[j] * dot(g1[j], g1[j]), m12 += w[j] * dot(g1[j], g2[j]), m22 += w[j] * dot(g2[j], g2[j]);
+            r1 += w[j] * dot(g1[j], e[j]), r2 += w[j] * dot(g2[j], e[j]);
+        }
+        double det = m11 * m22 - m12 * m12;
+        if (!(std::fabs(det) > 1e-300) || !std::isfinite(det)) break;
+        al = (r1 * m22 - r2 * m12) / det, be = (m11 * r2 - m12 * r1) / det;
+        double big = 0;
+        for (int j = 0; j < kSamples; ++j) big = std::max(big, norm2(e[j] - al * g1[j] - be * g2[j]));
+        if (!(big > 0)) break;
+        for (int j = 0; j < kSamples; ++j) w[j] *= 1 + 4 * norm2(e[j] - al * g1[j] - be * g2[j]) / big;
+    }
+    double h1 = std::clamp(1.0 / 3 + al / 3, 0.0, 1.0), h2 = std::clamp(2.0 / 3 + be / 3, h1, 1.0);
+    if (!std::isfinite(h1) || !std::isfinite(h2)) return {1.0 / 3, 2.0 / 3};
+    return {h1, h2};
+}
+
+// The reparametrised bound, stopping early as bernstein_max does.
+double along_bound(const CubicBezier& a, const CubicBezier& b, double accept, double refuse, double* at) {
+    auto [h1, h2] = fit_phi(a, b);
+    Bernstein d = compose(a, 1.0 / 3, 2.0 / 3), bp = compose(b, h1, h2);
+    for (int k = 0; k <= 9; ++k) d.p[k] -= bp.p[k];
+    // The composition's own rounding: a few ulps of the largest coordinate.
+    double big = 0;
+    for (Vec2 v : {a.p0, a.p1, a.p2, a.p3, b.p0, b.p1, b.p2, b.p3}) big = std::max({big, std::fabs(v.x), std::fabs(v.y)});
+    double slack = 64 * std::numeric_limits<double>::epsilon() * big;
+    return bernstein_max(d, accept - slack, refuse - slack, at) + slack;
+}
+
+}  // namespace
+
+double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at) {
+    return bernstein_max(difference(a, b), 0, INFINITY, at);
+}
+
+double hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double* at) {
+    double u = 0, v = 0;
+    double p = parametric_distance(a, b, &u), q = along_bound(a, b, 0, p, &v);
+    if (at) *at = q < p ? v : u;
+    return std::min(p, q);
+}
+
+bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double tol) {
+    if (bernstein_max(difference(a, b), tol, tol, nullptr) <= tol) return true;
+    return along_bound(a, b, tol, tol, nullptr) <= tol;
 }
 
 }  // namespace splice

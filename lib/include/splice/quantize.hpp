@@ -45,4 +45,19 @@ namespace splice {
 // never below it. `at` receives the u where the attained maximum lies.
 double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at = nullptr);
 
+// A bound on the Hausdorff distance that does not count moves along the
+// curve: for φ continuous from [0, 1] onto itself, every a(u) has b(φ(u))
+// within max_u |a(u) - b(φ(u))|, and every b(v) is some b(φ(u)) (φ is
+// onto), so that maximum bounds Hausdorff (Fréchet too, φ being monotone).
+// φ is the cubic with Bernstein coefficients (0, h1, h2, 1), h1 ≤ h2 in
+// [0, 1] (monotone), fitted to absorb a - b along b' to first order; b∘φ is
+// then a degree-9 curve whose Bernstein coefficients are convex
+// combinations of b's control points, and the maximum is found by the same
+// branch and bound. Returns the smaller of that and parametric_distance,
+// never below the maximum it bounds; `at` as for parametric_distance.
+double hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double* at = nullptr);
+
+// hausdorff_bound(a, b) ≤ tol, decided with early exits (true only when proved).
+bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double tol);
+
 }  // namespace splice
