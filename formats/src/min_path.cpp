@@ -33,6 +33,28 @@ std::string grid_number(I k, int d) {
     return s;
 }
 
+// What a reader makes of grid_number(k, d): the decimal k·10^-d rounded
+// once to a double, which is k / 10^d (or k · 10^-d) when both are exact
+// doubles (|k| < 2^53, |d| ≤ 22), one correctly rounded operation.
+constexpr double p10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                          1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// 10^d (exact for |d| ≤ 22).
+double pow10(int d) { return d >= 0 && d <= 22 ? p10[d] : d < 0 && d >= -22 ? 1 / p10[-d] : std::pow(10.0, d); }
+
+// |a - b| without hypot (the coordinates here are far from overflow; an
+// overflow gives ∞, which no budget accepts).
+double dist(Vec2 a, Vec2 b) {
+    double x = a.x - b.x, y = a.y - b.y;
+    return std::sqrt(x * x + y * y);
+}
+
+double grid_value(I k, int d, const std::string& text) {
+    if (d >= 0 && d <= 22) return static_cast<double>(k) / p10[d];
+    if (d < 0 && d >= -22) return static_cast<double>(k) * p10[-d];
+    return std::strtod(text.c_str(), nullptr);
+}
+
 struct Num {
     std::string text;
     double value = 0;  // what a reader makes of text
@@ -47,7 +69,7 @@ std::optional<Num> shortest_in(double lo, double hi, double target) {
     double mag = std::max(std::fabs(lo), std::fabs(hi));
     if (!std::isfinite(mag)) return std::nullopt;
     for (int d = -static_cast<int>(std::floor(std::log10(mag))); d <= 20; ++d) {
-        double scale = std::pow(10.0, d);
+        double scale = pow10(d);
         double kl = std::ceil(lo * scale), kh = std::floor(hi * scale);
         if (!(std::fabs(kl) < kMaxUnits && std::fabs(kh) < kMaxUnits)) return std::nullopt;
         if (kl > kh) continue;
@@ -56,56 +78,55 @@ std::optional<Num> shortest_in(double lo, double hi, double target) {
         for (I c : {k, k + 1, k - 1}) {
             if (c < a || c > b) continue;
             std::string s = grid_number(c, d);
-            double v = std::strtod(s.c_str(), nullptr);
+            double v = grid_value(c, d, s);
             if (lo <= v && v <= hi) return Num{std::move(s), v};
         }
     }
     return std::nullopt;
 }
 
-// Path text with SVG's packing of numbers.
-class Packer {
-public:
-    using Args = std::initializer_list<const std::string*>;
-    // The command `letter` (dropped when it repeats the last one) and its numbers.
-    void command(char letter, Args args) { text_ += encode(letter, args, last_, had_dot_); }
-    // What command() would append, without appending it.
-    std::size_t cost(char letter, Args args) const {
-        char last = last_;
-        bool dot = had_dot_;
-        return encode(letter, args, last, dot).size();
-    }
-    void close() {
-        text_ += 'Z';
-        last_ = 'Z';
-        had_dot_ = false;
-    }
-    std::string& text() { return text_; }
-
-private:
-    static std::string encode(char letter, Args args, char& last, bool& dot) {
-        std::string s;
-        bool after_number = last != 0 && last != 'Z';
-        if (letter != last || last == 0) {
-            s += letter;
-            after_number = false;
-        }
-        // After M the implicit command is L (after m, l).
-        last = letter == 'M' ? 'L' : letter == 'm' ? 'l' : letter;
-        for (const std::string* n : args) {
-            bool has_dot = n->find('.') != std::string::npos;
-            if (after_number && (*n)[0] != '-' && !((*n)[0] == '.' && dot)) s += ' ';
-            s += *n;
-            after_number = true;
-            dot = has_dot;
-        }
-        return s;
-    }
-
-    std::string text_;
-    char last_ = 0;
-    bool had_dot_ = false;
+// Where the packing of the next command starts from: the last command
+// letter (0 at the start) and whether the last number had a dot.
+struct PackState {
+    char last = 0;
+    bool dot = false;
 };
+
+// The command `letter` (dropped when it repeats the last one) and its
+// numbers, packed as SVG allows; `st` becomes the state after it.
+std::string encode(char letter, const std::vector<std::string>& args, PackState& st) {
+    std::string s;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) {
+        s += letter;
+        after_number = false;
+    }
+    // After M the implicit command is L (after m, l).
+    st.last = letter == 'M' ? 'L' : letter == 'm' ? 'l' : letter;
+    for (const std::string& n : args) {
+        bool has_dot = n.find('.') != std::string::npos;
+        if (after_number && n[0] != '-' && !(n[0] == '.' && st.dot)) s += ' ';
+        s += n;
+        after_number = true;
+        st.dot = has_dot;
+    }
+    return s;
+}
+
+// encode(letter, args, st).size(), without building the text.
+std::size_t encoded_size(char letter, const std::vector<std::string>& args, PackState st) {
+    std::size_t n = 0;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) ++n, after_number = false;
+    for (const std::string& a : args) {
+        bool has_dot = a.find('.') != std::string::npos;
+        if (after_number && a[0] != '-' && !(a[0] == '.' && st.dot)) ++n;
+        n += a.size();
+        after_number = true;
+        st.dot = has_dot;
+    }
+    return n;
+}
 
 // A point written within a disc: its two numbers, where a reader puts it
 // (origin + values), and how far that is from the exact point.
@@ -130,17 +151,17 @@ std::optional<PointChoice> choose_point(Vec2 target, double r, Vec2 origin) {
     if (auto nx2 = pick(target.x, origin.x, std::sqrt(std::max(0.0, r * r - ey * ey))); nx2 && nx2->text.size() < nx->text.size())
         nx = std::move(nx2);
     Vec2 at{origin.x + nx->value, origin.y + ny->value};
-    return PointChoice{std::move(nx->text), std::move(ny->text), at, distance(at, target)};
+    return PointChoice{std::move(nx->text), std::move(ny->text), at, dist(at, target)};
 }
 
 // `target` on the grid 10^-d as an offset from `origin`.
 std::optional<PointChoice> round_point(Vec2 target, Vec2 origin, int d) {
-    double scale = std::pow(10.0, d);
+    double scale = pow10(d);
     double kx = std::round((target.x - origin.x) * scale), ky = std::round((target.y - origin.y) * scale);
     if (!(std::fabs(kx) < kMaxUnits && std::fabs(ky) < kMaxUnits)) return std::nullopt;
     std::string x = grid_number(static_cast<I>(kx), d), y = grid_number(static_cast<I>(ky), d);
-    Vec2 at{origin.x + std::strtod(x.c_str(), nullptr), origin.y + std::strtod(y.c_str(), nullptr)};
-    return PointChoice{std::move(x), std::move(y), at, distance(at, target)};
+    Vec2 at{origin.x + grid_value(static_cast<I>(kx), d, x), origin.y + grid_value(static_cast<I>(ky), d, y)};
+    return PointChoice{std::move(x), std::move(y), at, dist(at, target)};
 }
 
 // Segments with their kind; a closed subpath's closing line when its end
@@ -205,130 +226,204 @@ void MinPathOut::flip_y(double sum) {
     }
 }
 
+namespace {
+
+// Where a reader is after the commands written so far.
+struct Pen {
+    Vec2 cur, prev_c2;     // the current point and the last command's second control
+    bool smooth = false;   // the last command was C or S (S reflects prev_c2)
+    PackState pack;
+};
+
+// One way to write a segment: its command, numbers, bytes, and where it
+// leaves the reader.
+struct Choice {
+    std::size_t cost = 0;
+    char letter = 0;
+    std::vector<std::string> nums;
+    Vec2 at, c2_at;
+    bool cubic = false;
+};
+
+Pen after(Pen pen, const Choice& c) {
+    encode(c.letter, c.nums, pen.pack);
+    pen.cur = c.at, pen.prev_c2 = c.c2_at, pen.smooth = c.cubic;
+    return pen;
+}
+
+// The encodings of the segment from exact_cur (written from pen.cur) to
+// seg.p that its bound proves within r and that cost at most `limit` bytes
+// and at most `slack` more than the cheapest found (slack -1: each one
+// found cheaper than the last, the cheapest last). `next_c1`: the next
+// segment's first control when it is a cubic; second controls whose
+// reflection about the written end lands on it are tried too, so the next
+// segment can be an S.
+template <class Segment>
+std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, double r, const Vec2* next_c1, long slack,
+                            std::size_t limit = SIZE_MAX) {
+    const Vec2 zero{}, cur = pen.cur;
+    const double e0 = dist(cur, exact_cur);
+    std::vector<Choice> out;
+    std::size_t best = SIZE_MAX;
+    // Kept when its cost is within the limits and `proved()` (the bound,
+    // checked only then: it is the expensive part).
+    auto offer_if = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2, auto proved) {
+        std::size_t cost = encoded_size(l, n, pen.pack);
+        if (cost > limit || (best != SIZE_MAX && static_cast<long>(cost) > static_cast<long>(best) + slack) || !proved()) return false;
+        out.push_back({cost, l, std::move(n), p, c2, cubic});
+        best = std::min(best, cost);
+        return true;
+    };
+    auto offer = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2 = {}) {
+        offer_if(l, std::move(n), p, cubic, c2, [] { return true; });
+    };
+    // A line (the segment's own, or a cubic within `budget` of its chord):
+    // L, H or V, absolute or relative, ending within rb.
+    auto offer_line = [&](double rb) {
+        for (bool rel : {false, true}) {
+            Vec2 o = rel ? cur : zero;
+            char d = rel ? 'a' - 'A' : 0;
+            if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at, false);
+            double ey = std::fabs(seg.p.y - cur.y), ex = std::fabs(seg.p.x - cur.x);
+            if (ey <= rb)
+                if (auto n = shortest_in(seg.p.x - std::sqrt(rb * rb - ey * ey) - o.x, seg.p.x + std::sqrt(rb * rb - ey * ey) - o.x,
+                                         seg.p.x - o.x))
+                    offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y}, false);
+            if (ex <= rb)
+                if (auto n = shortest_in(seg.p.y - std::sqrt(rb * rb - ex * ex) - o.y, seg.p.y + std::sqrt(rb * rb - ex * ex) - o.y,
+                                         seg.p.y - o.y))
+                    offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value}, false);
+        }
+    };
+    if (seg.line) {
+        offer_line(r);
+        return out;
+    }
+    const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
+    double dev = chord_deviation(exact_seg);
+    if (dev + e0 <= r) offer_line(r - dev);
+    const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
+    const Vec2 reflected = pen.smooth ? 2.0 * cur - pen.prev_c2 : cur;
+    std::optional<PointChoice> ends[2];
+    for (bool rel : {false, true}) ends[rel] = choose_point(seg.p, r, rel ? cur : zero);
+    // First what needs no bound: control points may move by c when the ends
+    // move by at most e ≤ r (the curve moves by at most max(e, e/4 + 3c/4)).
+    for (bool rel : {false, true}) {
+        const auto& p = ends[rel];
+        if (!p) continue;
+        Vec2 o = rel ? cur : zero;
+        char d = rel ? 'a' - 'A' : 0;
+        double c = (4 * r - std::max(e0, p->error)) / 3;
+        auto q2 = choose_point(seg.c2, c, o);
+        if (!q2) continue;
+        if (dist(reflected, seg.c1) <= c) offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+        if (auto q1 = choose_point(seg.c1, c, o))
+            offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+    }
+    for (bool rel : {false, true}) {
+        const auto& p = ends[rel];
+        if (!p) continue;
+        Vec2 o = rel ? cur : zero;
+        char d = rel ? 'a' - 'A' : 0;
+        // Second controls tried: the exact one, and (for an S next) the
+        // reflection of the next first control about the written end and
+        // the point halfway, each rounded to the grid.
+        std::vector<Vec2> c2s{seg.c2};
+        if (next_c1) c2s.push_back(2.0 * p->at - *next_c1), c2s.push_back(0.5 * (seg.c2 + 2.0 * p->at - *next_c1));
+        // Control points on grids of 10^-d1 and 10^-d2, coarsest first,
+        // that hausdorff_bound proves within r: the first level (fewest
+        // digits in all) where one is proved, and the next.
+        int found_at = -1;
+        for (int sum = 2 * dc; sum <= 2 * dc + 6 && (found_at < 0 || sum <= found_at + 1); ++sum) {
+            const std::size_t before = out.size();
+            for (int d1 = dc; d1 <= dc + 3; ++d1) {
+                int d2 = sum - d1;
+                if (d2 < dc || d2 > dc + 3) continue;
+                auto q1 = round_point(seg.c1, o, d1);
+                std::vector<PointChoice> q2s;
+                for (Vec2 t : c2s)
+                    if (auto q = round_point(t, o, d2); q && std::none_of(q2s.begin(), q2s.end(), [&](const PointChoice& x) { return x.at == q->at; }))
+                        q2s.push_back(std::move(*q));
+                for (const PointChoice& q2 : q2s) {
+                    if (q1)
+                        offer_if(static_cast<char>('C' + d), {q1->x, q1->y, q2.x, q2.y, p->x, p->y}, p->at, true, q2.at,
+                                 [&] { return within_hausdorff_bound(exact_seg, {cur, q1->at, q2.at, p->at}, r); });
+                    offer_if(static_cast<char>('S' + d), {q2.x, q2.y, p->x, p->y}, p->at, true, q2.at,
+                             [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
+                }
+            }
+            if (found_at < 0 && out.size() > before) found_at = sum;
+        }
+    }
+    return out;
+}
+
+std::size_t cheapest(const std::vector<Choice>& cs) {
+    std::size_t best = SIZE_MAX;
+    for (const Choice& c : cs) best = std::min(best, c.cost);
+    return best;
+}
+
+}  // namespace
+
 std::string MinPathOut::write(double r) const {
-    Packer pk;
-    Vec2 cur, start, prev_c2;  // as a reader places them
-    bool smooth = false;       // the previous command was C or S
-    bool ok = true;
+    std::string text;
+    Pen pen;
+    Vec2 start;  // as a reader places it
     const Vec2 zero{};
     for (const Subpath& sp : subpaths_) {
         // M: absolute or relative (the first one reads as absolute either way).
         {
             auto a = choose_point(sp.start, r, zero);
-            auto b = pk.text().empty() ? std::nullopt : choose_point(sp.start, r, cur);
-            if (!a && !b) return ok = false, std::string();
-            bool rel = b && (!a || pk.cost('m', {&b->x, &b->y}) < pk.cost('M', {&a->x, &a->y}));
+            auto b = text.empty() ? std::nullopt : choose_point(sp.start, r, pen.cur);
+            if (!a && !b) return std::string();
+            bool rel = b && (!a || encoded_size('m', {b->x, b->y}, pen.pack) < encoded_size('M', {a->x, a->y}, pen.pack));
             const PointChoice& c = rel ? *b : *a;
-            pk.command(rel ? 'm' : 'M', {&c.x, &c.y});
-            cur = start = c.at;
+            text += encode(rel ? 'm' : 'M', {c.x, c.y}, pen.pack);
+            pen.cur = start = c.at;
         }
-        smooth = false;
+        pen.smooth = false;
         Vec2 exact_cur = sp.start;
-        for (std::size_t i = 0; i < sp.segments.size(); ++i) {
+        // The segments drawn (a closed subpath's closing line is Z's to draw).
+        std::size_t n = sp.segments.size();
+        auto is_z = [&](std::size_t i, Vec2 written_cur) {
+            return sp.closed && i + 1 == n && sp.segments[i].line && sp.segments[i].p == sp.start && !(written_cur == start);
+        };
+        auto next_c1 = [&](std::size_t i) -> const Vec2* {
+            return i + 1 < n && !sp.segments[i + 1].line ? &sp.segments[i + 1].c1 : nullptr;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
             const Segment& seg = sp.segments[i];
-            const double e0 = distance(cur, exact_cur);
-            // The best encoding found so far: its text cost and how to commit it.
-            std::size_t best = SIZE_MAX;
-            char letter = 0;
-            std::vector<std::string> nums;
-            Vec2 at, c2_at;
-            bool as_cubic = false;
-            auto offer = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2 = {}) {
-                std::size_t cost;
-                switch (n.size()) {
-                case 1: cost = pk.cost(l, {&n[0]}); break;
-                case 2: cost = pk.cost(l, {&n[0], &n[1]}); break;
-                case 4: cost = pk.cost(l, {&n[0], &n[1], &n[2], &n[3]}); break;
-                default: cost = pk.cost(l, {&n[0], &n[1], &n[2], &n[3], &n[4], &n[5]}); break;
-                }
-                if (cost < best) best = cost, letter = l, nums = std::move(n), at = p, as_cubic = cubic, c2_at = c2;
-            };
-            // A line (the segment's own, or a cubic within `budget` of its
-            // chord): L, H or V, absolute or relative, ending within rb.
-            auto offer_line = [&](double rb) {
-                for (bool rel : {false, true}) {
-                    Vec2 o = rel ? cur : zero;
-                    char d = rel ? 'a' - 'A' : 0;
-                    if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at, false);
-                    double ey = std::fabs(seg.p.y - cur.y), ex = std::fabs(seg.p.x - cur.x);
-                    if (ey <= rb)
-                        if (auto n = shortest_in(seg.p.x - std::sqrt(rb * rb - ey * ey) - o.x,
-                                                 seg.p.x + std::sqrt(rb * rb - ey * ey) - o.x, seg.p.x - o.x))
-                            offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y}, false);
-                    if (ex <= rb)
-                        if (auto n = shortest_in(seg.p.y - std::sqrt(rb * rb - ex * ex) - o.y,
-                                                 seg.p.y + std::sqrt(rb * rb - ex * ex) - o.y, seg.p.y - o.y))
-                            offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value}, false);
-                }
-            };
-            if (seg.line) {
-                // The closing line of a closed subpath is Z's to draw.
-                if (sp.closed && i + 1 == sp.segments.size() && seg.p == sp.start && !(cur == start)) break;
-                offer_line(r);
-            } else {
-                double dev = chord_deviation({exact_cur, seg.c1, seg.c2, seg.p});
-                if (dev + e0 <= r) offer_line(r - dev);
-                const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
-                const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
-                for (bool rel : {false, true}) {
-                    Vec2 o = rel ? cur : zero;
-                    char d = rel ? 'a' - 'A' : 0;
-                    auto p = choose_point(seg.p, r, o);
-                    if (!p) continue;
-                    // Control points on a grid of 10^-d1 and 10^-d2, the
-                    // coarsest pair (fewest digits in all) whose parametric
-                    // distance from the exact segment is within r: errors
-                    // along the curve cost less than the per-point budget
-                    // below assumes.
-                    Vec2 reflected = smooth ? 2.0 * cur - prev_c2 : cur;
-                    for (int sum = 2 * dc; sum <= 2 * dc + 6; ++sum) {
-                        bool found = false;
-                        for (int d1 = dc; d1 <= dc + 3; ++d1) {
-                            int d2 = sum - d1;
-                            if (d2 < dc || d2 > dc + 3) continue;
-                            auto q1 = round_point(seg.c1, o, d1), q2 = round_point(seg.c2, o, d2);
-                            if (!q1 || !q2) continue;
-                            if (within_hausdorff_bound(exact_seg, {cur, q1->at, q2->at, p->at}, r)) {
-                                offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                                found = true;
-                            }
-                            if (within_hausdorff_bound(exact_seg, {cur, reflected, q2->at, p->at}, r)) {
-                                offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                                found = true;
-                            }
-                        }
-                        if (found) break;
-                    }
-                    // Control points may move by c when the ends move by at
-                    // most e ≤ r: the curve moves by at most max(e, e/4 + 3c/4).
-                    double c = (4 * r - std::max(e0, p->error)) / 3;
-                    auto q2 = choose_point(seg.c2, c, o);
-                    if (!q2) continue;
-                    if (distance(reflected, seg.c1) <= c)
-                        offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                    if (auto q1 = choose_point(seg.c1, c, o))
-                        offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+            if (is_z(i, pen.cur)) break;
+            std::vector<Choice> cs = choices(pen, exact_cur, seg, r, next_c1(i), i + 1 < n ? 6 : -1);
+            if (cs.empty()) return std::string();
+            std::sort(cs.begin(), cs.end(), [](const Choice& x, const Choice& y) { return x.cost < y.cost; });
+            std::size_t pick = 0;
+            // One step of lookahead: of the cheapest few, the one that leaves
+            // the next segment cheapest in total.
+            if (i + 1 < n && !seg.line && !sp.segments[i + 1].line) {
+                std::size_t best_total = SIZE_MAX;
+                for (std::size_t k = 0; k < cs.size() && k < 4 && cs[k].cost <= cs[0].cost + 6; ++k) {
+                    Pen then = after(pen, cs[k]);
+                    // Only a next choice that beats the best total so far matters.
+                    std::size_t limit = best_total == SIZE_MAX ? SIZE_MAX : best_total - cs[k].cost - 1;
+                    std::size_t next = is_z(i + 1, then.cur) ? 0 : cheapest(choices(then, seg.p, sp.segments[i + 1], r, nullptr, -1, limit));
+                    if (next != SIZE_MAX && cs[k].cost + next < best_total) best_total = cs[k].cost + next, pick = k;
                 }
             }
-            if (best == SIZE_MAX) return ok = false, std::string();
-            switch (nums.size()) {
-            case 1: pk.command(letter, {&nums[0]}); break;
-            case 2: pk.command(letter, {&nums[0], &nums[1]}); break;
-            case 4: pk.command(letter, {&nums[0], &nums[1], &nums[2], &nums[3]}); break;
-            default: pk.command(letter, {&nums[0], &nums[1], &nums[2], &nums[3], &nums[4], &nums[5]}); break;
-            }
-            cur = at;
-            prev_c2 = c2_at;
-            smooth = as_cubic;
+            const Choice& c = cs[pick];
+            text += encode(c.letter, c.nums, pen.pack);
+            pen.cur = c.at, pen.prev_c2 = c.c2_at, pen.smooth = c.cubic;
             exact_cur = seg.p;
         }
         if (sp.closed) {
-            pk.close();
-            cur = start;
-            smooth = false;
+            text += 'Z';
+            pen.pack = {'Z', false};
+            pen.cur = start;
+            pen.smooth = false;
         }
     }
-    return ok ? std::move(pk.text()) : std::string();
+    return text;
 }
 
 std::string MinPathOut::write_exact() const {

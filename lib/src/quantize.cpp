@@ -89,6 +89,31 @@ double bernstein_max(const Bernstein& d, double accept, double refuse, double* a
     return std::sqrt(lower2 > refuse2 ? lower2 : std::max(lower2, heap.top().upper2));
 }
 
+// bernstein_max(d, tol, tol) ≤ tol, depth first (no queue): true when every
+// piece's control points are within tol, false as soon as a point beyond
+// tol is attained or a piece is still undecided at depth 16 (not proved).
+bool bernstein_within(const Bernstein& d, double tol) {
+    const double tol2 = tol * tol;
+    if (norm2(d.p[0]) > tol2 || norm2(d.p[d.n]) > tol2) return false;
+    Bernstein stack[17];
+    int depth[17];
+    int top = 0;
+    stack[0] = d, depth[0] = 0;
+    while (top >= 0) {
+        Bernstein b = stack[top];
+        int level = depth[top--];
+        bool inside = true;
+        for (int i = 1; i < b.n && inside; ++i) inside = norm2(b.p[i]) <= tol2;
+        if (inside) continue;
+        if (level == 16) return false;
+        auto [l, r] = b.halves();
+        if (norm2(l.p[l.n]) > tol2) return false;
+        stack[++top] = r, depth[top] = level + 1;
+        stack[++top] = l, depth[top] = level + 1;
+    }
+    return true;
+}
+
 Bernstein difference(const CubicBezier& a, const CubicBezier& b) {
     Bernstein d;
     d.n = 3;
@@ -131,20 +156,41 @@ Bernstein compose(const CubicBezier& b, double h1, double h2) {
 // first order (a - b∘φ ≈ (a - b) - (φ - u)·b'): least squares over samples,
 // a few rounds reweighted towards the largest residuals (the bound is a
 // maximum). Returns (h1, h2) = (1/3 + α/3, 2/3 + β/3), clamped monotone.
-std::pair<double, double> fit_phi(const CubicBezier& a, const CubicBezier& b) {
-    constexpr int kSamples = 15;
+struct Phi {
+    double h1, h2;
+    double residual;  // the largest first-order residual at the samples
+};
+Phi fit_phi(const CubicBezier& a, const CubicBezier& b) {
+    constexpr int kSamples = 11;
+    // The cubic Bernstein basis and its derivative's at u_j = (j + 1)/12.
+    struct Table {
+        double u[kSamples], w[kSamples][4], dw[kSamples][3];
+    };
+    static constexpr Table t = [] {
+        Table t{};
+        for (int j = 0; j < kSamples; ++j) {
+            double u = (j + 1) / (kSamples + 1.0), s = 1 - u;
+            t.u[j] = u;
+            t.w[j][0] = s * s * s, t.w[j][1] = 3 * u * s * s, t.w[j][2] = 3 * u * u * s, t.w[j][3] = u * u * u;
+            t.dw[j][0] = 3 * s * s, t.dw[j][1] = 6 * u * s, t.dw[j][2] = 3 * u * u;
+        }
+        return t;
+    }();
+    const Vec2 d0 = a.p0 - b.p0, d1 = a.p1 - b.p1, d2 = a.p2 - b.p2, d3 = a.p3 - b.p3;
+    const Vec2 b01 = b.p1 - b.p0, b12 = b.p2 - b.p1, b23 = b.p3 - b.p2;
     Vec2 e[kSamples], g1[kSamples], g2[kSamples];
     double w[kSamples];
     for (int j = 0; j < kSamples; ++j) {
-        double u = (j + 1) / (kSamples + 1.0), s = 1 - u;
-        Vec2 db = b.derivative(u);
-        e[j] = a.eval(u) - b.eval(u);
+        double u = t.u[j], s = 1 - u;
+        Vec2 db = t.dw[j][0] * b01 + t.dw[j][1] * b12 + t.dw[j][2] * b23;
+        e[j] = t.w[j][0] * d0 + t.w[j][1] * d1 + t.w[j][2] * d2 + t.w[j][3] * d3;
         g1[j] = (u * s * s) * db;
         g2[j] = (u * u * s) * db;
         w[j] = 1;
     }
-    double al = 0, be = 0;
-    for (int round = 0; round < 4; ++round) {
+    double al = 0, be = 0, big = 0;
+    for (int j = 0; j < kSamples; ++j) big = std::max(big, norm2(e[j]));
+    for (int round = 0; round < 3; ++round) {
         double m11 = 0, m12 = 0, m22 = 0, r1 = 0, r2 = 0;
         for (int j = 0; j < kSamples; ++j) {
             m11 += w[j] * dot(g1[j], g1[j]), m12 += w[j] * dot(g1[j], g2[j]), m22 += w[j] * dot(g2[j], g2[j]);
@@ -153,26 +199,25 @@ std::pair<double, double> fit_phi(const CubicBezier& a, const CubicBezier& b) {
         double det = m11 * m22 - m12 * m12;
         if (!(std::fabs(det) > 1e-300) || !std::isfinite(det)) break;
         al = (r1 * m22 - r2 * m12) / det, be = (m11 * r2 - m12 * r1) / det;
-        double big = 0;
+        big = 0;
         for (int j = 0; j < kSamples; ++j) big = std::max(big, norm2(e[j] - al * g1[j] - be * g2[j]));
         if (!(big > 0)) break;
         for (int j = 0; j < kSamples; ++j) w[j] *= 1 + 4 * norm2(e[j] - al * g1[j] - be * g2[j]) / big;
     }
     double h1 = std::clamp(1.0 / 3 + al / 3, 0.0, 1.0), h2 = std::clamp(2.0 / 3 + be / 3, h1, 1.0);
-    if (!std::isfinite(h1) || !std::isfinite(h2)) return {1.0 / 3, 2.0 / 3};
-    return {h1, h2};
+    if (!std::isfinite(h1) || !std::isfinite(h2)) return {1.0 / 3, 2.0 / 3, INFINITY};
+    return {h1, h2, std::sqrt(big)};
 }
 
-// The reparametrised bound, stopping early as bernstein_max does.
-double along_bound(const CubicBezier& a, const CubicBezier& b, double accept, double refuse, double* at) {
-    auto [h1, h2] = fit_phi(a, b);
+// a - b∘φ for the fitted φ, and an allowance for the composition's own
+// rounding (a few ulps of the largest coordinate) to add to its norm.
+std::pair<Bernstein, double> along_difference(const CubicBezier& a, const CubicBezier& b, const Phi& phi) {
+    auto [h1, h2, residual] = phi;
     Bernstein d = compose(a, 1.0 / 3, 2.0 / 3), bp = compose(b, h1, h2);
     for (int k = 0; k <= 9; ++k) d.p[k] -= bp.p[k];
-    // The composition's own rounding: a few ulps of the largest coordinate.
     double big = 0;
     for (Vec2 v : {a.p0, a.p1, a.p2, a.p3, b.p0, b.p1, b.p2, b.p3}) big = std::max({big, std::fabs(v.x), std::fabs(v.y)});
-    double slack = 64 * std::numeric_limits<double>::epsilon() * big;
-    return bernstein_max(d, accept - slack, refuse - slack, at) + slack;
+    return {d, 64 * std::numeric_limits<double>::epsilon() * big};
 }
 
 }  // namespace
@@ -183,14 +228,20 @@ double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* a
 
 double hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double* at) {
     double u = 0, v = 0;
-    double p = parametric_distance(a, b, &u), q = along_bound(a, b, 0, p, &v);
+    double p = parametric_distance(a, b, &u);
+    auto [d, slack] = along_difference(a, b, fit_phi(a, b));
+    double q = bernstein_max(d, 0, p, &v) + slack;
     if (at) *at = q < p ? v : u;
     return std::min(p, q);
 }
 
 bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double tol) {
-    if (bernstein_max(difference(a, b), tol, tol, nullptr) <= tol) return true;
-    return along_bound(a, b, tol, tol, nullptr) <= tol;
+    if (bernstein_within(difference(a, b), tol)) return true;
+    Phi phi = fit_phi(a, b);
+    // Hopeless (the bound will find about that residual): not proved, unmeasured.
+    if (!(phi.residual <= 1.25 * tol)) return false;
+    auto [d, slack] = along_difference(a, b, phi);
+    return bernstein_within(d, tol - slack);
 }
 
 }  // namespace splice
