@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <optional>
 
 #include <splice/distance.hpp>
@@ -230,8 +231,8 @@ namespace {
 
 // Where a reader is after the commands written so far.
 struct Pen {
-    Vec2 cur, prev_c2;     // the current point and the last command's second control
-    bool smooth = false;   // the last command was C or S (S reflects prev_c2)
+    Vec2 cur, ctrl;   // the current point and the last command's last control
+    char kind = 0;    // the last command drew: 'c' a cubic (S reflects ctrl), 'q' a quadratic (T does), 0 else
     PackState pack;
 };
 
@@ -241,13 +242,13 @@ struct Choice {
     std::size_t cost = 0;
     char letter = 0;
     std::vector<std::string> nums;
-    Vec2 at, c2_at;
-    bool cubic = false;
+    Vec2 at, ctrl;
+    char kind = 0;  // as Pen::kind
 };
 
 Pen after(Pen pen, const Choice& c) {
     encode(c.letter, c.nums, pen.pack);
-    pen.cur = c.at, pen.prev_c2 = c.c2_at, pen.smooth = c.cubic;
+    pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
     return pen;
 }
 
@@ -267,15 +268,15 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
     std::size_t best = SIZE_MAX;
     // Kept when its cost is within the limits and `proved()` (the bound,
     // checked only then: it is the expensive part).
-    auto offer_if = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2, auto proved) {
+    auto offer_if = [&](char l, std::vector<std::string> n, Vec2 p, char kind, Vec2 ctrl, auto proved) {
         std::size_t cost = encoded_size(l, n, pen.pack);
         if (cost > limit || (best != SIZE_MAX && static_cast<long>(cost) > static_cast<long>(best) + slack) || !proved()) return false;
-        out.push_back({cost, l, std::move(n), p, c2, cubic});
+        out.push_back({cost, l, std::move(n), p, ctrl, kind});
         best = std::min(best, cost);
         return true;
     };
-    auto offer = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2 = {}) {
-        offer_if(l, std::move(n), p, cubic, c2, [] { return true; });
+    auto offer = [&](char l, std::vector<std::string> n, Vec2 p, char kind = 0, Vec2 ctrl = {}) {
+        offer_if(l, std::move(n), p, kind, ctrl, [] { return true; });
     };
     // A line (the segment's own, or a cubic within `budget` of its chord):
     // L, H or V, absolute or relative, ending within rb.
@@ -283,16 +284,16 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         for (bool rel : {false, true}) {
             Vec2 o = rel ? cur : zero;
             char d = rel ? 'a' - 'A' : 0;
-            if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at, false);
+            if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at);
             double ey = std::fabs(seg.p.y - cur.y), ex = std::fabs(seg.p.x - cur.x);
             if (ey <= rb)
                 if (auto n = shortest_in(seg.p.x - std::sqrt(rb * rb - ey * ey) - o.x, seg.p.x + std::sqrt(rb * rb - ey * ey) - o.x,
                                          seg.p.x - o.x))
-                    offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y}, false);
+                    offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y});
             if (ex <= rb)
                 if (auto n = shortest_in(seg.p.y - std::sqrt(rb * rb - ex * ex) - o.y, seg.p.y + std::sqrt(rb * rb - ex * ex) - o.y,
                                          seg.p.y - o.y))
-                    offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value}, false);
+                    offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value});
         }
     };
     if (seg.line) {
@@ -303,7 +304,7 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
     double dev = chord_deviation(exact_seg);
     if (dev + e0 <= r) offer_line(r - dev);
     const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
-    const Vec2 reflected = pen.smooth ? 2.0 * cur - pen.prev_c2 : cur;
+    const Vec2 reflected = pen.kind == 'c' ? 2.0 * cur - pen.ctrl : cur;
     std::optional<PointChoice> ends[2];
     for (bool rel : {false, true}) ends[rel] = choose_point(seg.p, r, rel ? cur : zero);
     // First what needs no bound: control points may move by c when the ends
@@ -316,9 +317,37 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         double c = (4 * r - std::max(e0, p->error)) / 3;
         auto q2 = choose_point(seg.c2, c, o);
         if (!q2) continue;
-        if (dist(reflected, seg.c1) <= c) offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+        if (dist(reflected, seg.c1) <= c) offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, 'c', q2->at);
         if (auto q1 = choose_point(seg.c1, c, o))
-            offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+            offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, 'c', q2->at);
+    }
+    // A quadratic: Q, or T when the reflection of the last quadratic's
+    // control serves. Its cubic form is computed here, not read, so the
+    // bound leaves room for that rounding (a few ulps). The cubic is within
+    // √3/36·|p3 - 3c2 + 3c1 - p0| of its nearest quadratic's midpoint form:
+    // beyond r there is nothing to try.
+    const Vec2 third = seg.p - 3.0 * seg.c2 + 3.0 * seg.c1 - exact_cur;
+    if (std::sqrt(dot(third, third)) * (std::sqrt(3.0) / 36) <= 2 * r) {
+        const Vec2 qe = 0.25 * (3.0 * (seg.c1 + seg.c2) - (exact_cur + seg.p));
+        auto quad = [&](Vec2 q, Vec2 p) { return CubicBezier{cur, cur + (2.0 / 3) * (q - cur), p + (2.0 / 3) * (q - p), p}; };
+        double big = std::max({std::fabs(cur.x), std::fabs(cur.y), std::fabs(seg.p.x), std::fabs(seg.p.y), std::fabs(qe.x), std::fabs(qe.y)});
+        const double rq = r - 8 * std::numeric_limits<double>::epsilon() * big;
+        for (bool rel : {false, true}) {
+            const auto& p = ends[rel];
+            if (!p) continue;
+            Vec2 o = rel ? cur : zero;
+            char d = rel ? 'a' - 'A' : 0;
+            if (pen.kind == 'q') {
+                Vec2 qr = 2.0 * cur - pen.ctrl;
+                offer_if(static_cast<char>('T' + d), {p->x, p->y}, p->at, 'q', qr, [&] { return within_hausdorff_bound(exact_seg, quad(qr, p->at), rq); });
+            }
+            for (int dq = dc; dq <= dc + 3; ++dq) {
+                auto q = round_point(qe, o, dq);
+                if (q && offer_if(static_cast<char>('Q' + d), {q->x, q->y, p->x, p->y}, p->at, 'q', q->at,
+                                  [&] { return within_hausdorff_bound(exact_seg, quad(q->at, p->at), rq); }))
+                    break;
+            }
+        }
     }
     for (bool rel : {false, true}) {
         const auto& p = ends[rel];
@@ -346,9 +375,9 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
                         q2s.push_back(std::move(*q));
                 for (const PointChoice& q2 : q2s) {
                     if (q1)
-                        offer_if(static_cast<char>('C' + d), {q1->x, q1->y, q2.x, q2.y, p->x, p->y}, p->at, true, q2.at,
+                        offer_if(static_cast<char>('C' + d), {q1->x, q1->y, q2.x, q2.y, p->x, p->y}, p->at, 'c', q2.at,
                                  [&] { return within_hausdorff_bound(exact_seg, {cur, q1->at, q2.at, p->at}, r); });
-                    offer_if(static_cast<char>('S' + d), {q2.x, q2.y, p->x, p->y}, p->at, true, q2.at,
+                    offer_if(static_cast<char>('S' + d), {q2.x, q2.y, p->x, p->y}, p->at, 'c', q2.at,
                              [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
                 }
             }
@@ -382,7 +411,7 @@ std::string MinPathOut::write(double r) const {
             text += encode(rel ? 'm' : 'M', {c.x, c.y}, pen.pack);
             pen.cur = start = c.at;
         }
-        pen.smooth = false;
+        pen.kind = 0;
         Vec2 exact_cur = sp.start;
         // The segments drawn (a closed subpath's closing line is Z's to draw).
         std::size_t n = sp.segments.size();
@@ -413,14 +442,14 @@ std::string MinPathOut::write(double r) const {
             }
             const Choice& c = cs[pick];
             text += encode(c.letter, c.nums, pen.pack);
-            pen.cur = c.at, pen.prev_c2 = c.c2_at, pen.smooth = c.cubic;
+            pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
             exact_cur = seg.p;
         }
         if (sp.closed) {
             text += 'Z';
             pen.pack = {'Z', false};
             pen.cur = start;
-            pen.smooth = false;
+            pen.kind = 0;
         }
     }
     return text;
