@@ -79,8 +79,9 @@ done
 
 # Shorthands through the real binary, each with the independent check and
 # fewer bytes than the exact output: S (reflected control), H and V, a cubic
-# within TOL of its chord written as a line, implicit repeats.
-printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20"><path d="M0 0C1 1 2 1 3 0S5-1 6 0H10V5C11 5.0001 12 4.9999 13 5L14 6L15 7"/></svg>' > "$tmp/short.svg"
+# within TOL of its chord written as a line, implicit repeats. (The cubics
+# before H are no quadratics: p3 - 3p2 + 3p1 - p0 is far from 0.)
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20"><path d="M0 0C1 2 2 1 3 0S5-2 6 0H10V5C11 5.0001 12 4.9999 13 5L14 6L15 7"/></svg>' > "$tmp/short.svg"
 check short "$tmp/short.svg" 0.001 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/short.min.svg")
 case $d in *[Ss]*) ;; *) bad "no S in $d" ;; esac
@@ -88,6 +89,21 @@ case $d in *[Hh]*) ;; *) bad "no H in $d" ;; esac
 case $d in *[Vv]*) ;; *) bad "no V in $d" ;; esac
 [ "$(printf '%s' "$d" | tr -cd 'Cc' | wc -c)" -eq 1 ] || bad "the near-straight cubic is not a line: $d"
 [ "$(printf '%s' "$d" | tr -cd 'Ll' | wc -c)" -eq 1 ] || bad "repeated L not implicit: $d"
+
+# Q and T: cubics that are quadratics (degree-elevated), the second one's
+# control the reflection of the first's; and one only near a quadratic
+# (its third difference 0.003: within √3/36·0.003 = 0.00014 of the
+# quadratic, TOL 0.001) written as q; the same beyond TOL (third difference
+# 0.3: its midpoint quadratic 0.014 away, 14 TOL) not.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 20 20"><path d="M0 0C1 1 2 1 3 0S5-1 6 0"/><path d="M0 10C2 12 4 12.001 6 10"/><path d="M0 15C2 17 4 17.1 6 15"/></svg>' > "$tmp/quad.svg"
+check quad "$tmp/quad.svg" 0.001 svg
+nth_d() { grep -o ' d="[^"]*"' "$1" | sed -n "$2p"; }
+d=$(nth_d "$tmp/quad.min.svg" 1)
+case $d in *[Qq]*[Tt]*) ;; *) bad "quadratic and its reflection not Q and T: $d" ;; esac
+d=$(nth_d "$tmp/quad.min.svg" 2)
+case $d in *[Qq]*) ;; *) bad "cubic within TOL of a quadratic not written as Q: $d" ;; esac
+d=$(nth_d "$tmp/quad.min.svg" 3)
+case $d in *[Qq]*) bad "cubic 0.014 from any quadratic written as Q at TOL 0.001: $d" ;; esac
 
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.

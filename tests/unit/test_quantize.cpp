@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <splice/formats/min_path.hpp>
+#include <splice/distance.hpp>
 #include <splice/quantize.hpp>
 
 using namespace splice;
@@ -40,9 +41,16 @@ TEST_CASE("MinPathOut packs numbers and picks shorthands") {
 
     formats::MinPathOut s(0.001);
     s.move_to({0, 0});
-    s.cubic_to({1, 1}, {2, 1}, {3, 0});
-    s.cubic_to({4, -1}, {5, -1}, {6, 0});  // first control = reflection of (2, 1) about (3, 0)
-    CHECK(s.minify("b") == "M0 0C1 1 2 1 3 0S5-1 6 0");
+    s.cubic_to({1, 2}, {2, 1}, {3, 0});
+    s.cubic_to({4, -1}, {5, -2}, {6, 0});  // first control = reflection of (2, 1) about (3, 0)
+    CHECK(s.minify("b") == "M0 0C1 2 2 1 3 0S5-2 6 0");
+
+    // A quadratic (as its cubic), then one whose control is the reflection.
+    formats::MinPathOut q(0.001);
+    q.move_to({0, 0});
+    q.cubic_to({1, 1}, {2, 1}, {3, 0});
+    q.cubic_to({4, -1}, {5, -1}, {6, 0});
+    CHECK(q.minify("q") == "M0 0Q1.5 1.5 3 0T6 0");
 }
 
 TEST_CASE("parametric_distance: the largest |a(u) - b(u)|, never below it") {
@@ -69,4 +77,52 @@ TEST_CASE("shortest_decimal_in: the fewest decimals in the interval, nearest the
     CHECK(formats::shortest_decimal_in(-0.0049, -0.001, -0.003) == "-.003");
     CHECK(formats::shortest_decimal_in(-0.5, 0.5, 0.3) == "0");
     CHECK(formats::shortest_decimal_in(1234.4, 1234.6, 1234.5) == "1234.5");
+}
+
+TEST_CASE("hausdorff_bound: moves along the curve are not counted, a move across is") {
+    // The same straight line at another speed (controls 0.01 further on):
+    // the parametric distance counts the difference in speed, the
+    // Hausdorff distance is 0.
+    CubicBezier even{{0, 0}, {1, 0}, {2, 0}, {3, 0}}, fast{{0, 0}, {1.01, 0}, {2.01, 0}, {3, 0}};
+    CHECK(parametric_distance(even, fast) > 0.007);
+    CHECK(hausdorff_bound(even, fast) < 1e-4);
+    CHECK(within_hausdorff_bound(even, fast, 1e-4));
+    CHECK_FALSE(within_hausdorff_bound(even, fast, 1e-9));  // and not 0: φ is only a cubic
+    // A curve's controls rounded to a coarse grid, both moved along the
+    // direction of travel (c1 along p1 - p0, c2 along p3 - p2): the bound sits between
+    // the measured Hausdorff distance and the parametric distance.
+    CubicBezier arch{{0, 0}, {1.0004, 2.0008}, {3.0004, 1.9992}, {4, 0}}, rounded{{0, 0}, {1, 2}, {3, 2}, {4, 0}};
+    double along = hausdorff_bound(arch, rounded), par = parametric_distance(arch, rounded);
+    double measured = hausdorff(std::span(&arch, 1), std::span(&rounded, 1)).distance;
+    CHECK(along >= measured);
+    CHECK(along < 0.5 * par);
+    // Moved across by δ as well: the faster line shifted sideways is exactly
+    // δ from the other; the bound must find at least δ and refuse below it.
+    const double delta = 1e-3;
+    CubicBezier shifted{{0, delta}, {1.01, delta}, {2.01, delta}, {3, delta}};
+    CHECK(parametric_distance(even, shifted) > 5 * delta);
+    CHECK(hausdorff_bound(even, shifted) >= delta);
+    CHECK(hausdorff_bound(even, shifted) < 1.1 * delta);
+    CHECK_FALSE(within_hausdorff_bound(even, shifted, delta * (1 - 1e-6)));
+    CHECK(within_hausdorff_bound(even, shifted, 1.1 * delta));
+}
+
+TEST_CASE("hausdorff_bound is never below the measured Hausdorff distance") {
+    // Perturbed copies of a few cubics, each bound against distance.hpp's measurement.
+    const CubicBezier base[] = {{{0, 0}, {1, 2}, {3, 2}, {4, 0}}, {{0, 0}, {3, 3}, {0, 3}, {3, 0}}, {{1, 1}, {1, 1}, {5, 2}, {6, 0}}};
+    unsigned seed = 12345;
+    auto jitter = [&](double s) {
+        seed = seed * 1103515245u + 12345u;
+        return s * (((seed >> 8) & 0xffff) / 32768.0 - 1);
+    };
+    for (const CubicBezier& a : base)
+        for (int k = 0; k < 20; ++k) {
+            double s = 1e-3 * (1 + k % 5);
+            CubicBezier b{a.p0 + Vec2{jitter(s), jitter(s)}, a.p1 + Vec2{jitter(3 * s), jitter(3 * s)},
+                          a.p2 + Vec2{jitter(3 * s), jitter(3 * s)}, a.p3 + Vec2{jitter(s), jitter(s)}};
+            double bound = hausdorff_bound(a, b), measured = hausdorff(std::span(&a, 1), std::span(&b, 1)).distance;
+            CHECK(bound >= measured * (1 - 1e-6));
+            CHECK(bound <= parametric_distance(a, b));
+            CHECK_FALSE(within_hausdorff_bound(a, b, measured * (1 - 1e-4)));
+        }
 }
