@@ -6,7 +6,9 @@
 #include <cstdlib>
 #include <limits>
 #include <optional>
+#include <span>
 
+#include <splice/arc.hpp>
 #include <splice/distance.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/quantize.hpp>
@@ -155,14 +157,66 @@ std::optional<PointChoice> choose_point(Vec2 target, double r, Vec2 origin) {
     return PointChoice{std::move(nx->text), std::move(ny->text), at, dist(at, target)};
 }
 
-// `target` on the grid 10^-d as an offset from `origin`.
-std::optional<PointChoice> round_point(Vec2 target, Vec2 origin, int d) {
+
+// What packing needs of a number's text: its length, first character, and
+// whether it has a dot.
+struct Shape {
+    std::size_t len = 0;
+    char first = 0;
+    bool dot = false;
+};
+
+Shape shape_of(const std::string& s) { return {s.size(), s[0], s.find('.') != std::string::npos}; }
+
+// shape_of(grid_number(k, d)), without building the text.
+Shape grid_shape(I k, int d) {
+    if (k == 0) return {1, '0', false};
+    bool neg = k < 0;
+    I a = neg ? -k : k;
+    while (d > 0 && a % 10 == 0) a /= 10, --d;
+    std::size_t n = 1;
+    for (I t = a; t >= 10; t /= 10) ++n;
+    Shape sh;
+    if (d <= 0) sh = {n + static_cast<std::size_t>(-d), '1', false};
+    else if (n > static_cast<std::size_t>(d)) sh = {n + 1, '1', true};
+    else sh = {static_cast<std::size_t>(d) + 1, '.', true};
+    if (neg) ++sh.len, sh.first = '-';
+    return sh;
+}
+
+// encode(letter, ·, st).size() for numbers of these shapes.
+std::size_t packed_size(char letter, std::initializer_list<Shape> args, PackState st) {
+    std::size_t n = 0;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) ++n, after_number = false;
+    for (const Shape& a : args) {
+        if (after_number && a.first != '-' && !(a.first == '.' && st.dot)) ++n;
+        n += a.len;
+        after_number = true;
+        st.dot = a.dot;
+    }
+    return n;
+}
+
+// `target` on the grid 10^-d as an offset from `origin`, its text not yet built.
+struct GridPoint {
+    I kx, ky;
+    int d;
+    Vec2 at;
+    Shape sx, sy;
+    std::string x() const { return grid_number(kx, d); }
+    std::string y() const { return grid_number(ky, d); }
+};
+
+std::optional<GridPoint> grid_point(Vec2 target, Vec2 origin, int d) {
     double scale = pow10(d);
     double kx = std::round((target.x - origin.x) * scale), ky = std::round((target.y - origin.y) * scale);
     if (!(std::fabs(kx) < kMaxUnits && std::fabs(ky) < kMaxUnits)) return std::nullopt;
-    std::string x = grid_number(static_cast<I>(kx), d), y = grid_number(static_cast<I>(ky), d);
-    Vec2 at{origin.x + grid_value(static_cast<I>(kx), d, x), origin.y + grid_value(static_cast<I>(ky), d, y)};
-    return PointChoice{std::move(x), std::move(y), at, dist(at, target)};
+    I ix = static_cast<I>(kx), iy = static_cast<I>(ky);
+    // grid_value's text argument is used only beyond 10^±22.
+    Vec2 at{origin.x + (std::abs(d) <= 22 ? grid_value(ix, d, {}) : grid_value(ix, d, grid_number(ix, d))),
+            origin.y + (std::abs(d) <= 22 ? grid_value(iy, d, {}) : grid_value(iy, d, grid_number(iy, d)))};
+    return GridPoint{ix, iy, d, at, grid_shape(ix, d), grid_shape(iy, d)};
 }
 
 // Segments with their kind; a closed subpath's closing line when its end
@@ -275,6 +329,13 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         best = std::min(best, cost);
         return true;
     };
+    // The same for numbers whose text is built (make()) only when kept.
+    auto offer_lazy = [&](char l, std::size_t cost, auto make, Vec2 p, char kind, Vec2 ctrl, auto proved) {
+        if (cost > limit || (best != SIZE_MAX && static_cast<long>(cost) > static_cast<long>(best) + slack) || !proved()) return false;
+        out.push_back({cost, l, make(), p, ctrl, kind});
+        best = std::min(best, cost);
+        return true;
+    };
     auto offer = [&](char l, std::vector<std::string> n, Vec2 p, char kind = 0, Vec2 ctrl = {}) {
         offer_if(l, std::move(n), p, kind, ctrl, [] { return true; });
     };
@@ -341,10 +402,13 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
                 Vec2 qr = 2.0 * cur - pen.ctrl;
                 offer_if(static_cast<char>('T' + d), {p->x, p->y}, p->at, 'q', qr, [&] { return within_hausdorff_bound(exact_seg, quad(qr, p->at), rq); });
             }
+            const Shape px = shape_of(p->x), py = shape_of(p->y);
             for (int dq = dc; dq <= dc + 3; ++dq) {
-                auto q = round_point(qe, o, dq);
-                if (q && offer_if(static_cast<char>('Q' + d), {q->x, q->y, p->x, p->y}, p->at, 'q', q->at,
-                                  [&] { return within_hausdorff_bound(exact_seg, quad(q->at, p->at), rq); }))
+                auto q = grid_point(qe, o, dq);
+                const char l = static_cast<char>('Q' + d);
+                if (q && offer_lazy(l, packed_size(l, {q->sx, q->sy, px, py}, pen.pack),
+                                    [&] { return std::vector<std::string>{q->x(), q->y(), p->x, p->y}; }, p->at, 'q', q->at,
+                                    [&] { return within_hausdorff_bound(exact_seg, quad(q->at, p->at), rq); }))
                     break;
             }
         }
@@ -359,6 +423,7 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         // the point halfway, each rounded to the grid.
         std::vector<Vec2> c2s{seg.c2};
         if (next_c1) c2s.push_back(2.0 * p->at - *next_c1), c2s.push_back(0.5 * (seg.c2 + 2.0 * p->at - *next_c1));
+        const Shape px = shape_of(p->x), py = shape_of(p->y);
         // Control points on grids of 10^-d1 and 10^-d2, coarsest first,
         // that hausdorff_bound proves within r: the first level (fewest
         // digits in all) where one is proved, and the next.
@@ -368,23 +433,107 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
             for (int d1 = dc; d1 <= dc + 3; ++d1) {
                 int d2 = sum - d1;
                 if (d2 < dc || d2 > dc + 3) continue;
-                auto q1 = round_point(seg.c1, o, d1);
-                std::vector<PointChoice> q2s;
+                auto q1 = grid_point(seg.c1, o, d1);
+                GridPoint q2s[3];
+                int nq2 = 0;
                 for (Vec2 t : c2s)
-                    if (auto q = round_point(t, o, d2); q && std::none_of(q2s.begin(), q2s.end(), [&](const PointChoice& x) { return x.at == q->at; }))
-                        q2s.push_back(std::move(*q));
-                for (const PointChoice& q2 : q2s) {
+                    if (auto q = grid_point(t, o, d2); q && std::none_of(q2s, q2s + nq2, [&](const GridPoint& x) { return x.at == q->at; }))
+                        q2s[nq2++] = *q;
+                const char lc = static_cast<char>('C' + d), ls = static_cast<char>('S' + d);
+                for (const GridPoint& q2 : std::span(q2s, nq2)) {
                     if (q1)
-                        offer_if(static_cast<char>('C' + d), {q1->x, q1->y, q2.x, q2.y, p->x, p->y}, p->at, 'c', q2.at,
-                                 [&] { return within_hausdorff_bound(exact_seg, {cur, q1->at, q2.at, p->at}, r); });
-                    offer_if(static_cast<char>('S' + d), {q2.x, q2.y, p->x, p->y}, p->at, 'c', q2.at,
-                             [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
+                        offer_lazy(lc, packed_size(lc, {q1->sx, q1->sy, q2.sx, q2.sy, px, py}, pen.pack),
+                                   [&] { return std::vector<std::string>{q1->x(), q1->y(), q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
+                                   [&] { return within_hausdorff_bound(exact_seg, {cur, q1->at, q2.at, p->at}, r); });
+                    offer_lazy(ls, packed_size(ls, {q2.sx, q2.sy, px, py}, pen.pack),
+                               [&] { return std::vector<std::string>{q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
+                               [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
                 }
             }
             if (found_at < 0 && out.size() > before) found_at = sum;
         }
     }
     return out;
+}
+
+// The run segs[0..m) (cubics, the first from exact_cur) as one circular
+// arc `A R R 0 large sweep x y`: the circle through the run's ends and
+// middle; R and the end the shortest numbers within a few budgets; the arc
+// the reader draws from pen.cur (its centre by arc.hpp, the reader's own
+// computation) cut at the angles of the exact joints, each piece bounded
+// against its exact cubic by arc_distance_bound. The cheapest proved
+// within r that costs less than limit() (called only for a run that passes
+// the cheap refusal), with its bound.
+template <class Segment, class Limit>
+std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_cur, const Segment* segs, std::size_t m, double r,
+                                                    Limit limit) {
+    const double pi = std::acos(-1.0);
+    auto start_of = [&](std::size_t k) { return k == 0 ? exact_cur : segs[k - 1].p; };
+    auto cubic = [&](std::size_t k) { return CubicBezier{start_of(k), segs[k].c1, segs[k].c2, segs[k].p}; };
+    const Vec2 P = exact_cur, Q = segs[m - 1].p;
+    const Vec2 M = m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5);
+    // The circle through P, M, Q (relative to P).
+    const Vec2 b = M - P, c = Q - P;
+    const double d = 2 * cross(b, c);
+    if (!(std::fabs(d) > 1e-12 * dot(c, c))) return std::nullopt;
+    const Vec2 centre = P + Vec2{(c.y * dot(b, b) - b.y * dot(c, c)) / d, (b.x * dot(c, c) - c.x * dot(b, b)) / d};
+    const double R0 = dist(P, centre);
+    auto turn = [&](Vec2 x, Vec2 y) { return std::atan2(cross(x - centre, y - centre), dot(x - centre, y - centre)); };
+    const double a1 = turn(P, M), a2 = turn(M, Q), total = a1 + a2;
+    if (!(a1 * a2 > 0) || !(std::fabs(total) < 2 * pi - 1e-9)) return std::nullopt;
+    // Cheap refusal: the run's points off the circle by more than r. The
+    // radius tried is the middle of the sampled ones (a cubic circle bulges
+    // out between its joints).
+    double lo = R0, hi = R0;
+    for (std::size_t k = 0; k < m; ++k)
+        for (double u : {0.2, 0.5, 0.8}) {
+            double rho = dist(cubic(k).eval(u), centre);
+            if (!(std::fabs(rho - R0) <= r)) return std::nullopt;
+            lo = std::min(lo, rho), hi = std::max(hi, rho);
+        }
+    const double Rfit = 0.5 * (lo + hi);
+    const bool large = std::fabs(total) > pi, sweep = total > 0;
+    const std::size_t most = limit();
+    std::optional<std::pair<Choice, double>> best;
+    const Vec2 zero{};
+    for (double rw : {0.5, 0.25, 0.0625}) {
+        auto R = shortest_in(Rfit - rw * r, Rfit + rw * r, Rfit);
+        if (!R) continue;
+        for (bool rel : {false, true}) {
+            for (double ew : {0.5, 0.9}) {
+                Vec2 o = rel ? pen.cur : zero;
+                auto e = choose_point(Q, ew * r, o);
+                if (!e || e->at == pen.cur) continue;
+                Choice ch{0, static_cast<char>(rel ? 'a' : 'A'), {R->text, R->text, "0", large ? "1" : "0", sweep ? "1" : "0", e->x, e->y}, e->at,
+                          e->at, 0};
+                ch.cost = encoded_size(ch.letter, ch.nums, pen.pack);
+                if (ch.cost >= most || (best && ch.cost >= best->first.cost)) continue;
+                ArcResult arc = arc_to_cubics(ArcParams{pen.cur, R->value, R->value, 0, large, sweep, e->at}, 0, [](const CubicBezier&) {});
+                if (arc.kind != ArcResult::cubics || !(arc.delta * total > 0)) continue;
+                // The pieces: from the arc's start angle through the joints' angles to its end.
+                std::vector<double> t{arc.theta1};
+                for (std::size_t k = 1; k < m; ++k) {
+                    Vec2 v = segs[k - 1].p - arc.center;
+                    double x = std::remainder(std::atan2(v.y, v.x) - arc.theta1, 2 * pi);
+                    if (arc.delta > 0 && x < 0) x += 2 * pi;
+                    if (arc.delta < 0 && x > 0) x -= 2 * pi;
+                    t.push_back(arc.theta1 + x);
+                }
+                t.push_back(arc.theta1 + arc.delta);
+                double bound = 0;
+                for (std::size_t k = 0; k < m && bound <= r; ++k) {
+                    if (!((t[k + 1] - t[k]) * arc.delta > 0)) bound = INFINITY;
+                    else bound = std::max(bound, arc_distance_bound(cubic(k), arc.center, arc.rx, t[k], t[k + 1]));
+                }
+                // The reader's centre is a rounded computation, ill-conditioned
+                // near a half circle (a square root of a difference): room for
+                // a relative 1e-7 of the radius.
+                bound += 1e-7 * arc.rx;
+                if (bound <= r) best = std::pair{std::move(ch), bound};
+            }
+        }
+    }
+    return best;
 }
 
 std::size_t cheapest(const std::vector<Choice>& cs) {
@@ -395,7 +544,9 @@ std::size_t cheapest(const std::vector<Choice>& cs) {
 
 }  // namespace
 
-std::string MinPathOut::write(double r) const {
+std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
+    arcs.clear();
+    std::size_t first = 0;  // the index of the subpath's first segment among the collector's
     std::string text;
     Pen pen;
     Vec2 start;  // as a reader places it
@@ -424,6 +575,42 @@ std::string MinPathOut::write(double r) const {
         for (std::size_t i = 0; i < n; ++i) {
             const Segment& seg = sp.segments[i];
             if (is_z(i, pen.cur)) break;
+            // A run of cubics as one arc, when that saves more bytes than
+            // writing them one by one (greedily) would.
+            if (!seg.line) {
+                std::size_t best_m = 0;
+                long best_saving = 0;
+                std::optional<std::pair<Choice, double>> best_arc;
+                // The one-by-one cost of the first `done` segments, computed
+                // only once an arc is proved (arc_choice refuses most runs cheaply).
+                Pen sim = pen;
+                Vec2 sim_exact = exact_cur;
+                std::size_t one_by_one = 0, done = 0;
+                for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
+                    auto arc = arc_choice(pen, exact_cur, &sp.segments[i], m, r, [&]() -> std::size_t {
+                        for (; done < m; ++done) {
+                            const Segment& s = sp.segments[i + done];
+                            std::vector<Choice> cs = choices(sim, sim_exact, s, r, nullptr, -1);
+                            if (cs.empty()) return SIZE_MAX;
+                            one_by_one += cs.back().cost;
+                            sim = after(sim, cs.back());
+                            sim_exact = s.p;
+                        }
+                        return one_by_one - std::min<std::size_t>(one_by_one, best_saving);
+                    });
+                    if (arc && static_cast<long>(one_by_one) - static_cast<long>(arc->first.cost) > best_saving)
+                        best_saving = static_cast<long>(one_by_one) - static_cast<long>(arc->first.cost), best_m = m, best_arc = std::move(arc);
+                }
+                if (best_m > 0) {
+                    const Choice& c = best_arc->first;
+                    text += encode(c.letter, c.nums, pen.pack);
+                    pen.cur = c.at, pen.kind = 0;
+                    arcs.push_back({first + i, best_m, c.at, best_arc->second});
+                    exact_cur = sp.segments[i + best_m - 1].p;
+                    i += best_m - 1;
+                    continue;
+                }
+            }
             std::vector<Choice> cs = choices(pen, exact_cur, seg, r, next_c1(i), i + 1 < n ? 6 : -1);
             if (cs.empty()) return std::string();
             std::sort(cs.begin(), cs.end(), [](const Choice& x, const Choice& y) { return x.cost < y.cost; });
@@ -445,6 +632,8 @@ std::string MinPathOut::write(double r) const {
             pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
             exact_cur = seg.p;
         }
+        Vec2 last = sp.segments.empty() ? sp.start : sp.segments.back().p;
+        first += n + (sp.closed && !(last == sp.start));  // the collector's closing line
         if (sp.closed) {
             text += 'Z';
             pen.pack = {'Z', false};
@@ -489,24 +678,37 @@ std::string MinPathOut::minify(std::string_view name) {
     };
     // The bound, segment by segment, on the text as read back: the
     // parametric distance (quantize.hpp), or for a cubic written as a line
-    // its chord deviation plus how far the ends moved. Infinity when the
-    // segments do not pair up (then only a Hausdorff measurement can tell).
-    auto bound = [&](const SegmentCollector& back, Vec2& where) -> double {
-        if (back.segs.size() != exact.segs.size()) return INFINITY;
+    // its chord deviation plus how far the ends moved; for a run written as
+    // an arc, the bound write() proved against the true arc (the reader's
+    // cubics for it, up to the one ending at the arc's end, are skipped).
+    // Infinity when the segments do not pair up (then, without arcs, only a
+    // Hausdorff measurement can tell).
+    auto bound = [&](const SegmentCollector& back, const std::vector<ArcRun>& arcs, Vec2& where) -> double {
         double worst = 0;
-        for (std::size_t i = 0; i < back.segs.size(); ++i) {
-            const CubicBezier &e = exact.segs[i].c, &w = back.segs[i].c;
+        std::size_t bi = 0, next_arc = 0;
+        for (std::size_t i = 0; i < exact.segs.size(); ++i, ++bi) {
+            const CubicBezier& e = exact.segs[i].c;
             double u = 0, h;
-            if (exact.segs[i].line && back.segs[i].line) {
-                double a = distance(e.p0, w.p0), b = distance(e.p3, w.p3);
-                h = std::max(a, b), u = a >= b ? 0 : 1;
+            if (next_arc < arcs.size() && arcs[next_arc].first == i) {
+                const ArcRun& a = arcs[next_arc++];
+                while (bi < back.segs.size() && !(back.segs[bi].c.p3 == a.end)) ++bi;
+                if (bi == back.segs.size()) return INFINITY;
+                h = a.bound;
+                i += a.count - 1;
             } else {
-                h = hausdorff_bound(e, w, &u);
-                if (back.segs[i].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
+                if (bi >= back.segs.size()) return INFINITY;
+                const CubicBezier& w = back.segs[bi].c;
+                if (exact.segs[i].line && back.segs[bi].line) {
+                    double a = distance(e.p0, w.p0), b = distance(e.p3, w.p3);
+                    h = std::max(a, b), u = a >= b ? 0 : 1;
+                } else {
+                    h = hausdorff_bound(e, w, &u);
+                    if (back.segs[bi].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
+                }
             }
             if (h > worst || i == 0) worst = h, where = e.eval(u);
         }
-        return worst;
+        return bi == back.segs.size() ? worst : INFINITY;
     };
     std::string best;
     Vec2 where;
@@ -514,11 +716,12 @@ std::string MinPathOut::minify(std::string_view name) {
     // The tolerance less a hair for the reader's own rounding of c + offset;
     // halved when the text read back does not prove itself within tol.
     for (double r = tol_ * (1 - 1e-9), tries = 0; tries < 4 && !(dist <= tol_); r *= 0.5, ++tries) {
-        best = write(r);
+        std::vector<ArcRun> arcs;
+        best = write(r, arcs);
         auto back = read_back(best);
         if (!back) continue;
-        dist = bound(*back, where);
-        if (!(dist <= tol_) && back->segs.size() != exact.segs.size() && !exact.segs.empty()) {
+        dist = bound(*back, arcs, where);
+        if (!(dist <= tol_) && arcs.empty() && back->segs.size() != exact.segs.size() && !exact.segs.empty()) {
             HausdorffDistance h = hausdorff(exact.cubics(), back->cubics());
             dist = h.distance, where = h.from;
         }

@@ -190,7 +190,7 @@ Phi fit_phi(const CubicBezier& a, const CubicBezier& b) {
     }
     double al = 0, be = 0, big = 0;
     for (int j = 0; j < kSamples; ++j) big = std::max(big, norm2(e[j]));
-    for (int round = 0; round < 3; ++round) {
+    for (int round = 0; round < 2; ++round) {
         double m11 = 0, m12 = 0, m22 = 0, r1 = 0, r2 = 0;
         for (int j = 0; j < kSamples; ++j) {
             m11 += w[j] * dot(g1[j], g1[j]), m12 += w[j] * dot(g1[j], g2[j]), m22 += w[j] * dot(g2[j], g2[j]);
@@ -242,6 +242,41 @@ bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double t
     if (!(phi.residual <= 1.25 * tol)) return false;
     auto [d, slack] = along_difference(a, b, phi);
     return bernstein_within(d, tol - slack);
+}
+
+}  // namespace splice
+
+namespace splice {
+
+double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1) {
+    const double delta = t1 - t0;
+    if (!(std::fabs(delta) <= std::acos(-1.0) / 2 * (1 + 1e-12)) || !(radius > 0)) return INFINITY;
+    const double k = 4.0 / 3 * std::tan(delta / 4);
+    const Vec2 a0{std::cos(t0), std::sin(t0)}, a1{std::cos(t1), std::sin(t1)};
+    // B relative to the centre, and B' / 3 (the hodograph's control points).
+    const std::array<Vec2, 4> p{radius * a0, radius * (a0 + k * Vec2{-a0.y, a0.x}), radius * (a1 - k * Vec2{-a1.y, a1.x}), radius * a1};
+    const std::array<Vec2, 3> h{p[1] - p[0], p[2] - p[1], p[3] - p[2]};
+    // cross(B - centre, B'/3) in degree-5 Bernstein form: Σ C(3,i)C(2,j)/C(5,i+j) cross(p_i, h_j).
+    const double c3[4] = {1, 3, 3, 1}, c2[3] = {1, 2, 1}, c5[6] = {1, 5, 10, 10, 5, 1}, c6[7] = {1, 6, 15, 20, 15, 6, 1};
+    std::array<double, 6> turn{};
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 3; ++j) turn[i + j] += c3[i] * c2[j] * cross(p[i], h[j]);
+    for (int m = 0; m < 6; ++m)
+        if (!(turn[m] / c5[m] * delta > 0)) return INFINITY;
+    // ‖B - centre‖² - radius² in degree-6 Bernstein form, as a curve on the x axis.
+    Bernstein g;
+    g.n = 6;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) g.p[i + j].x += c3[i] * c3[j] * dot(p[i], p[j]);
+    for (int m = 0; m <= 6; ++m) g.p[m].x = g.p[m].x / c6[m] - radius * radius;
+    const double big = bernstein_max(g, 0, INFINITY, nullptr);
+    // |ρ - R| = |ρ² - R²| / (ρ + R) and ρ ≥ √(R² - big).
+    const double radial = big / (radius + std::sqrt(std::max(0.0, radius * radius - big)));
+    // B is evaluated about the centre; placed at it, its coordinates round
+    // by a few ulps of the largest.
+    const CubicBezier b{center + p[0], center + p[1], center + p[2], center + p[3]};
+    double large = std::max({std::fabs(center.x), std::fabs(center.y)}) + radius;
+    return hausdorff_bound(c, b) + radial + 16 * std::numeric_limits<double>::epsilon() * large;
 }
 
 }  // namespace splice

@@ -61,3 +61,19 @@ double hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double* at = 
 bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double tol);
 
 }  // namespace splice
+
+namespace splice {
+
+// A bound on the Hausdorff distance between the cubic c and the arc of the
+// circle (center, radius) from angle t0 to t1 (|t1 - t0| ≤ π/2): the
+// hausdorff_bound from c to the arc's standard cubic B (arc.hpp's pieces,
+// k = 4/3·tan(δ/4)) plus how far B is from the arc itself (triangle
+// inequality). For the latter B must turn monotonically about the centre
+// (every Bernstein coefficient of cross(B - centre, B') of the sign of
+// t1 - t0); then B's point at each angle and the arc's are on one ray, so
+// both Hausdorff directions are within max |‖B(u) - centre‖ - radius|,
+// bounded from the degree-6 polynomial ‖B - centre‖² - radius² by branch and
+// bound. Infinity when B is not monotone or the angle is beyond π/2.
+double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1);
+
+}  // namespace splice

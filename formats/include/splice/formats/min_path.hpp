@@ -76,8 +76,16 @@ private:
         std::vector<Segment> segments;
         bool closed = false;
     };
+    // A run of exact segments written as one arc, its end as read, and the
+    // bound proved for it (the reader's cubics for the arc do not pair up
+    // with the exact segments).
+    struct ArcRun {
+        std::size_t first = 0, count = 0;
+        Vec2 end;
+        double bound = 0;
+    };
     Subpath& current();
-    std::string write(double r) const;
+    std::string write(double r, std::vector<ArcRun>& arcs) const;
     std::string write_exact() const;
 
     double tol_;
