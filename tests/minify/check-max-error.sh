@@ -105,6 +105,22 @@ case $d in *[Qq]*) ;; *) bad "cubic within TOL of a quadratic not written as Q: 
 d=$(nth_d "$tmp/quad.min.svg" 3)
 case $d in *[Qq]*) bad "cubic 0.014 from any quadratic written as Q at TOL 0.001: $d" ;; esac
 
+# A: four standard cubics of a circle are 2.7253e-4·r off the true circle,
+# and the arc's bound is taken against the true arc (not a reader's cubics
+# of it): at TOL 3e-4 the unit circle is written with arcs, at 1e-4 (no
+# circle is that near all four cubics) not; a circle of radius 80 read from
+# SVG at TOL 0.05 (0.0218 off) with arcs too.
+check arc "$figures/nurbs-circle.pts" 3e-4 svg
+d=$(grep -o ' d="[^"]*"' "$tmp/arc.min.svg")
+case $d in *[Aa]*) ;; *) bad "circle at TOL 3e-4 not written with arcs: $d" ;; esac
+check arc-refused "$figures/nurbs-circle.pts" 1e-4 svg
+d=$(grep -o ' d="[^"]*"' "$tmp/arc-refused.min.svg")
+case $d in *[Aa]*) bad "circle at TOL 1e-4 written with arcs: $d" ;; esac
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" cy="100" r="80"/></svg>' > "$tmp/circle.svg"
+check circle "$tmp/circle.svg" 0.05 svg
+d=$(grep -o ' d="[^"]*"' "$tmp/circle.min.svg")
+case $d in *[Aa]*) ;; *) bad "circle r=80 at TOL 0.05 not written with arcs: $d" ;; esac
+
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.
 "$splice" convert --max-error 0.1px "$figures/spiral.pts" -o "$tmp/px.svg" || bad "--max-error 0.1px failed"

@@ -126,3 +126,26 @@ TEST_CASE("hausdorff_bound is never below the measured Hausdorff distance") {
             CHECK_FALSE(within_hausdorff_bound(a, b, measured * (1 - 1e-4)));
         }
 }
+
+TEST_CASE("arc_distance_bound: the true arc, not a cubic of it") {
+    const double pi = std::acos(-1.0), k = 4.0 / 3 * std::tan(pi / 8);
+    // The standard cubic of a quarter of the unit circle bulges out by
+    // 2.7253e-4 (arc.hpp): the bound finds that and refuses anything below.
+    CubicBezier quarter{{1, 0}, {1, k}, {k, 1}, {0, 1}};
+    double b = arc_distance_bound(quarter, {0, 0}, 1, 0, pi / 2);
+    CHECK(b >= 2.7253e-4);
+    CHECK(b < 2.74e-4);
+    // Scaled by 80 (a circle of radius 80 as four cubics): 0.0218, above a TOL of 0.02.
+    CubicBezier big{{80, 0}, {80, 80 * k}, {80 * k, 80}, {0, 80}};
+    CHECK(arc_distance_bound(big, {0, 0}, 80, 0, pi / 2) > 0.02);
+    // The other way round and about another centre: the same.
+    CubicBezier back{{3, 3}, {3 + k, 3}, {4, 2 + k}, {4, 2}};
+    CHECK(arc_distance_bound(back, {3, 2}, 1, pi / 2, 0) == doctest::Approx(b).epsilon(1e-3));
+    // A radius 1 % off: about 0.01.
+    double off = arc_distance_bound(quarter, {0, 0}, 1.01, 0, pi / 2);
+    CHECK(off > 0.0097);
+    CHECK(off < 0.0103);
+    // More than a quarter in one piece, or no radius: no bound.
+    CHECK(arc_distance_bound(quarter, {0, 0}, 1, 0, pi / 2 + 0.01) == INFINITY);
+    CHECK(arc_distance_bound(quarter, {0, 0}, 0, 0, pi / 2) == INFINITY);
+}
