@@ -536,11 +536,6 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
     return best;
 }
 
-std::size_t cheapest(const std::vector<Choice>& cs) {
-    std::size_t best = SIZE_MAX;
-    for (const Choice& c : cs) best = std::min(best, c.cost);
-    return best;
-}
 
 }  // namespace
 
@@ -551,6 +546,22 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
     Pen pen;
     Vec2 start;  // as a reader places it
     const Vec2 zero{};
+    // A beam search over the segments: the kBeam cheapest ways (in bytes so
+    // far) of writing the first i segments, each distinct in where it
+    // leaves the reader, each extended by its kBranch cheapest choices for
+    // the next segment, or by an arc over the next few.
+    constexpr std::size_t kBeam = 4, kBranch = 3;
+    struct Node {
+        int parent;
+        Choice choice;
+        Pen pen;
+        std::size_t cost;
+        std::size_t arc_count;  // > 0: choice is an arc over that many segments
+        double arc_bound;
+    };
+    auto same_state = [](const Pen& a, const Pen& b) {
+        return a.cur == b.cur && a.kind == b.kind && (a.kind == 0 || a.ctrl == b.ctrl) && a.pack.last == b.pack.last && a.pack.dot == b.pack.dot;
+    };
     for (const Subpath& sp : subpaths_) {
         // M: absolute or relative (the first one reads as absolute either way).
         {
@@ -563,75 +574,101 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
             pen.cur = start = c.at;
         }
         pen.kind = 0;
-        Vec2 exact_cur = sp.start;
         // The segments drawn (a closed subpath's closing line is Z's to draw).
-        std::size_t n = sp.segments.size();
+        const std::size_t n = sp.segments.size();
         auto is_z = [&](std::size_t i, Vec2 written_cur) {
             return sp.closed && i + 1 == n && sp.segments[i].line && sp.segments[i].p == sp.start && !(written_cur == start);
         };
         auto next_c1 = [&](std::size_t i) -> const Vec2* {
             return i + 1 < n && !sp.segments[i + 1].line ? &sp.segments[i + 1].c1 : nullptr;
         };
-        for (std::size_t i = 0; i < n; ++i) {
+        std::vector<Node> nodes{{-1, {}, pen, 0, 0, 0}};
+        std::vector<std::vector<int>> at(n + 1);  // the nodes that have written segments [0, i)
+        at[0].push_back(0);
+        int done = -1;
+        for (std::size_t i = 0; i <= n; ++i) {
+            std::vector<int>& here = at[i];
+            std::stable_sort(here.begin(), here.end(), [&](int x, int y) { return nodes[x].cost < nodes[y].cost; });
+            std::vector<int> kept;
+            for (int x : here) {
+                if (kept.size() == kBeam) break;
+                if (std::none_of(kept.begin(), kept.end(), [&](int k) { return same_state(nodes[k].pen, nodes[x].pen); })) kept.push_back(x);
+            }
+            if (i == n) {
+                if (!kept.empty()) done = kept[0];
+                break;
+            }
+            const Vec2 exact_cur = i == 0 ? sp.start : sp.segments[i - 1].p;
             const Segment& seg = sp.segments[i];
-            if (is_z(i, pen.cur)) break;
-            // A run of cubics as one arc, when that saves more bytes than
-            // writing them one by one (greedily) would.
-            if (!seg.line) {
-                std::size_t best_m = 0;
-                long best_saving = 0;
-                std::optional<std::pair<Choice, double>> best_arc;
-                // The one-by-one cost of the first `done` segments, computed
-                // only once an arc is proved (arc_choice refuses most runs cheaply).
-                Pen sim = pen;
-                Vec2 sim_exact = exact_cur;
-                std::size_t one_by_one = 0, done = 0;
-                for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
-                    auto arc = arc_choice(pen, exact_cur, &sp.segments[i], m, r, [&]() -> std::size_t {
-                        for (; done < m; ++done) {
-                            const Segment& s = sp.segments[i + done];
-                            std::vector<Choice> cs = choices(sim, sim_exact, s, r, nullptr, -1);
-                            if (cs.empty()) return SIZE_MAX;
-                            one_by_one += cs.back().cost;
-                            sim = after(sim, cs.back());
-                            sim_exact = s.p;
-                        }
-                        return one_by_one - std::min<std::size_t>(one_by_one, best_saving);
-                    });
-                    if (arc && static_cast<long>(one_by_one) - static_cast<long>(arc->first.cost) > best_saving)
-                        best_saving = static_cast<long>(one_by_one) - static_cast<long>(arc->first.cost), best_m = m, best_arc = std::move(arc);
-                }
-                if (best_m > 0) {
-                    const Choice& c = best_arc->first;
-                    text += encode(c.letter, c.nums, pen.pack);
-                    pen.cur = c.at, pen.kind = 0;
-                    arcs.push_back({first + i, best_m, c.at, best_arc->second});
-                    exact_cur = sp.segments[i + best_m - 1].p;
-                    i += best_m - 1;
+            for (int x : kept) {
+                const Pen from = nodes[x].pen;
+                const std::size_t cost = nodes[x].cost;
+                if (is_z(i, from.cur)) {
+                    at[n].push_back(x);
                     continue;
                 }
-            }
-            std::vector<Choice> cs = choices(pen, exact_cur, seg, r, next_c1(i), i + 1 < n ? 6 : -1);
-            if (cs.empty()) return std::string();
-            std::sort(cs.begin(), cs.end(), [](const Choice& x, const Choice& y) { return x.cost < y.cost; });
-            std::size_t pick = 0;
-            // One step of lookahead: of the cheapest few, the one that leaves
-            // the next segment cheapest in total.
-            if (i + 1 < n && !seg.line && !sp.segments[i + 1].line) {
-                std::size_t best_total = SIZE_MAX;
-                for (std::size_t k = 0; k < cs.size() && k < 4 && cs[k].cost <= cs[0].cost + 6; ++k) {
-                    Pen then = after(pen, cs[k]);
-                    // Only a next choice that beats the best total so far matters.
-                    std::size_t limit = best_total == SIZE_MAX ? SIZE_MAX : best_total - cs[k].cost - 1;
-                    std::size_t next = is_z(i + 1, then.cur) ? 0 : cheapest(choices(then, seg.p, sp.segments[i + 1], r, nullptr, -1, limit));
-                    if (next != SIZE_MAX && cs[k].cost + next < best_total) best_total = cs[k].cost + next, pick = k;
+                // Only children that can be among the kBeam cheapest at i + 1 matter.
+                std::size_t limit = SIZE_MAX;
+                if (at[i + 1].size() >= kBeam) {
+                    std::vector<std::size_t> totals;
+                    for (int y : at[i + 1]) totals.push_back(nodes[y].cost);
+                    std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
+                    limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
+                }
+                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? 6 : -1, limit);
+                std::stable_sort(cs.begin(), cs.end(), [](const Choice& u, const Choice& v) { return u.cost < v.cost; });
+                std::vector<Pen> branched;
+                for (const Choice& c : cs) {
+                    if (branched.size() == kBranch) break;
+                    Pen to = after(from, c);
+                    if (std::any_of(branched.begin(), branched.end(), [&](const Pen& q) { return same_state(q, to); })) continue;
+                    branched.push_back(to);
+                    nodes.push_back({x, c, to, cost + c.cost, 0, 0});
+                    at[i + 1].push_back(static_cast<int>(nodes.size() - 1));
+                }
+                // A run of cubics as one arc, when that is cheaper than
+                // writing them one by one (greedily from here: computed only
+                // for a run that passes arc_choice's cheap refusal).
+                if (seg.line || cs.empty()) continue;
+                Pen sim = from;
+                Vec2 sim_exact = exact_cur;
+                std::size_t one_by_one = 0, simulated = 0;
+                for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
+                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r, [&]() -> std::size_t {
+                        for (; simulated < m; ++simulated) {
+                            const Segment& s = sp.segments[i + simulated];
+                            std::vector<Choice> g = simulated == 0 ? cs : choices(sim, sim_exact, s, r, nullptr, -1);
+                            if (g.empty()) return SIZE_MAX;
+                            const Choice& c = simulated == 0 ? g.front() : g.back();
+                            one_by_one += c.cost;
+                            sim = after(sim, c);
+                            sim_exact = s.p;
+                        }
+                        return one_by_one;
+                    });
+                    if (!arc) continue;
+                    Pen to = from;
+                    encode(arc->first.letter, arc->first.nums, to.pack);
+                    to.cur = arc->first.at, to.kind = 0;
+                    const std::size_t arc_cost = arc->first.cost;
+                    nodes.push_back({x, std::move(arc->first), to, cost + arc_cost, m, arc->second});
+                    at[i + m].push_back(static_cast<int>(nodes.size() - 1));
                 }
             }
-            const Choice& c = cs[pick];
-            text += encode(c.letter, c.nums, pen.pack);
-            pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
-            exact_cur = seg.p;
         }
+        if (done < 0) return std::string();
+        std::vector<int> chain;
+        std::vector<std::size_t> seg_at;  // the segment index each chosen command starts at
+        for (int x = done; x > 0; x = nodes[x].parent) chain.push_back(x);
+        std::reverse(chain.begin(), chain.end());
+        std::size_t i = 0;
+        for (int x : chain) {
+            const Node& nd = nodes[x];
+            text += encode(nd.choice.letter, nd.choice.nums, pen.pack);
+            if (nd.arc_count > 0) arcs.push_back({first + i, nd.arc_count, nd.choice.at, nd.arc_bound});
+            i += nd.arc_count > 0 ? nd.arc_count : 1;
+        }
+        pen.cur = nodes[done].pen.cur, pen.ctrl = nodes[done].pen.ctrl, pen.kind = nodes[done].pen.kind;
         Vec2 last = sp.segments.empty() ? sp.start : sp.segments.back().p;
         first += n + (sp.closed && !(last == sp.start));  // the collector's closing line
         if (sp.closed) {

@@ -161,20 +161,20 @@ struct Phi {
     double residual;  // the largest first-order residual at the samples
 };
 Phi fit_phi(const CubicBezier& a, const CubicBezier& b) {
-    constexpr int kSamples = 11;
-    // The cubic Bernstein basis and its derivative's at u_j = (j + 1)/12.
+    constexpr int kSamples = 7;
+    // The cubic Bernstein basis and its derivative's at u_j = (j + 1)/(kSamples + 1).
     struct Table {
         double u[kSamples], w[kSamples][4], dw[kSamples][3];
     };
     static constexpr Table t = [] {
-        Table t{};
+        Table tab{};
         for (int j = 0; j < kSamples; ++j) {
             double u = (j + 1) / (kSamples + 1.0), s = 1 - u;
-            t.u[j] = u;
-            t.w[j][0] = s * s * s, t.w[j][1] = 3 * u * s * s, t.w[j][2] = 3 * u * u * s, t.w[j][3] = u * u * u;
-            t.dw[j][0] = 3 * s * s, t.dw[j][1] = 6 * u * s, t.dw[j][2] = 3 * u * u;
+            tab.u[j] = u;
+            tab.w[j][0] = s * s * s, tab.w[j][1] = 3 * u * s * s, tab.w[j][2] = 3 * u * u * s, tab.w[j][3] = u * u * u;
+            tab.dw[j][0] = 3 * s * s, tab.dw[j][1] = 6 * u * s, tab.dw[j][2] = 3 * u * u;
         }
-        return t;
+        return tab;
     }();
     const Vec2 d0 = a.p0 - b.p0, d1 = a.p1 - b.p1, d2 = a.p2 - b.p2, d3 = a.p3 - b.p3;
     const Vec2 b01 = b.p1 - b.p0, b12 = b.p2 - b.p1, b23 = b.p3 - b.p2;

@@ -8,16 +8,21 @@
 // control points within (4r - e)/3 where e is how far the segment's ends
 // moved (the curve then moves by at most r: quantize.hpp). Offsets of
 // relative commands are taken from where the reader puts the previous point,
-// so errors do not accumulate. Each command is the shortest of: absolute or
-// relative; L, H or V for a line (and for a cubic whose chord_deviation fits
-// in what its start left of the budget); C, or S when the reflected control
-// point lies within the control budget; implicit repeated commands; Z for a
-// closing line; numbers packed as SVG allows (`.5`, `-` and a second `.` as
-// separators).
+// so errors do not accumulate. A command is one of: absolute or relative;
+// L, H or V for a line (and for a cubic whose chord_deviation fits in what
+// its start left of the budget); C, or S when the reflected control passes
+// the bound (hausdorff_bound, quantize.hpp; control points on the coarsest
+// grids it proves); Q or T for a cubic it proves near a quadratic; A for a
+// run of cubics near a circular arc (arc_distance_bound, against the true
+// arc); implicit repeated commands; Z for a closing line; numbers packed as
+// SVG allows (`.5`, `-` and a second `.` as separators). The commands are
+// chosen by a beam search: the few cheapest ways of writing the segments so
+// far, each extended by its cheapest next commands.
 //
 // The text is then read back (parse_path) and bounded segment by segment
-// against the exact segments: parametric_distance (quantize.hpp), or chord
-// deviation plus end movement for a cubic written as a line; that bound is
+// against the exact segments: hausdorff_bound (quantize.hpp), or chord
+// deviation plus end movement for a cubic written as a line, or an arc's
+// own bound; that bound is
 // ≥ the Hausdorff distance and is what report() gives. If it exceeds the
 // tolerance (a reader's rounding at a tolerance near 1e-16 of the
 // coordinates) the budget is halved, up to four times, then the path is
