@@ -315,7 +315,7 @@ Pen after(Pen pen, const Choice& c) {
 // segment can be an S.
 template <class Segment>
 std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, double r, const Vec2* next_c1, long slack,
-                            std::size_t limit = SIZE_MAX) {
+                            std::size_t limit = SIZE_MAX, std::pair<const Segment*, std::optional<PointChoice>>* abs_end = nullptr) {
     const Vec2 zero{}, cur = pen.cur;
     const double e0 = dist(cur, exact_cur);
     std::vector<Choice> out;
@@ -367,7 +367,13 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
     const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
     const Vec2 reflected = pen.kind == 'c' ? 2.0 * cur - pen.ctrl : cur;
     std::optional<PointChoice> ends[2];
-    for (bool rel : {false, true}) ends[rel] = choose_point(seg.p, r, rel ? cur : zero);
+    // The absolute end is the same from every state: computed once per segment.
+    if (abs_end && abs_end->first == &seg) ends[0] = abs_end->second;
+    else {
+        ends[0] = choose_point(seg.p, r, zero);
+        if (abs_end) *abs_end = {&seg, ends[0]};
+    }
+    ends[1] = choose_point(seg.p, r, cur);
     // First what needs no bound: control points may move by c when the ends
     // move by at most e ≤ r (the curve moves by at most max(e, e/4 + 3c/4)).
     for (bool rel : {false, true}) {
@@ -496,14 +502,18 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
     const std::size_t most = limit();
     std::optional<std::pair<Choice, double>> best;
     const Vec2 zero{};
+    std::vector<double> radii;
     for (double rw : {0.5, 0.25, 0.0625}) {
         auto R = shortest_in(Rfit - rw * r, Rfit + rw * r, Rfit);
-        if (!R) continue;
+        if (!R || std::find(radii.begin(), radii.end(), R->value) != radii.end()) continue;
+        radii.push_back(R->value);
         for (bool rel : {false, true}) {
+            Vec2 last_end{INFINITY, INFINITY};
             for (double ew : {0.5, 0.9}) {
                 Vec2 o = rel ? pen.cur : zero;
                 auto e = choose_point(Q, ew * r, o);
-                if (!e || e->at == pen.cur) continue;
+                if (!e || e->at == pen.cur || e->at == last_end) continue;
+                last_end = e->at;
                 Choice ch{0, static_cast<char>(rel ? 'a' : 'A'), {R->text, R->text, "0", large ? "1" : "0", sweep ? "1" : "0", e->x, e->y}, e->at,
                           e->at, 0};
                 ch.cost = encoded_size(ch.letter, ch.nums, pen.pack);
@@ -520,16 +530,14 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
                     t.push_back(arc.theta1 + x);
                 }
                 t.push_back(arc.theta1 + arc.delta);
-                double bound = 0;
-                for (std::size_t k = 0; k < m && bound <= r; ++k) {
-                    if (!((t[k + 1] - t[k]) * arc.delta > 0)) bound = INFINITY;
-                    else bound = std::max(bound, arc_distance_bound(cubic(k), arc.center, arc.rx, t[k], t[k + 1]));
-                }
                 // The reader's centre is a rounded computation, ill-conditioned
                 // near a half circle (a square root of a difference): room for
-                // a relative 1e-7 of the radius.
-                bound += 1e-7 * arc.rx;
-                if (bound <= r) best = std::pair{std::move(ch), bound};
+                // a relative 1e-7 of the radius. What is recorded as proved is r.
+                const double room = r - 1e-7 * arc.rx;
+                bool proved = room > 0;
+                for (std::size_t k = 0; k < m && proved; ++k)
+                    proved = (t[k + 1] - t[k]) * arc.delta > 0 && within_arc_distance_bound(cubic(k), arc.center, arc.rx, t[k], t[k + 1], room);
+                if (proved) best = std::pair{std::move(ch), r};
             }
         }
     }
@@ -600,6 +608,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
             }
             const Vec2 exact_cur = i == 0 ? sp.start : sp.segments[i - 1].p;
             const Segment& seg = sp.segments[i];
+            std::pair<const Segment*, std::optional<PointChoice>> abs_end{nullptr, std::nullopt};
             for (int x : kept) {
                 const Pen from = nodes[x].pen;
                 const std::size_t cost = nodes[x].cost;
@@ -607,7 +616,8 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     at[n].push_back(x);
                     continue;
                 }
-                // Only children that can be among the kBeam cheapest at i + 1 matter.
+                // Only children that can be among the kBeam cheapest at i + 1 matter
+                // (and, but from the cheapest way, those within 3 bytes of its cheapest).
                 std::size_t limit = SIZE_MAX;
                 if (at[i + 1].size() >= kBeam) {
                     std::vector<std::size_t> totals;
@@ -615,7 +625,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
                     limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
                 }
-                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? 6 : -1, limit);
+                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end);
                 std::stable_sort(cs.begin(), cs.end(), [](const Choice& u, const Choice& v) { return u.cost < v.cost; });
                 std::vector<Pen> branched;
                 for (const Choice& c : cs) {
@@ -628,8 +638,9 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                 }
                 // A run of cubics as one arc, when that is cheaper than
                 // writing them one by one (greedily from here: computed only
-                // for a run that passes arc_choice's cheap refusal).
-                if (seg.line || cs.empty()) continue;
+                // for a run that passes arc_choice's cheap refusal); tried
+                // from the cheapest way so far only.
+                if (seg.line || cs.empty() || x != kept[0]) continue;  // from the cheapest way only
                 Pen sim = from;
                 Vec2 sim_exact = exact_cur;
                 std::size_t one_by_one = 0, simulated = 0;

@@ -248,9 +248,13 @@ bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double t
 
 namespace splice {
 
-double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1) {
+namespace {
+
+// The arc's standard cubic (placed at the centre) and its radial distance
+// from the circle plus rounding room; radial = ∞ when there is no bound.
+std::pair<CubicBezier, double> arc_cubic(Vec2 center, double radius, double t0, double t1) {
     const double delta = t1 - t0;
-    if (!(std::fabs(delta) <= std::acos(-1.0) / 2 * (1 + 1e-12)) || !(radius > 0)) return INFINITY;
+    if (!(std::fabs(delta) <= std::acos(-1.0) / 2 * (1 + 1e-12)) || !(radius > 0)) return {{}, INFINITY};
     const double k = 4.0 / 3 * std::tan(delta / 4);
     const Vec2 a0{std::cos(t0), std::sin(t0)}, a1{std::cos(t1), std::sin(t1)};
     // B relative to the centre, and B' / 3 (the hodograph's control points).
@@ -262,7 +266,7 @@ double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, doub
     for (int i = 0; i < 4; ++i)
         for (int j = 0; j < 3; ++j) turn[i + j] += c3[i] * c2[j] * cross(p[i], h[j]);
     for (int m = 0; m < 6; ++m)
-        if (!(turn[m] / c5[m] * delta > 0)) return INFINITY;
+        if (!(turn[m] / c5[m] * delta > 0)) return {{}, INFINITY};
     // ‖B - centre‖² - radius² in degree-6 Bernstein form, as a curve on the x axis.
     Bernstein g;
     g.n = 6;
@@ -276,7 +280,19 @@ double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, doub
     // by a few ulps of the largest.
     const CubicBezier b{center + p[0], center + p[1], center + p[2], center + p[3]};
     double large = std::max({std::fabs(center.x), std::fabs(center.y)}) + radius;
-    return hausdorff_bound(c, b) + radial + 16 * std::numeric_limits<double>::epsilon() * large;
+    return {b, radial + 16 * std::numeric_limits<double>::epsilon() * large};
+}
+
+}  // namespace
+
+double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1) {
+    auto [b, radial] = arc_cubic(center, radius, t0, t1);
+    return radial == INFINITY ? INFINITY : hausdorff_bound(c, b) + radial;
+}
+
+bool within_arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1, double tol) {
+    auto [b, radial] = arc_cubic(center, radius, t0, t1);
+    return radial < tol && within_hausdorff_bound(c, b, tol - radial);
 }
 
 }  // namespace splice

@@ -76,4 +76,7 @@ namespace splice {
 // bound. Infinity when B is not monotone or the angle is beyond π/2.
 double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1);
 
+// arc_distance_bound(…) ≤ tol, decided with early exits (true only when proved).
+bool within_arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1, double tol);
+
 }  // namespace splice
