@@ -135,6 +135,8 @@ TEST_CASE("arc_distance_bound: the true arc, not a cubic of it") {
     double b = arc_distance_bound(quarter, {0, 0}, 1, 0, pi / 2);
     CHECK(b >= 2.7253e-4);
     CHECK(b < 2.74e-4);
+    CHECK_FALSE(within_arc_distance_bound(quarter, {0, 0}, 1, 0, pi / 2, 2.72e-4));  // just below: refused
+    CHECK(within_arc_distance_bound(quarter, {0, 0}, 1, 0, pi / 2, 2.75e-4));
     // Scaled by 80 (a circle of radius 80 as four cubics): 0.0218, above a TOL of 0.02.
     CubicBezier big{{80, 0}, {80, 80 * k}, {80 * k, 80}, {0, 80}};
     CHECK(arc_distance_bound(big, {0, 0}, 80, 0, pi / 2) > 0.02);
