@@ -315,7 +315,8 @@ Pen after(Pen pen, const Choice& c) {
 // segment can be an S.
 template <class Segment>
 std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, double r, const Vec2* next_c1, long slack,
-                            std::size_t limit = SIZE_MAX, std::pair<const Segment*, std::optional<PointChoice>>* abs_end = nullptr) {
+                            std::size_t limit = SIZE_MAX, std::pair<const Segment*, std::optional<PointChoice>>* abs_end = nullptr,
+                            bool wide = false) {
     const Vec2 zero{}, cur = pen.cur;
     const double e0 = dist(cur, exact_cur);
     std::vector<Choice> out;
@@ -429,6 +430,18 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         // the point halfway, each rounded to the grid.
         std::vector<Vec2> c2s{seg.c2};
         if (next_c1) c2s.push_back(2.0 * p->at - *next_c1), c2s.push_back(0.5 * (seg.c2 + 2.0 * p->at - *next_c1));
+        // With `wide`, controls slid by ±3r along the end tangents too (a
+        // move along the curve, which the bound does not count), where that
+        // lands on numbers no longer on the same grid, on the grids before
+        // the first that proves something.
+        std::vector<Vec2> c1_slid, c2_slid;
+        if (wide) {
+            Vec2 t1 = seg.c1 - exact_cur, t2 = seg.p - seg.c2;
+            double l1 = std::sqrt(dot(t1, t1)), l2 = std::sqrt(dot(t2, t2));
+            if (l1 > 0) c1_slid = {seg.c1 + (3 * r / l1) * t1, seg.c1 - (3 * r / l1) * t1};
+            if (l2 > 0) c2_slid = {seg.c2 + (3 * r / l2) * t2, seg.c2 - (3 * r / l2) * t2};
+        }
+        auto shorter = [](const GridPoint& a, const GridPoint& b) { return a.sx.len + a.sy.len <= b.sx.len + b.sy.len; };
         const Shape px = shape_of(p->x), py = shape_of(p->y);
         // Control points on grids of 10^-d1 and 10^-d2, coarsest first,
         // that hausdorff_bound proves within r: the first level (fewest
@@ -439,18 +452,28 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
             for (int d1 = dc; d1 <= dc + 3; ++d1) {
                 int d2 = sum - d1;
                 if (d2 < dc || d2 > dc + 3) continue;
-                auto q1 = grid_point(seg.c1, o, d1);
-                GridPoint q2s[3];
-                int nq2 = 0;
-                for (Vec2 t : c2s)
-                    if (auto q = grid_point(t, o, d2); q && std::none_of(q2s, q2s + nq2, [&](const GridPoint& x) { return x.at == q->at; }))
-                        q2s[nq2++] = *q;
+                // Grid points for the targets, each once; the slid ones only
+                // when no longer than the exact target's (the first).
+                auto add = [&](GridPoint* qs, int& nq, Vec2 t, int dg, bool slid) {
+                    auto q = grid_point(t, o, dg);
+                    if (q && (!slid || (nq > 0 && shorter(*q, qs[0]))) &&
+                        std::none_of(qs, qs + nq, [&](const GridPoint& x) { return x.at == q->at; }))
+                        qs[nq++] = *q;
+                };
+                GridPoint q1s[3], q2s[5];
+                int nq1 = 0, nq2 = 0;
+                add(q1s, nq1, seg.c1, d1, false);
+                for (Vec2 t : c2s) add(q2s, nq2, t, d2, false);
+                if (found_at < 0) {
+                    for (Vec2 t : c1_slid) add(q1s, nq1, t, d1, true);
+                    for (Vec2 t : c2_slid) add(q2s, nq2, t, d2, true);
+                }
                 const char lc = static_cast<char>('C' + d), ls = static_cast<char>('S' + d);
                 for (const GridPoint& q2 : std::span(q2s, nq2)) {
-                    if (q1)
-                        offer_lazy(lc, packed_size(lc, {q1->sx, q1->sy, q2.sx, q2.sy, px, py}, pen.pack),
-                                   [&] { return std::vector<std::string>{q1->x(), q1->y(), q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
-                                   [&] { return within_hausdorff_bound(exact_seg, {cur, q1->at, q2.at, p->at}, r); });
+                    for (const GridPoint& q1 : std::span(q1s, nq1))
+                        offer_lazy(lc, packed_size(lc, {q1.sx, q1.sy, q2.sx, q2.sy, px, py}, pen.pack),
+                                   [&] { return std::vector<std::string>{q1.x(), q1.y(), q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
+                                   [&] { return within_hausdorff_bound(exact_seg, {cur, q1.at, q2.at, p->at}, r); });
                     offer_lazy(ls, packed_size(ls, {q2.sx, q2.sy, px, py}, pen.pack),
                                [&] { return std::vector<std::string>{q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
                                [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
@@ -625,7 +648,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
                     limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
                 }
-                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end);
+                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
                 std::stable_sort(cs.begin(), cs.end(), [](const Choice& u, const Choice& v) { return u.cost < v.cost; });
                 std::vector<Pen> branched;
                 for (const Choice& c : cs) {
