@@ -153,9 +153,11 @@ Bernstein compose(const CubicBezier& b, double h1, double h2) {
 }
 
 // The φ = u + u(1-u)(α(1-u) + βu) that best absorbs the error along b, to
-// first order (a - b∘φ ≈ (a - b) - (φ - u)·b'): least squares over samples,
-// a few rounds reweighted towards the largest residuals (the bound is a
-// maximum). Returns (h1, h2) = (1/3 + α/3, 2/3 + β/3), clamped monotone.
+// first order (a - b∘φ ≈ (a - b) - (φ - u)·b'): least squares over samples
+// (kRounds > 1 reweights towards the largest residuals, the bound being a
+// maximum: 0.1 % fewer bytes on the bench's 300 paths for 7 % more
+// instructions, so one round). Returns (h1, h2) = (1/3 + α/3, 2/3 + β/3),
+// clamped monotone, and the largest residual.
 struct Phi {
     double h1, h2;
     double residual;  // the largest first-order residual at the samples
@@ -190,7 +192,8 @@ Phi fit_phi(const CubicBezier& a, const CubicBezier& b) {
     }
     double al = 0, be = 0, big = 0;
     for (int j = 0; j < kSamples; ++j) big = std::max(big, norm2(e[j]));
-    for (int round = 0; round < 2; ++round) {
+    constexpr int kRounds = 1;
+    for (int round = 0; round < kRounds; ++round) {
         double m11 = 0, m12 = 0, m22 = 0, r1 = 0, r2 = 0;
         for (int j = 0; j < kSamples; ++j) {
             m11 += w[j] * dot(g1[j], g1[j]), m12 += w[j] * dot(g1[j], g2[j]), m22 += w[j] * dot(g2[j], g2[j]);
