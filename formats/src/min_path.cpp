@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <limits>
 #include <optional>
+#include <span>
 
+#include <splice/arc.hpp>
 #include <splice/distance.hpp>
 #include <splice/formats/number.hpp>
 #include <splice/quantize.hpp>
@@ -33,6 +36,28 @@ std::string grid_number(I k, int d) {
     return s;
 }
 
+// What a reader makes of grid_number(k, d): the decimal k·10^-d rounded
+// once to a double, which is k / 10^d (or k · 10^-d) when both are exact
+// doubles (|k| < 2^53, |d| ≤ 22), one correctly rounded operation.
+constexpr double p10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                          1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+// 10^d (exact for |d| ≤ 22).
+double pow10(int d) { return d >= 0 && d <= 22 ? p10[d] : d < 0 && d >= -22 ? 1 / p10[-d] : std::pow(10.0, d); }
+
+// |a - b| without hypot (the coordinates here are far from overflow; an
+// overflow gives ∞, which no budget accepts).
+double dist(Vec2 a, Vec2 b) {
+    double x = a.x - b.x, y = a.y - b.y;
+    return std::sqrt(x * x + y * y);
+}
+
+double grid_value(I k, int d, const std::string& text) {
+    if (d >= 0 && d <= 22) return static_cast<double>(k) / p10[d];
+    if (d < 0 && d >= -22) return static_cast<double>(k) * p10[-d];
+    return std::strtod(text.c_str(), nullptr);
+}
+
 struct Num {
     std::string text;
     double value = 0;  // what a reader makes of text
@@ -47,7 +72,7 @@ std::optional<Num> shortest_in(double lo, double hi, double target) {
     double mag = std::max(std::fabs(lo), std::fabs(hi));
     if (!std::isfinite(mag)) return std::nullopt;
     for (int d = -static_cast<int>(std::floor(std::log10(mag))); d <= 20; ++d) {
-        double scale = std::pow(10.0, d);
+        double scale = pow10(d);
         double kl = std::ceil(lo * scale), kh = std::floor(hi * scale);
         if (!(std::fabs(kl) < kMaxUnits && std::fabs(kh) < kMaxUnits)) return std::nullopt;
         if (kl > kh) continue;
@@ -56,56 +81,55 @@ std::optional<Num> shortest_in(double lo, double hi, double target) {
         for (I c : {k, k + 1, k - 1}) {
             if (c < a || c > b) continue;
             std::string s = grid_number(c, d);
-            double v = std::strtod(s.c_str(), nullptr);
+            double v = grid_value(c, d, s);
             if (lo <= v && v <= hi) return Num{std::move(s), v};
         }
     }
     return std::nullopt;
 }
 
-// Path text with SVG's packing of numbers.
-class Packer {
-public:
-    using Args = std::initializer_list<const std::string*>;
-    // The command `letter` (dropped when it repeats the last one) and its numbers.
-    void command(char letter, Args args) { text_ += encode(letter, args, last_, had_dot_); }
-    // What command() would append, without appending it.
-    std::size_t cost(char letter, Args args) const {
-        char last = last_;
-        bool dot = had_dot_;
-        return encode(letter, args, last, dot).size();
-    }
-    void close() {
-        text_ += 'Z';
-        last_ = 'Z';
-        had_dot_ = false;
-    }
-    std::string& text() { return text_; }
-
-private:
-    static std::string encode(char letter, Args args, char& last, bool& dot) {
-        std::string s;
-        bool after_number = last != 0 && last != 'Z';
-        if (letter != last || last == 0) {
-            s += letter;
-            after_number = false;
-        }
-        // After M the implicit command is L (after m, l).
-        last = letter == 'M' ? 'L' : letter == 'm' ? 'l' : letter;
-        for (const std::string* n : args) {
-            bool has_dot = n->find('.') != std::string::npos;
-            if (after_number && (*n)[0] != '-' && !((*n)[0] == '.' && dot)) s += ' ';
-            s += *n;
-            after_number = true;
-            dot = has_dot;
-        }
-        return s;
-    }
-
-    std::string text_;
-    char last_ = 0;
-    bool had_dot_ = false;
+// Where the packing of the next command starts from: the last command
+// letter (0 at the start) and whether the last number had a dot.
+struct PackState {
+    char last = 0;
+    bool dot = false;
 };
+
+// The command `letter` (dropped when it repeats the last one) and its
+// numbers, packed as SVG allows; `st` becomes the state after it.
+std::string encode(char letter, const std::vector<std::string>& args, PackState& st) {
+    std::string s;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) {
+        s += letter;
+        after_number = false;
+    }
+    // After M the implicit command is L (after m, l).
+    st.last = letter == 'M' ? 'L' : letter == 'm' ? 'l' : letter;
+    for (const std::string& n : args) {
+        bool has_dot = n.find('.') != std::string::npos;
+        if (after_number && n[0] != '-' && !(n[0] == '.' && st.dot)) s += ' ';
+        s += n;
+        after_number = true;
+        st.dot = has_dot;
+    }
+    return s;
+}
+
+// encode(letter, args, st).size(), without building the text.
+std::size_t encoded_size(char letter, const std::vector<std::string>& args, PackState st) {
+    std::size_t n = 0;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) ++n, after_number = false;
+    for (const std::string& a : args) {
+        bool has_dot = a.find('.') != std::string::npos;
+        if (after_number && a[0] != '-' && !(a[0] == '.' && st.dot)) ++n;
+        n += a.size();
+        after_number = true;
+        st.dot = has_dot;
+    }
+    return n;
+}
 
 // A point written within a disc: its two numbers, where a reader puts it
 // (origin + values), and how far that is from the exact point.
@@ -130,17 +154,69 @@ std::optional<PointChoice> choose_point(Vec2 target, double r, Vec2 origin) {
     if (auto nx2 = pick(target.x, origin.x, std::sqrt(std::max(0.0, r * r - ey * ey))); nx2 && nx2->text.size() < nx->text.size())
         nx = std::move(nx2);
     Vec2 at{origin.x + nx->value, origin.y + ny->value};
-    return PointChoice{std::move(nx->text), std::move(ny->text), at, distance(at, target)};
+    return PointChoice{std::move(nx->text), std::move(ny->text), at, dist(at, target)};
 }
 
-// `target` on the grid 10^-d as an offset from `origin`.
-std::optional<PointChoice> round_point(Vec2 target, Vec2 origin, int d) {
-    double scale = std::pow(10.0, d);
+
+// What packing needs of a number's text: its length, first character, and
+// whether it has a dot.
+struct Shape {
+    std::size_t len = 0;
+    char first = 0;
+    bool dot = false;
+};
+
+Shape shape_of(const std::string& s) { return {s.size(), s[0], s.find('.') != std::string::npos}; }
+
+// shape_of(grid_number(k, d)), without building the text.
+Shape grid_shape(I k, int d) {
+    if (k == 0) return {1, '0', false};
+    bool neg = k < 0;
+    I a = neg ? -k : k;
+    while (d > 0 && a % 10 == 0) a /= 10, --d;
+    std::size_t n = 1;
+    for (I t = a; t >= 10; t /= 10) ++n;
+    Shape sh;
+    if (d <= 0) sh = {n + static_cast<std::size_t>(-d), '1', false};
+    else if (n > static_cast<std::size_t>(d)) sh = {n + 1, '1', true};
+    else sh = {static_cast<std::size_t>(d) + 1, '.', true};
+    if (neg) ++sh.len, sh.first = '-';
+    return sh;
+}
+
+// encode(letter, ·, st).size() for numbers of these shapes.
+std::size_t packed_size(char letter, std::initializer_list<Shape> args, PackState st) {
+    std::size_t n = 0;
+    bool after_number = st.last != 0 && st.last != 'Z';
+    if (letter != st.last || st.last == 0) ++n, after_number = false;
+    for (const Shape& a : args) {
+        if (after_number && a.first != '-' && !(a.first == '.' && st.dot)) ++n;
+        n += a.len;
+        after_number = true;
+        st.dot = a.dot;
+    }
+    return n;
+}
+
+// `target` on the grid 10^-d as an offset from `origin`, its text not yet built.
+struct GridPoint {
+    I kx, ky;
+    int d;
+    Vec2 at;
+    Shape sx, sy;
+    std::string x() const { return grid_number(kx, d); }
+    std::string y() const { return grid_number(ky, d); }
+};
+
+std::optional<GridPoint> grid_point(Vec2 target, Vec2 origin, int d) {
+    double scale = pow10(d);
     double kx = std::round((target.x - origin.x) * scale), ky = std::round((target.y - origin.y) * scale);
     if (!(std::fabs(kx) < kMaxUnits && std::fabs(ky) < kMaxUnits)) return std::nullopt;
-    std::string x = grid_number(static_cast<I>(kx), d), y = grid_number(static_cast<I>(ky), d);
-    Vec2 at{origin.x + std::strtod(x.c_str(), nullptr), origin.y + std::strtod(y.c_str(), nullptr)};
-    return PointChoice{std::move(x), std::move(y), at, distance(at, target)};
+    I ix = static_cast<I>(kx), iy = static_cast<I>(ky);
+    // grid_value's text argument is used only beyond 10^±22.
+    Vec2 at{origin.x + (std::abs(d) <= 22 ? grid_value(ix, d, {}) : grid_value(ix, d, grid_number(ix, d))),
+            origin.y + (std::abs(d) <= 22 ? grid_value(iy, d, {}) : grid_value(iy, d, grid_number(iy, d)))};
+    return GridPoint{ix, iy, d, at, grid_shape(ix, d), grid_shape(iy, d)};
 }
 
 // Segments with their kind; a closed subpath's closing line when its end
@@ -205,130 +281,438 @@ void MinPathOut::flip_y(double sum) {
     }
 }
 
-std::string MinPathOut::write(double r) const {
-    Packer pk;
-    Vec2 cur, start, prev_c2;  // as a reader places them
-    bool smooth = false;       // the previous command was C or S
-    bool ok = true;
+namespace {
+
+// Where a reader is after the commands written so far.
+struct Pen {
+    Vec2 cur, ctrl;   // the current point and the last command's last control
+    char kind = 0;    // the last command drew: 'c' a cubic (S reflects ctrl), 'q' a quadratic (T does), 0 else
+    PackState pack;
+};
+
+// One way to write a segment: its command, numbers, bytes, and where it
+// leaves the reader.
+struct Choice {
+    std::size_t cost = 0;
+    char letter = 0;
+    std::vector<std::string> nums;
+    Vec2 at, ctrl;
+    char kind = 0;  // as Pen::kind
+};
+
+Pen after(Pen pen, const Choice& c) {
+    encode(c.letter, c.nums, pen.pack);
+    pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
+    return pen;
+}
+
+// The encodings of the segment from exact_cur (written from pen.cur) to
+// seg.p that its bound proves within r and that cost at most `limit` bytes
+// and at most `slack` more than the cheapest found (slack -1: each one
+// found cheaper than the last, the cheapest last). `next_c1`: the next
+// segment's first control when it is a cubic; second controls whose
+// reflection about the written end lands on it are tried too, so the next
+// segment can be an S.
+template <class Segment>
+std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, double r, const Vec2* next_c1, long slack,
+                            std::size_t limit = SIZE_MAX, std::pair<const Segment*, std::optional<PointChoice>>* abs_end = nullptr,
+                            bool wide = false) {
+    const Vec2 zero{}, cur = pen.cur;
+    const double e0 = dist(cur, exact_cur);
+    std::vector<Choice> out;
+    std::size_t best = SIZE_MAX;
+    // Kept when its cost is within the limits and `proved()` (the bound,
+    // checked only then: it is the expensive part).
+    auto offer_if = [&](char l, std::vector<std::string> n, Vec2 p, char kind, Vec2 ctrl, auto proved) {
+        std::size_t cost = encoded_size(l, n, pen.pack);
+        if (cost > limit || (best != SIZE_MAX && static_cast<long>(cost) > static_cast<long>(best) + slack) || !proved()) return false;
+        out.push_back({cost, l, std::move(n), p, ctrl, kind});
+        best = std::min(best, cost);
+        return true;
+    };
+    // The same for numbers whose text is built (make()) only when kept.
+    auto offer_lazy = [&](char l, std::size_t cost, auto make, Vec2 p, char kind, Vec2 ctrl, auto proved) {
+        if (cost > limit || (best != SIZE_MAX && static_cast<long>(cost) > static_cast<long>(best) + slack) || !proved()) return false;
+        out.push_back({cost, l, make(), p, ctrl, kind});
+        best = std::min(best, cost);
+        return true;
+    };
+    auto offer = [&](char l, std::vector<std::string> n, Vec2 p, char kind = 0, Vec2 ctrl = {}) {
+        offer_if(l, std::move(n), p, kind, ctrl, [] { return true; });
+    };
+    // A line (the segment's own, or a cubic within `budget` of its chord):
+    // L, H or V, absolute or relative, ending within rb.
+    auto offer_line = [&](double rb) {
+        for (bool rel : {false, true}) {
+            Vec2 o = rel ? cur : zero;
+            char d = rel ? 'a' - 'A' : 0;
+            if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at);
+            double ey = std::fabs(seg.p.y - cur.y), ex = std::fabs(seg.p.x - cur.x);
+            if (ey <= rb)
+                if (auto n = shortest_in(seg.p.x - std::sqrt(rb * rb - ey * ey) - o.x, seg.p.x + std::sqrt(rb * rb - ey * ey) - o.x,
+                                         seg.p.x - o.x))
+                    offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y});
+            if (ex <= rb)
+                if (auto n = shortest_in(seg.p.y - std::sqrt(rb * rb - ex * ex) - o.y, seg.p.y + std::sqrt(rb * rb - ex * ex) - o.y,
+                                         seg.p.y - o.y))
+                    offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value});
+        }
+    };
+    if (seg.line) {
+        offer_line(r);
+        return out;
+    }
+    const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
+    double dev = chord_deviation(exact_seg);
+    if (dev + e0 <= r) offer_line(r - dev);
+    const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
+    const Vec2 reflected = pen.kind == 'c' ? 2.0 * cur - pen.ctrl : cur;
+    std::optional<PointChoice> ends[2];
+    // The absolute end is the same from every state: computed once per segment.
+    if (abs_end && abs_end->first == &seg) ends[0] = abs_end->second;
+    else {
+        ends[0] = choose_point(seg.p, r, zero);
+        if (abs_end) *abs_end = {&seg, ends[0]};
+    }
+    ends[1] = choose_point(seg.p, r, cur);
+    // First what needs no bound: control points may move by c when the ends
+    // move by at most e ≤ r (the curve moves by at most max(e, e/4 + 3c/4)).
+    for (bool rel : {false, true}) {
+        const auto& p = ends[rel];
+        if (!p) continue;
+        Vec2 o = rel ? cur : zero;
+        char d = rel ? 'a' - 'A' : 0;
+        double c = (4 * r - std::max(e0, p->error)) / 3;
+        auto q2 = choose_point(seg.c2, c, o);
+        if (!q2) continue;
+        if (dist(reflected, seg.c1) <= c) offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, 'c', q2->at);
+        if (auto q1 = choose_point(seg.c1, c, o))
+            offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, 'c', q2->at);
+    }
+    // A quadratic: Q, or T when the reflection of the last quadratic's
+    // control serves. Its cubic form is computed here, not read, so the
+    // bound leaves room for that rounding (a few ulps). The cubic is within
+    // √3/36·|p3 - 3c2 + 3c1 - p0| of its nearest quadratic's midpoint form:
+    // beyond r there is nothing to try.
+    const Vec2 third = seg.p - 3.0 * seg.c2 + 3.0 * seg.c1 - exact_cur;
+    if (std::sqrt(dot(third, third)) * (std::sqrt(3.0) / 36) <= 2 * r) {
+        const Vec2 qe = 0.25 * (3.0 * (seg.c1 + seg.c2) - (exact_cur + seg.p));
+        auto quad = [&](Vec2 q, Vec2 p) { return CubicBezier{cur, cur + (2.0 / 3) * (q - cur), p + (2.0 / 3) * (q - p), p}; };
+        double big = std::max({std::fabs(cur.x), std::fabs(cur.y), std::fabs(seg.p.x), std::fabs(seg.p.y), std::fabs(qe.x), std::fabs(qe.y)});
+        const double rq = r - 8 * std::numeric_limits<double>::epsilon() * big;
+        for (bool rel : {false, true}) {
+            const auto& p = ends[rel];
+            if (!p) continue;
+            Vec2 o = rel ? cur : zero;
+            char d = rel ? 'a' - 'A' : 0;
+            if (pen.kind == 'q') {
+                Vec2 qr = 2.0 * cur - pen.ctrl;
+                offer_if(static_cast<char>('T' + d), {p->x, p->y}, p->at, 'q', qr, [&] { return within_hausdorff_bound(exact_seg, quad(qr, p->at), rq); });
+            }
+            const Shape px = shape_of(p->x), py = shape_of(p->y);
+            for (int dq = dc; dq <= dc + 3; ++dq) {
+                auto q = grid_point(qe, o, dq);
+                const char l = static_cast<char>('Q' + d);
+                if (q && offer_lazy(l, packed_size(l, {q->sx, q->sy, px, py}, pen.pack),
+                                    [&] { return std::vector<std::string>{q->x(), q->y(), p->x, p->y}; }, p->at, 'q', q->at,
+                                    [&] { return within_hausdorff_bound(exact_seg, quad(q->at, p->at), rq); }))
+                    break;
+            }
+        }
+    }
+    for (bool rel : {false, true}) {
+        const auto& p = ends[rel];
+        if (!p) continue;
+        Vec2 o = rel ? cur : zero;
+        char d = rel ? 'a' - 'A' : 0;
+        // Second controls tried: the exact one, and (for an S next) the
+        // reflection of the next first control about the written end and
+        // the point halfway, each rounded to the grid.
+        std::vector<Vec2> c2s{seg.c2};
+        if (next_c1) c2s.push_back(2.0 * p->at - *next_c1), c2s.push_back(0.5 * (seg.c2 + 2.0 * p->at - *next_c1));
+        // With `wide`, controls slid by ±3r along the end tangents too (a
+        // move along the curve, which the bound does not count), where that
+        // lands on numbers no longer on the same grid, on the grids before
+        // the first that proves something.
+        std::vector<Vec2> c1_slid, c2_slid;
+        if (wide) {
+            Vec2 t1 = seg.c1 - exact_cur, t2 = seg.p - seg.c2;
+            double l1 = std::sqrt(dot(t1, t1)), l2 = std::sqrt(dot(t2, t2));
+            if (l1 > 0) c1_slid = {seg.c1 + (3 * r / l1) * t1, seg.c1 - (3 * r / l1) * t1};
+            if (l2 > 0) c2_slid = {seg.c2 + (3 * r / l2) * t2, seg.c2 - (3 * r / l2) * t2};
+        }
+        auto shorter = [](const GridPoint& a, const GridPoint& b) { return a.sx.len + a.sy.len <= b.sx.len + b.sy.len; };
+        const Shape px = shape_of(p->x), py = shape_of(p->y);
+        // Control points on grids of 10^-d1 and 10^-d2, coarsest first,
+        // that hausdorff_bound proves within r: the first level (fewest
+        // digits in all) where one is proved, and the next.
+        int found_at = -1;
+        for (int sum = 2 * dc; sum <= 2 * dc + 6 && (found_at < 0 || sum <= found_at + 1); ++sum) {
+            const std::size_t before = out.size();
+            for (int d1 = dc; d1 <= dc + 3; ++d1) {
+                int d2 = sum - d1;
+                if (d2 < dc || d2 > dc + 3) continue;
+                // Grid points for the targets, each once; the slid ones only
+                // when no longer than the exact target's (the first).
+                auto add = [&](GridPoint* qs, int& nq, Vec2 t, int dg, bool slid) {
+                    auto q = grid_point(t, o, dg);
+                    if (q && (!slid || (nq > 0 && shorter(*q, qs[0]))) &&
+                        std::none_of(qs, qs + nq, [&](const GridPoint& x) { return x.at == q->at; }))
+                        qs[nq++] = *q;
+                };
+                GridPoint q1s[3], q2s[5];
+                int nq1 = 0, nq2 = 0;
+                add(q1s, nq1, seg.c1, d1, false);
+                for (Vec2 t : c2s) add(q2s, nq2, t, d2, false);
+                if (found_at < 0) {
+                    for (Vec2 t : c1_slid) add(q1s, nq1, t, d1, true);
+                    for (Vec2 t : c2_slid) add(q2s, nq2, t, d2, true);
+                }
+                const char lc = static_cast<char>('C' + d), ls = static_cast<char>('S' + d);
+                for (const GridPoint& q2 : std::span(q2s, nq2)) {
+                    for (const GridPoint& q1 : std::span(q1s, nq1))
+                        offer_lazy(lc, packed_size(lc, {q1.sx, q1.sy, q2.sx, q2.sy, px, py}, pen.pack),
+                                   [&] { return std::vector<std::string>{q1.x(), q1.y(), q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
+                                   [&] { return within_hausdorff_bound(exact_seg, {cur, q1.at, q2.at, p->at}, r); });
+                    offer_lazy(ls, packed_size(ls, {q2.sx, q2.sy, px, py}, pen.pack),
+                               [&] { return std::vector<std::string>{q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
+                               [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
+                }
+            }
+            if (found_at < 0 && out.size() > before) found_at = sum;
+        }
+    }
+    return out;
+}
+
+// The run segs[0..m) (cubics, the first from exact_cur) as one circular
+// arc `A R R 0 large sweep x y`: the circle through the run's ends and
+// middle; R and the end the shortest numbers within a few budgets; the arc
+// the reader draws from pen.cur (its centre by arc.hpp, the reader's own
+// computation) cut at the angles of the exact joints, each piece bounded
+// against its exact cubic by arc_distance_bound. The cheapest proved
+// within r that costs less than limit() (called only for a run that passes
+// the cheap refusal), with its bound.
+template <class Segment, class Limit>
+std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_cur, const Segment* segs, std::size_t m, double r,
+                                                    Limit limit) {
+    const double pi = std::acos(-1.0);
+    auto start_of = [&](std::size_t k) { return k == 0 ? exact_cur : segs[k - 1].p; };
+    auto cubic = [&](std::size_t k) { return CubicBezier{start_of(k), segs[k].c1, segs[k].c2, segs[k].p}; };
+    const Vec2 P = exact_cur, Q = segs[m - 1].p;
+    const Vec2 M = m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5);
+    // The circle through P, M, Q (relative to P).
+    const Vec2 b = M - P, c = Q - P;
+    const double d = 2 * cross(b, c);
+    if (!(std::fabs(d) > 1e-12 * dot(c, c))) return std::nullopt;
+    const Vec2 centre = P + Vec2{(c.y * dot(b, b) - b.y * dot(c, c)) / d, (b.x * dot(c, c) - c.x * dot(b, b)) / d};
+    const double R0 = dist(P, centre);
+    auto turn = [&](Vec2 x, Vec2 y) { return std::atan2(cross(x - centre, y - centre), dot(x - centre, y - centre)); };
+    const double a1 = turn(P, M), a2 = turn(M, Q), total = a1 + a2;
+    if (!(a1 * a2 > 0) || !(std::fabs(total) < 2 * pi - 1e-9)) return std::nullopt;
+    // Cheap refusal: the run's points off the circle by more than r. The
+    // radius tried is the middle of the sampled ones (a cubic circle bulges
+    // out between its joints).
+    double lo = R0, hi = R0;
+    for (std::size_t k = 0; k < m; ++k)
+        for (double u : {0.2, 0.5, 0.8}) {
+            double rho = dist(cubic(k).eval(u), centre);
+            if (!(std::fabs(rho - R0) <= r)) return std::nullopt;
+            lo = std::min(lo, rho), hi = std::max(hi, rho);
+        }
+    const double Rfit = 0.5 * (lo + hi);
+    const bool large = std::fabs(total) > pi, sweep = total > 0;
+    const std::size_t most = limit();
+    std::optional<std::pair<Choice, double>> best;
     const Vec2 zero{};
+    std::vector<double> radii;
+    for (double rw : {0.5, 0.25, 0.0625}) {
+        auto R = shortest_in(Rfit - rw * r, Rfit + rw * r, Rfit);
+        if (!R || std::find(radii.begin(), radii.end(), R->value) != radii.end()) continue;
+        radii.push_back(R->value);
+        for (bool rel : {false, true}) {
+            Vec2 last_end{INFINITY, INFINITY};
+            for (double ew : {0.5, 0.9}) {
+                Vec2 o = rel ? pen.cur : zero;
+                auto e = choose_point(Q, ew * r, o);
+                if (!e || e->at == pen.cur || e->at == last_end) continue;
+                last_end = e->at;
+                Choice ch{0, static_cast<char>(rel ? 'a' : 'A'), {R->text, R->text, "0", large ? "1" : "0", sweep ? "1" : "0", e->x, e->y}, e->at,
+                          e->at, 0};
+                ch.cost = encoded_size(ch.letter, ch.nums, pen.pack);
+                if (ch.cost >= most || (best && ch.cost >= best->first.cost)) continue;
+                ArcResult arc = arc_to_cubics(ArcParams{pen.cur, R->value, R->value, 0, large, sweep, e->at}, 0, [](const CubicBezier&) {});
+                if (arc.kind != ArcResult::cubics || !(arc.delta * total > 0)) continue;
+                // The pieces: from the arc's start angle through the joints' angles to its end.
+                std::vector<double> t{arc.theta1};
+                for (std::size_t k = 1; k < m; ++k) {
+                    Vec2 v = segs[k - 1].p - arc.center;
+                    double x = std::remainder(std::atan2(v.y, v.x) - arc.theta1, 2 * pi);
+                    if (arc.delta > 0 && x < 0) x += 2 * pi;
+                    if (arc.delta < 0 && x > 0) x -= 2 * pi;
+                    t.push_back(arc.theta1 + x);
+                }
+                t.push_back(arc.theta1 + arc.delta);
+                // The reader's centre is a rounded computation, ill-conditioned
+                // near a half circle (a square root of a difference): room for
+                // a relative 1e-7 of the radius. What is recorded as proved is r.
+                const double room = r - 1e-7 * arc.rx;
+                bool proved = room > 0;
+                for (std::size_t k = 0; k < m && proved; ++k)
+                    proved = (t[k + 1] - t[k]) * arc.delta > 0 && within_arc_distance_bound(cubic(k), arc.center, arc.rx, t[k], t[k + 1], room);
+                if (proved) best = std::pair{std::move(ch), r};
+            }
+        }
+    }
+    return best;
+}
+
+
+}  // namespace
+
+std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
+    arcs.clear();
+    std::size_t first = 0;  // the index of the subpath's first segment among the collector's
+    std::string text;
+    Pen pen;
+    Vec2 start;  // as a reader places it
+    const Vec2 zero{};
+    // A beam search over the segments: the kBeam cheapest ways (in bytes so
+    // far) of writing the first i segments, each distinct in where it
+    // leaves the reader, each extended by its kBranch cheapest choices for
+    // the next segment, or by an arc over the next few.
+    constexpr std::size_t kBeam = 4, kBranch = 3;
+    struct Node {
+        int parent;
+        Choice choice;
+        Pen pen;
+        std::size_t cost;
+        std::size_t arc_count;  // > 0: choice is an arc over that many segments
+        double arc_bound;
+    };
+    auto same_state = [](const Pen& a, const Pen& b) {
+        return a.cur == b.cur && a.kind == b.kind && (a.kind == 0 || a.ctrl == b.ctrl) && a.pack.last == b.pack.last && a.pack.dot == b.pack.dot;
+    };
     for (const Subpath& sp : subpaths_) {
         // M: absolute or relative (the first one reads as absolute either way).
         {
             auto a = choose_point(sp.start, r, zero);
-            auto b = pk.text().empty() ? std::nullopt : choose_point(sp.start, r, cur);
-            if (!a && !b) return ok = false, std::string();
-            bool rel = b && (!a || pk.cost('m', {&b->x, &b->y}) < pk.cost('M', {&a->x, &a->y}));
+            auto b = text.empty() ? std::nullopt : choose_point(sp.start, r, pen.cur);
+            if (!a && !b) return std::string();
+            bool rel = b && (!a || encoded_size('m', {b->x, b->y}, pen.pack) < encoded_size('M', {a->x, a->y}, pen.pack));
             const PointChoice& c = rel ? *b : *a;
-            pk.command(rel ? 'm' : 'M', {&c.x, &c.y});
-            cur = start = c.at;
+            text += encode(rel ? 'm' : 'M', {c.x, c.y}, pen.pack);
+            pen.cur = start = c.at;
         }
-        smooth = false;
-        Vec2 exact_cur = sp.start;
-        for (std::size_t i = 0; i < sp.segments.size(); ++i) {
+        pen.kind = 0;
+        // The segments drawn (a closed subpath's closing line is Z's to draw).
+        const std::size_t n = sp.segments.size();
+        auto is_z = [&](std::size_t i, Vec2 written_cur) {
+            return sp.closed && i + 1 == n && sp.segments[i].line && sp.segments[i].p == sp.start && !(written_cur == start);
+        };
+        auto next_c1 = [&](std::size_t i) -> const Vec2* {
+            return i + 1 < n && !sp.segments[i + 1].line ? &sp.segments[i + 1].c1 : nullptr;
+        };
+        std::vector<Node> nodes{{-1, {}, pen, 0, 0, 0}};
+        std::vector<std::vector<int>> at(n + 1);  // the nodes that have written segments [0, i)
+        at[0].push_back(0);
+        int done = -1;
+        for (std::size_t i = 0; i <= n; ++i) {
+            std::vector<int>& here = at[i];
+            std::stable_sort(here.begin(), here.end(), [&](int x, int y) { return nodes[x].cost < nodes[y].cost; });
+            std::vector<int> kept;
+            for (int x : here) {
+                if (kept.size() == kBeam) break;
+                if (std::none_of(kept.begin(), kept.end(), [&](int k) { return same_state(nodes[k].pen, nodes[x].pen); })) kept.push_back(x);
+            }
+            if (i == n) {
+                if (!kept.empty()) done = kept[0];
+                break;
+            }
+            const Vec2 exact_cur = i == 0 ? sp.start : sp.segments[i - 1].p;
             const Segment& seg = sp.segments[i];
-            const double e0 = distance(cur, exact_cur);
-            // The best encoding found so far: its text cost and how to commit it.
-            std::size_t best = SIZE_MAX;
-            char letter = 0;
-            std::vector<std::string> nums;
-            Vec2 at, c2_at;
-            bool as_cubic = false;
-            auto offer = [&](char l, std::vector<std::string> n, Vec2 p, bool cubic, Vec2 c2 = {}) {
-                std::size_t cost;
-                switch (n.size()) {
-                case 1: cost = pk.cost(l, {&n[0]}); break;
-                case 2: cost = pk.cost(l, {&n[0], &n[1]}); break;
-                case 4: cost = pk.cost(l, {&n[0], &n[1], &n[2], &n[3]}); break;
-                default: cost = pk.cost(l, {&n[0], &n[1], &n[2], &n[3], &n[4], &n[5]}); break;
+            std::pair<const Segment*, std::optional<PointChoice>> abs_end{nullptr, std::nullopt};
+            for (int x : kept) {
+                const Pen from = nodes[x].pen;
+                const std::size_t cost = nodes[x].cost;
+                if (is_z(i, from.cur)) {
+                    at[n].push_back(x);
+                    continue;
                 }
-                if (cost < best) best = cost, letter = l, nums = std::move(n), at = p, as_cubic = cubic, c2_at = c2;
-            };
-            // A line (the segment's own, or a cubic within `budget` of its
-            // chord): L, H or V, absolute or relative, ending within rb.
-            auto offer_line = [&](double rb) {
-                for (bool rel : {false, true}) {
-                    Vec2 o = rel ? cur : zero;
-                    char d = rel ? 'a' - 'A' : 0;
-                    if (auto p = choose_point(seg.p, rb, o)) offer(static_cast<char>('L' + d), {p->x, p->y}, p->at, false);
-                    double ey = std::fabs(seg.p.y - cur.y), ex = std::fabs(seg.p.x - cur.x);
-                    if (ey <= rb)
-                        if (auto n = shortest_in(seg.p.x - std::sqrt(rb * rb - ey * ey) - o.x,
-                                                 seg.p.x + std::sqrt(rb * rb - ey * ey) - o.x, seg.p.x - o.x))
-                            offer(static_cast<char>('H' + d), {n->text}, {o.x + n->value, cur.y}, false);
-                    if (ex <= rb)
-                        if (auto n = shortest_in(seg.p.y - std::sqrt(rb * rb - ex * ex) - o.y,
-                                                 seg.p.y + std::sqrt(rb * rb - ex * ex) - o.y, seg.p.y - o.y))
-                            offer(static_cast<char>('V' + d), {n->text}, {cur.x, o.y + n->value}, false);
+                // Only children that can be among the kBeam cheapest at i + 1 matter
+                // (and, but from the cheapest way, those within 3 bytes of its cheapest).
+                std::size_t limit = SIZE_MAX;
+                if (at[i + 1].size() >= kBeam) {
+                    std::vector<std::size_t> totals;
+                    for (int y : at[i + 1]) totals.push_back(nodes[y].cost);
+                    std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
+                    limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
                 }
-            };
-            if (seg.line) {
-                // The closing line of a closed subpath is Z's to draw.
-                if (sp.closed && i + 1 == sp.segments.size() && seg.p == sp.start && !(cur == start)) break;
-                offer_line(r);
-            } else {
-                double dev = chord_deviation({exact_cur, seg.c1, seg.c2, seg.p});
-                if (dev + e0 <= r) offer_line(r - dev);
-                const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
-                const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
-                for (bool rel : {false, true}) {
-                    Vec2 o = rel ? cur : zero;
-                    char d = rel ? 'a' - 'A' : 0;
-                    auto p = choose_point(seg.p, r, o);
-                    if (!p) continue;
-                    // Control points on a grid of 10^-d1 and 10^-d2, the
-                    // coarsest pair (fewest digits in all) whose parametric
-                    // distance from the exact segment is within r: errors
-                    // along the curve cost less than the per-point budget
-                    // below assumes.
-                    Vec2 reflected = smooth ? 2.0 * cur - prev_c2 : cur;
-                    for (int sum = 2 * dc; sum <= 2 * dc + 6; ++sum) {
-                        bool found = false;
-                        for (int d1 = dc; d1 <= dc + 3; ++d1) {
-                            int d2 = sum - d1;
-                            if (d2 < dc || d2 > dc + 3) continue;
-                            auto q1 = round_point(seg.c1, o, d1), q2 = round_point(seg.c2, o, d2);
-                            if (!q1 || !q2) continue;
-                            if (parametric_distance(exact_seg, {cur, q1->at, q2->at, p->at}) <= r) {
-                                offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                                found = true;
-                            }
-                            if (parametric_distance(exact_seg, {cur, reflected, q2->at, p->at}) <= r) {
-                                offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                                found = true;
-                            }
+                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
+                std::stable_sort(cs.begin(), cs.end(), [](const Choice& u, const Choice& v) { return u.cost < v.cost; });
+                std::vector<Pen> branched;
+                for (const Choice& c : cs) {
+                    if (branched.size() == kBranch) break;
+                    Pen to = after(from, c);
+                    if (std::any_of(branched.begin(), branched.end(), [&](const Pen& q) { return same_state(q, to); })) continue;
+                    branched.push_back(to);
+                    nodes.push_back({x, c, to, cost + c.cost, 0, 0});
+                    at[i + 1].push_back(static_cast<int>(nodes.size() - 1));
+                }
+                // A run of cubics as one arc, when that is cheaper than
+                // writing them one by one (greedily from here: computed only
+                // for a run that passes arc_choice's cheap refusal); tried
+                // from the cheapest way so far only.
+                if (seg.line || cs.empty() || x != kept[0]) continue;  // from the cheapest way only
+                Pen sim = from;
+                Vec2 sim_exact = exact_cur;
+                std::size_t one_by_one = 0, simulated = 0;
+                for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
+                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r, [&]() -> std::size_t {
+                        for (; simulated < m; ++simulated) {
+                            const Segment& s = sp.segments[i + simulated];
+                            std::vector<Choice> g = simulated == 0 ? cs : choices(sim, sim_exact, s, r, nullptr, -1);
+                            if (g.empty()) return SIZE_MAX;
+                            const Choice& c = simulated == 0 ? g.front() : g.back();
+                            one_by_one += c.cost;
+                            sim = after(sim, c);
+                            sim_exact = s.p;
                         }
-                        if (found) break;
-                    }
-                    // Control points may move by c when the ends move by at
-                    // most e ≤ r: the curve moves by at most max(e, e/4 + 3c/4).
-                    double c = (4 * r - std::max(e0, p->error)) / 3;
-                    auto q2 = choose_point(seg.c2, c, o);
-                    if (!q2) continue;
-                    if (distance(reflected, seg.c1) <= c)
-                        offer(static_cast<char>('S' + d), {q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
-                    if (auto q1 = choose_point(seg.c1, c, o))
-                        offer(static_cast<char>('C' + d), {q1->x, q1->y, q2->x, q2->y, p->x, p->y}, p->at, true, q2->at);
+                        return one_by_one;
+                    });
+                    if (!arc) continue;
+                    Pen to = from;
+                    encode(arc->first.letter, arc->first.nums, to.pack);
+                    to.cur = arc->first.at, to.kind = 0;
+                    const std::size_t arc_cost = arc->first.cost;
+                    nodes.push_back({x, std::move(arc->first), to, cost + arc_cost, m, arc->second});
+                    at[i + m].push_back(static_cast<int>(nodes.size() - 1));
                 }
             }
-            if (best == SIZE_MAX) return ok = false, std::string();
-            switch (nums.size()) {
-            case 1: pk.command(letter, {&nums[0]}); break;
-            case 2: pk.command(letter, {&nums[0], &nums[1]}); break;
-            case 4: pk.command(letter, {&nums[0], &nums[1], &nums[2], &nums[3]}); break;
-            default: pk.command(letter, {&nums[0], &nums[1], &nums[2], &nums[3], &nums[4], &nums[5]}); break;
-            }
-            cur = at;
-            prev_c2 = c2_at;
-            smooth = as_cubic;
-            exact_cur = seg.p;
         }
+        if (done < 0) return std::string();
+        std::vector<int> chain;
+        std::vector<std::size_t> seg_at;  // the segment index each chosen command starts at
+        for (int x = done; x > 0; x = nodes[x].parent) chain.push_back(x);
+        std::reverse(chain.begin(), chain.end());
+        std::size_t i = 0;
+        for (int x : chain) {
+            const Node& nd = nodes[x];
+            text += encode(nd.choice.letter, nd.choice.nums, pen.pack);
+            if (nd.arc_count > 0) arcs.push_back({first + i, nd.arc_count, nd.choice.at, nd.arc_bound});
+            i += nd.arc_count > 0 ? nd.arc_count : 1;
+        }
+        pen.cur = nodes[done].pen.cur, pen.ctrl = nodes[done].pen.ctrl, pen.kind = nodes[done].pen.kind;
+        Vec2 last = sp.segments.empty() ? sp.start : sp.segments.back().p;
+        first += n + (sp.closed && !(last == sp.start));  // the collector's closing line
         if (sp.closed) {
-            pk.close();
-            cur = start;
-            smooth = false;
+            text += 'Z';
+            pen.pack = {'Z', false};
+            pen.cur = start;
+            pen.kind = 0;
         }
     }
-    return ok ? std::move(pk.text()) : std::string();
+    return text;
 }
 
 std::string MinPathOut::write_exact() const {
@@ -365,24 +749,37 @@ std::string MinPathOut::minify(std::string_view name) {
     };
     // The bound, segment by segment, on the text as read back: the
     // parametric distance (quantize.hpp), or for a cubic written as a line
-    // its chord deviation plus how far the ends moved. Infinity when the
-    // segments do not pair up (then only a Hausdorff measurement can tell).
-    auto bound = [&](const SegmentCollector& back, Vec2& where) -> double {
-        if (back.segs.size() != exact.segs.size()) return INFINITY;
+    // its chord deviation plus how far the ends moved; for a run written as
+    // an arc, the bound write() proved against the true arc (the reader's
+    // cubics for it, up to the one ending at the arc's end, are skipped).
+    // Infinity when the segments do not pair up (then, without arcs, only a
+    // Hausdorff measurement can tell).
+    auto bound = [&](const SegmentCollector& back, const std::vector<ArcRun>& arcs, Vec2& where) -> double {
         double worst = 0;
-        for (std::size_t i = 0; i < back.segs.size(); ++i) {
-            const CubicBezier &e = exact.segs[i].c, &w = back.segs[i].c;
+        std::size_t bi = 0, next_arc = 0;
+        for (std::size_t i = 0; i < exact.segs.size(); ++i, ++bi) {
+            const CubicBezier& e = exact.segs[i].c;
             double u = 0, h;
-            if (exact.segs[i].line && back.segs[i].line) {
-                double a = distance(e.p0, w.p0), b = distance(e.p3, w.p3);
-                h = std::max(a, b), u = a >= b ? 0 : 1;
+            if (next_arc < arcs.size() && arcs[next_arc].first == i) {
+                const ArcRun& a = arcs[next_arc++];
+                while (bi < back.segs.size() && !(back.segs[bi].c.p3 == a.end)) ++bi;
+                if (bi == back.segs.size()) return INFINITY;
+                h = a.bound;
+                i += a.count - 1;
             } else {
-                h = parametric_distance(e, w, &u);
-                if (back.segs[i].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
+                if (bi >= back.segs.size()) return INFINITY;
+                const CubicBezier& w = back.segs[bi].c;
+                if (exact.segs[i].line && back.segs[bi].line) {
+                    double a = distance(e.p0, w.p0), b = distance(e.p3, w.p3);
+                    h = std::max(a, b), u = a >= b ? 0 : 1;
+                } else {
+                    h = hausdorff_bound(e, w, &u);
+                    if (back.segs[bi].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
+                }
             }
             if (h > worst || i == 0) worst = h, where = e.eval(u);
         }
-        return worst;
+        return bi == back.segs.size() ? worst : INFINITY;
     };
     std::string best;
     Vec2 where;
@@ -390,11 +787,12 @@ std::string MinPathOut::minify(std::string_view name) {
     // The tolerance less a hair for the reader's own rounding of c + offset;
     // halved when the text read back does not prove itself within tol.
     for (double r = tol_ * (1 - 1e-9), tries = 0; tries < 4 && !(dist <= tol_); r *= 0.5, ++tries) {
-        best = write(r);
+        std::vector<ArcRun> arcs;
+        best = write(r, arcs);
         auto back = read_back(best);
         if (!back) continue;
-        dist = bound(*back, where);
-        if (!(dist <= tol_) && back->segs.size() != exact.segs.size() && !exact.segs.empty()) {
+        dist = bound(*back, arcs, where);
+        if (!(dist <= tol_) && arcs.empty() && back->segs.size() != exact.segs.size() && !exact.segs.empty()) {
             HausdorffDistance h = hausdorff(exact.cubics(), back->cubics());
             dist = h.distance, where = h.from;
         }

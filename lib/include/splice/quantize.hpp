@@ -45,4 +45,38 @@ namespace splice {
 // never below it. `at` receives the u where the attained maximum lies.
 double parametric_distance(const CubicBezier& a, const CubicBezier& b, double* at = nullptr);
 
+// A bound on the Hausdorff distance that does not count moves along the
+// curve: for φ continuous from [0, 1] onto itself, every a(u) has b(φ(u))
+// within max_u |a(u) - b(φ(u))|, and every b(v) is some b(φ(u)) (φ is
+// onto), so that maximum bounds Hausdorff (Fréchet too, φ being monotone).
+// φ is the cubic with Bernstein coefficients (0, h1, h2, 1), h1 ≤ h2 in
+// [0, 1] (monotone), fitted to absorb a - b along b' to first order; b∘φ is
+// then a degree-9 curve whose Bernstein coefficients are convex
+// combinations of b's control points, and the maximum is found by the same
+// branch and bound. Returns the smaller of that and parametric_distance,
+// never below the maximum it bounds; `at` as for parametric_distance.
+double hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double* at = nullptr);
+
+// hausdorff_bound(a, b) ≤ tol, decided with early exits (true only when proved).
+bool within_hausdorff_bound(const CubicBezier& a, const CubicBezier& b, double tol);
+
+}  // namespace splice
+
+namespace splice {
+
+// A bound on the Hausdorff distance between the cubic c and the arc of the
+// circle (center, radius) from angle t0 to t1 (|t1 - t0| ≤ π/2): the
+// hausdorff_bound from c to the arc's standard cubic B (arc.hpp's pieces,
+// k = 4/3·tan(δ/4)) plus how far B is from the arc itself (triangle
+// inequality). For the latter B must turn monotonically about the centre
+// (every Bernstein coefficient of cross(B - centre, B') of the sign of
+// t1 - t0); then B's point at each angle and the arc's are on one ray, so
+// both Hausdorff directions are within max |‖B(u) - centre‖ - radius|,
+// bounded from the degree-6 polynomial ‖B - centre‖² - radius² by branch and
+// bound. Infinity when B is not monotone or the angle is beyond π/2.
+double arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1);
+
+// arc_distance_bound(…) ≤ tol, decided with early exits (true only when proved).
+bool within_arc_distance_bound(const CubicBezier& c, Vec2 center, double radius, double t0, double t1, double tol);
+
 }  // namespace splice
