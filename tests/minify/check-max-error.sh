@@ -139,7 +139,10 @@ case $d in *[Aa]*) ;; *) bad "circle at TOL 3e-4 not written with arcs: $d" ;; e
 check arc-refused "$figures/nurbs-circle.pts" 1e-4 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/arc-refused.min.svg")
 case $d in *[Aa]*) bad "circle at TOL 1e-4 written with arcs: $d" ;; esac
-printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" cy="100" r="80"/></svg>' > "$tmp/circle.svg"
+# (As a <path>: a <circle> element stays one in the short document, shorter still.)
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200"><circle cx="100" cy="100" r="80"/></svg>' > "$tmp/circle-element.svg"
+"$splice" convert --to path "$tmp/circle-element.svg" -o "$tmp/circle.path"
+as_svg "$tmp/circle.path" > "$tmp/circle.svg"
 check circle "$tmp/circle.svg" 0.05 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/circle.min.svg")
 case $d in *[Aa]*) ;; *) bad "circle r=80 at TOL 0.05 not written with arcs: $d" ;; esac
