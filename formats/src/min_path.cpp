@@ -73,12 +73,19 @@ void MinPathOut::move_to(Vec2 p) { subpaths_.push_back({p, {}, false}); }
 void MinPathOut::line_to(Vec2 p) { current().segments.push_back({true, {}, {}, p}); }
 void MinPathOut::cubic_to(Vec2 c1, Vec2 c2, Vec2 p) { current().segments.push_back({false, c1, c2, p}); }
 void MinPathOut::close() { current().closed = true; }
+void MinPathOut::arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) {
+    if (pieces.empty()) return;  // draws nothing
+    Subpath& sp = current();
+    sp.arcs.push_back({sp.segments.size(), pieces.size(), arc});
+    for (const CubicBezier& c : pieces) sp.segments.push_back({false, c.p1, c.p2, c.p3});
+}
 
 void MinPathOut::flip_y(double sum) {
     auto f = [sum](Vec2& v) { v.y = sum - v.y; };
     for (Subpath& sp : subpaths_) {
         f(sp.start);
         for (Segment& s : sp.segments) f(s.c1), f(s.c2), f(s.p);
+        sp.arcs.clear();  // written as their pieces
     }
 }
 
@@ -369,6 +376,15 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
 }
 
 
+// `target` written with every digit (the shortest text that reads back as
+// the same double), as an offset from `origin`: nothing when a reader's
+// origin + offset would not give target back bit for bit.
+std::optional<PointChoice> exact_point(Vec2 target, Vec2 origin) {
+    const Vec2 o = target - origin;
+    if (!(origin + o == target)) return std::nullopt;
+    return PointChoice{number_string(o.x), number_string(o.y), target, 0};
+}
+
 }  // namespace
 
 std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
@@ -395,10 +411,20 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
         return a.cur == b.cur && a.kind == b.kind && (a.kind == 0 || a.ctrl == b.ctrl) && a.pack.last == b.pack.last && a.pack.dot == b.pack.dot;
     };
     for (const Subpath& sp : subpaths_) {
-        // M: absolute or relative (the first one reads as absolute either way).
+        // The input arcs by their first segment; an arc is written as one
+        // only from its exact start (the arc through a moved start is
+        // another arc, whose distance nothing here bounds).
+        auto arc_at = [&](std::size_t i) -> const InputArc* {
+            for (const InputArc& a : sp.arcs)
+                if (a.first == i) return &a;
+            return nullptr;
+        };
+        // M: absolute or relative (the first one reads as absolute either way);
+        // exact when an input arc starts there.
         {
-            auto a = choose_point(sp.start, r, zero);
-            auto b = text.empty() ? std::nullopt : choose_point(sp.start, r, pen.cur);
+            const bool exact = arc_at(0) != nullptr;
+            auto a = exact ? exact_point(sp.start, zero) : choose_point(sp.start, r, zero);
+            auto b = text.empty() ? std::nullopt : exact ? exact_point(sp.start, pen.cur) : choose_point(sp.start, r, pen.cur);
             if (!a && !b) return std::string();
             bool rel = b && (!a || encoded_size('m', {b->x, b->y}, pen.pack) < encoded_size('M', {a->x, a->y}, pen.pack));
             const PointChoice& c = rel ? *b : *a;
@@ -426,6 +452,13 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                 if (kept.size() == kBeam) break;
                 if (std::none_of(kept.begin(), kept.end(), [&](int k) { return same_state(nodes[k].pen, nodes[x].pen); })) kept.push_back(x);
             }
+            const InputArc* input_arc = i < n ? arc_at(i) : nullptr;
+            const Vec2 arc_start = i == 0 ? sp.start : sp.segments[i - 1].p;
+            if (input_arc) {  // the cheapest way that ends exactly at the arc's start stays too
+                auto exact_here = [&](int x) { return nodes[x].pen.cur == arc_start; };
+                if (std::none_of(kept.begin(), kept.end(), exact_here))
+                    if (auto it = std::find_if(here.begin(), here.end(), exact_here); it != here.end()) kept.push_back(*it);
+            }
             if (i == n) {
                 if (!kept.empty()) done = kept[0];
                 break;
@@ -449,7 +482,60 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
                     limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
                 }
+                // An input arc from an exact start: its own numbers, absolute or
+                // relative (when that reads back as the same end), ending exactly.
+                if (input_arc && from.cur == exact_cur) {
+                    const ArcParams& p = input_arc->arc;
+                    std::optional<Choice> best_arc;
+                    for (bool rel : {false, true}) {
+                        auto e = exact_point(p.p1, rel ? from.cur : zero);
+                        if (!e) continue;
+                        std::vector<std::string> nums{number_string(p.rx), number_string(p.ry), number_string(p.x_axis_rotation),
+                                                      p.large_arc ? "1" : "0", p.sweep ? "1" : "0", e->x, e->y};
+                        const char letter = rel ? 'a' : 'A';
+                        Choice c{encoded_size(letter, nums, from.pack), letter, std::move(nums), p.p1, {}, 0};
+                        if (!best_arc || c.cost < best_arc->cost) best_arc = std::move(c);
+                    }
+                    if (best_arc) {
+                        Pen to = after(from, *best_arc);
+                        const std::size_t arc_cost = best_arc->cost;
+                        nodes.push_back({x, std::move(*best_arc), to, cost + arc_cost, input_arc->count, 0.0});
+                        at[i + input_arc->count].push_back(static_cast<int>(nodes.size() - 1));
+                    }
+                }
                 std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
+                // Before an input arc: also the cheapest way that ends exactly
+                // (controls within the budget choices() gives them when the
+                // end moves by nothing), so the arc can be written as one.
+                if (i + 1 < n && arc_at(i + 1)) {
+                    const double e0 = dist(from.cur, exact_cur);
+                    std::optional<Choice> best_exact;
+                    for (bool rel : {false, true}) {
+                        const Vec2 o = rel ? from.cur : zero;
+                        auto e = exact_point(seg.p, o);
+                        if (!e) continue;
+                        const char d = rel ? 'a' - 'A' : 0;
+                        std::optional<Choice> c;
+                        if (seg.line) {
+                            std::vector<std::string> nums{e->x, e->y};
+                            const char letter = static_cast<char>('L' + d);
+                            c = Choice{encoded_size(letter, nums, from.pack), letter, std::move(nums), seg.p, {}, 0};
+                        } else if (const double budget = (4 * r - e0) / 3; budget > 0) {
+                            auto q1 = choose_point(seg.c1, budget, o), q2 = choose_point(seg.c2, budget, o);
+                            if (!q1 || !q2) continue;
+                            std::vector<std::string> nums{q1->x, q1->y, q2->x, q2->y, e->x, e->y};
+                            const char letter = static_cast<char>('C' + d);
+                            c = Choice{encoded_size(letter, nums, from.pack), letter, std::move(nums), seg.p, q2->at, 'c'};
+                        }
+                        if (c && (!best_exact || c->cost < best_exact->cost)) best_exact = std::move(c);
+                    }
+                    if (best_exact) {
+                        Pen to = after(from, *best_exact);
+                        const std::size_t exact_cost = best_exact->cost;
+                        nodes.push_back({x, std::move(*best_exact), to, cost + exact_cost, 0, 0});
+                        at[i + 1].push_back(static_cast<int>(nodes.size() - 1));
+                    }
+                }
                 std::stable_sort(cs.begin(), cs.end(), [](const Choice& u, const Choice& v) { return u.cost < v.cost; });
                 std::vector<Pen> branched;
                 for (const Choice& c : cs) {

@@ -147,6 +147,16 @@ check circle "$tmp/circle.svg" 0.05 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/circle.min.svg")
 case $d in *[Aa]*) ;; *) bad "circle r=80 at TOL 0.05 not written with arcs: $d" ;; esac
 
+# An elliptic arc of the input is written back as one `A` with its own numbers
+# (the same arc: nothing added to the distance) when the segment before it
+# ends exactly where it starts; that segment's other numbers stay short.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 120 120"><path d="M0.123456 0.654321C10.1234567 20.7654321 30.55555 5.4444 40.987654 10.123456A25.5 12.25 30 0 1 80.5 40.75L100.0001 50.0001a7.25 3.5 -15 1 0 -10 10"/></svg>' > "$tmp/ellipse.svg"
+check ellipse "$tmp/ellipse.svg" 0.01 svg
+d=$(grep -o ' d="[^"]*"' "$tmp/ellipse.min.svg")
+case $d in *[Aa]25.5\ 12.25\ 30\ 0\ 1\ *) ;; *) bad "the input arc is not written as itself: $d" ;; esac
+case $d in *[Aa]7.25\ 3.5-15\ 1\ 0*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
+case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its control digits: $d" ;; esac
+
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.
 "$splice" convert --max-error 0.1px "$figures/spiral.pts" -o "$tmp/px.svg" || bad "--max-error 0.1px failed"

@@ -102,6 +102,11 @@ public:
     void line_to(Vec2 p) override { next_.line_to(check(p)); }
     void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { next_.cubic_to(check(a), check(b), check(p)); }
     void close() override { next_.close(); }
+    bool keeps_arcs() const override { return next_.keeps_arcs(); }
+    void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
+        for (const CubicBezier& c : pieces) check(c.p1), check(c.p2), check(c.p3);
+        next_.arc_to(arc, pieces);
+    }
 
 private:
     Vec2 check(Vec2 p);

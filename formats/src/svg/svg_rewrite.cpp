@@ -397,6 +397,11 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
         void line_to(Vec2 p) override { drawn = true, next.line_to(p); }
         void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, next.cubic_to(a, b, p); }
         void close() override { drawn = true, next.close(); }
+        bool keeps_arcs() const override { return next.keeps_arcs(); }
+        void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
+            drawn = drawn || !pieces.empty();
+            next.arc_to(arc, pieces);
+        }
     } count(min);
     FiniteSink fs(count, [&] { overflow(e); });
     arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;

@@ -60,6 +60,12 @@ public:
     void line_to(Vec2 p) override;
     void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) override;
     void close() override;
+    // An elliptic arc of the input: written back as one `A` with its own
+    // numbers (exactly the same arc, so it adds nothing to the distance)
+    // when the segment before it can end exactly where it starts; else as
+    // its pieces, like any cubics.
+    bool keeps_arcs() const override { return true; }
+    void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override;
     // The tolerance, for the paths not yet written.
     void set_tolerance(double tol) { tol_ = tol; }
     // y → sum - y on what is collected (a y-up figure written without a flip transform).
@@ -76,10 +82,16 @@ private:
         bool line = false;
         Vec2 c1, c2, p;
     };
+    // An input arc over segments [first, first + count) of its subpath.
+    struct InputArc {
+        std::size_t first = 0, count = 0;
+        ArcParams arc;
+    };
     struct Subpath {
         Vec2 start;
         std::vector<Segment> segments;
         bool closed = false;
+        std::vector<InputArc> arcs;
     };
     // A run of exact segments written as one arc, its end as read, and the
     // bound proved for it (the reader's cubics for the arc do not pair up

@@ -24,9 +24,12 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include <splice/arc.hpp>
+#include <splice/cubic_bezier.hpp>
 #include <splice/formats/errors.hpp>  // column_of, for PathError's offset
 #include <splice/vec2.hpp>
 
@@ -127,6 +130,12 @@ public:
     virtual void line_to(Vec2 p) = 0;
     virtual void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) = 0;
     virtual void close() = 0;
+    // An elliptic arc (A) as the data wrote it, for a sink that can write it
+    // back as one (MinPathOut): `pieces` are the cubics every other sink
+    // receives instead (empty when the arc draws nothing). The arc's start
+    // is the current point.
+    virtual bool keeps_arcs() const { return false; }
+    virtual void arc_to(const ArcParams& /*arc*/, std::span<const CubicBezier> /*pieces*/) {}
 };
 
 struct PathOptions {
