@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <optional>
@@ -379,10 +380,19 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
 // `target` written with every digit (the shortest text that reads back as
 // the same double), as an offset from `origin`: nothing when a reader's
 // origin + offset would not give target back bit for bit.
+// Every digit of v (the shortest text that reads back as v), without the
+// leading zero SVG does not need (`.5`, `-.5`).
+std::string exact_number(double v) {
+    std::string t = number_string(v);
+    if (t.starts_with("0.")) t.erase(0, 1);
+    else if (t.starts_with("-0.")) t.erase(1, 1);
+    return t;
+}
+
 std::optional<PointChoice> exact_point(Vec2 target, Vec2 origin) {
     const Vec2 o = target - origin;
     if (!(origin + o == target)) return std::nullopt;
-    return PointChoice{number_string(o.x), number_string(o.y), target, 0};
+    return PointChoice{exact_number(o.x), exact_number(o.y), target, 0};
 }
 
 }  // namespace
@@ -412,19 +422,24 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
     };
     for (const Subpath& sp : subpaths_) {
         // The input arcs by their first segment; an arc is written as one
-        // only from its exact start (the arc through a moved start is
-        // another arc, whose distance nothing here bounds).
+        // only from its exact start (through a moved start it is another
+        // arc, possibly far off where its radii had to be scaled up).
         auto arc_at = [&](std::size_t i) -> const InputArc* {
             for (const InputArc& a : sp.arcs)
                 if (a.first == i) return &a;
             return nullptr;
         };
         // M: absolute or relative (the first one reads as absolute either way);
-        // exact when an input arc starts there.
+        // exact when an input arc starts there and that costs at most 2 bytes
+        // more (the arc can then keep its own numbers).
         {
-            const bool exact = arc_at(0) != nullptr;
-            auto a = exact ? exact_point(sp.start, zero) : choose_point(sp.start, r, zero);
-            auto b = text.empty() ? std::nullopt : exact ? exact_point(sp.start, pen.cur) : choose_point(sp.start, r, pen.cur);
+            auto a = choose_point(sp.start, r, zero);
+            auto b = text.empty() ? std::nullopt : choose_point(sp.start, r, pen.cur);
+            if (arc_at(0)) {
+                auto size = [&](char l, const std::optional<PointChoice>& q) { return q ? encoded_size(l, {q->x, q->y}, pen.pack) : SIZE_MAX; };
+                auto ea = exact_point(sp.start, zero), eb = text.empty() ? std::nullopt : exact_point(sp.start, pen.cur);
+                if (std::min(size('M', ea), size('m', eb)) <= std::min(size('M', a), size('m', b)) + 2) a = ea, b = eb;
+            }
             if (!a && !b) return std::string();
             bool rel = b && (!a || encoded_size('m', {b->x, b->y}, pen.pack) < encoded_size('M', {a->x, a->y}, pen.pack));
             const PointChoice& c = rel ? *b : *a;
@@ -482,24 +497,59 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     std::nth_element(totals.begin(), totals.begin() + (kBeam - 1), totals.end());
                     limit = totals[kBeam - 1] > cost ? totals[kBeam - 1] - cost : 0;
                 }
-                // An input arc from an exact start: its own numbers, absolute or
-                // relative (when that reads back as the same end), ending exactly.
-                if (input_arc && from.cur == exact_cur) {
+                // An input arc as one `A`: its own numbers with every digit, or the
+                // shortest numbers within a share of TOL (radii, axis and end), each
+                // absolute or relative. Each is proved like every segment, from what
+                // a reader makes of it: its cubics of the arc as written (from where
+                // the pen is) against the exact segments, piece by piece (0 for the
+                // input's own arc from its own start).
+                if (input_arc) {
                     const ArcParams& p = input_arc->arc;
                     std::optional<Choice> best_arc;
-                    for (bool rel : {false, true}) {
-                        auto e = exact_point(p.p1, rel ? from.cur : zero);
-                        if (!e) continue;
-                        std::vector<std::string> nums{number_string(p.rx), number_string(p.ry), number_string(p.x_axis_rotation),
-                                                      p.large_arc ? "1" : "0", p.sweep ? "1" : "0", e->x, e->y};
-                        const char letter = rel ? 'a' : 'A';
-                        Choice c{encoded_size(letter, nums, from.pack), letter, std::move(nums), p.p1, {}, 0};
-                        if (!best_arc || c.cost < best_arc->cost) best_arc = std::move(c);
+                    double best_bound = 0;
+                    auto prove = [&](const ArcParams& w) -> double {
+                        std::vector<CubicBezier> written;
+                        arc_to_cubics(w, 0, [&](const CubicBezier& q) { written.push_back(q); });
+                        if (written.size() != input_arc->count) return INFINITY;
+                        double b = 0;
+                        for (std::size_t k = 0; k < written.size() && b <= r; ++k) {
+                            const Segment& e = sp.segments[i + k];
+                            b = std::max(b, hausdorff_bound({k == 0 ? exact_cur : sp.segments[i + k - 1].p, e.c1, e.c2, e.p}, written[k]));
+                        }
+                        return b;
+                    };
+                    const double big = std::max(std::fabs(p.rx), std::fabs(p.ry));
+                    for (bool rounded : {false, true}) {
+                        if (!rounded && !(from.cur == exact_cur)) continue;  // the exact numbers serve from the exact start
+                        for (bool rel : {false, true}) {
+                            const Vec2 o = rel ? from.cur : zero;
+                            std::optional<PointChoice> e = rounded ? choose_point(p.p1, r / 2, o) : exact_point(p.p1, o);
+                            if (!e) continue;
+                            std::optional<Num> nrx, nry, nphi;
+                            if (rounded) {
+                                nrx = shortest_in(p.rx - r / 8, p.rx + r / 8, p.rx), nry = shortest_in(p.ry - r / 8, p.ry + r / 8, p.ry);
+                                const double dphi = big > 0 ? r / 8 / big * (180 / 3.14159265358979323846) : 0;
+                                nphi = shortest_in(p.x_axis_rotation - dphi, p.x_axis_rotation + dphi, p.x_axis_rotation);
+                                if (!nrx || !nry || !nphi) continue;
+                            }
+                            const ArcParams w{from.cur, rounded ? nrx->value : p.rx, rounded ? nry->value : p.ry,
+                                              rounded ? nphi->value : p.x_axis_rotation, p.large_arc, p.sweep, e->at};
+                            std::vector<std::string> nums{rounded ? nrx->text : exact_number(p.rx), rounded ? nry->text : exact_number(p.ry),
+                                                          rounded ? nphi->text : exact_number(p.x_axis_rotation), p.large_arc ? "1" : "0",
+                                                          p.sweep ? "1" : "0", e->x, e->y};
+                            const char letter = rel ? 'a' : 'A';
+                            const std::size_t c = encoded_size(letter, nums, from.pack);
+                            if (best_arc && c >= best_arc->cost) continue;
+                            const double b = std::max(prove(w), dist(e->at, p.p1));
+                            if (!(b <= r)) continue;
+                            best_arc = Choice{c, letter, std::move(nums), e->at, {}, 0};
+                            best_bound = b;
+                        }
                     }
                     if (best_arc) {
                         Pen to = after(from, *best_arc);
                         const std::size_t arc_cost = best_arc->cost;
-                        nodes.push_back({x, std::move(*best_arc), to, cost + arc_cost, input_arc->count, 0.0});
+                        nodes.push_back({x, std::move(*best_arc), to, cost + arc_cost, input_arc->count, best_bound});
                         at[i + input_arc->count].push_back(static_cast<int>(nodes.size() - 1));
                     }
                 }

@@ -157,6 +157,14 @@ case $d in *[Aa]25.5\ 12.25\ 30\ 0\ 1\ *) ;; *) bad "the input arc is not writte
 case $d in *[Aa]7.25\ 3.5-15\ 1\ 0*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
 case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its control digits: $d" ;; esac
 
+# Through a transform baked into the coordinates: a rotation keeps the arc an
+# arc (its axis turned, proved against the input's cubics), a skew does not.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
+check arc-turned "$tmp/arc-turned.svg" 0.001 svg
+d1=$(nth_d "$tmp/arc-turned.min.svg" 1) d2=$(nth_d "$tmp/arc-turned.min.svg" 2)
+case $d1 in *[Aa]20\ 10\ 30\ 0\ 1*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
+case $d2 in *[Aa]*) bad "the skewed arc is written as an arc: $d2" ;; esac
+
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.
 "$splice" convert --max-error 0.1px "$figures/spiral.pts" -o "$tmp/px.svg" || bad "--max-error 0.1px failed"

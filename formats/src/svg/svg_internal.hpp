@@ -86,6 +86,22 @@ public:
     void line_to(Vec2 p) override { next_.line_to(m_.apply(p)); }
     void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { next_.cubic_to(m_.apply(a), m_.apply(b), m_.apply(p)); }
     void close() override { next_.close(); }
+    // An arc through a similarity (a rotation, a uniform scale, a mirror) is
+    // an arc: its radii scaled, its axis turned, its sweep mirrored. Other
+    // transforms send the reader's cubics instead.
+    bool keeps_arcs() const override {
+        return next_.keeps_arcs() && ((m_.a == m_.d && m_.b == -m_.c) || (m_.a == -m_.d && m_.b == m_.c)) && m_.determinant() != 0;
+    }
+    void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
+        const bool mirror = m_.determinant() < 0;
+        const double k = std::hypot(m_.a, m_.b), turn = std::atan2(m_.b, m_.a) * (180 / 3.14159265358979323846);
+        ArcParams t{m_.apply(arc.p0), arc.rx * k, arc.ry * k, (mirror ? -arc.x_axis_rotation : arc.x_axis_rotation) + turn,
+                    arc.large_arc, mirror ? !arc.sweep : arc.sweep, m_.apply(arc.p1)};
+        std::vector<CubicBezier> moved;
+        moved.reserve(pieces.size());
+        for (const CubicBezier& c : pieces) moved.push_back(m_.apply(c));
+        next_.arc_to(t, moved);
+    }
 
 private:
     PathSink& next_;

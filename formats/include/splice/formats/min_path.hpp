@@ -61,9 +61,10 @@ public:
     void cubic_to(Vec2 c1, Vec2 c2, Vec2 p) override;
     void close() override;
     // An elliptic arc of the input: written back as one `A` with its own
-    // numbers (exactly the same arc, so it adds nothing to the distance)
-    // when the segment before it can end exactly where it starts; else as
-    // its pieces, like any cubics.
+    // numbers when the segment before it can end exactly where it starts and
+    // the reader's cubics of it, as written, are proved within TOL of
+    // `pieces` (hausdorff_bound piece by piece: 0 for the input's own arc,
+    // a few ulps after a transform); else as its pieces, like any cubics.
     bool keeps_arcs() const override { return true; }
     void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override;
     // The tolerance, for the paths not yet written.
