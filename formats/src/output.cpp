@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <splice/formats/errors.hpp>
@@ -61,7 +62,22 @@ void (*g_before_death)() noexcept = nullptr;
 
 bool is_fault(int sig) { return sig == SIGSEGV || sig == SIGBUS || sig == SIGFPE || sig == SIGILL; }
 
+// A temporary being created and registered (Output's constructor), and
+// whether a handler has begun: the handler, which may run on any thread,
+// waits for creations under way to register their file, and none starts
+// after it (SignalsHeld only keeps the signal off the creating thread).
+std::atomic<int> g_creating{0};
+std::atomic<bool> g_dying{false};
+static_assert(std::atomic<int>::is_always_lock_free, "the handler reads the count");
+
 extern "C" void remove_temp_and_die(int sig, siginfo_t* info, void*) {
+    g_dying.store(true, std::memory_order_seq_cst);
+    // At most 1 s (a creation takes microseconds; bounded so a fault inside
+    // one cannot hang the process).
+    for (int waited = 0; g_creating.load(std::memory_order_seq_cst) > 0 && waited < 1000; ++waited) {
+        struct timespec one_ms {0, 1000 * 1000};
+        nanosleep(&one_ms, nullptr);
+    }
     remove_temporaries();
     if (g_before_death) g_before_death();
     for (std::size_t i = 0; i < kSignalCount; ++i) {
@@ -222,11 +238,17 @@ Output::Output(const std::string& path, bool streamable, const std::string& inpu
         // Created and registered with no termination signal in between: one
         // arriving then waits until the handler knows the file.
         SignalsHeld held;
-        fd_ = mkstemp(temp_.data());
-        if (fd_ >= 0) {
-            signal_slot_ = register_temp(temp_);
-            break;
+        g_creating.fetch_add(1, std::memory_order_seq_cst);
+        while (g_dying.load(std::memory_order_seq_cst)) {  // the process is being ended by a signal: create nothing
+            g_creating.fetch_sub(1, std::memory_order_seq_cst);
+            struct timespec ten_ms {0, 10 * 1000 * 1000};
+            nanosleep(&ten_ms, nullptr);
+            g_creating.fetch_add(1, std::memory_order_seq_cst);
         }
+        fd_ = mkstemp(temp_.data());
+        if (fd_ >= 0) signal_slot_ = register_temp(temp_);
+        g_creating.fetch_sub(1, std::memory_order_seq_cst);
+        if (fd_ >= 0) break;
         int e = errno;
         temp_.clear();
         // A missing folder is made (mkdir -p), as -o DIR/ and --depfile make theirs.
