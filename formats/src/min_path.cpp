@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <span>
 
@@ -224,7 +225,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                             std::optional<Num> nrx, nry, nphi;
                             if (rounded) {
                                 nrx = shortest_in(p.rx - r / 8, p.rx + r / 8, p.rx), nry = shortest_in(p.ry - r / 8, p.ry + r / 8, p.ry);
-                                const double dphi = big > 0 ? r / 8 / big * (180 / 3.14159265358979323846) : 0;
+                                const double dphi = big > 0 ? r / 8 / big * (180 / std::numbers::pi) : 0;
                                 nphi = shortest_in(p.x_axis_rotation - dphi, p.x_axis_rotation + dphi, p.x_axis_rotation);
                                 if (!nrx || !nry || !nphi) continue;
                             }

@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <functional>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -94,7 +95,7 @@ public:
     }
     void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
         const bool mirror = m_.determinant() < 0;
-        const double k = std::hypot(m_.a, m_.b), turn = std::atan2(m_.b, m_.a) * (180 / 3.14159265358979323846);
+        const double k = std::hypot(m_.a, m_.b), turn = std::atan2(m_.b, m_.a) * (180 / std::numbers::pi);
         ArcParams t{m_.apply(arc.p0), arc.rx * k, arc.ry * k, (mirror ? -arc.x_axis_rotation : arc.x_axis_rotation) + turn,
                     arc.large_arc, mirror ? !arc.sweep : arc.sweep, m_.apply(arc.p1)};
         std::vector<CubicBezier> moved;
@@ -275,6 +276,7 @@ private:
     bool write_viewport_attr(const pugi::xml_node& e, const Rewrite& r, std::string_view name, std::string_view value);
     std::optional<ViewBox> geometry_bounds();
     void write_view_box(const std::optional<ViewBox>& vb);
+    void stream_shape(const pugi::xml_node& e, const Context& cc, const Affine& m, PathSink& sink);
     void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale);
     void write_children(const pugi::xml_node& e, Kind k, const Context& cc);
     std::string min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,

@@ -363,6 +363,19 @@ std::optional<ViewBox> Walker::geometry_bounds() {
     return vb;
 }
 
+// The shape's geometry mapped by m into `sink`, checked finite, arcs within
+// --tolerance in the coordinates they end up in.
+void Walker::stream_shape(const pugi::xml_node& e, const Context& cc, const Affine& m, PathSink& sink) {
+    FiniteSink fs(sink, [&] { overflow(e); });
+    arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
+    if (m.is_identity()) {
+        shape(e, cc, fs);
+    } else {
+        TransformSink ts(fs, m);
+        shape(e, cc, ts);
+    }
+}
+
 // ` d="…"`: the shape's geometry mapped by m.
 void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale) {
     out_->write(" d=\"");
@@ -372,14 +385,7 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
         add_to_report(report, drawn_scale);
     } else {
         PathDataOut exact(*out_, o_.precision);
-        FiniteSink fs(exact, [&] { overflow(e); });
-        arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
-        if (m.is_identity()) {
-            shape(e, cc, fs);
-        } else {
-            TransformSink ts(fs, m);
-            shape(e, cc, ts);
-        }
+        stream_shape(e, cc, m, exact);
     }
     out_->put('"');
 }
@@ -403,14 +409,7 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
             next.arc_to(arc, pieces);
         }
     } count(min);
-    FiniteSink fs(count, [&] { overflow(e); });
-    arc_tolerance_ = o_.tolerance > 0 ? o_.tolerance / std::max(m.max_scale(), 1e-300) : 0;
-    if (m.is_identity()) {
-        shape(e, cc, fs);
-    } else {
-        TransformSink ts(fs, m);
-        shape(e, cc, ts);
-    }
+    stream_shape(e, cc, m, count);
     std::string text = min.minify(shape_name(e));
     report = min.report();
     if (!count.drawn) report.paths = 0;  // moves alone: nothing drawn
