@@ -203,6 +203,10 @@ public:
     // The whole chain, run by run: a corner ends a run (the set-up finds them).
     [[gnu::noinline]] void run() {  // inlined into flatten_optimal, GCC 12 made the loop 8 % longer (callgrind)
         last_ = chain_.size() - 1;
+        // Room for the vertices up front, without the copies of growing by
+        // doubling: about a chord a cubic on short cubics (1.07 on the bench's
+        // cubic_1e5 at TOL 0.1); more chords than this just grow as before.
+        out_.reserve(out_.size() + chain_.size() + chain_.size() / 4 + 16);
         ready_ = 0;
         ChainPosition a{0, 0};
         Vec2 pa = chain_[0].p0;  // the run's start (not on any hot path)
