@@ -12,7 +12,7 @@ namespace {
 
 // One cubic of a run as optimal's hot loop reads it, in one place.
 constexpr int kNodes = 8;  // the density table's pieces per cubic
-struct CubicInfo {
+struct alignas(256) CubicInfo {  // 256 bytes: ring[k & kRingMask] is a shift, not a multiply by 208
     // Start, first leg L1 = V1 − V0 and the differences M2 = L2 − L1,
     // M3 = L3 − 2L2 + L1 (L2 = V2 − V1, L3 = V3 − V2): the power form
     // Q(u) = V0 + 3L1·u + 3M2·u² + M3·u³, Q'/3 = L1 + 2M2·u + M3·u², Q''/6 = M2 + M3·u.
