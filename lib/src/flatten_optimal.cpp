@@ -427,6 +427,9 @@ private:
         std::size_t k = a.segment;
         const CubicInfo* c = &ring_[k & kRingMask];
         double t = ga + step;
+        // Not unrolled: unrolled, GCC computed all kMaxHops cubics' places in
+        // the ring at every chord, where most chords hop once.
+#pragma GCC unroll 1
         for (int hops = 0; t >= c->G[kNodes]; ++hops) {
             if (c->run_end) {
                 at_end = true;
