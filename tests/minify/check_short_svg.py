@@ -144,6 +144,17 @@ expect("editor.svg", lambda t: "<circle" in t and "<rect" in t and 'ry="10"' in 
 expect("structure.svg", lambda t: "<switch><g><circle" in t and 'clip-path="url(#clip)"><path' in t and 'filter="url(#f)"' in t and
        t.count("<g") == 4 and "<title>a rect with a child</title></path>" in t, "groups collapsed wrongly, or a shape's child kept")
 
+# Shapes: an auto radius resolved as SVG 2 says; one radius for both axes is a <circle>.
+expect("shapes-auto.svg", lambda t: '<circle fill="green" cx="30" cy="30" r="20"/>' in t and
+       '<circle fill="olive" cx="80" cy="30" r="20"/>' in t and '<circle fill="navy" cx="130" cy="30" r="20"/>' in t,
+       "an ellipse with one radius (negative, missing or equal) is not the circle it draws")
+expect("shapes-auto.svg", lambda t: '<ellipse fill="teal" cx="170" cy="30" rx="30" ry="15"/>' in t and
+       '<ellipse fill="purple" cx="25%" cy="40%" rx="10%"/>' in t and '<ellipse fill="maroon" cx="100" cy="80" rx="10" ry="10"><animate' in t,
+       "an auto radius under a non-uniform scale, a percentage or an animated ellipse written wrongly")
+expect("shapes-auto.svg", lambda t: '<rect fill="green" x="10" y="100" width="40" height="40" ry="8"/>' in t and
+       '<rect fill="olive" x="60" y="100" width="40" height="20" ry="20"/>' in t and '<path fill="navy" d="M110 100' in t and
+       'rx="10" ry="20"' in t and '<path fill="gray"' in t, "rect corners not resolved (negative, auto, clamped, scaled)")
+
 for f in fails:
     print("FAIL:", f)
 print(f"{len(inputs)} SVGs checked, {len(fails)} failures")

@@ -287,6 +287,7 @@ private:
 
     // svg_short.cpp: the short document (--max-error).
     struct ShapeElement {
+        std::string name;   // the element written: an ellipse with one radius becomes a circle
         std::string attrs;  // the geometry attributes, each with its leading space
         double bound = 0;   // how far any point of the outline moved, at most
         Vec2 where;
@@ -327,6 +328,7 @@ private:
     bool short_ = false;
     bool keep_ids_ = false;       // a <style>, <script>, animation or handler may find any id
     bool keep_defaults_ = false;  // a <style> may set what an attribute overrides
+    bool scripted_ = false;       // a <script> or handler may find elements by their names
     std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;
     std::unordered_set<const void*> use_tree_;  // drawn by a <use>: inherits from it
     std::unordered_map<const void*, bool> draws_memo_;

@@ -146,6 +146,7 @@ struct Rewrite {
     bool wrap = false;    // a nested <svg> in a <g> with the ancestors' transforms
     bool unmark = false;  // a rect, circle or ellipse as a <path> blocks inherited markers
     bool as_element = false;         // short document: a shape kept as its own element
+    std::string element_name;        // … by this name
     unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
     Affine total;         // ancestors' and own transform
     std::optional<double> new_stroke_width;
@@ -177,8 +178,9 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
         std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
         // Under CSS, selectors may name the element: it stays whenever it can.
-        if (element && (keep_defaults_ || name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
+        if (element && (keep_defaults_ || element->name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
             r.as_element = true;
+            r.element_name = element->name;
             r.unmark = false;
             element_report.distance = element->bound;
             element_report.where = element->where;
@@ -219,7 +221,7 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         out_->put('>');
         write_children(e, r.kind, cc);
         out_->write("</");
-        out_->write(r.kind == Kind::shape && !r.as_element ? "path" : name);
+        out_->write(r.kind == Kind::shape ? (r.as_element ? std::string_view(r.element_name) : "path") : name);
         out_->put('>');
     }
     if (r.wrap) out_->write("</g>");
@@ -270,7 +272,7 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
     std::string_view name = e.name();
     bool shape = r.kind == Kind::shape;
     out_->put('<');
-    out_->write(shape && !r.as_element ? "path" : name);
+    out_->write(shape ? (r.as_element ? std::string_view(r.element_name) : "path") : name);
     if (r.unmark) out_->write(kUnmark);
     for (auto a : e.attributes()) {
         std::string_view an = a.name();

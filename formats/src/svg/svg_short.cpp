@@ -162,9 +162,10 @@ void Walker::short_prepare() {
         std::string_view name = e.name();
         if (name == "style") keep_ids_ = keep_defaults_ = true;
         if (name == "script" || is_animation(name)) keep_ids_ = true;
+        if (name == "script") scripted_ = true;
         for (auto a : e.attributes()) {
             std::string_view an = a.name(), v = a.value();
-            if (an.substr(0, 2) == "on") keep_ids_ = true;  // event handlers: scripts find elements by id
+            if (an.substr(0, 2) == "on") keep_ids_ = scripted_ = true;  // event handlers: scripts find elements by id
             if (an.substr(0, 6) == "xmlns:" &&
                 std::find(std::begin(kEditorNamespaces), std::end(kEditorNamespaces), trim(v)) !=
                     std::end(kEditorNamespaces))
@@ -371,44 +372,115 @@ std::optional<Walker::ShapeElement> Walker::short_shape_element(const pugi::xml_
         return s;
     };
     auto exact = [&](const char* attr, double v, double& got) { return pick(attr, v, v, v, got); };
-    if (name == "circle") {
-        if (m.a != m.d) return std::nullopt;
-        auto cx = get("cx", false), cy = get("cy", false), r = get("r", true);
-        if (failed || !cx || !cy || !r || !(*r > 0)) return std::nullopt;
-        double X = m.a * *cx + m.e, Y = m.d * *cy + m.f, R = m.a * *r, x, y, rr;
-        double bc = 0.35 * tol, br = 0.5 * tol;
-        std::string tx = pick("cx", X, X - bc, X + bc, x), ty = pick("cy", Y, Y - bc, Y + bc, y);
-        std::string tr = pick("r", R, std::max(R - br, R / 2), R + br, rr);
-        out.bound = std::hypot(x - X, y - Y) + std::fabs(rr - R);
-        out.where = {X + R, Y};
-        write("cx", tx), write("cy", ty), write("r", tr);
-    } else if (name == "ellipse") {
-        auto cx = get("cx", false), cy = get("cy", false), rx = get("rx", true), ry = get("ry", true);
+    if (name == "circle" || name == "ellipse") {
+        // The radii as a reader resolves them (SVG 2): for an ellipse a missing
+        // or negative radius is auto, the other's value (both: nothing drawn).
+        auto cx = get("cx", false), cy = get("cy", false);
+        std::optional<double> rx, ry;
+        bool auto_x = false, auto_y = false;
+        if (name == "circle") {
+            if (m.a != m.d) return std::nullopt;
+            rx = ry = get("r", true);
+        } else {
+            rx = e.attribute("rx") ? get("rx", true) : std::nullopt;
+            ry = e.attribute("ry") ? get("ry", true) : std::nullopt;
+            auto_x = !rx || (*rx < 0 && !(ry && *ry < 0));
+            auto_y = !ry || (*ry < 0 && !(rx && *rx < 0));
+            if (auto_x) rx = auto_y ? std::nullopt : ry;
+            if (auto_y) ry = auto_x ? std::nullopt : rx;
+        }
         if (failed || !cx || !cy || !rx || !ry || !(*rx > 0) || !(*ry > 0)) return std::nullopt;
         double X = m.a * *cx + m.e, Y = m.d * *cy + m.f, A = m.a * *rx, B = m.d * *ry, x, y, a, b;
-        double q = 0.999 * tol / (2 * std::sqrt(2.0));
-        std::string tx = pick("cx", X, X - q, X + q, x), ty = pick("cy", Y, Y - q, Y + q, y);
-        std::string ta = pick("rx", A, std::max(A - q, A / 2), A + q, a);
-        std::string tb = pick("ry", B, std::max(B - q, B / 2), B + q, b);
-        out.bound = std::hypot(std::fabs(x - X) + std::fabs(a - A), std::fabs(y - Y) + std::fabs(b - B));
+        // One radius for both axes: a <circle> (never shorter as an ellipse), unless the
+        // element's name may matter (CSS, scripts, an id something refers to, animations
+        // of its attributes) or the radius is a percentage (of the width for rx, of the
+        // diagonal for r).
+        const char* rsrc = name == "circle" ? "r" : auto_x ? "ry" : "rx";
+        auto vr = verbatim.find(rsrc);
+        bool percent = vr != verbatim.end() && vr->second.find('%') != std::string_view::npos;
+        bool as_circle = name == "circle" ||
+                         (A == B && !percent && !keep_defaults_ && !scripted_ && !kept_id(e) && !draws_children(e));
+        if (as_circle) {
+            if (vr != verbatim.end() && rsrc != std::string_view("r")) verbatim["r"] = vr->second;
+            double bc = 0.35 * tol, br = 0.5 * tol;
+            std::string tx = pick("cx", X, X - bc, X + bc, x), ty = pick("cy", Y, Y - bc, Y + bc, y);
+            std::string tr = pick("r", A, std::max(A - br, A / 2), A + br, a);
+            out.bound = std::hypot(x - X, y - Y) + std::fabs(a - A);
+            out.name = "circle";
+            write("cx", tx), write("cy", ty), write("r", tr);
+        } else {
+            double q = 0.999 * tol / (2 * std::sqrt(2.0));
+            std::string tx = pick("cx", X, X - q, X + q, x), ty = pick("cy", Y, Y - q, Y + q, y);
+            std::string ta = pick("rx", A, std::max(A - q, A / 2), A + q, a);
+            std::string tb = pick("ry", B, std::max(B - q, B / 2), B + q, b);
+            // An auto radius the input relies on stays auto when it resolves to the same
+            // value (left out: it follows the one written); else both are written.
+            bool one = (auto_x || auto_y) && A == B;
+            if (one && auto_x) a = b;
+            if (one && auto_y) b = a;
+            out.bound = std::hypot(std::fabs(x - X) + std::fabs(a - A), std::fabs(y - Y) + std::fabs(b - B));
+            out.name = "ellipse";
+            write("cx", tx), write("cy", ty);
+            if (!(one && auto_x)) write("rx", ta);
+            if (!(one && auto_y)) write("ry", tb);
+        }
         out.where = {X + A, Y};
-        write("cx", tx), write("cy", ty), write("rx", ta), write("ry", tb);
     } else if (name == "rect") {
         auto x0 = get("x", false), y0 = get("y", false), w0 = get("width", true), h0 = get("height", true);
         if (failed || !x0 || !y0 || !w0 || !h0 || !(*w0 > 0) || !(*h0 > 0)) return std::nullopt;
         double X = m.a * *x0 + m.e, Y = m.d * *y0 + m.f, W = m.a * *w0, H = m.d * *h0, x, y, w, h;
-        if (e.attribute("rx") || e.attribute("ry")) {
+        // The corners' radii as a reader resolves them (SVG 2): a negative one is
+        // auto, auto takes the other's value, each at most half its side.
+        auto plain = [&](const char* attr) {
+            auto a = e.attribute(attr);
+            return !a || plain_number(a.value()).has_value();
+        };
+        std::optional<double> rx, ry;  // the input's, >= 0, in its own units
+        bool plain_radii = plain("rx") && plain("ry");
+        if (plain_radii) {
+            if (auto a = e.attribute("rx"); a && *plain_number(a.value()) >= 0) rx = *plain_number(a.value());
+            if (auto a = e.attribute("ry"); a && *plain_number(a.value()) >= 0) ry = *plain_number(a.value());
+        }
+        auto resolve = [](std::optional<double> u, std::optional<double> v, double w2, double h2) {
+            if (!u) u = v;
+            if (!v) v = u;
+            return std::pair{std::min(u.value_or(0), w2), std::min(v.value_or(0), h2)};
+        };
+        // Resolved where the input has them, then mapped: the radii drawn.
+        auto [l1, l2] = resolve(rx, ry, *w0 / 2, *h0 / 2);
+        double r1 = m.a * l1, r2 = m.d * l2;
+        if (rx) rx = m.a * *rx;
+        if (ry) ry = m.d * *ry;
+        bool square = plain_radii && (r1 == 0 || r2 == 0);
+        if (!square && (e.attribute("rx") || e.attribute("ry"))) {
             // Rounded corners: the numbers stay exact.
-            auto rx = get("rx", false), ry = get("ry", false);
-            if (failed || !rx || !ry || *rx < 0 || *ry < 0) return std::nullopt;
             std::string tx = exact("x", X, x), ty = exact("y", Y, y), tw = exact("width", W, w),
                         th = exact("height", H, h);
             write("x", tx), write("y", ty), write("width", tw), write("height", th);
-            double r;
-            if (e.attribute("rx")) write("rx", exact("rx", m.a * *rx, r));
-            if (e.attribute("ry")) write("ry", exact("ry", m.d * *ry, r));
-            out.bound = 0;
             if (!(x == X && y == Y && w == W && h == H)) return std::nullopt;
+            out.bound = 0;
+            double r;
+            if (plain_radii) {
+                // The shortest of the radii that resolve the same: each written or left
+                // auto, as resolved or as the input has it.
+                std::optional<double> options[] = {std::nullopt, r1, r2, rx, ry};
+                std::string best;
+                bool found = false;
+                for (auto& u : options)
+                    for (auto& v : options) {
+                        if ((!u && !v) || resolve(u, v, W / 2, H / 2) != std::pair{r1, r2}) continue;
+                        std::string t;
+                        if (u) t += " rx=\"" + exact("rx", *u, r) + '"';
+                        if (v) t += " ry=\"" + exact("ry", *v, r) + '"';
+                        if (!found || t.size() < best.size()) best = t, found = true;
+                    }
+                out.attrs += best;
+            } else {
+                auto urx = get("rx", false), ury = get("ry", false);
+                if (failed || !urx || !ury || *urx < 0 || *ury < 0) return std::nullopt;
+                if (e.attribute("rx")) write("rx", exact("rx", m.a * *urx, r));
+                if (e.attribute("ry")) write("ry", exact("ry", m.d * *ury, r));
+            }
         } else {
             double q = 0.999 * tol / std::sqrt(2.0);
             std::string tx = pick("x", X, X - q, X + q, x), ty = pick("y", Y, Y - q, Y + q, y);
@@ -421,6 +493,7 @@ std::optional<Walker::ShapeElement> Walker::short_shape_element(const pugi::xml_
             write("x", tx), write("y", ty), write("width", tw), write("height", th);
         }
         out.where = {X, Y};
+        out.name = "rect";
     } else {
         return std::nullopt;
     }
