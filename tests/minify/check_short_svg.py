@@ -155,6 +155,13 @@ expect("shapes-auto.svg", lambda t: '<rect fill="green" x="10" y="100" width="40
        '<rect fill="olive" x="60" y="100" width="40" height="20" ry="20"/>' in t and '<path fill="navy" d="M110 100' in t and
        'rx="10" ry="20"' in t and '<path fill="gray"' in t, "rect corners not resolved (negative, auto, clamped, scaled)")
 
+# A shape's written transform: shortest numbers within what is left of TOL; exact under markers.
+expect("transform-round.svg", lambda t: 'transform="matrix(1 0 -1 1 100 0)"' in t and 'transform="translate(1e+05)"' in t and
+       'transform="matrix(1 0 0.33333 1 -50 0)"' in t and 'transform="matrix(1 0 -1.0000000000349063 1 180 0)"' in t,
+       "a written transform not shortened within TOL, or shortened under markers")
+# A shape whose children are all left out is closed at once.
+expect("shapes-auto.svg", lambda t: re.search(r'<path fill="lime" d="[^"]*"/>', t), "a shape whose children are left out not closed at once")
+
 for f in fails:
     print("FAIL:", f)
 print(f"{len(inputs)} SVGs checked, {len(fails)} failures")

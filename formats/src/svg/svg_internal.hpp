@@ -280,7 +280,7 @@ private:
     void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale);
     void write_children(const pugi::xml_node& e, Kind k, const Context& cc);
     std::string min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
-                               MinifyReport& report);
+                               MinifyReport& report, Vec2* reach = nullptr);
     void add_to_report(const MinifyReport& m1, double drawn_scale);
     std::string shape_name(const pugi::xml_node& e) const;
     bool bare_group(const pugi::xml_node& e, const Rewrite& r, unsigned parent) const;
@@ -300,6 +300,7 @@ private:
     void short_inherit(const pugi::xml_node& e, Context& cc);
     bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
     std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
+    Affine short_matrix(const Affine& m, Vec2 reach, double moved) const;
     std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
                                                     double tol);
 

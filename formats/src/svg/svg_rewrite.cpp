@@ -149,6 +149,7 @@ struct Rewrite {
     std::string element_name;        // … by this name
     unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
     Affine total;         // ancestors' and own transform
+    std::optional<Affine> written;  // short document: what is written for it, within the budget
     std::optional<double> new_stroke_width;
 };
 
@@ -174,7 +175,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     if (short_ && r.kind == Kind::shape) {
         Affine m = r.bake ? cc.ctm : Affine{};
         double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
-        d = min_shape_data(e, cc, m, drawn, path_report);
+        Vec2 reach;
+        d = min_shape_data(e, cc, m, drawn, path_report, &reach);
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
         std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
         // Under CSS, selectors may name the element: it stays whenever it can.
@@ -186,6 +188,15 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
             element_report.where = element->where;
             element_report.path = shape_name(e);
             element_report.paths = 1;
+        }
+        // A transform written for the shape: its numbers the shortest that keep every
+        // point drawn (the stroke's outline too) within what the budget leaves, when
+        // nothing else is drawn in its coordinates (markers, paint servers, clips).
+        if (!r.bake && !r.keep && !r.root && !r.total.is_identity() && !has_url(e) && !cc.markers[0] &&
+            !cc.markers[1] && !cc.markers[2] && (!cc.stroked || cc.stroke_width)) {
+            double pen = cc.stroked ? std::fabs(*cc.stroke_width) / 2 : 0;
+            double moved = r.as_element ? element_report.distance : path_report.distance;
+            r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved);
         }
         if (r.as_element) add_to_report(element_report, drawn);
         else add_to_report(path_report, drawn);
@@ -215,7 +226,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         // Children of a shape are not rendered: copy them untouched.
         cc.ctm = Affine{};
     }
-    if (!e.first_child()) {
+    // Short document: an element whose children are all left out is closed at once.
+    if (!e.first_child() || (short_ && !cc.verbatim && !draws_children(e))) {
         out_->write("/>");
     } else {
         out_->put('>');
@@ -285,7 +297,7 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
         else if (!short_drops_attribute(e, a, r.parent_nondefault)) write_attr(an, short_value(e, an, a.value()));
     }
     bool as_is = r.keep || r.bake || r.wrap;
-    if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.total);
+    if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.written.value_or(r.total));
     if (!as_is && r.kind == Kind::reference && e.attribute("transform")) {
         // Not in the rendered tree at this point: its own transform applies where it is used.
         write_attr("transform", e.attribute("transform").value());
@@ -394,24 +406,29 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
 
 // The shape's `d` through MinPathOut, and what it proved in `report`.
 std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
-                                   MinifyReport& report) {
+                                   MinifyReport& report, Vec2* reach) {
     MinPathOut min(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
-    // Whether anything but moves reaches the path.
+    // Whether anything but moves reaches the path, and how far from the origin
+    // its points are (per axis; the curves lie within their control points).
     struct Count final : PathSink {
         PathSink& next;
         bool drawn = false;
+        Vec2 reach{0, 0};
         explicit Count(PathSink& n) : next(n) {}
-        void move_to(Vec2 p) override { next.move_to(p); }
-        void line_to(Vec2 p) override { drawn = true, next.line_to(p); }
-        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, next.cubic_to(a, b, p); }
+        void at(Vec2 p) { reach = {std::fmax(reach.x, std::fabs(p.x)), std::fmax(reach.y, std::fabs(p.y))}; }
+        void move_to(Vec2 p) override { at(p), next.move_to(p); }
+        void line_to(Vec2 p) override { drawn = true, at(p), next.line_to(p); }
+        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, at(a), at(b), at(p), next.cubic_to(a, b, p); }
         void close() override { drawn = true, next.close(); }
         bool keeps_arcs() const override { return next.keeps_arcs(); }
         void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
             drawn = drawn || !pieces.empty();
+            for (const CubicBezier& q : pieces) at(q.p0), at(q.p1), at(q.p2), at(q.p3);
             next.arc_to(arc, pieces);
         }
     } count(min);
     stream_shape(e, cc, m, count);
+    if (reach) *reach = count.reach;
     std::string text = min.minify(shape_name(e));
     report = min.report();
     if (!count.drawn) report.paths = 0;  // moves alone: nothing drawn

@@ -322,6 +322,28 @@ std::string Walker::short_value(const pugi::xml_node& e, std::string_view an, st
     return std::string(v);
 }
 
+// The shortest numbers for matrix m written on a shape whose points (its
+// stroke's outline too) lie within `reach` of the origin per axis and whose
+// own data moved them by at most `moved` (its units): every point drawn then
+// stays within --max-error of where the exact m maps it. m itself when
+// nothing shorter fits.
+Affine Walker::short_matrix(const Affine& m, Vec2 reach, double moved) const {
+    double tol = o_.max_error, slack = tol - m.max_scale() * moved;
+    if (!(slack > 0)) return m;
+    // A point's move: |Δa·x + Δc·y + Δe| across, |Δb·x + Δd·y + Δf| down;
+    // each term gets a third of each axis's share of the slack.
+    double t = 0.999 * slack / (3 * std::sqrt(2.0));
+    auto near = [&](double v, double reach_v) {
+        double w = reach_v > 0 ? t / reach_v : t;
+        return std::strtod(shortest_decimal_in(v - w, v + w, v).c_str(), nullptr);
+    };
+    Affine w{near(m.a, reach.x), near(m.b, reach.x), near(m.c, reach.y), near(m.d, reach.y), near(m.e, 1), near(m.f, 1)};
+    double across = std::fabs(w.a - m.a) * reach.x + std::fabs(w.c - m.c) * reach.y + std::fabs(w.e - m.e);
+    double down = std::fabs(w.b - m.b) * reach.x + std::fabs(w.d - m.d) * reach.y + std::fabs(w.f - m.f);
+    if (!(std::hypot(across, down) + w.max_scale() * moved <= tol) || !(w.determinant() * m.determinant() > 0)) return m;
+    return w;
+}
+
 // A circle, ellipse or rect as its own element, its numbers the shortest
 // that keep every point of its outline within `tol` of the exact one once
 // mapped by `m` (identity or a positive axis-aligned scale with a
