@@ -126,6 +126,14 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                 if (a.first == i) return &a;
             return nullptr;
         };
+        // After Z the pen is at the closed subpath's start: a subpath that starts
+        // there again needs no M (its first command starts it), unless an input arc
+        // starts it and the pen is not exactly there.
+        const Subpath* prev = &sp == subpaths_.data() ? nullptr : &sp - 1;
+        if (prev && prev->closed && prev->start == sp.start && !sp.segments.empty() && !text.empty() &&
+            (!arc_at(0) || pen.cur == sp.start)) {
+            start = pen.cur;
+        } else
         // M: absolute or relative (the first one reads as absolute either way);
         // exact when an input arc starts there and that costs at most 2 bytes
         // more (the arc can then keep its own numbers).

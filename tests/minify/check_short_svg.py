@@ -162,6 +162,11 @@ expect("transform-round.svg", lambda t: 'transform="matrix(1 0 -1 1 100 0)"' in 
 # A shape whose children are all left out is closed at once.
 expect("shapes-auto.svg", lambda t: re.search(r'<path fill="lime" d="[^"]*"/>', t), "a shape whose children are left out not closed at once")
 
+# Straight runs: one line; spikes and marked vertices stay; no M after Z where the pen already is.
+expect("lines.svg", lambda t: 'd="M10 10H90V90"' in t and 'd="M10 100l50 50"' in t and 'd="M120 20h60-30"' in t and
+       'd="M120 60h30 30"' in t, "a straight run not one line, or a spike or marked vertex merged")
+expect("lines.svg", lambda t: 'd="M120 100v20l20-20Zl60 60H120"' in t and 'v20ZH10"' in t, "a move to where Z left the pen written")
+
 for f in fails:
     print("FAIL:", f)
 print(f"{len(inputs)} SVGs checked, {len(fails)} failures")

@@ -427,7 +427,36 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
             next.arc_to(arc, pieces);
         }
     } count(min);
-    stream_shape(e, cc, m, count);
+    // A vertex inside a straight run (the next line goes on in the same direction,
+    // exactly) is no corner: one line for both. Not under markers: they mark it.
+    struct Straight final : PathSink {
+        PathSink& next;
+        bool pending = false;
+        Vec2 start, cur, end;  // the subpath's start; the pending line's start and end
+        explicit Straight(PathSink& n) : next(n) {}
+        void flush() {
+            if (pending) next.line_to(end), cur = end, pending = false;
+        }
+        void move_to(Vec2 p) override { flush(), next.move_to(p), start = cur = p; }
+        void line_to(Vec2 p) override {
+            if (pending) {
+                Vec2 u{end.x - cur.x, end.y - cur.y}, v{p.x - end.x, p.y - end.y};
+                if (u.x * v.y - u.y * v.x == 0 && u.x * v.x + u.y * v.y > 0) return void(end = p);
+                flush();
+            }
+            pending = true, end = p;
+        }
+        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { flush(), next.cubic_to(a, b, p), cur = p; }
+        void close() override { flush(), next.close(), cur = start; }
+        bool keeps_arcs() const override { return next.keeps_arcs(); }
+        void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
+            flush(), next.arc_to(arc, pieces);
+            cur = pieces.empty() ? arc.p1 : pieces.back().p3;
+        }
+    } straight(count);
+    bool marked = cc.markers[0] || cc.markers[1] || cc.markers[2];
+    stream_shape(e, cc, m, marked ? static_cast<PathSink&>(count) : straight);
+    straight.flush();
     if (reach) *reach = count.reach;
     std::string text = min.minify(shape_name(e));
     report = min.report();
