@@ -167,6 +167,14 @@ expect("lines.svg", lambda t: 'd="M10 10H90V90"' in t and 'd="M10 100l50 50"' in
        'd="M120 60h30 30"' in t, "a straight run not one line, or a spike or marked vertex merged")
 expect("lines.svg", lambda t: 'd="M120 100v20l20-20Zl60 60H120"' in t and 'v20ZH10"' in t, "a move to where Z left the pen written")
 
+# Groups: one child takes the group's inherited attributes; children's common ones go to the group.
+expect("groups.svg", lambda t: '<path fill="green" font-size="10" d=' in t and '<g font-size="10"><path font-size="2em"' in t and
+       '<g fill="olive"><title>olive</title>' in t and '<g opacity=".5">' in t, "a group given to its child wrongly, or kept needlessly")
+expect("groups.svg", lambda t: '<g fill="none" stroke-width="6" stroke-linecap="round"><path stroke="green" d=' in t and
+       '<g fill="none"><path stroke="green" stroke-width="6"' in t, "children's common attributes not on the group, or a rescaled stroke-width moved")
+expect("groups.svg", lambda t: '<g fill="purple"><path id="r"' in t and '<switch><g fill="gray">' in t,
+       "what a <use> draws, or a <switch>'s child, changed")
+
 for f in fails:
     print("FAIL:", f)
 print(f"{len(inputs)} SVGs checked, {len(fails)} failures")

@@ -301,6 +301,10 @@ private:
     bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
     std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
     Affine short_matrix(const Affine& m, Vec2 reach, double moved) const;
+    using Attrs = std::vector<std::pair<std::string, std::string>>;
+    Attrs short_attrs(const pugi::xml_node& e, unsigned parent) const;
+    bool hoisted_out(const pugi::xml_node& e, std::string_view name) const;
+    bool short_group(const pugi::xml_node& g, const Rewrite& r, const Context& ctx, const Context& cc);
     std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
                                                     double tol);
 
@@ -330,6 +334,10 @@ private:
     bool keep_ids_ = false;       // a <style>, <script>, animation or handler may find any id
     bool keep_defaults_ = false;  // a <style> may set what an attribute overrides
     bool scripted_ = false;       // a <script> or handler may find elements by their names
+    // Inherited attributes moved between a group and its children: written on an
+    // element besides its own (in), or not written there (out).
+    std::unordered_map<const void*, Attrs> hoist_in_;
+    std::unordered_map<const void*, std::vector<std::string>> hoist_out_;
     std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;
     std::unordered_set<const void*> use_tree_;  // drawn by a <use>: inherits from it
     std::unordered_map<const void*, bool> draws_memo_;
