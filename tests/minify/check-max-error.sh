@@ -56,13 +56,15 @@ check heavy "$tmp/heavy.svg" 0.05 svg
 check heavy-path "$tmp/heavy.svg" 0.001 path
 
 # Empty and degenerate path data: the degenerate ones that draw (a closed
-# point, a line) are written, and nothing is reported as infinite. Since the
-# short document (SVG input), paths of moves alone draw nothing and are left
-# out, unless markers or a reference can make them draw (the second file).
-printf '<svg xmlns="http://www.w3.org/2000/svg"><path d=""/><path d="M1 1"/><path d="M0 0Z l5.123 5"/><path d="M2 2 3 3"/></svg>' > "$tmp/edge.svg"
+# point with round caps, a line) are written, and nothing is reported as
+# infinite. Since the short document (SVG input), paths of moves alone draw
+# nothing and are left out, unless markers or a reference can make them draw
+# (the second file); so is the Z of a closed point unstroked or with butt caps.
+printf '<svg xmlns="http://www.w3.org/2000/svg"><path d=""/><path d="M1 1"/><path d="M0 0Z l5.123 5"/><path d="M2 2 3 3"/><path d="M4 4Z" stroke="#000" stroke-linecap="round"/></svg>' > "$tmp/edge.svg"
 "$splice" convert --max-error 0.01 -v "$tmp/edge.svg" -o "$tmp/edge.min.svg" 2>"$tmp/edge.err" || bad "edge: $(cat "$tmp/edge.err")"
-[ "$(grep -o '<path' "$tmp/edge.min.svg" | wc -l)" -eq 2 ] || bad "edge: not the 2 paths that draw: $(cat "$tmp/edge.min.svg")"
-grep -q 'd="M0 0Z' "$tmp/edge.min.svg" && grep -q 'd="M2 2 3 3"' "$tmp/edge.min.svg" || bad "edge: a path that draws was lost: $(cat "$tmp/edge.min.svg")"
+[ "$(grep -o '<path' "$tmp/edge.min.svg" | wc -l)" -eq 3 ] || bad "edge: not the 3 paths that draw: $(cat "$tmp/edge.min.svg")"
+grep -q 'd="M0 0 5.12 5"' "$tmp/edge.min.svg" && grep -q 'd="M2 2 3 3"' "$tmp/edge.min.svg" && grep -q 'd="M4 4Z"' "$tmp/edge.min.svg" ||
+    bad "edge: a path that draws was lost, or an unstroked closed point kept its Z: $(cat "$tmp/edge.min.svg")"
 printf '<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink"><marker id="m"><path d="M0 0H1"/></marker><path d="M1 1" marker-start="url(#m)"/><g marker-end="url(#m)"><path d="M3 3"/></g><path id="p" d="M2 2"/><use xlink:href="#p"/></svg>' > "$tmp/edge2.svg"
 "$splice" convert --max-error 0.01 "$tmp/edge2.svg" -o "$tmp/edge2.min.svg" || bad "edge2: convert failed"
 [ "$(grep -o '<path' "$tmp/edge2.min.svg" | wc -l)" -eq 4 ] || bad "edge2: a path with markers or an id in use was lost: $(cat "$tmp/edge2.min.svg")"

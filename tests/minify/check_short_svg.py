@@ -166,6 +166,7 @@ expect("shapes-auto.svg", lambda t: re.search(r'<path fill="lime" d="[^"]*"/>', 
 expect("lines.svg", lambda t: 'd="M10 10H90V90"' in t and 'd="M10 100l50 50"' in t and 'd="M120 20h60-30"' in t and
        'd="M120 60h30 30"' in t, "a straight run not one line, or a spike or marked vertex merged")
 expect("lines.svg", lambda t: 'd="M120 100v20l20-20Zl60 60H120"' in t and 'v20ZH10"' in t, "a move to where Z left the pen written")
+expect("lines.svg", lambda t: 'd="M150 190Zm15 0Z"' in t and 'stroke="red"' not in t, "a Z of no length kept with butt caps, or dropped with round ones")
 
 # Groups: one child takes the group's inherited attributes; children's common ones go to the group.
 expect("groups.svg", lambda t: '<path fill="green" font-size="10" d=' in t and '<g font-size="10"><path font-size="2em"' in t and

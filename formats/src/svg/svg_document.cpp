@@ -119,6 +119,10 @@ void Walker::inherit_stroke(const pugi::xml_node& e, Context& cc) {
         std::string_view t = trim(*v);
         if (t != "inherit") cc.stroke_width = parse_length(t, Axis::other, cc.vp, cc.font_size);
     }
+    if (auto v = property(e, "stroke-linecap")) {
+        std::string_view t = trim(*v);
+        if (t != "inherit") cc.capped = t == "round" || t == "square";
+    }
     if (auto v = property(e, "stroke-dasharray")) {
         std::string_view t = trim(*v);
         if (t != "inherit") cc.dashed = t != "none";

@@ -195,6 +195,7 @@ struct Context {
     bool stroked = false;
     std::optional<double> stroke_width = 1.0;  // nullopt: not a plain length
     bool dashed = false;
+    bool capped = false;  // stroke-linecap round or square: a subpath of length 0 draws a dot
     // Inherited marker properties (start, mid, end) other than none.
     bool markers[3] = {false, false, false};
     // The short document (--max-error, svg_short.cpp): inherited properties

@@ -433,17 +433,29 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
         }
     } count(min);
     // A vertex inside a straight run (the next line goes on in the same direction,
-    // exactly) is no corner: one line for both. Not under markers: they mark it.
+    // exactly) is no corner: one line for both. A Z right after its M closes a
+    // subpath of no length: with butt caps (or no stroke) it draws nothing. A move
+    // that nothing draws from (another move follows, or the end) is left out, but
+    // for one. Not under markers: they mark those vertices.
     struct Straight final : PathSink {
         PathSink& next;
-        bool pending = false;
+        bool pending = false, moved = false, any = false, butt = true;
         Vec2 start, cur, end;  // the subpath's start; the pending line's start and end
         explicit Straight(PathSink& n) : next(n) {}
         void flush() {
+            if (moved) next.move_to(start), moved = false, any = true;
             if (pending) next.line_to(end), cur = end, pending = false;
         }
-        void move_to(Vec2 p) override { flush(), next.move_to(p), start = cur = p; }
+        void finish() {
+            if (pending) next.line_to(end), pending = false;
+            if (moved && !any) next.move_to(start);  // moves alone: the last one stays
+        }
+        void move_to(Vec2 p) override {
+            if (pending) next.line_to(end), pending = false;  // a move before it: forwarded already
+            start = cur = p, moved = true;
+        }
         void line_to(Vec2 p) override {
+            if (moved) flush();
             if (pending) {
                 Vec2 u{end.x - cur.x, end.y - cur.y}, v{p.x - end.x, p.y - end.y};
                 if (u.x * v.y - u.y * v.x == 0 && u.x * v.x + u.y * v.y > 0) return void(end = p);
@@ -452,16 +464,20 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
             pending = true, end = p;
         }
         void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { flush(), next.cubic_to(a, b, p), cur = p; }
-        void close() override { flush(), next.close(), cur = start; }
+        void close() override {
+            if (moved && butt) return;  // nothing since the move: a subpath of no length
+            flush(), next.close(), cur = start;
+        }
         bool keeps_arcs() const override { return next.keeps_arcs(); }
         void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
             flush(), next.arc_to(arc, pieces);
             cur = pieces.empty() ? arc.p1 : pieces.back().p3;
         }
     } straight(count);
+    straight.butt = !cc.stroked || !cc.capped;
     bool marked = cc.markers[0] || cc.markers[1] || cc.markers[2];
     stream_shape(e, cc, m, marked ? static_cast<PathSink&>(count) : straight);
-    straight.flush();
+    straight.finish();
     if (reach) *reach = count.reach;
     std::string text = min.minify(shape_name(e));
     report = min.report();
