@@ -131,8 +131,10 @@ expect("style.svg", lambda t: 'id="a"' in t and 'id="c"' in t and "<style>" in t
 expect("style.svg", lambda t: t.count("<rect") == 2 and t.count('fill="#000"') == 3 and t.count("<g") == 2,
        "shapes, groups or initial values changed under CSS selectors")
 # Text: content and xml:space regions as they were.
-expect("text-space.svg", lambda t: "<title>  Text  content and xml:space </title>" in t and
-       "Whitespace in text, title and desc is content.\n  </desc>" in t, "title/desc text changed")
+# title/desc: read with their ends trimmed (accessible names, tooltips); inside, and under xml:space="preserve", as they are.
+expect("text-space.svg", lambda t: "<title>Text  content and xml:space</title>" in t and
+       "<desc>Whitespace in text, title and desc is content.</desc>" in t and
+       '<desc xml:space="preserve">  preserved  </desc>' in t, "title/desc text changed beyond its ends")
 expect("text-space.svg", lambda t: ">Hello <tspan" in t and "</tspan> world<" in t and ">  two   spaces  <" in t and
        "<g xml:space=\"preserve\">\n    <text" in t and "> a <tspan> b </tspan> c <" in t and "<![CDATA[<cdata> & text]]>" in t,
        "text content or preserved whitespace changed")

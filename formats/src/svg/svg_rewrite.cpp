@@ -622,8 +622,25 @@ bool Walker::short_group(const pugi::xml_node& g, const Rewrite& r, const Contex
 }
 
 void Walker::write_children(const pugi::xml_node& e, Kind k, const Context& cc) {
+    // A title's or description's text is read with its ends trimmed (accessible
+    // names, tooltips): the short document leaves its leading and trailing
+    // whitespace out, not under xml:space="preserve".
+    std::string_view en = e.name();
+    bool trim_ends = short_ && (en == "title" || en == "desc");
+    for (pugi::xml_node a = e; trim_ends && a; a = a.parent())
+        if (auto sp = a.attribute("xml:space")) {
+            trim_ends = std::string_view(sp.value()) != "preserve";
+            break;
+        }
     for (auto c : e.children()) {
         if (short_ && !cc.verbatim && c.type() == pugi::node_pcdata && trim(c.value()).empty()) continue;
+        if (trim_ends && c.type() == pugi::node_pcdata && (c == e.first_child() || c == e.last_child())) {
+            std::string_view t = c.value();
+            if (c == e.first_child()) t.remove_prefix(std::min(t.size(), t.find_first_not_of(" \t\r\n")));
+            if (c == e.last_child()) t = t.substr(0, t.find_last_not_of(" \t\r\n") + 1);
+            out_->write(xml_escape_verbatim(t, XmlPlace::text));
+            continue;
+        }
         if (c.type() == pugi::node_element) {
             Context child = cc;
             if (k == Kind::reference || k == Kind::shape) child.ctm = Affine{};

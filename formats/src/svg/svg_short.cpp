@@ -304,6 +304,10 @@ bool Walker::short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attr
     std::string_view name = e.name();
     if (keep_defaults_ || is_animation(name) || use_tree_.count(e.internal_object()) || style_property(e, an))
         return false;
+    // Geometry on a group means nothing (SVG 2: x, y, width and height are
+    // properties of svg, rect, image, foreignObject and use only; a child's
+    // "inherit" takes a group's initial value, 0).
+    if (name == "g" && (an == "x" || an == "y" || an == "width" || an == "height")) return true;
     int index = 0;
     const Initial* p = initial_of(an, index);
     return p && is_initial(*p, v) && !(p->inherited && (parent >> index & 1u));
