@@ -177,6 +177,7 @@ expect("groups.svg", lambda t: '<g fill="none" stroke-width="6" stroke-linecap="
        '<g fill="none"><path stroke="green" stroke-width="6"' in t, "children's common attributes not on the group, or a rescaled stroke-width moved")
 expect("groups.svg", lambda t: '<g fill="purple"><path id="r"' in t and '<switch><g fill="gray">' in t,
        "what a <use> draws, or a <switch>'s child, changed")
+expect("groups.svg", lambda t: 'x="20"' not in t and '<path fill="lime"' in t, "x/y/width on a group kept")
 
 for f in fails:
     print("FAIL:", f)
