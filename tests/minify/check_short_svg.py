@@ -179,6 +179,9 @@ expect("groups.svg", lambda t: '<g fill="purple"><path id="r"' in t and '<switch
        "what a <use> draws, or a <switch>'s child, changed")
 expect("groups.svg", lambda t: 'x="20"' not in t and '<path fill="lime"' in t, "x/y/width on a group kept")
 
+# Drawn larger (a <use>'s scale, a nested viewBox, a written group transform): TOL divided by it.
+expect("scaled.svg", lambda t: t.count('d="M.1.1H.7173V.75"') == 3, "a shape drawn larger than its units not given TOL over that scale")
+
 for f in fails:
     print("FAIL:", f)
 print(f"{len(inputs)} SVGs checked, {len(fails)} failures")

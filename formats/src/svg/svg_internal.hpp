@@ -203,6 +203,10 @@ struct Context {
     // whitespace and text are content here.
     unsigned nondefault = 0;
     bool verbatim = false;
+    // How much the coordinates written here are scaled where drawn, at most: by
+    // the transforms written above (not baked), nested viewports, and (use_scale,
+    // 0 outside what a <use> draws) the <use>s that draw them.
+    double scale = 1, use_scale = 0;
 };
 
 struct Rewrite;  // svg_rewrite.cpp
@@ -338,6 +342,8 @@ private:
     // Inherited attributes moved between a group and its children: written on an
     // element besides its own (in), or not written there (out).
     std::unordered_map<const void*, Attrs> hoist_in_;
+    std::unordered_map<const void*, double> use_scale_;  // a <use>'s target: the largest scale a <use> draws it at
+    double nested_scale(const pugi::xml_node& svg, const Context& ctx);
     std::unordered_map<const void*, std::vector<std::string>> hoist_out_;
     std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;
     std::unordered_set<const void*> use_tree_;  // drawn by a <use>: inherits from it

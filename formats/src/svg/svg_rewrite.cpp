@@ -176,6 +176,9 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     if (short_ && r.kind == Kind::shape) {
         Affine m = r.bake ? cc.ctm : Affine{};
         double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
+        // Drawn where it is, and by each <use> that draws it, larger still (not with
+        // --keep-transforms: TOL is then in the shape's own units).
+        if (!r.keep) drawn *= std::max({ctx.scale, ctx.use_scale, use_scale_.count(e.internal_object()) ? use_scale_[e.internal_object()] : 0.0});
         Vec2 reach;
         d = min_shape_data(e, cc, m, drawn, path_report, &reach);
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
@@ -192,8 +195,10 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         }
         // A transform written for the shape: its numbers the shortest that keep every
         // point drawn (the stroke's outline too) within what the budget leaves, when
-        // nothing else is drawn in its coordinates (markers, paint servers, clips).
-        if (!r.bake && !r.keep && !r.root && !r.total.is_identity() && !has_url(e) && !cc.markers[0] &&
+        // nothing else is drawn in its coordinates (markers, paint servers, clips) and no
+        // <use> draws it (under its own transform too).
+        if (!r.bake && !r.keep && !r.root && !r.total.is_identity() && !has_url(e) &&
+            !use_tree_.count(e.internal_object()) && !cc.markers[0] &&
             !cc.markers[1] && !cc.markers[2] && (!cc.stroked || cc.stroke_width)) {
             double pen = cc.stroked ? std::fabs(*cc.stroke_width) / 2 : 0;
             double moved = r.as_element ? element_report.distance : path_report.distance;
@@ -240,6 +245,18 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     if (r.wrap) out_->write("</g>");
 }
 
+// How much a nested <svg>'s viewBox scales its content, at most (either axis,
+// whatever preserveAspectRatio says).
+double Walker::nested_scale(const pugi::xml_node& svg, const Context& ctx) {
+    auto vb = parse_view_box(svg.attribute("viewBox").value());
+    if (!vb) return 1;
+    bool quiet = quiet_;
+    quiet_ = true;
+    double w = length(svg, "width", Axis::x, ctx).value_or(ctx.vp.w), h = length(svg, "height", Axis::y, ctx).value_or(ctx.vp.h);
+    quiet_ = quiet;
+    return std::max(w / vb->w, h / vb->h);
+}
+
 // Decides how `e` is written; sets up its children's context in `cc`.
 Rewrite Walker::plan(const pugi::xml_node& e, const Context& ctx, bool root, Context& cc) {
     std::string_view name = e.name();
@@ -253,6 +270,16 @@ Rewrite Walker::plan(const pugi::xml_node& e, const Context& ctx, bool root, Con
              !no_bake_.count(e.internal_object());
     cc.font_size = font_size_of(e, ctx.font_size, ctx.vp);
     inherit_stroke(e, cc);
+    // The scale the children's written coordinates are drawn at: this element's
+    // written transform (when not baked), a nested viewport's, a <use>'s.
+    if (!root) {
+        double own = r.bake ? 1 : r.total.max_scale();
+        if (name == "svg") own *= nested_scale(e, ctx);
+        cc.scale = ctx.scale * own;
+        cc.use_scale = ctx.use_scale * own;
+        if (auto u = use_scale_.find(e.internal_object()); u != use_scale_.end())
+            cc.use_scale = std::max(cc.use_scale, u->second * std::max(1.0, own));
+    }
     if (r.bake && r.kind == Kind::shape && cc.stroked) plan_stroke(e, cc, r);
     if (r.bake) {
         cc.ctm = r.total;

@@ -211,6 +211,33 @@ void Walker::short_prepare() {
                 }
         }
     });
+    // The largest scale each <use> target is drawn at: every transform and nested
+    // viewport above the <use> (and above a <use> drawing that one), each counted
+    // at least 1, the target's own ancestors not at all.
+    std::vector<std::pair<pugi::xml_node, pugi::xml_node>> uses;  // (use, target)
+    for_each_element([&](const pugi::xml_node& e) {
+        if (std::string_view(e.name()) != "use") return;
+        std::string_view h = e.attribute("href").value();
+        if (h.empty()) h = e.attribute("xlink:href").value();
+        if (auto f = fragment(h); !f.empty())
+            if (pugi::xml_node t = by_id(f)) uses.push_back({e, t});
+    });
+    bool quiet = quiet_;
+    quiet_ = true;
+    Context top;
+    top.vp = viewport_of(root_, top);
+    for (int pass = 0; pass < 4; ++pass)  // a <use> in a target is drawn at that target's scales too
+        for (auto [u, t] : uses) {
+            double s = 1;
+            for (pugi::xml_node a = u; a && a != root_; a = a.parent()) {
+                s *= std::max(1.0, own_transform(a).max_scale());
+                if (std::string_view(a.name()) == "svg") s *= std::max(1.0, nested_scale(a, top));
+                if (auto it = use_scale_.find(a.internal_object()); it != use_scale_.end()) s *= std::max(1.0, it->second);
+            }
+            double& v = use_scale_[t.internal_object()];
+            v = std::max(v, std::isfinite(s) ? s : 1e300);
+        }
+    quiet_ = quiet;
     // Prefixes still used by what is written.
     std::vector<pugi::xml_node> stack{root_};
     while (!stack.empty()) {
