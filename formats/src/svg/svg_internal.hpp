@@ -305,7 +305,7 @@ private:
     void short_inherit(const pugi::xml_node& e, Context& cc);
     bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
     std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
-    Affine short_matrix(const Affine& m, Vec2 reach, double moved) const;
+    Affine short_matrix(const Affine& m, Vec2 reach, double moved, double tol) const;
     using Attrs = std::vector<std::pair<std::string, std::string>>;
     Attrs short_attrs(const pugi::xml_node& e, unsigned parent) const;
     bool hoisted_out(const pugi::xml_node& e, std::string_view name) const;

@@ -202,7 +202,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
             !cc.markers[1] && !cc.markers[2] && (!cc.stroked || cc.stroke_width)) {
             double pen = cc.stroked ? std::fabs(*cc.stroke_width) / 2 : 0;
             double moved = r.as_element ? element_report.distance : path_report.distance;
-            r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved);
+            r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved,
+                                     o_.max_error / std::max(ctx.scale, 1e-300));
         }
         if (r.as_element) add_to_report(element_report, drawn);
         else add_to_report(path_report, drawn);

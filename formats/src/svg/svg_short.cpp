@@ -356,10 +356,10 @@ std::string Walker::short_value(const pugi::xml_node& e, std::string_view an, st
 // The shortest numbers for matrix m written on a shape whose points (its
 // stroke's outline too) lie within `reach` of the origin per axis and whose
 // own data moved them by at most `moved` (its units): every point drawn then
-// stays within --max-error of where the exact m maps it. m itself when
-// nothing shorter fits.
-Affine Walker::short_matrix(const Affine& m, Vec2 reach, double moved) const {
-    double tol = o_.max_error, slack = tol - m.max_scale() * moved;
+// stays within `tol` (in the units m maps into) of where the exact m maps it.
+// m itself when nothing shorter fits.
+Affine Walker::short_matrix(const Affine& m, Vec2 reach, double moved, double tol) const {
+    double slack = tol - m.max_scale() * moved;
     if (!(slack > 0)) return m;
     // A point's move: |Δa·x + Δc·y + Δe| across, |Δb·x + Δd·y + Δf| down;
     // each term gets a third of each axis's share of the slack.
