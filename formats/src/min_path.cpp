@@ -133,11 +133,10 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
         if (prev && prev->closed && prev->start == sp.start && !sp.segments.empty() && !text.empty() &&
             (!arc_at(0) || pen.cur == sp.start)) {
             start = pen.cur;
-        } else
-        // M: absolute or relative (the first one reads as absolute either way);
-        // exact when an input arc starts there and that costs at most 2 bytes
-        // more (the arc can then keep its own numbers).
-        {
+        } else {
+            // M: absolute or relative (the first one reads as absolute either way);
+            // exact when an input arc starts there and that costs at most 2 bytes
+            // more (the arc can then keep its own numbers).
             auto a = choose_point(sp.start, r, zero);
             auto b = text.empty() ? std::nullopt : choose_point(sp.start, r, pen.cur);
             if (arc_at(0)) {
