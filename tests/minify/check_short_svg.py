@@ -131,8 +131,10 @@ expect("style.svg", lambda t: 'id="a"' in t and 'id="c"' in t and "<style>" in t
 expect("style.svg", lambda t: t.count("<rect") == 2 and t.count('fill="#000"') == 3 and t.count("<g") == 2,
        "shapes, groups or initial values changed under CSS selectors")
 # Text: content and xml:space regions as they were.
-expect("text-space.svg", lambda t: "<title>  Text  content and xml:space </title>" in t and
-       "Whitespace in text, title and desc is content.\n  </desc>" in t, "title/desc text changed")
+# title/desc: read with their ends trimmed (accessible names, tooltips); inside, and under xml:space="preserve", as they are.
+expect("text-space.svg", lambda t: "<title>Text  content and xml:space</title>" in t and
+       "<desc>Whitespace in text, title and desc is content.</desc>" in t and
+       '<desc xml:space="preserve">  preserved  </desc>' in t, "title/desc text changed beyond its ends")
 expect("text-space.svg", lambda t: ">Hello <tspan" in t and "</tspan> world<" in t and ">  two   spaces  <" in t and
        "<g xml:space=\"preserve\">\n    <text" in t and "> a <tspan> b </tspan> c <" in t and "<![CDATA[<cdata> & text]]>" in t,
        "text content or preserved whitespace changed")
@@ -143,6 +145,42 @@ expect("editor.svg", lambda t: "<circle" in t and "<rect" in t and 'ry="10"' in 
 # Structure: <switch>'s and <clipPath>'s groups stay; bare groups, empty groups go; a filtered empty group stays.
 expect("structure.svg", lambda t: "<switch><g><circle" in t and 'clip-path="url(#clip)"><path' in t and 'filter="url(#f)"' in t and
        t.count("<g") == 4 and "<title>a rect with a child</title></path>" in t, "groups collapsed wrongly, or a shape's child kept")
+
+# Shapes: an auto radius resolved as SVG 2 says; one radius for both axes is a <circle>.
+expect("shapes-auto.svg", lambda t: '<circle fill="green" cx="30" cy="30" r="20"/>' in t and
+       '<circle fill="olive" cx="80" cy="30" r="20"/>' in t and '<circle fill="navy" cx="130" cy="30" r="20"/>' in t,
+       "an ellipse with one radius (negative, missing or equal) is not the circle it draws")
+expect("shapes-auto.svg", lambda t: '<ellipse fill="teal" cx="170" cy="30" rx="30" ry="15"/>' in t and
+       '<ellipse fill="purple" cx="25%" cy="40%" rx="10%"/>' in t and '<ellipse fill="maroon" cx="100" cy="80" rx="10" ry="10"><animate' in t,
+       "an auto radius under a non-uniform scale, a percentage or an animated ellipse written wrongly")
+expect("shapes-auto.svg", lambda t: '<rect fill="green" x="10" y="100" width="40" height="40" ry="8"/>' in t and
+       '<rect fill="olive" x="60" y="100" width="40" height="20" ry="20"/>' in t and '<path fill="navy" d="M110 100' in t and
+       'rx="10" ry="20"' in t and '<path fill="gray"' in t, "rect corners not resolved (negative, auto, clamped, scaled)")
+
+# A shape's written transform: shortest numbers within what is left of TOL; exact under markers.
+expect("transform-round.svg", lambda t: 'transform="matrix(1 0 -1 1 100 0)"' in t and 'transform="translate(1e+05)"' in t and
+       'transform="matrix(1 0 0.33333 1 -50 0)"' in t and 'transform="matrix(1 0 -1.0000000000349063 1 180 0)"' in t,
+       "a written transform not shortened within TOL, or shortened under markers")
+# A shape whose children are all left out is closed at once.
+expect("shapes-auto.svg", lambda t: re.search(r'<path fill="lime" d="[^"]*"/>', t), "a shape whose children are left out not closed at once")
+
+# Straight runs: one line; spikes and marked vertices stay; no M after Z where the pen already is.
+expect("lines.svg", lambda t: 'd="M10 10H90V90"' in t and 'd="M10 100l50 50"' in t and 'd="M120 20h60-30"' in t and
+       'd="M120 60h30 30"' in t, "a straight run not one line, or a spike or marked vertex merged")
+expect("lines.svg", lambda t: 'd="M120 100v20l20-20Zl60 60H120"' in t and 'v20ZH10"' in t, "a move to where Z left the pen written")
+expect("lines.svg", lambda t: 'd="M150 190Zm15 0Z"' in t and 'stroke="red"' not in t, "a Z of no length kept with butt caps, or dropped with round ones")
+
+# Groups: one child takes the group's inherited attributes; children's common ones go to the group.
+expect("groups.svg", lambda t: '<path fill="green" font-size="10" d=' in t and '<g font-size="10"><path font-size="2em"' in t and
+       '<g fill="olive"><title>olive</title>' in t and '<g opacity=".5">' in t, "a group given to its child wrongly, or kept needlessly")
+expect("groups.svg", lambda t: '<g fill="none" stroke-width="6" stroke-linecap="round"><path stroke="green" d=' in t and
+       '<g fill="none"><path stroke="green" stroke-width="6"' in t, "children's common attributes not on the group, or a rescaled stroke-width moved")
+expect("groups.svg", lambda t: '<g fill="purple"><path id="r"' in t and '<switch><g fill="gray">' in t,
+       "what a <use> draws, or a <switch>'s child, changed")
+expect("groups.svg", lambda t: 'x="20"' not in t and '<path fill="lime"' in t, "x/y/width on a group kept")
+
+# Drawn larger (a <use>'s scale, a nested viewBox, a written group transform): TOL divided by it.
+expect("scaled.svg", lambda t: t.count('d="M.1.1H.7173V.75"') == 3, "a shape drawn larger than its units not given TOL over that scale")
 
 for f in fails:
     print("FAIL:", f)

@@ -195,6 +195,7 @@ struct Context {
     bool stroked = false;
     std::optional<double> stroke_width = 1.0;  // nullopt: not a plain length
     bool dashed = false;
+    bool capped = false;  // stroke-linecap round or square: a subpath of length 0 draws a dot
     // Inherited marker properties (start, mid, end) other than none.
     bool markers[3] = {false, false, false};
     // The short document (--max-error, svg_short.cpp): inherited properties
@@ -202,6 +203,10 @@ struct Context {
     // whitespace and text are content here.
     unsigned nondefault = 0;
     bool verbatim = false;
+    // How much the coordinates written here are scaled where drawn, at most: by
+    // the transforms written above (not baked), nested viewports, and (use_scale,
+    // 0 outside what a <use> draws) the <use>s that draw them.
+    double scale = 1, use_scale = 0;
 };
 
 struct Rewrite;  // svg_rewrite.cpp
@@ -280,13 +285,14 @@ private:
     void write_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale);
     void write_children(const pugi::xml_node& e, Kind k, const Context& cc);
     std::string min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
-                               MinifyReport& report);
+                               MinifyReport& report, Vec2* reach = nullptr);
     void add_to_report(const MinifyReport& m1, double drawn_scale);
     std::string shape_name(const pugi::xml_node& e) const;
     bool bare_group(const pugi::xml_node& e, const Rewrite& r, unsigned parent) const;
 
     // svg_short.cpp: the short document (--max-error).
     struct ShapeElement {
+        std::string name;   // the element written: an ellipse with one radius becomes a circle
         std::string attrs;  // the geometry attributes, each with its leading space
         double bound = 0;   // how far any point of the outline moved, at most
         Vec2 where;
@@ -299,6 +305,11 @@ private:
     void short_inherit(const pugi::xml_node& e, Context& cc);
     bool short_drops_attribute(const pugi::xml_node& e, const pugi::xml_attribute& a, unsigned parent) const;
     std::string short_value(const pugi::xml_node& e, std::string_view name, std::string_view value) const;
+    Affine short_matrix(const Affine& m, Vec2 reach, double moved, double tol) const;
+    using Attrs = std::vector<std::pair<std::string, std::string>>;
+    Attrs short_attrs(const pugi::xml_node& e, unsigned parent) const;
+    bool hoisted_out(const pugi::xml_node& e, std::string_view name) const;
+    bool short_group(const pugi::xml_node& g, const Rewrite& r, const Context& ctx, const Context& cc);
     std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
                                                     double tol);
 
@@ -327,6 +338,13 @@ private:
     bool short_ = false;
     bool keep_ids_ = false;       // a <style>, <script>, animation or handler may find any id
     bool keep_defaults_ = false;  // a <style> may set what an attribute overrides
+    bool scripted_ = false;       // a <script> or handler may find elements by their names
+    // Inherited attributes moved between a group and its children: written on an
+    // element besides its own (in), or not written there (out).
+    std::unordered_map<const void*, Attrs> hoist_in_;
+    std::unordered_map<const void*, double> use_scale_;  // a <use>'s target: the largest scale a <use> draws it at
+    double nested_scale(const pugi::xml_node& svg, const Context& ctx);
+    std::unordered_map<const void*, std::vector<std::string>> hoist_out_;
     std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;
     std::unordered_set<const void*> use_tree_;  // drawn by a <use>: inherits from it
     std::unordered_map<const void*, bool> draws_memo_;

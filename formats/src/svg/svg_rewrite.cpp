@@ -146,8 +146,10 @@ struct Rewrite {
     bool wrap = false;    // a nested <svg> in a <g> with the ancestors' transforms
     bool unmark = false;  // a rect, circle or ellipse as a <path> blocks inherited markers
     bool as_element = false;         // short document: a shape kept as its own element
+    std::string element_name;        // … by this name
     unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
     Affine total;         // ancestors' and own transform
+    std::optional<Affine> written;  // short document: what is written for it, within the budget
     std::optional<double> new_stroke_width;
 };
 
@@ -162,7 +164,8 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     Rewrite r = plan(e, ctx, root, cc);
     r.parent_nondefault = ctx.nondefault;
     if (short_) short_inherit(e, cc);
-    if (short_ && name == "g" && !root && bare_group(e, r, ctx.nondefault)) {
+    if (short_ && name == "g" && !root &&
+        (short_group(e, r, ctx, cc) || (!hoist_in_.count(e.internal_object()) && bare_group(e, r, ctx.nondefault)))) {
         write_children(e, r.kind, cc);
         return;
     }
@@ -173,17 +176,34 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     if (short_ && r.kind == Kind::shape) {
         Affine m = r.bake ? cc.ctm : Affine{};
         double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
-        d = min_shape_data(e, cc, m, drawn, path_report);
+        // Drawn where it is, and by each <use> that draws it, larger still (not with
+        // --keep-transforms: TOL is then in the shape's own units).
+        if (!r.keep) drawn *= std::max({ctx.scale, ctx.use_scale, use_scale_.count(e.internal_object()) ? use_scale_[e.internal_object()] : 0.0});
+        Vec2 reach;
+        d = min_shape_data(e, cc, m, drawn, path_report, &reach);
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
         std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
         // Under CSS, selectors may name the element: it stays whenever it can.
-        if (element && (keep_defaults_ || name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
+        if (element && (keep_defaults_ || element->name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
             r.as_element = true;
+            r.element_name = element->name;
             r.unmark = false;
             element_report.distance = element->bound;
             element_report.where = element->where;
             element_report.path = shape_name(e);
             element_report.paths = 1;
+        }
+        // A transform written for the shape: its numbers the shortest that keep every
+        // point drawn (the stroke's outline too) within what the budget leaves, when
+        // nothing else is drawn in its coordinates (markers, paint servers, clips) and no
+        // <use> draws it (under its own transform too).
+        if (!r.bake && !r.keep && !r.root && !r.total.is_identity() && !has_url(e) &&
+            !use_tree_.count(e.internal_object()) && !cc.markers[0] &&
+            !cc.markers[1] && !cc.markers[2] && (!cc.stroked || cc.stroke_width)) {
+            double pen = cc.stroked ? std::fabs(*cc.stroke_width) / 2 : 0;
+            double moved = r.as_element ? element_report.distance : path_report.distance;
+            r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved,
+                                     o_.max_error / std::max(ctx.scale, 1e-300));
         }
         if (r.as_element) add_to_report(element_report, drawn);
         else add_to_report(path_report, drawn);
@@ -213,16 +233,29 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
         // Children of a shape are not rendered: copy them untouched.
         cc.ctm = Affine{};
     }
-    if (!e.first_child()) {
+    // Short document: an element whose children are all left out is closed at once.
+    if (!e.first_child() || (short_ && !cc.verbatim && !draws_children(e))) {
         out_->write("/>");
     } else {
         out_->put('>');
         write_children(e, r.kind, cc);
         out_->write("</");
-        out_->write(r.kind == Kind::shape && !r.as_element ? "path" : name);
+        out_->write(r.kind == Kind::shape ? (r.as_element ? std::string_view(r.element_name) : "path") : name);
         out_->put('>');
     }
     if (r.wrap) out_->write("</g>");
+}
+
+// How much a nested <svg>'s viewBox scales its content, at most (either axis,
+// whatever preserveAspectRatio says).
+double Walker::nested_scale(const pugi::xml_node& svg, const Context& ctx) {
+    auto vb = parse_view_box(svg.attribute("viewBox").value());
+    if (!vb) return 1;
+    bool quiet = quiet_;
+    quiet_ = true;
+    double w = length(svg, "width", Axis::x, ctx).value_or(ctx.vp.w), h = length(svg, "height", Axis::y, ctx).value_or(ctx.vp.h);
+    quiet_ = quiet;
+    return std::max(w / vb->w, h / vb->h);
 }
 
 // Decides how `e` is written; sets up its children's context in `cc`.
@@ -238,6 +271,16 @@ Rewrite Walker::plan(const pugi::xml_node& e, const Context& ctx, bool root, Con
              !no_bake_.count(e.internal_object());
     cc.font_size = font_size_of(e, ctx.font_size, ctx.vp);
     inherit_stroke(e, cc);
+    // The scale the children's written coordinates are drawn at: this element's
+    // written transform (when not baked), a nested viewport's, a <use>'s.
+    if (!root) {
+        double own = r.bake ? 1 : r.total.max_scale();
+        if (name == "svg") own *= nested_scale(e, ctx);
+        cc.scale = ctx.scale * own;
+        cc.use_scale = ctx.use_scale * own;
+        if (auto u = use_scale_.find(e.internal_object()); u != use_scale_.end())
+            cc.use_scale = std::max(cc.use_scale, u->second * std::max(1.0, own));
+    }
     if (r.bake && r.kind == Kind::shape && cc.stroked) plan_stroke(e, cc, r);
     if (r.bake) {
         cc.ctm = r.total;
@@ -270,7 +313,7 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
     std::string_view name = e.name();
     bool shape = r.kind == Kind::shape;
     out_->put('<');
-    out_->write(shape && !r.as_element ? "path" : name);
+    out_->write(shape ? (r.as_element ? std::string_view(r.element_name) : "path") : name);
     if (r.unmark) out_->write(kUnmark);
     for (auto a : e.attributes()) {
         std::string_view an = a.name();
@@ -280,10 +323,14 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
         if (an == "transform" && !r.keep && !r.root) continue;  // baked, or rewritten below as the total
         if (name == "svg" && write_viewport_attr(e, r, an, a.value())) continue;
         if (!short_) write_attr(an, a.value());
-        else if (!short_drops_attribute(e, a, r.parent_nondefault)) write_attr(an, short_value(e, an, a.value()));
+        else if (!short_drops_attribute(e, a, r.parent_nondefault) && !hoisted_out(e, an))
+            write_attr(an, short_value(e, an, a.value()));
     }
+    if (auto in = hoist_in_.find(e.internal_object()); short_ && in != hoist_in_.end())
+        for (const auto& [an, v] : in->second)
+            if (!(r.new_stroke_width && an == "stroke-width")) write_attr(an, v);
     bool as_is = r.keep || r.bake || r.wrap;
-    if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.total);
+    if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.written.value_or(r.total));
     if (!as_is && r.kind == Kind::reference && e.attribute("transform")) {
         // Not in the rendered tree at this point: its own transform applies where it is used.
         write_attr("transform", e.attribute("transform").value());
@@ -392,24 +439,74 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
 
 // The shape's `d` through MinPathOut, and what it proved in `report`.
 std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, const Affine& m, double drawn_scale,
-                                   MinifyReport& report) {
+                                   MinifyReport& report, Vec2* reach) {
     MinPathOut min(o_.max_error / std::max(drawn_scale, 1e-300), o_.measure_max_error);
-    // Whether anything but moves reaches the path.
+    // Whether anything but moves reaches the path, and how far from the origin
+    // its points are (per axis; the curves lie within their control points).
     struct Count final : PathSink {
         PathSink& next;
         bool drawn = false;
+        Vec2 reach{0, 0};
         explicit Count(PathSink& n) : next(n) {}
-        void move_to(Vec2 p) override { next.move_to(p); }
-        void line_to(Vec2 p) override { drawn = true, next.line_to(p); }
-        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, next.cubic_to(a, b, p); }
+        void at(Vec2 p) { reach = {std::fmax(reach.x, std::fabs(p.x)), std::fmax(reach.y, std::fabs(p.y))}; }
+        void move_to(Vec2 p) override { at(p), next.move_to(p); }
+        void line_to(Vec2 p) override { drawn = true, at(p), next.line_to(p); }
+        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { drawn = true, at(a), at(b), at(p), next.cubic_to(a, b, p); }
         void close() override { drawn = true, next.close(); }
         bool keeps_arcs() const override { return next.keeps_arcs(); }
         void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
             drawn = drawn || !pieces.empty();
+            for (const CubicBezier& q : pieces) at(q.p0), at(q.p1), at(q.p2), at(q.p3);
             next.arc_to(arc, pieces);
         }
     } count(min);
-    stream_shape(e, cc, m, count);
+    // A vertex inside a straight run (the next line goes on in the same direction,
+    // exactly) is no corner: one line for both. A Z right after its M closes a
+    // subpath of no length: with butt caps (or no stroke) it draws nothing. A move
+    // that nothing draws from (another move follows, or the end) is left out, but
+    // for one. Not under markers: they mark those vertices.
+    struct Straight final : PathSink {
+        PathSink& next;
+        bool pending = false, moved = false, any = false, butt = true;
+        Vec2 start, cur, end;  // the subpath's start; the pending line's start and end
+        explicit Straight(PathSink& n) : next(n) {}
+        void flush() {
+            if (moved) next.move_to(start), moved = false, any = true;
+            if (pending) next.line_to(end), cur = end, pending = false;
+        }
+        void finish() {
+            if (pending) next.line_to(end), pending = false;
+            if (moved && !any) next.move_to(start);  // moves alone: the last one stays
+        }
+        void move_to(Vec2 p) override {
+            if (pending) next.line_to(end), pending = false;  // a move before it: forwarded already
+            start = cur = p, moved = true;
+        }
+        void line_to(Vec2 p) override {
+            if (moved) flush();
+            if (pending) {
+                Vec2 u{end.x - cur.x, end.y - cur.y}, v{p.x - end.x, p.y - end.y};
+                if (u.x * v.y - u.y * v.x == 0 && u.x * v.x + u.y * v.y > 0) return void(end = p);
+                flush();
+            }
+            pending = true, end = p;
+        }
+        void cubic_to(Vec2 a, Vec2 b, Vec2 p) override { flush(), next.cubic_to(a, b, p), cur = p; }
+        void close() override {
+            if (moved && butt) return;  // nothing since the move: a subpath of no length
+            flush(), next.close(), cur = start;
+        }
+        bool keeps_arcs() const override { return next.keeps_arcs(); }
+        void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override {
+            flush(), next.arc_to(arc, pieces);
+            cur = pieces.empty() ? arc.p1 : pieces.back().p3;
+        }
+    } straight(count);
+    straight.butt = !cc.stroked || !cc.capped;
+    bool marked = cc.markers[0] || cc.markers[1] || cc.markers[2];
+    stream_shape(e, cc, m, marked ? static_cast<PathSink&>(count) : straight);
+    straight.finish();
+    if (reach) *reach = count.reach;
     std::string text = min.minify(shape_name(e));
     report = min.report();
     if (!count.drawn) report.paths = 0;  // moves alone: nothing drawn
@@ -448,14 +545,130 @@ bool Walker::bare_group(const pugi::xml_node& e, const Rewrite& r, unsigned pare
     for (auto a : e.attributes()) {
         std::string_view an = a.name();
         if (an == "transform" && !r.keep) continue;
-        if (!short_drops_attribute(e, a, parent)) return false;
+        if (!short_drops_attribute(e, a, parent) && !hoisted_out(e, an)) return false;
     }
     return true;
 }
 
+namespace {
+// Inherited presentation attributes: on a group or on each of its children
+// alike, they give the children the same computed values (markers aside: a
+// rect, circle or ellipse written as a path blocks them with its own).
+constexpr std::string_view kInheritedAttrs[] = {
+    "fill", "fill-opacity", "fill-rule", "clip-rule", "stroke", "stroke-width", "stroke-opacity", "stroke-linecap",
+    "stroke-linejoin", "stroke-miterlimit", "stroke-dasharray", "stroke-dashoffset", "visibility", "color",
+    "font-family", "font-size", "font-style", "font-variant", "font-weight", "font-stretch", "text-anchor",
+    "letter-spacing", "word-spacing", "writing-mode", "direction", "dominant-baseline", "text-rendering",
+    "shape-rendering", "image-rendering", "color-rendering", "color-interpolation", "paint-order"};
+bool inherited_attr(std::string_view n) {
+    return std::find(std::begin(kInheritedAttrs), std::end(kInheritedAttrs), n) != std::end(kInheritedAttrs);
+}
+// Elements that draw what they inherit: a group's attributes may move to or from them.
+bool inheriting(std::string_view n) {
+    return kind_of(n) == Kind::shape || n == "g" || n == "text" || n == "use" || n == "image" || n == "a";
+}
+}  // namespace
+
+bool Walker::hoisted_out(const pugi::xml_node& e, std::string_view an) const {
+    auto out = hoist_out_.find(e.internal_object());
+    return out != hoist_out_.end() && std::find(out->second.begin(), out->second.end(), an) != out->second.end();
+}
+
+// The short document's own attributes of e, as written (name, value): its
+// presentation attributes, those moved to it, not its geometry or transform.
+Walker::Attrs Walker::short_attrs(const pugi::xml_node& e, unsigned parent) const {
+    Attrs v;
+    std::string_view name = e.name();
+    for (auto a : e.attributes()) {
+        std::string_view an = a.name();
+        if (an == "transform" || (kind_of(name) == Kind::shape && is_geometry_attribute(name, an))) continue;
+        if (short_drops_attribute(e, a, parent) || hoisted_out(e, an)) continue;
+        v.push_back({std::string(an), short_value(e, an, a.value())});
+    }
+    if (auto in = hoist_in_.find(e.internal_object()); in != hoist_in_.end()) v.insert(v.end(), in->second.begin(), in->second.end());
+    return v;
+}
+
+// A group's inherited attributes in the short document: a group with one
+// child and nothing but such attributes gives them to the child and is left
+// out (true); the attributes its children all have alike go to the group
+// when that is shorter (hoist_in_/hoist_out_). Not where the tree's shape is
+// seen (CSS, <switch>, <clipPath>, what a <use> draws).
+bool Walker::short_group(const pugi::xml_node& g, const Rewrite& r, const Context& ctx, const Context& cc) {
+    if (keep_defaults_ || r.wrap || use_tree_.count(g.internal_object())) return false;
+    std::string_view up = g.parent().name();
+    if (up == "switch" || up == "clipPath") return false;
+    if (!(r.keep || r.bake) && !r.total.is_identity()) return false;
+    if (r.keep && g.attribute("transform")) return false;
+    std::vector<pugi::xml_node> kids;
+    bool passive = false;  // a title or desc: the group's own
+    for (auto c : g.children()) {
+        if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) && !trim(c.value()).empty()) return false;
+        if (c.type() != pugi::node_element || short_drops_element(c)) continue;
+        std::string_view n = c.name();
+        if (n == "title" || n == "desc") passive = true;
+        else if (!inheriting(n) || use_tree_.count(c.internal_object())) return false;
+        else kids.push_back(c);
+    }
+    Attrs own = short_attrs(g, ctx.nondefault);
+    if (kids.size() == 1 && !passive) {
+        pugi::xml_node c = kids[0];
+        for (const auto& [an, v] : own)
+            if (!inherited_attr(an) || c.attribute(an.c_str()) || style_property(c, an)) return false;
+        if (!own.empty()) hoist_in_[c.internal_object()] = own;
+        return true;
+    }
+    if (kids.size() < 2) return false;
+    // Baked under a scale, a stroked child writes its own stroke-width.
+    bool rescaled = false;
+    quiet_ = true;
+    for (auto c : kids) {
+        Context tmp;
+        rescaled = rescaled || plan(c, cc, false, tmp).new_stroke_width.has_value();
+    }
+    quiet_ = false;
+    std::vector<Attrs> theirs;
+    for (auto c : kids) theirs.push_back(short_attrs(c, cc.nondefault));
+    Attrs common;
+    for (const auto& [an, v] : theirs[0]) {
+        if (!inherited_attr(an) || (rescaled && an == "stroke-width") || g.attribute(an.c_str()) ||
+            style_property(g, an) || hoist_in_.count(g.internal_object()))
+            continue;
+        bool all = std::all_of(theirs.begin() + 1, theirs.end(), [&](const Attrs& t) {
+            return std::find(t.begin(), t.end(), std::pair{an, v}) != t.end();
+        });
+        if (all) common.push_back({an, v});
+    }
+    long saved = 0;
+    for (const auto& [an, v] : common) saved += static_cast<long>((kids.size() - 1) * (an.size() + v.size() + 4));
+    bool bare = !hoist_in_.count(g.internal_object()) && bare_group(g, r, ctx.nondefault);
+    if (common.empty() || saved <= (bare ? 7 : 0)) return false;
+    hoist_in_[g.internal_object()] = common;
+    for (auto c : kids)
+        for (const auto& a : common) hoist_out_[c.internal_object()].push_back(a.first);
+    return false;
+}
+
 void Walker::write_children(const pugi::xml_node& e, Kind k, const Context& cc) {
+    // A title's or description's text is read with its ends trimmed (accessible
+    // names, tooltips): the short document leaves its leading and trailing
+    // whitespace out, not under xml:space="preserve".
+    std::string_view en = e.name();
+    bool trim_ends = short_ && (en == "title" || en == "desc");
+    for (pugi::xml_node a = e; trim_ends && a; a = a.parent())
+        if (auto sp = a.attribute("xml:space")) {
+            trim_ends = std::string_view(sp.value()) != "preserve";
+            break;
+        }
     for (auto c : e.children()) {
         if (short_ && !cc.verbatim && c.type() == pugi::node_pcdata && trim(c.value()).empty()) continue;
+        if (trim_ends && c.type() == pugi::node_pcdata && (c == e.first_child() || c == e.last_child())) {
+            std::string_view t = c.value();
+            if (c == e.first_child()) t.remove_prefix(std::min(t.size(), t.find_first_not_of(" \t\r\n")));
+            if (c == e.last_child()) t = t.substr(0, t.find_last_not_of(" \t\r\n") + 1);
+            out_->write(xml_escape_verbatim(t, XmlPlace::text));
+            continue;
+        }
         if (c.type() == pugi::node_element) {
             Context child = cc;
             if (k == Kind::reference || k == Kind::shape) child.ctm = Affine{};
