@@ -162,6 +162,12 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
                                     "output from curves (not path data, not SVG input) has; give it in input units");
     MinifyReport minified;
     so.max_error = tol.on_output() ? 0 : tol.value;
+    // --max-error is a distance from the input's true curves: SVG arcs are
+    // read within a quarter of it (not the 2.7e-4 × radius of 90° pieces,
+    // which can exceed it), unless --tolerance says how.
+    const double arc_share = 0.25;
+    const bool arcs_share_tol = kind == InputKind::svg && so.max_error > 0 && !o.curve.tolerance;
+    if (arcs_share_tol) so.tolerance = arc_share * so.max_error;
     so.minify_report = &minified;
     so.measure_max_error = o.verbose;
     if (kind == InputKind::svg && format == OutputFormat::svg) {
@@ -177,7 +183,8 @@ void convert_into(const ConvertOptions& o, const std::string& input, Output* giv
     wo.y_up = o.y_up;
     if (!o.frame.empty()) wo.frame = frame_option(o.frame);
     if (tol.on_output()) wo.max_error_length = tol;
-    else wo.max_error = tol.value;
+    // (a writer has the arcs' pieces as curves: the rest of TOL is theirs)
+    else wo.max_error = arcs_share_tol ? (1 - arc_share) * tol.value : tol.value;
     wo.measure_max_error = o.verbose;
     auto writer = make_writer(format, out, wo);
     auto report_minify = [&] {

@@ -36,7 +36,7 @@ void add_curve_options(CLI::App* sub, CurveOptions& o) {
                     "largest distance allowed between an approximated cubic and the exact curve, in input units "
                     "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "
                     "rational-bezier, nurbs and bspline above degree 3, and for SVG arcs (default there: pieces "
-                    "of at most 90°, error 2.7e-4 × radius)")
+                    "of at most 90°, error 2.7e-4 × radius; for distance 1e-9 × radius)")
         ->check(positive_number());
     add_include_path_option(sub, o.include_path);
 }

@@ -19,6 +19,9 @@ namespace {
 
 using namespace splice::formats;
 
+// SVG arcs are read within this × their larger radius (16 pieces a quarter).
+constexpr double kArcRelative = 1e-9;
+
 struct DistanceOptions {
     std::string a, b;
     std::optional<double> max_distance;
@@ -37,7 +40,15 @@ int run_distance(const DistanceOptions& o) {
     if (o.curve.tolerance && !o.max_distance)
         usage_error("--tolerance is the curve → cubic approximation tolerance; the limit for exit status 1 is "
                     "--max-distance (give both to set both)");
-    Document da = load(o.a, o.curve), db = load(o.b, o.curve);
+    // A measurement reads SVG arcs as they are: pieces within kArcRelative of
+    // each arc's radius (not the 2.7e-4 of 90° pieces), unless --tolerance
+    // says otherwise.
+    Overrides ov = o.curve.overrides();
+    if (!ov.tolerance) ov.arc_relative_tolerance = kArcRelative;
+    auto load_one = [&](const std::string& in) {
+        return read_document(in, ov, LineReader::kDefaultMaxInput, o.curve.reader_options(), false);
+    };
+    Document da = load_one(o.a), db = load_one(o.b);
     std::vector<CubicBezier> all_a, all_b;
     for (const auto& c : da.curves)
         for (const auto& s : cubics_of(c)) all_a.push_back(s);
@@ -69,7 +80,9 @@ void setup_distance(CLI::App& app) {
         "the other, and where it is attained. When A and B have the same number of curves (more\n"
         "than one), each pair is measured too. Exit status 1 when it exceeds --max-distance, so a test\n"
         "can say \"this curve moved at most 0.02 units\" without anti-aliasing noise.\n"
-        "Inputs: .pts, SVG, or the Bézier text of `convert --to bezier`, in any mix.\n\n"
+        "Inputs: .pts, SVG, or the Bézier text of `convert --to bezier`, in any mix. SVG arcs (A) are\n"
+        "measured as the true arcs (cubic pieces within 1e-9 × the radius; --tolerance sets an absolute\n"
+        "limit instead), not as render's pieces of at most 90° (2.7e-4 × the radius off).\n\n"
         "Examples:\n"
         "  splice distance expected.bezier actual.pts --max-distance 0.02\n"
         "  splice convert --to bezier curve.pts > curve.bezier && splice distance curve.pts curve.bezier");

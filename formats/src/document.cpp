@@ -103,6 +103,7 @@ Document read_document(LineReader& in, InputKind kind, const Overrides& override
     SvgOptions o;
     o.overrides = overrides;
     o.tolerance = overrides.tolerance.value_or(0);
+    o.arc_relative_tolerance = overrides.arc_relative_tolerance.value_or(0);
     o.max_input_size = max_input_size;
     read_curves(in, kind, o, b, pts);
     return doc;

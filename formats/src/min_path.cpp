@@ -80,8 +80,17 @@ void MinPathOut::close() { current().closed = true; }
 void MinPathOut::arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) {
     if (pieces.empty()) return;  // draws nothing
     Subpath& sp = current();
-    sp.arcs.push_back({sp.segments.size(), pieces.size(), arc});
-    for (const CubicBezier& c : pieces) sp.segments.push_back({false, c.p1, c.p2, c.p3});
+    // The pieces' distance from the true arc (through a transform the
+    // pieces are the original's moved, within rounding of the arc's own).
+    const double e = arc_to_cubics_in(arc, static_cast<int>(pieces.size()), [](const CubicBezier&) {}).error * (1 + 1e-6);
+    sp.arcs.push_back({sp.segments.size(), pieces.size(), arc, e});
+    for (const CubicBezier& c : pieces) sp.segments.push_back({false, c.p1, c.p2, c.p3, e});
+}
+
+void MinPathOut::approximated(std::size_t count, double error) {
+    if (subpaths_.empty()) return;
+    auto& segs = subpaths_.back().segments;
+    for (std::size_t k = segs.size() - std::min(count, segs.size()); k < segs.size(); ++k) segs[k].used = std::max(segs[k].used, error);
 }
 
 void MinPathOut::flip_y(double sum) {
@@ -177,6 +186,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
             }
             const Vec2 exact_cur = i == 0 ? sp.start : sp.segments[i - 1].p;
             const Segment& seg = sp.segments[i];
+            const double rs = r - seg.used;  // this segment's budget
             std::pair<const Segment*, std::optional<PointChoice>> abs_end{nullptr, std::nullopt};
             for (int x : kept) {
                 const Pen from = nodes[x].pen;
@@ -204,16 +214,25 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     const ArcParams& p = input_arc->arc;
                     std::optional<Choice> best_arc;
                     double best_bound = 0;
+                    // The true arcs are compared through their pieces: the
+                    // written arc in as many pieces as the input's, piece by
+                    // piece, plus each set's distance from its arc (0 in all
+                    // for the input's own arc from its own start).
                     auto prove = [&](const ArcParams& w) -> double {
+                        if (w.p0 == p.p0 && w.rx == p.rx && w.ry == p.ry && w.x_axis_rotation == p.x_axis_rotation && w.p1 == p.p1 &&
+                            exact_cur == p.p0)
+                            return 0;
                         std::vector<CubicBezier> written;
-                        arc_to_cubics(w, 0, [&](const CubicBezier& q) { written.push_back(q); });
+                        const double ew = arc_to_cubics_in(w, static_cast<int>(input_arc->count),
+                                                           [&](const CubicBezier& q) { written.push_back(q); }).error * (1 + 1e-6);
                         if (written.size() != input_arc->count) return INFINITY;
                         double b = 0;
-                        for (std::size_t k = 0; k < written.size() && b <= r; ++k) {
+                        const double room = r - ew - input_arc->error;
+                        for (std::size_t k = 0; k < written.size() && b <= room; ++k) {
                             const Segment& e = sp.segments[i + k];
                             b = std::max(b, hausdorff_bound({k == 0 ? exact_cur : sp.segments[i + k - 1].p, e.c1, e.c2, e.p}, written[k]));
                         }
-                        return b;
+                        return b + ew + input_arc->error;
                     };
                     const double big = std::max(std::fabs(p.rx), std::fabs(p.ry));
                     for (bool rounded : {false, true}) {
@@ -250,11 +269,12 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                         at[i + input_arc->count].push_back(static_cast<int>(nodes.size() - 1));
                     }
                 }
-                std::vector<Choice> cs = choices(from, exact_cur, seg, r, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
+                std::vector<Choice> cs;
+                if (rs > 0) cs = choices(from, exact_cur, seg, rs, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
                 // Before an input arc: also the cheapest way that ends exactly
                 // (controls within the budget choices() gives them when the
                 // end moves by nothing), so the arc can be written as one.
-                if (i + 1 < n && arc_at(i + 1)) {
+                if (i + 1 < n && arc_at(i + 1) && rs > 0) {
                     const double e0 = dist(from.cur, exact_cur);
                     std::optional<Choice> best_exact;
                     for (bool rel : {false, true}) {
@@ -267,7 +287,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                             std::vector<std::string> nums{e->x, e->y};
                             const char letter = static_cast<char>('L' + d);
                             c = Choice{encoded_size(letter, nums, from.pack), letter, std::move(nums), seg.p, {}, 0};
-                        } else if (const double budget = (4 * r - e0) / 3; budget > 0) {
+                        } else if (const double budget = (4 * rs - e0) / 3; budget > 0) {
                             auto q1 = choose_point(seg.c1, budget, o), q2 = choose_point(seg.c2, budget, o);
                             if (!q1 || !q2) continue;
                             std::vector<std::string> nums{q1->x, q1->y, q2->x, q2->y, e->x, e->y};
@@ -301,11 +321,15 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                 Pen sim = from;
                 Vec2 sim_exact = exact_cur;
                 std::size_t one_by_one = 0, simulated = 0;
+                double used = 0;  // the most any of the run's segments used already
                 for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
-                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r, [&]() -> std::size_t {
+                    used = std::max(used, sp.segments[i + m - 1].used);
+                    if (!(r - used > 0)) break;
+                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r - used, [&]() -> std::size_t {
                         for (; simulated < m; ++simulated) {
                             const Segment& s = sp.segments[i + simulated];
-                            std::vector<Choice> g = simulated == 0 ? cs : choices(sim, sim_exact, s, r, nullptr, -1);
+                            if (!(r - s.used > 0)) return SIZE_MAX;
+                            std::vector<Choice> g = simulated == 0 ? cs : choices(sim, sim_exact, s, r - s.used, nullptr, -1);
                             if (g.empty()) return SIZE_MAX;
                             const Choice& c = simulated == 0 ? g.front() : g.back();
                             one_by_one += c.cost;
@@ -319,7 +343,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     encode(arc->first.letter, arc->first.nums, to.pack);
                     to.cur = arc->first.at, to.kind = 0;
                     const std::size_t arc_cost = arc->first.cost;
-                    nodes.push_back({x, std::move(arc->first), to, cost + arc_cost, m, arc->second});
+                    nodes.push_back({x, std::move(arc->first), to, cost + arc_cost, m, arc->second + used});
                     at[i + m].push_back(static_cast<int>(nodes.size() - 1));
                 }
             }
@@ -370,10 +394,17 @@ std::string MinPathOut::write_exact() const {
 
 std::string MinPathOut::minify(std::string_view name) {
     SegmentCollector exact;
+    std::vector<double> used;  // per exact segment: Segment::used (0 for a closing line)
+    double most_used = 0;
     for (const Subpath& sp : subpaths_) {
         exact.move_to(sp.start);
-        for (const Segment& seg : sp.segments) seg.line ? exact.line_to(seg.p) : exact.cubic_to(seg.c1, seg.c2, seg.p);
+        for (const Segment& seg : sp.segments) {
+            seg.line ? exact.line_to(seg.p) : exact.cubic_to(seg.c1, seg.c2, seg.p);
+            used.push_back(seg.used);
+            most_used = std::max(most_used, seg.used);
+        }
         if (sp.closed) exact.close();
+        used.resize(exact.segs.size(), 0.0);
     }
     // Text read back; nullopt when it does not parse.
     auto read_back = [&](const std::string& text) -> std::optional<SegmentCollector> {
@@ -410,6 +441,7 @@ std::string MinPathOut::minify(std::string_view name) {
                     h = hausdorff_bound(e, w, &u);
                     if (back.segs[bi].line) h = std::min(h, chord_deviation(e) + std::max(distance(e.p0, w.p0), distance(e.p3, w.p3)));
                 }
+                h += used[i];
             }
             if (h > worst || i == 0) worst = h, where = e.eval(u);
         }
@@ -428,14 +460,14 @@ std::string MinPathOut::minify(std::string_view name) {
         dist = bound(*back, arcs, where);
         if (!(dist <= tol_) && arcs.empty() && back->segs.size() != exact.segs.size() && !exact.segs.empty()) {
             HausdorffDistance h = hausdorff(exact.cubics(), back->cubics());
-            dist = h.distance, where = h.from;
+            dist = h.distance + most_used, where = h.from;
         }
     }
     if (!(dist <= tol_)) {
         best = write_exact();
         auto back = read_back(best);
         HausdorffDistance h = back && !exact.segs.empty() ? hausdorff(exact.cubics(), back->cubics()) : HausdorffDistance{};
-        dist = h.distance, where = h.from;
+        dist = h.distance + most_used, where = h.from;
         ++report_.exact;
     }
     if (measure_ && !exact.segs.empty()) {

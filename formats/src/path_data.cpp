@@ -243,15 +243,16 @@ public:
             ArcParams arc{cur_, a[0], a[1], a[2], a[3] != 0, a[4] != 0, base + Vec2{a[5], a[6]}};
             if (sink_.keeps_arcs()) {
                 std::vector<CubicBezier> pieces;
-                ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance, [&](const CubicBezier& q) { pieces.push_back(q); });
+                ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance, opt_.arc_relative_tolerance, [&](const CubicBezier& q) { pieces.push_back(q); });
                 if (r.kind == ArcResult::line) sink_.line_to(arc.p1);
                 else sink_.arc_to(arc, pieces);
                 cur_ = arc.p1;
                 break;
             }
-            ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance,
+            ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance, opt_.arc_relative_tolerance,
                                         [this](const CubicBezier& q) { sink_.cubic_to(q.p1, q.p2, q.p3); });
             if (r.kind == ArcResult::line) sink_.line_to(arc.p1);
+            else if (r.kind == ArcResult::cubics) sink_.approximated(static_cast<std::size_t>(r.count), r.error);
             cur_ = arc.p1;
             break;
         }

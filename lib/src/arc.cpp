@@ -11,9 +11,9 @@ constexpr double kPi = std::numbers::pi;
 // Signed angle from u to v, in (−π, π].
 double angle_between(Vec2 u, Vec2 v) { return std::atan2(cross(u, v), dot(u, v)); }
 
-}  // namespace
-
-ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void*, const CubicBezier&), void* ctx) {
+// pieces > 0: exactly that many (at least the 90° count); else from the tolerances.
+ArcResult convert(const ArcParams& arc, double tolerance, double relative, int pieces, void (*out)(void*, const CubicBezier&),
+                  void* ctx) {
     ArcResult r;
     if (arc.p0 == arc.p1) return r;  // F.6.2: omitted
     double rx = std::fabs(arc.rx), ry = std::fabs(arc.ry);
@@ -54,6 +54,12 @@ ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void
     }
     int n = static_cast<int>(std::ceil(std::fabs(delta) / (kPi / 2) - 1e-12));
     if (n < 1) n = 1;
+    if (pieces > n) n = pieces < 4096 ? pieces : 4096;
+    if (pieces > 0) tolerance = relative = 0;
+    if (relative > 0) {
+        const double t = relative * std::fmax(rx, ry);
+        if (!(tolerance > 0) || t < tolerance) tolerance = t;
+    }
     if (tolerance > 0) {
         double rmax = std::fmax(rx, ry);
         while (n < 1024) {
@@ -84,7 +90,20 @@ ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void
     r.ry = ry;
     r.theta1 = theta1;
     r.delta = delta;
+    const double q = std::fabs(delta) / n / (kPi / 2);
+    r.error = kArcQuarterError * std::fmax(rx, ry) * q * q * q * q * q * q;
     return r;
+}
+
+}  // namespace
+
+ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, double relative, void (*out)(void*, const CubicBezier&),
+                        void* ctx) {
+    return convert(arc, tolerance, relative, 0, out, ctx);
+}
+
+ArcResult arc_to_cubics_in(const ArcParams& arc, int pieces, void (*out)(void*, const CubicBezier&), void* ctx) {
+    return convert(arc, 0, 0, pieces < 1 ? 1 : pieces, out, ctx);
 }
 
 }  // namespace splice

@@ -251,6 +251,33 @@ TEST_CASE("flatten keeps its guarantee on tiny and huge coordinates") {
     }
 }
 
+// A measurement reads an SVG arc as the arc: a quarter circle of radius 100
+// against the standard cubic of it (kappa 0.5522847498), which is 2.7253e-4·r
+// off the circle, is measured that far, not ~0 as through render's 90° pieces
+// (which are that same cubic); --tolerance still sets the pieces' limit.
+TEST_CASE("distance: SVG arcs are measured as true arcs by default") {
+    test::TempDir dir;
+    auto svg = [&](const char* name, const char* d) {
+        return dir.write(name, std::string("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 200\"><path d=\"") + d +
+                                   "\"/></svg>");
+    };
+    std::string arc = svg("arc.svg", "M100 0A100 100 0 0 1 0 100");
+    std::string cubic = svg("cubic.svg", "M100 0C100 55.22847498307936 55.22847498307936 100 0 100");
+    auto d = test::run({"distance", arc, cubic, "--json"});
+    REQUIRE(d.status == 0);
+    CHECK(std::fabs(value_after(d.out, "\"distance\": ") - 2.7253e-2) < 1e-5);
+    CHECK(test::run({"distance", arc, cubic, "--max-distance", "0.027"}).status == 1);
+    // The same arc written with packed flags and as two halves: the same curve.
+    std::string halves = svg("halves.svg", "M100 0A100 100 0 0170.71067811865476 70.71067811865476 100 100 0 010 100");
+    auto h = test::run({"distance", arc, halves, "--max-distance", "1e-6"});
+    CHECK(h.status == 0);
+    CHECK(value_after(h.out, "distance ") < 1e-6);
+    // --tolerance 1: 90° pieces again, the arc is its standard cubic.
+    auto coarse = test::run({"distance", arc, cubic, "--tolerance", "1", "--max-distance", "1e-9"});
+    CHECK(coarse.status == 0);
+    CHECK(value_after(coarse.out, "distance ") < 1e-9);
+}
+
 // Regression, review 2026-12-12 finding 2: the cusp curve was 1.64 from itself.
 TEST_CASE("distance: a cusp curve against itself and against a nudged copy") {
     test::TempDir dir;

@@ -36,10 +36,13 @@ check() {  # NAME INPUT TOL FORMAT
   grep -q "worst measured distance" "$tmp/$name.err" || bad "$name: -v did not report the worst distance: $(cat "$tmp/$name.err")"
   # The exact output is the reference: every path of the minified output
   # within TOL of it. Path data (one `d` per line) goes in an SVG for `distance`.
+  # An SVG input is its own reference: its arcs are the true arcs (`distance`
+  # measures them so), the exact output has their 90° pieces.
   x=$tmp/$name.exact.$to y=$tmp/$name.min.$to
   if [ "$to" = path ]; then
     as_svg "$x" > "$x.svg"; as_svg "$y" > "$y.svg"; x=$x.svg y=$y.svg
   fi
+  case $in in *.svg) x=$in ;; esac
   if ! "$splice" distance "$x" "$y" --max-distance "$tol" >"$tmp/$name.dist" 2>&1; then
     bad "$name ($to, $tol): splice distance says above TOL: $(cat "$tmp/$name.dist")"
   fi

@@ -103,6 +103,7 @@ public:
         for (const CubicBezier& c : pieces) moved.push_back(m_.apply(c));
         next_.arc_to(t, moved);
     }
+    void approximated(std::size_t count, double error) override { next_.approximated(count, error * m_.max_scale()); }
 
 private:
     PathSink& next_;
@@ -124,6 +125,7 @@ public:
         for (const CubicBezier& c : pieces) check(c.p1), check(c.p2), check(c.p3);
         next_.arc_to(arc, pieces);
     }
+    void approximated(std::size_t count, double error) override { next_.approximated(count, error); }
 
 private:
     Vec2 check(Vec2 p);

@@ -408,6 +408,7 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
             drawn = drawn || !pieces.empty();
             next.arc_to(arc, pieces);
         }
+        void approximated(std::size_t n, double error) override { next.approximated(n, error); }
     } count(min);
     stream_shape(e, cc, m, count);
     std::string text = min.minify(shape_name(e));

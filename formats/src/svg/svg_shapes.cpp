@@ -29,6 +29,7 @@ void Walker::path(const pugi::xml_node& e, PathSink& s) {
     std::string_view d = a.value();
     PathOptions po;
     po.arc_tolerance = arc_tolerance_;
+    po.arc_relative_tolerance = o_.arc_relative_tolerance;
     if (auto err = parse_path(d, s, po))
         warn(e, "path data: " + err->message + "; the path is drawn up to there", column_of(d, err->offset));
 }

@@ -23,11 +23,15 @@
 // ellipse the bound holds with r = max(rx, ry) (the affine image of the
 // circle's error). With a tolerance t > 0 pieces are halved until
 // 2.7253e-4·max(rx, ry)·(δ/90°)⁶ ≤ t, so the true distance stays within t.
+// A relative tolerance ρ > 0 does the same with t = ρ·max(rx, ry) (the radii
+// after scaling up), the tighter of the two when both are given: splice
+// distance reads arcs within 1e-9 of their radius (16 pieces a quarter).
 // The pieces' joints lie exactly on the ellipse up to rounding; the first
 // piece starts at p0 and the last ends at p1 bit for bit.
 #pragma once
 
 #include <array>
+#include <utility>
 
 #include <splice/cubic_bezier.hpp>
 
@@ -51,16 +55,34 @@ struct ArcResult {
     Vec2 center{};
     double rx = 0, ry = 0;      // radii after scaling up
     double theta1 = 0, delta = 0;  // radians
+    // A bound on the pieces' distance from the true arc: kArcQuarterError ·
+    // max(rx, ry) · (|delta| / count / 90°)⁶ (0 for a line or nothing).
+    double error = 0;
 };
 
 // Converts one arc; calls out(const CubicBezier&) per piece, in order.
-// tolerance ≤ 0: pieces of at most 90° only.
-ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, void (*out)(void*, const CubicBezier&), void* ctx);
+// tolerance ≤ 0 and relative ≤ 0: pieces of at most 90° only.
+ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, double relative, void (*out)(void*, const CubicBezier&),
+                        void* ctx);
+
+template <class F>
+ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, double relative, F&& f) {
+    return arc_to_cubics(arc, tolerance, relative, [](void* c, const CubicBezier& q) { (*static_cast<F*>(c))(q); },
+                         static_cast<void*>(&f));
+}
+
+// The same arc in exactly `pieces` equal pieces (at least its count of 90°
+// pieces: fewer are raised to that), e.g. to compare two arcs piece by piece.
+ArcResult arc_to_cubics_in(const ArcParams& arc, int pieces, void (*out)(void*, const CubicBezier&), void* ctx);
+
+template <class F>
+ArcResult arc_to_cubics_in(const ArcParams& arc, int pieces, F&& f) {
+    return arc_to_cubics_in(arc, pieces, [](void* c, const CubicBezier& q) { (*static_cast<F*>(c))(q); }, static_cast<void*>(&f));
+}
 
 template <class F>
 ArcResult arc_to_cubics(const ArcParams& arc, double tolerance, F&& f) {
-    return arc_to_cubics(arc, tolerance, [](void* c, const CubicBezier& q) { (*static_cast<F*>(c))(q); },
-                         static_cast<void*>(&f));
+    return arc_to_cubics(arc, tolerance, 0.0, std::forward<F>(f));
 }
 
 // Exact degree elevation of the quadratic (p0, q, p2): controls at

@@ -26,6 +26,8 @@ struct Overrides {
     std::optional<Ends> ends;
     std::optional<int> degree;
     std::optional<double> tolerance;  // --tolerance: absolute, > 0
+    // SVG arcs also within this × the arc's larger radius (splice distance's default).
+    std::optional<double> arc_relative_tolerance;
     bool points_only = false;         // .pts: records to the handler, no basis converter (splice fit)
 };
 

@@ -67,6 +67,10 @@ public:
     // a few ulps after a transform); else as its pieces, like any cubics.
     bool keeps_arcs() const override { return true; }
     void arc_to(const ArcParams& arc, std::span<const CubicBezier> pieces) override;
+    // Cubics of an input arc sent one by one: `error` of TOL is theirs
+    // already (they are that far from the true arc), what is left is the
+    // budget of each, and the bounds proved for them include it.
+    void approximated(std::size_t count, double error) override;
     // The tolerance, for the paths not yet written.
     void set_tolerance(double tol) { tol_ = tol; }
     // y → sum - y on what is collected (a y-up figure written without a flip transform).
@@ -82,11 +86,14 @@ private:
     struct Segment {
         bool line = false;
         Vec2 c1, c2, p;
+        double used = 0;  // how far it is from the input's true curve (an arc's piece): out of its budget
     };
-    // An input arc over segments [first, first + count) of its subpath.
+    // An input arc over segments [first, first + count) of its subpath, its
+    // pieces within `error` of it.
     struct InputArc {
         std::size_t first = 0, count = 0;
         ArcParams arc;
+        double error = 0;
     };
     struct Subpath {
         Vec2 start;

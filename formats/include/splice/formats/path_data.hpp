@@ -136,12 +136,18 @@ public:
     // is the current point.
     virtual bool keeps_arcs() const { return false; }
     virtual void arc_to(const ArcParams& /*arc*/, std::span<const CubicBezier> /*pieces*/) {}
+    // After an arc sent as cubic_to pieces (keeps_arcs() false): the last
+    // `count` cubics are within `error` of the true arc (ArcResult::error,
+    // in this sink's coordinates), for a sink that accounts for it (MinPathOut).
+    virtual void approximated(std::size_t /*count*/, double /*error*/) {}
 };
 
 struct PathOptions {
     // Arc pieces: at most 90°; with a tolerance > 0 also within this distance
     // (in the coordinates of the data) of the true arc. See arc.hpp.
     double arc_tolerance = 0;
+    // > 0: also within this × the arc's larger radius (splice distance).
+    double arc_relative_tolerance = 0;
 };
 
 // Parses `d` into absolute M/L/C/Z on `sink`. Returns the first error (the

@@ -37,6 +37,7 @@ struct SvgOptions {
     bool strict = false;           // warnings are errors
     bool keep_transforms = false;  // SVG output: keep transform attributes, shapes in local coordinates
     double tolerance = 0;          // arc pieces within this distance (output units); 0: ≤ 90° only
+    double arc_relative_tolerance = 0;  // > 0: arc pieces also within this × the arc's larger radius
     int precision = 0;             // significant digits for output numbers, 0: shortest
     // convert_svg: > 0 writes each shape's `d` through MinPathOut (min_path.hpp)
     // within this distance in the root's user units (with keep_transforms, in
