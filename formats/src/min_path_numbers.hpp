@@ -100,6 +100,12 @@ struct PackState {
     bool dot = false;
 };
 
+// Whether argument j of `letter` follows an arc flag (the sweep flag, or
+// the coordinate after it): a flag is one character, so what follows it
+// needs no separator (SVG's grammar: `flag comma-wsp? flag comma-wsp?
+// coordinate-pair`; `a1 1 0 01.5 2` is large 0, sweep 1, x 1.5).
+inline bool after_flag(char letter, std::size_t j) { return (letter == 'A' || letter == 'a') && (j % 7 == 4 || j % 7 == 5); }
+
 // The command `letter` (dropped when it repeats the last one) and its
 // numbers, packed as SVG allows; `st` becomes the state after it.
 inline std::string encode(char letter, const std::vector<std::string>& args, PackState& st) {
@@ -111,9 +117,10 @@ inline std::string encode(char letter, const std::vector<std::string>& args, Pac
     }
     // After M the implicit command is L (after m, l).
     st.last = letter == 'M' ? 'L' : letter == 'm' ? 'l' : letter;
-    for (const std::string& n : args) {
+    for (std::size_t j = 0; j < args.size(); ++j) {
+        const std::string& n = args[j];
         bool has_dot = n.find('.') != std::string::npos;
-        if (after_number && n[0] != '-' && !(n[0] == '.' && st.dot)) s += ' ';
+        if (after_number && !after_flag(letter, j) && n[0] != '-' && !(n[0] == '.' && st.dot)) s += ' ';
         s += n;
         after_number = true;
         st.dot = has_dot;
@@ -126,9 +133,10 @@ inline std::size_t encoded_size(char letter, const std::vector<std::string>& arg
     std::size_t n = 0;
     bool after_number = st.last != 0 && st.last != 'Z';
     if (letter != st.last || st.last == 0) ++n, after_number = false;
-    for (const std::string& a : args) {
+    for (std::size_t j = 0; j < args.size(); ++j) {
+        const std::string& a = args[j];
         bool has_dot = a.find('.') != std::string::npos;
-        if (after_number && a[0] != '-' && !(a[0] == '.' && st.dot)) ++n;
+        if (after_number && !after_flag(letter, j) && a[0] != '-' && !(a[0] == '.' && st.dot)) ++n;
         n += a.size();
         after_number = true;
         st.dot = has_dot;
@@ -189,7 +197,8 @@ inline Shape grid_shape(I k, int d) {
     return sh;
 }
 
-// encode(letter, ·, st).size() for numbers of these shapes.
+// encode(letter, ·, st).size() for numbers of these shapes (not for A, whose
+// flags pack as encoded_size says).
 inline std::size_t packed_size(char letter, std::initializer_list<Shape> args, PackState st) {
     std::size_t n = 0;
     bool after_number = st.last != 0 && st.last != 'Z';

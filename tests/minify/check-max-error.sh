@@ -139,6 +139,8 @@ case $d in *[Qq]*) bad "cubic 0.014 from any quadratic written as Q at TOL 0.001
 check arc "$figures/nurbs-circle.pts" 3e-4 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/arc.min.svg")
 case $d in *[Aa]*) ;; *) bad "circle at TOL 3e-4 not written with arcs: $d" ;; esac
+# Arc flags packed (a flag is one character: nothing separates it from what follows).
+case $d in *[Aa]1\ 1\ 0\ [01][01]*) ;; *) bad "arc flags not packed: $d" ;; esac
 check arc-refused "$figures/nurbs-circle.pts" 1e-4 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/arc-refused.min.svg")
 case $d in *[Aa]*) bad "circle at TOL 1e-4 written with arcs: $d" ;; esac
@@ -156,8 +158,8 @@ case $d in *[Aa]*) ;; *) bad "circle r=80 at TOL 0.05 not written with arcs: $d"
 printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 120 120"><path d="M0.123456 0.654321C10.1234567 20.7654321 30.55555 5.4444 40.987654 10.123456A25.5 12.25 30 0 1 80.5 40.75L100.0001 50.0001a7.25 3.5 -15 1 0 -10 10"/></svg>' > "$tmp/ellipse.svg"
 check ellipse "$tmp/ellipse.svg" 0.01 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/ellipse.min.svg")
-case $d in *[Aa]25.5\ 12.25\ 30\ 0\ 1\ *) ;; *) bad "the input arc is not written as itself: $d" ;; esac
-case $d in *[Aa]7.25\ 3.5-15\ 1\ 0*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
+case $d in *[Aa]25.5\ 12.25\ 30\ 01*) ;; *) bad "the input arc is not written as itself: $d" ;; esac
+case $d in *[Aa]7.25\ 3.5-15\ 10*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
 case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its control digits: $d" ;; esac
 
 # Through a transform baked into the coordinates: a rotation keeps the arc an
@@ -165,7 +167,7 @@ case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its c
 printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
 check arc-turned "$tmp/arc-turned.svg" 0.001 svg
 d1=$(nth_d "$tmp/arc-turned.min.svg" 1) d2=$(nth_d "$tmp/arc-turned.min.svg" 2)
-case $d1 in *[Aa]20\ 10\ 30\ 0\ 1*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
+case $d1 in *[Aa]20\ 10\ 30\ 01*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
 case $d2 in *[Aa]*) bad "the skewed arc is written as an arc: $d2" ;; esac
 
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
