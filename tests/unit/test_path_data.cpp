@@ -259,6 +259,24 @@ TEST_CASE("arcs: the documented error figure holds, and the tolerance is met") {
             CHECK(std::fabs(r.delta - dt) < 1e-6);
             CHECK(worst <= bound * (1 + 1e-6) + 1e-9);
             if (tol > 0) CHECK(worst <= tol * (1 + 1e-6) + 1e-9);
+            CHECK(worst <= r.error * (1 + 1e-6) + 1e-9);  // the bound it reports holds
+            // Relative: within 1e-9 of the larger radius (and of tol when that is tighter).
+            double fine = 0;
+            auto rr = arc_to_cubics(a, 0, 1e-9, [&](const CubicBezier&) {});
+            fine = rr.error;
+            CHECK(fine <= 1e-9 * std::max(rx, ry) * (1 + 1e-6));
+            CHECK(rr.count >= r.count);
+            // Exactly n pieces, each sharing the arc's ends.
+            int pieces = 0;
+            Vec2 last = a.p0;
+            auto rn = arc_to_cubics_in(a, r.count * 3, [&](const CubicBezier& q) {
+                CHECK(q.p0 == last);
+                last = q.p3;
+                ++pieces;
+            });
+            CHECK(pieces == r.count * 3);
+            CHECK(rn.count == pieces);
+            CHECK(last == a.p1);
         }
     }
 }
