@@ -126,6 +126,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
     auto same_state = [](const Pen& a, const Pen& b) {
         return a.cur == b.cur && a.kind == b.kind && (a.kind == 0 || a.ctrl == b.ctrl) && a.pack.last == b.pack.last && a.pack.dot == b.pack.dot;
     };
+    ProofCache proofs;
     for (const Subpath& sp : subpaths_) {
         // The input arcs by their first segment; an arc is written as one
         // only from its exact start (through a moved start it is another
@@ -188,6 +189,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
             const Segment& seg = sp.segments[i];
             const double rs = r - seg.used;  // this segment's budget
             std::pair<const Segment*, std::optional<PointChoice>> abs_end{nullptr, std::nullopt};
+            proofs.clear();  // a new exact segment
             for (int x : kept) {
                 const Pen from = nodes[x].pen;
                 const std::size_t cost = nodes[x].cost;
@@ -270,7 +272,9 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                     }
                 }
                 std::vector<Choice> cs;
-                if (rs > 0) cs = choices(from, exact_cur, seg, rs, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0]);
+                if (rs > 0)
+                    cs = choices(from, exact_cur, seg, rs, next_c1(i), i + 1 < n ? (x == kept[0] ? 6 : 3) : -1, limit, &abs_end, x == kept[0],
+                                 &proofs);
                 // Before an input arc: also the cheapest way that ends exactly
                 // (controls within the budget choices() gives them when the
                 // end moves by nothing), so the arc can be written as one.

@@ -7,8 +7,11 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <unordered_map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,6 +44,41 @@ struct Choice {
     char kind = 0;  // as Pen::kind
 };
 
+// within_hausdorff_bound(exact, b, tol) for one exact segment, remembered:
+// the beam's states that share a current point try the same candidates
+// (the caller clears it when the exact segment changes).
+class ProofCache {
+public:
+    template <class Prove>
+    bool get(const CubicBezier& b, double tol, Prove&& prove) {
+        const Key k{{b.p0.x, b.p0.y, b.p1.x, b.p1.y, b.p2.x, b.p2.y, b.p3.x, b.p3.y, tol}};
+        if (auto it = known_.find(k); it != known_.end()) return it->second;
+        const bool v = prove();
+        known_.emplace(k, v);
+        return v;
+    }
+    void clear() { known_.clear(); }
+
+private:
+    struct Key {
+        std::array<double, 9> v;
+        bool operator==(const Key& o) const { return std::memcmp(v.data(), o.v.data(), sizeof v) == 0; }
+    };
+    struct Hash {
+        std::size_t operator()(const Key& k) const {
+            std::uint64_t h = 1469598103934665603ull;
+            for (double d : k.v) {
+                std::uint64_t x;
+                std::memcpy(&x, &d, sizeof x);
+                h = (h ^ x) * 1099511628211ull;
+                h ^= h >> 29;
+            }
+            return static_cast<std::size_t>(h);
+        }
+    };
+    std::unordered_map<Key, bool, Hash> known_;
+};
+
 inline Pen after(Pen pen, const Choice& c) {
     encode(c.letter, c.nums, pen.pack);
     pen.cur = c.at, pen.ctrl = c.ctrl, pen.kind = c.kind;
@@ -57,7 +95,7 @@ inline Pen after(Pen pen, const Choice& c) {
 template <class Segment>
 std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, double r, const Vec2* next_c1, long slack,
                             std::size_t limit = SIZE_MAX, std::pair<const Segment*, std::optional<PointChoice>>* abs_end = nullptr,
-                            bool wide = false) {
+                            bool wide = false, ProofCache* cache = nullptr) {
     const Vec2 zero{}, cur = pen.cur;
     const double e0 = dist(cur, exact_cur);
     std::vector<Choice> out;
@@ -104,6 +142,10 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         return out;
     }
     const CubicBezier exact_seg{exact_cur, seg.c1, seg.c2, seg.p};
+    auto within = [&](const CubicBezier& b, double tol) {
+        auto prove = [&] { return within_hausdorff_bound(exact_seg, b, tol); };
+        return cache ? cache->get(b, tol, prove) : prove();
+    };
     double dev = chord_deviation(exact_seg);
     if (dev + e0 <= r) offer_line(r - dev);
     const int dc = static_cast<int>(std::floor(-std::log10(r))) - 1;
@@ -148,7 +190,7 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
             char d = rel ? 'a' - 'A' : 0;
             if (pen.kind == 'q') {
                 Vec2 qr = 2.0 * cur - pen.ctrl;
-                offer_if(static_cast<char>('T' + d), {p->x, p->y}, p->at, 'q', qr, [&] { return within_hausdorff_bound(exact_seg, quad(qr, p->at), rq); });
+                offer_if(static_cast<char>('T' + d), {p->x, p->y}, p->at, 'q', qr, [&] { return within(quad(qr, p->at), rq); });
             }
             const Shape px = shape_of(p->x), py = shape_of(p->y);
             for (int dq = dc; dq <= dc + 3; ++dq) {
@@ -156,7 +198,7 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
                 const char l = static_cast<char>('Q' + d);
                 if (q && offer_lazy(l, packed_size(l, {q->sx, q->sy, px, py}, pen.pack),
                                     [&] { return std::vector<std::string>{q->x(), q->y(), p->x, p->y}; }, p->at, 'q', q->at,
-                                    [&] { return within_hausdorff_bound(exact_seg, quad(q->at, p->at), rq); }))
+                                    [&] { return within(quad(q->at, p->at), rq); }))
                     break;
             }
         }
@@ -188,6 +230,15 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
         // that hausdorff_bound proves within r: the first level (fewest
         // digits in all) where one is proved, and the next.
         int found_at = -1;
+        // The grid points of the targets (c1, the c2s, the slid c1s and
+        // c2s) on the 4 grids, each computed once: every pair of grids is
+        // tried, so each grid of a target comes up 4 times.
+        std::optional<GridPoint> grid[8][4];
+        bool have[8][4] = {};
+        auto grid_of = [&](int target, Vec2 t, int dg) -> const std::optional<GridPoint>& {
+            if (!have[target][dg - dc]) grid[target][dg - dc] = grid_point(t, o, dg), have[target][dg - dc] = true;
+            return grid[target][dg - dc];
+        };
         for (int sum = 2 * dc; sum <= 2 * dc + 6 && (found_at < 0 || sum <= found_at + 1); ++sum) {
             const std::size_t before = out.size();
             for (int d1 = dc; d1 <= dc + 3; ++d1) {
@@ -195,29 +246,29 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
                 if (d2 < dc || d2 > dc + 3) continue;
                 // Grid points for the targets, each once; the slid ones only
                 // when no longer than the exact target's (the first).
-                auto add = [&](GridPoint* qs, int& nq, Vec2 t, int dg, bool slid) {
-                    auto q = grid_point(t, o, dg);
+                auto add = [&](GridPoint* qs, int& nq, int target, Vec2 t, int dg, bool slid) {
+                    const auto& q = grid_of(target, t, dg);
                     if (q && (!slid || (nq > 0 && shorter(*q, qs[0]))) &&
                         std::none_of(qs, qs + nq, [&](const GridPoint& x) { return x.at == q->at; }))
                         qs[nq++] = *q;
                 };
                 GridPoint q1s[3], q2s[5];
                 int nq1 = 0, nq2 = 0;
-                add(q1s, nq1, seg.c1, d1, false);
-                for (Vec2 t : c2s) add(q2s, nq2, t, d2, false);
+                add(q1s, nq1, 0, seg.c1, d1, false);
+                for (std::size_t k = 0; k < c2s.size(); ++k) add(q2s, nq2, 1 + static_cast<int>(k), c2s[k], d2, false);
                 if (found_at < 0) {
-                    for (Vec2 t : c1_slid) add(q1s, nq1, t, d1, true);
-                    for (Vec2 t : c2_slid) add(q2s, nq2, t, d2, true);
+                    for (std::size_t k = 0; k < c1_slid.size(); ++k) add(q1s, nq1, 4 + static_cast<int>(k), c1_slid[k], d1, true);
+                    for (std::size_t k = 0; k < c2_slid.size(); ++k) add(q2s, nq2, 6 + static_cast<int>(k), c2_slid[k], d2, true);
                 }
                 const char lc = static_cast<char>('C' + d), ls = static_cast<char>('S' + d);
                 for (const GridPoint& q2 : std::span(q2s, nq2)) {
                     for (const GridPoint& q1 : std::span(q1s, nq1))
                         offer_lazy(lc, packed_size(lc, {q1.sx, q1.sy, q2.sx, q2.sy, px, py}, pen.pack),
                                    [&] { return std::vector<std::string>{q1.x(), q1.y(), q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
-                                   [&] { return within_hausdorff_bound(exact_seg, {cur, q1.at, q2.at, p->at}, r); });
+                                   [&] { return within({cur, q1.at, q2.at, p->at}, r); });
                     offer_lazy(ls, packed_size(ls, {q2.sx, q2.sy, px, py}, pen.pack),
                                [&] { return std::vector<std::string>{q2.x(), q2.y(), p->x, p->y}; }, p->at, 'c', q2.at,
-                               [&] { return within_hausdorff_bound(exact_seg, {cur, reflected, q2.at, p->at}, r); });
+                               [&] { return within({cur, reflected, q2.at, p->at}, r); });
                 }
             }
             if (found_at < 0 && out.size() > before) found_at = sum;
