@@ -329,7 +329,7 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                 for (std::size_t m = 1; m <= 4 && i + m <= n && !sp.segments[i + m - 1].line; ++m) {
                     used = std::max(used, sp.segments[i + m - 1].used);
                     if (!(r - used > 0)) break;
-                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r - used, [&]() -> std::size_t {
+                    auto limit_of = [&]() -> std::size_t {
                         for (; simulated < m; ++simulated) {
                             const Segment& s = sp.segments[i + simulated];
                             if (!(r - s.used > 0)) return SIZE_MAX;
@@ -341,7 +341,9 @@ std::string MinPathOut::write(double r, std::vector<ArcRun>& arcs) const {
                             sim_exact = s.p;
                         }
                         return one_by_one;
-                    });
+                    };
+                    auto arc = arc_choice(from, exact_cur, &sp.segments[i], m, r - used, limit_of);
+                    if (!arc && m > 1) arc = ellipse_arc_choice(from, exact_cur, &sp.segments[i], m, r - used, limit_of);
                     if (!arc) continue;
                     Pen to = from;
                     encode(arc->first.letter, arc->first.nums, to.pack);

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstring>
 #include <unordered_map>
+#include <limits>
 #include <optional>
 #include <string>
 #include <utility>
@@ -359,6 +360,143 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
     return best;
 }
 
+
+// The run segs[0..m) (cubics, the first from exact_cur) as one elliptic
+// arc `A rx ry φ large sweep x y`: the conic fitted (least squares, x² and
+// y² coefficients summing to 1) through points of the run, when it is an
+// ellipse that is not a circle; rx, ry, φ and the end the shortest numbers
+// within a few budgets; proved against the true arc the reader draws from
+// pen.cur (its centre, radii and angles by arc.hpp): the exact cubics
+// mapped by the inverse of the ellipse's map (unit circle → ellipse, whose
+// largest stretch is max(rx, ry)) and bounded against the unit circle's arc
+// by arc_distance_bound within tol / max(rx, ry) (|A x − A y| ≤ ‖A‖·|x − y|),
+// less room for the reader's centre and the mapping's rounding. As
+// arc_choice: the cheapest proved that costs less than limit().
+template <class Segment, class Limit>
+std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2 exact_cur, const Segment* segs, std::size_t m, double r,
+                                                            Limit limit) {
+    const double pi = std::acos(-1.0);
+    auto start_of = [&](std::size_t k) { return k == 0 ? exact_cur : segs[k - 1].p; };
+    auto cubic = [&](std::size_t k) { return CubicBezier{start_of(k), segs[k].c1, segs[k].c2, segs[k].p}; };
+    const Vec2 P = exact_cur, Q = segs[m - 1].p;
+    const double s = dist(P, Q);
+    if (!(s > 0)) return std::nullopt;
+    // Points of the run relative to P, scaled by the chord (conditioning).
+    std::vector<Vec2> pts;
+    for (std::size_t k = 0; k < m; ++k)
+        for (double u : {0.0, 0.25, 0.5, 0.75}) pts.push_back((cubic(k).eval(u) - P) / s);
+    pts.push_back((Q - P) / s);
+    // A(x² − y²) + Bxy + Dx + Ey + F = −y² (C = 1 − A): normal equations.
+    double N[5][6] = {};
+    for (Vec2 q : pts) {
+        const double row[5] = {q.x * q.x - q.y * q.y, q.x * q.y, q.x, q.y, 1}, rhs = -q.y * q.y;
+        for (int i = 0; i < 5; ++i) {
+            for (int j = 0; j < 5; ++j) N[i][j] += row[i] * row[j];
+            N[i][5] += row[i] * rhs;
+        }
+    }
+    for (int c = 0; c < 5; ++c) {
+        int piv = c;
+        for (int i = c + 1; i < 5; ++i)
+            if (std::fabs(N[i][c]) > std::fabs(N[piv][c])) piv = i;
+        if (!(std::fabs(N[piv][c]) > 1e-14)) return std::nullopt;
+        for (int j = 0; j < 6; ++j) std::swap(N[c][j], N[piv][j]);
+        for (int i = 0; i < 5; ++i) {
+            if (i == c) continue;
+            const double f = N[i][c] / N[c][c];
+            for (int j = c; j < 6; ++j) N[i][j] -= f * N[c][j];
+        }
+    }
+    const double A = N[0][5] / N[0][0], B = N[1][5] / N[1][1], D = N[2][5] / N[2][2], E = N[3][5] / N[3][3], F = N[4][5] / N[4][4];
+    const double C = 1 - A, disc = B * B - 4 * A * C;
+    if (!(disc < 0)) return std::nullopt;
+    const double x0 = (2 * C * D - B * E) / disc, y0 = (2 * A * E - B * D) / disc, F0 = F + (D * x0 + E * y0) / 2;
+    const double th = 0.5 * std::atan2(B, A - C), ct = std::cos(th), st = std::sin(th);
+    const double l1 = A * ct * ct + B * st * ct + C * st * st, l2 = A * st * st - B * st * ct + C * ct * ct;
+    if (!(-F0 / l1 > 0) || !(-F0 / l2 > 0)) return std::nullopt;
+    const double Rx = s * std::sqrt(-F0 / l1), Ry = s * std::sqrt(-F0 / l2);
+    const Vec2 centre = P + s * Vec2{x0, y0};
+    if (!std::isfinite(Rx) || !std::isfinite(Ry) || std::fabs(Rx - Ry) <= r) return std::nullopt;  // a circle: arc_choice's
+    const double phi_deg = th * (180 / pi);
+    auto unit = [&](Vec2 x, Vec2 c, double rx, double ry, double cs, double sn) {
+        const Vec2 d = x - c;
+        return Vec2{(cs * d.x + sn * d.y) / rx, (-sn * d.x + cs * d.y) / ry};
+    };
+    // Cheap refusal: a point at unit radius ρ is at least |ρ − 1|·min(rx, ry) off the ellipse.
+    const double lo_r = std::min(Rx, Ry);
+    for (std::size_t k = 0; k < m; ++k)
+        for (double u : {0.2, 0.5, 0.8}) {
+            const Vec2 q = unit(cubic(k).eval(u), centre, Rx, Ry, ct, st);
+            if (!(std::fabs(std::sqrt(dot(q, q)) - 1) * lo_r <= r)) return std::nullopt;
+        }
+    const Vec2 M = m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5);
+    const Vec2 uP = unit(P, centre, Rx, Ry, ct, st), uM = unit(M, centre, Rx, Ry, ct, st), uQ = unit(Q, centre, Rx, Ry, ct, st);
+    auto turn = [](Vec2 x, Vec2 y) { return std::atan2(cross(x, y), dot(x, y)); };
+    const double a1 = turn(uP, uM), a2 = turn(uM, uQ), total = a1 + a2;
+    if (!(a1 * a2 > 0) || !(std::fabs(total) < 2 * pi - 1e-9)) return std::nullopt;
+    const bool large = std::fabs(total) > pi, sweep = total > 0;
+    const std::size_t most = limit();
+    std::optional<std::pair<Choice, double>> best;
+    const Vec2 zero{};
+    const double big = std::max(Rx, Ry);
+    for (double rw : {0.25, 0.0625}) {
+        auto nrx = shortest_in(Rx - rw * r, Rx + rw * r, Rx), nry = shortest_in(Ry - rw * r, Ry + rw * r, Ry);
+        const double dphi = rw * r / big * (180 / pi);
+        auto nphi = shortest_in(phi_deg - dphi, phi_deg + dphi, phi_deg);
+        if (!nrx || !nry || !nphi) continue;
+        for (bool rel : {false, true}) {
+            for (double ew : {0.5, 0.9}) {
+                const Vec2 o = rel ? pen.cur : zero;
+                auto e = choose_point(Q, ew * r, o);
+                if (!e || e->at == pen.cur) continue;
+                Choice ch{0, static_cast<char>(rel ? 'a' : 'A'), {nrx->text, nry->text, nphi->text, large ? "1" : "0", sweep ? "1" : "0", e->x, e->y},
+                          e->at, e->at, 0};
+                ch.cost = encoded_size(ch.letter, ch.nums, pen.pack);
+                if (ch.cost >= most || (best && ch.cost >= best->first.cost)) continue;
+                ArcResult arc = arc_to_cubics(ArcParams{pen.cur, nrx->value, nry->value, nphi->value, large, sweep, e->at}, 0,
+                                              [](const CubicBezier&) {});
+                if (arc.kind != ArcResult::cubics || !(arc.delta * total > 0)) continue;
+                const double ph = nphi->value * (pi / 180), cs = std::cos(ph), sn = std::sin(ph);
+                const double stretch = std::max(arc.rx, arc.ry);
+                double coords = std::fabs(arc.center.x) + std::fabs(arc.center.y) + stretch;
+                auto map = [&](Vec2 x) { return unit(x, arc.center, arc.rx, arc.ry, cs, sn); };
+                std::vector<double> t{arc.theta1};
+                for (std::size_t k = 1; k < m; ++k) {
+                    const Vec2 v = map(segs[k - 1].p);
+                    double x = std::remainder(std::atan2(v.y, v.x) - arc.theta1, 2 * pi);
+                    if (arc.delta > 0 && x < 0) x += 2 * pi;
+                    if (arc.delta < 0 && x > 0) x -= 2 * pi;
+                    t.push_back(arc.theta1 + x);
+                }
+                t.push_back(arc.theta1 + arc.delta);
+                // Room: the reader's centre (a relative 1e-7 of the radius, as
+                // for circles) and the mapping's rounding (ulps of the
+                // coordinates, stretched back by max/min radius).
+                const double room = r - 1e-7 * stretch - 64 * std::numeric_limits<double>::epsilon() * coords * stretch / std::min(arc.rx, arc.ry);
+                bool proved = room > 0;
+                // A piece is bounded against its arc whole when that spans at
+                // most 90° (arc_distance_bound's limit), else as its two
+                // de Casteljau halves (exact sub-curves) against the arc cut
+                // at its mapped midpoint's angle.
+                auto prove_piece = [&](const CubicBezier& c, double t0, double t1) {
+                    const CubicBezier u{map(c.p0), map(c.p1), map(c.p2), map(c.p3)};
+                    if (!((t1 - t0) * arc.delta > 0)) return false;
+                    if (std::fabs(t1 - t0) <= pi / 2) return within_arc_distance_bound(u, Vec2{0, 0}, 1, t0, t1, room / stretch);
+                    auto [h0, h1] = u.split(0.5);
+                    double tm = t0 + std::remainder(std::atan2(h0.p3.y, h0.p3.x) - t0, 2 * pi);
+                    if (arc.delta > 0 && tm < t0) tm += 2 * pi;
+                    if (arc.delta < 0 && tm > t0) tm -= 2 * pi;
+                    return (tm - t0) * arc.delta > 0 && (t1 - tm) * arc.delta > 0 && std::fabs(tm - t0) <= pi / 2 && std::fabs(t1 - tm) <= pi / 2 &&
+                           within_arc_distance_bound(h0, Vec2{0, 0}, 1, t0, tm, room / stretch) &&
+                           within_arc_distance_bound(h1, Vec2{0, 0}, 1, tm, t1, room / stretch);
+                };
+                for (std::size_t k = 0; k < m && proved; ++k) proved = prove_piece(cubic(k), t[k], t[k + 1]);
+                if (proved) best = std::pair{std::move(ch), r};
+            }
+        }
+    }
+    return best;
+}
 
 // `target` written with every digit (the shortest text that reads back as
 // the same double), as an offset from `origin`: nothing when a reader's

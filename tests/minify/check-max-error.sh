@@ -163,12 +163,24 @@ case $d in *[Aa]7.25\ 3.5-15\ 10*) ;; *) bad "the second input arc is not writte
 case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its control digits: $d" ;; esac
 
 # Through a transform baked into the coordinates: a rotation keeps the arc an
-# arc (its axis turned, proved against the input's cubics), a skew does not.
+# arc (its axis turned, proved against the input's cubics), a skew does not
+# keep the input's arc.
 printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
 check arc-turned "$tmp/arc-turned.svg" 0.001 svg
 d1=$(nth_d "$tmp/arc-turned.min.svg" 1) d2=$(nth_d "$tmp/arc-turned.min.svg" 2)
 case $d1 in *[Aa]20\ 10\ 30\ 01*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
-case $d2 in *[Aa]*) bad "the skewed arc is written as an arc: $d2" ;; esac
+# (A skewed ellipse is another ellipse: its cubics may be found to be one,
+# with other radii and axis, but not written with the input's own.)
+case $d2 in *[Aa]20\ 10\ 0*) bad "the skewed arc is written with the input's radii and axis: $d2" ;; esac
+
+# Elliptic arcs among cubics: the four standard cubics of an ellipse (40 × 20,
+# turned 30°) at TOL 0.02 are written with an `A` of radii 20 and 40 (the
+# conic through them), proved against the true arc; `splice distance` above
+# checks it against the cubics.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path d="M84.64101615 70 C79.11816865 79.56585247 59.13170494 78.36620307 40 67.32050808 C20.86829506 56.27481308 9.83613635 39.56585247 15.35898385 30 C20.88183135 20.43414753 40.86829506 21.63379693 60 32.67949192 C79.13170494 43.72518692 90.16386365 60.43414753 84.64101615 70"/></svg>' > "$tmp/ellipse-cubics.svg"
+check ellipse-cubics "$tmp/ellipse-cubics.svg" 0.02 svg
+d=$(nth_d "$tmp/ellipse-cubics.min.svg" 1)
+case $d in *[Aa]2*\ 4*-6*) ;; *) bad "the ellipse's cubics are not written with an elliptic arc: $d" ;; esac
 
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.

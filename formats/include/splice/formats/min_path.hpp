@@ -13,8 +13,8 @@
 // its start left of the budget); C, or S when the reflected control passes
 // the bound (hausdorff_bound, quantize.hpp; control points on the coarsest
 // grids it proves); Q or T for a cubic it proves near a quadratic; A for a
-// run of cubics near a circular arc (arc_distance_bound, against the true
-// arc); implicit repeated commands; Z for a closing line; numbers packed as
+// run of cubics near a circular or elliptic arc (arc_distance_bound, against
+// the true arc; an ellipse's through the inverse of its map); implicit repeated commands; Z for a closing line; numbers packed as
 // SVG allows (`.5`, `-` and a second `.` as separators). The commands are
 // chosen by a beam search: the few cheapest ways of writing the segments so
 // far, each extended by its cheapest next commands.
