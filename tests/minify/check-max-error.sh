@@ -36,10 +36,13 @@ check() {  # NAME INPUT TOL FORMAT
   grep -q "worst measured distance" "$tmp/$name.err" || bad "$name: -v did not report the worst distance: $(cat "$tmp/$name.err")"
   # The exact output is the reference: every path of the minified output
   # within TOL of it. Path data (one `d` per line) goes in an SVG for `distance`.
+  # An SVG input is its own reference: its arcs are the true arcs (`distance`
+  # measures them so), the exact output has their 90° pieces.
   x=$tmp/$name.exact.$to y=$tmp/$name.min.$to
   if [ "$to" = path ]; then
     as_svg "$x" > "$x.svg"; as_svg "$y" > "$y.svg"; x=$x.svg y=$y.svg
   fi
+  case $in in *.svg) x=$in ;; esac
   if ! "$splice" distance "$x" "$y" --max-distance "$tol" >"$tmp/$name.dist" 2>&1; then
     bad "$name ($to, $tol): splice distance says above TOL: $(cat "$tmp/$name.dist")"
   fi
@@ -138,6 +141,8 @@ case $d in *[Qq]*) bad "cubic 0.014 from any quadratic written as Q at TOL 0.001
 check arc "$figures/nurbs-circle.pts" 3e-4 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/arc.min.svg")
 case $d in *[Aa]*) ;; *) bad "circle at TOL 3e-4 not written with arcs: $d" ;; esac
+# Arc flags packed (a flag is one character: nothing separates it from what follows).
+case $d in *[Aa]1\ 1\ 0\ [01][01]*) ;; *) bad "arc flags not packed: $d" ;; esac
 check arc-refused "$figures/nurbs-circle.pts" 1e-4 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/arc-refused.min.svg")
 case $d in *[Aa]*) bad "circle at TOL 1e-4 written with arcs: $d" ;; esac
@@ -155,17 +160,29 @@ case $d in *[Aa]*) ;; *) bad "circle r=80 at TOL 0.05 not written with arcs: $d"
 printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 120 120"><path d="M0.123456 0.654321C10.1234567 20.7654321 30.55555 5.4444 40.987654 10.123456A25.5 12.25 30 0 1 80.5 40.75L100.0001 50.0001a7.25 3.5 -15 1 0 -10 10"/></svg>' > "$tmp/ellipse.svg"
 check ellipse "$tmp/ellipse.svg" 0.01 svg
 d=$(grep -o ' d="[^"]*"' "$tmp/ellipse.min.svg")
-case $d in *[Aa]25.5\ 12.25\ 30\ 0\ 1\ *) ;; *) bad "the input arc is not written as itself: $d" ;; esac
-case $d in *[Aa]7.25\ 3.5-15\ 1\ 0*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
+case $d in *[Aa]25.5\ 12.25\ 30\ 01*) ;; *) bad "the input arc is not written as itself: $d" ;; esac
+case $d in *[Aa]7.25\ 3.5-15\ 10*) ;; *) bad "the second input arc is not written as itself: $d" ;; esac
 case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its control digits: $d" ;; esac
 
 # Through a transform baked into the coordinates: a rotation keeps the arc an
-# arc (its axis turned, proved against the input's cubics), a skew does not.
+# arc (its axis turned, proved against the input's cubics), a skew does not
+# keep the input's arc.
 printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
 check arc-turned "$tmp/arc-turned.svg" 0.001 svg
 d1=$(nth_d "$tmp/arc-turned.min.svg" 1) d2=$(nth_d "$tmp/arc-turned.min.svg" 2)
-case $d1 in *[Aa]20\ 10\ 30\ 0\ 1*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
-case $d2 in *[Aa]*) bad "the skewed arc is written as an arc: $d2" ;; esac
+case $d1 in *[Aa]20\ 10\ 30\ 01*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
+# (A skewed ellipse is another ellipse: its cubics may be found to be one,
+# with other radii and axis, but not written with the input's own.)
+case $d2 in *[Aa]20\ 10\ 0*) bad "the skewed arc is written with the input's radii and axis: $d2" ;; esac
+
+# Elliptic arcs among cubics: the four standard cubics of an ellipse (40 × 20,
+# turned 30°) at TOL 0.02 are written with an `A` of radii 20 and 40 (the
+# conic through them), proved against the true arc; `splice distance` above
+# checks it against the cubics.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path d="M84.64101615 70 C79.11816865 79.56585247 59.13170494 78.36620307 40 67.32050808 C20.86829506 56.27481308 9.83613635 39.56585247 15.35898385 30 C20.88183135 20.43414753 40.86829506 21.63379693 60 32.67949192 C79.13170494 43.72518692 90.16386365 60.43414753 84.64101615 70"/></svg>' > "$tmp/ellipse-cubics.svg"
+check ellipse-cubics "$tmp/ellipse-cubics.svg" 0.02 svg
+d=$(nth_d "$tmp/ellipse-cubics.min.svg" 1)
+case $d in *[Aa]2*\ 4*-6*) ;; *) bad "the ellipse's cubics are not written with an elliptic arc: $d" ;; esac
 
 # TOL with a unit: 0.1px is a tenth of a pixel at the picture's size (width
 # px over the viewBox width), checked in input units by `splice distance`.

@@ -459,6 +459,7 @@ std::string Walker::min_shape_data(const pugi::xml_node& e, const Context& cc, c
             for (const CubicBezier& q : pieces) at(q.p0), at(q.p1), at(q.p2), at(q.p3);
             next.arc_to(arc, pieces);
         }
+        void approximated(std::size_t n, double error) override { next.approximated(n, error); }
     } count(min);
     // A vertex inside a straight run (the next line goes on in the same direction,
     // exactly) is no corner: one line for both. A Z right after its M closes a
