@@ -241,18 +241,7 @@ public:
         }
         case 'A': {
             ArcParams arc{cur_, a[0], a[1], a[2], a[3] != 0, a[4] != 0, base + Vec2{a[5], a[6]}};
-            if (sink_.keeps_arcs()) {
-                std::vector<CubicBezier> pieces;
-                ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance, opt_.arc_relative_tolerance, [&](const CubicBezier& q) { pieces.push_back(q); });
-                if (r.kind == ArcResult::line) sink_.line_to(arc.p1);
-                else sink_.arc_to(arc, pieces);
-                cur_ = arc.p1;
-                break;
-            }
-            ArcResult r = arc_to_cubics(arc, opt_.arc_tolerance, opt_.arc_relative_tolerance,
-                                        [this](const CubicBezier& q) { sink_.cubic_to(q.p1, q.p2, q.p3); });
-            if (r.kind == ArcResult::line) sink_.line_to(arc.p1);
-            else if (r.kind == ArcResult::cubics) sink_.approximated(static_cast<std::size_t>(r.count), r.error);
+            arc_into(arc, sink_, opt_);
             cur_ = arc.p1;
             break;
         }
@@ -299,6 +288,21 @@ std::optional<PathError> parse_path(std::string_view d, PathSink& sink, const Pa
     PathCommand c;
     while (parser.next(c)) s.feed(c);
     return parser.error();
+}
+
+void arc_into(const ArcParams& arc, PathSink& sink, const PathOptions& options) {
+    if (sink.keeps_arcs()) {
+        std::vector<CubicBezier> pieces;
+        ArcResult r = arc_to_cubics(arc, options.arc_tolerance, options.arc_relative_tolerance,
+                                    [&](const CubicBezier& q) { pieces.push_back(q); });
+        if (r.kind == ArcResult::line) sink.line_to(arc.p1);
+        else sink.arc_to(arc, pieces);
+        return;
+    }
+    ArcResult r = arc_to_cubics(arc, options.arc_tolerance, options.arc_relative_tolerance,
+                                [&](const CubicBezier& q) { sink.cubic_to(q.p1, q.p2, q.p3); });
+    if (r.kind == ArcResult::line) sink.line_to(arc.p1);
+    else if (r.kind == ArcResult::cubics) sink.approximated(static_cast<std::size_t>(r.count), r.error);
 }
 
 }  // namespace splice::formats

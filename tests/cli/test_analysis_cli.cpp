@@ -278,6 +278,35 @@ TEST_CASE("distance: SVG arcs are measured as true arcs by default") {
     CHECK(value_after(coarse.out, "distance ") < 1e-9);
 }
 
+// The round shapes are arcs too: a <circle>, an <ellipse> and a rounded
+// <rect> against the same outlines written with A are the same curves (they
+// were 2.7253e-4·r apart: the shapes were read as four standard cubics, the
+// arcs as the true arcs), and the circle is the standard cubics' 2.7e-4·r off.
+TEST_CASE("distance: circles, ellipses and rounded rects are measured as true arcs") {
+    test::TempDir dir;
+    auto svg = [&](const char* name, const std::string& body) {
+        return dir.write(name, "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 200 200\">" + body + "</svg>");
+    };
+    std::string shapes = svg("shapes.svg", "<circle cx=\"100\" cy=\"100\" r=\"80\"/><ellipse cx=\"50\" cy=\"60\" rx=\"40\" ry=\"20\"/>"
+                                           "<rect x=\"10\" y=\"10\" width=\"50\" height=\"40\" rx=\"10\" ry=\"5\"/>");
+    std::string arcs = svg("arcs.svg", "<path d=\"M180 100A80 80 0 0 1 20 100A80 80 0 0 1 180 100Z\"/>"
+                                       "<path d=\"M90 60A40 20 0 0 1 10 60A40 20 0 0 1 90 60Z\"/>"
+                                       "<path d=\"M20 10H50A10 5 0 0 1 60 15V45A10 5 0 0 1 50 50H20A10 5 0 0 1 10 45V15A10 5 0 0 1 20 10Z\"/>");
+    auto d = test::run({"distance", shapes, arcs, "--max-distance", "1e-9"});
+    CHECK(d.status == 0);
+    CHECK(value_after(d.out, "distance ") < 1e-9);
+    // The standard four cubics of the radius-80 circle: 80 × 2.7253e-4 off.
+    const double k = 80 * 0.5522847498307936;
+    auto num = [](double v) { return std::to_string(v); };
+    std::string quads = svg("quads.svg", "<path d=\"M180 100C180 " + num(100 + k) + " " + num(100 + k) + " 180 100 180C" + num(100 - k) +
+                                             " 180 20 " + num(100 + k) + " 20 100C20 " + num(100 - k) + " " + num(100 - k) + " 20 100 20C" +
+                                             num(100 + k) + " 20 180 " + num(100 - k) + " 180 100Z\"/>");
+    std::string circle = svg("circle.svg", "<circle cx=\"100\" cy=\"100\" r=\"80\"/>");
+    auto q = test::run({"distance", circle, quads, "--json"});
+    REQUIRE(q.status == 0);
+    CHECK(std::fabs(value_after(q.out, "\"distance\": ") - 80 * 2.7253e-4) < 1e-4);
+}
+
 // Regression, review 2026-12-12 finding 2: the cusp curve was 1.64 from itself.
 TEST_CASE("distance: a cusp curve against itself and against a nudged copy") {
     test::TempDir dir;

@@ -255,6 +255,7 @@ private:
 
     // svg_shapes.cpp: a shape's geometry in its own coordinates.
     void shape(const pugi::xml_node& e, const Context& ctx, PathSink& s);
+    PathOptions arc_options() const;
     void path(const pugi::xml_node& e, PathSink& s);
     void rect(const pugi::xml_node& e, const Context& ctx, PathSink& s);
     void ellipse(const pugi::xml_node& e, const Context& ctx, PathSink& s, bool circle);

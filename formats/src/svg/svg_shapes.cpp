@@ -23,14 +23,20 @@ void Walker::shape(const pugi::xml_node& e, const Context& ctx, PathSink& s) {
     poly(e, s, n == "polygon");
 }
 
+// How arcs and round shapes are cut into cubics here: pieces of at most 90°,
+// and within the tolerance(s) when there are any (in this element's units).
+PathOptions Walker::arc_options() const {
+    PathOptions po;
+    po.arc_tolerance = arc_tolerance_;
+    po.arc_relative_tolerance = o_.arc_relative_tolerance;
+    return po;
+}
+
 void Walker::path(const pugi::xml_node& e, PathSink& s) {
     auto a = e.attribute("d");
     if (!a) return;
     std::string_view d = a.value();
-    PathOptions po;
-    po.arc_tolerance = arc_tolerance_;
-    po.arc_relative_tolerance = o_.arc_relative_tolerance;
-    if (auto err = parse_path(d, s, po))
+    if (auto err = parse_path(d, s, arc_options()))
         warn(e, "path data: " + err->message + "; the path is drawn up to there", column_of(d, err->offset));
 }
 
@@ -66,6 +72,20 @@ void Walker::rect(const pugi::xml_node& e, const Context& ctx, PathSink& s) {
     }
     double kx = kQuarterCircleKappa * r1, ky = kQuarterCircleKappa * r2, x2 = x + *w, y2 = y + *h;
     s.move_to({x + r1, y});
+    if (const PathOptions po = arc_options(); po.arc_tolerance > 0 || po.arc_relative_tolerance > 0) {
+        // The corners as the true quarter ellipses, within the tolerance (as ellipse() does).
+        auto corner = [&](Vec2 from, Vec2 to) { arc_into({from, r1, r2, 0, false, true, to}, s, po); };
+        s.line_to({x2 - r1, y});
+        corner({x2 - r1, y}, {x2, y + r2});
+        s.line_to({x2, y2 - r2});
+        corner({x2, y2 - r2}, {x2 - r1, y2});
+        s.line_to({x + r1, y2});
+        corner({x + r1, y2}, {x, y2 - r2});
+        s.line_to({x, y + r2});
+        corner({x, y + r2}, {x + r1, y});
+        s.close();
+        return;
+    }
     s.line_to({x2 - r1, y});
     s.cubic_to({x2 - r1 + kx, y}, {x2, y + r2 - ky}, {x2, y + r2});
     s.line_to({x2, y2 - r2});
@@ -106,6 +126,14 @@ void Walker::ellipse(const pugi::xml_node& e, const Context& ctx, PathSink& s, b
     double a = *rx, b = *ry, ka = kQuarterCircleKappa * a, kb = kQuarterCircleKappa * b;
     // From (cx + rx, cy) with positive angles (clockwise on screen), as SVG 2 says.
     s.move_to({cx + a, cy});
+    if (const PathOptions po = arc_options(); po.arc_tolerance > 0 || po.arc_relative_tolerance > 0) {
+        // A tolerance asks for the true ellipse (a measurement, --max-error):
+        // four quarter arcs, each in pieces within it, not 2.7e-4·r off.
+        const Vec2 q[5] = {{cx + a, cy}, {cx, cy + b}, {cx - a, cy}, {cx, cy - b}, {cx + a, cy}};
+        for (int i = 0; i < 4; ++i) arc_into({q[i], a, b, 0, false, true, q[i + 1]}, s, po);
+        s.close();
+        return;
+    }
     s.cubic_to({cx + a, cy + kb}, {cx + ka, cy + b}, {cx, cy + b});
     s.cubic_to({cx - ka, cy + b}, {cx - a, cy + kb}, {cx - a, cy});
     s.cubic_to({cx - a, cy - kb}, {cx - ka, cy - b}, {cx, cy - b});

@@ -154,4 +154,9 @@ struct PathOptions {
 // sink has then received everything before the failing command), or nothing.
 std::optional<PathError> parse_path(std::string_view d, PathSink& sink, const PathOptions& options = {});
 
+// One elliptic arc from the sink's current point, as parse_path sends an `A`:
+// arc_to when the sink keeps arcs, else its cubic pieces (then approximated),
+// a line when it degenerates to one, nothing when it draws nothing.
+void arc_into(const ArcParams& arc, PathSink& sink, const PathOptions& options);
+
 }  // namespace splice::formats
