@@ -35,7 +35,7 @@ void add_curve_options(CLI::App* sub, CurveOptions& o) {
     sub->add_option("--tolerance", o.tolerance,
                     "largest distance allowed between an approximated cubic and the exact curve, in input units "
                     "(default 1e-3 × the curve's bounding-box diagonal); used by bezier above degree 3, "
-                    "rational-bezier, nurbs and bspline above degree 3, and for SVG arcs (default there: pieces "
+                    "rational-bezier, nurbs and bspline above degree 3, and for SVG arcs, circles, ellipses and rounded rects (default there: pieces "
                     "of at most 90°, error 2.7e-4 × radius; for distance 1e-9 × radius)")
         ->check(positive_number());
     add_include_path_option(sub, o.include_path);
