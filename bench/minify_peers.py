@@ -46,8 +46,10 @@ def extent(svg):
 
 
 def distance(a, b, splice):
-    r = run([splice, "distance", a, b])
-    m = re.search(r"distance ([0-9.e+-]+)", r.stdout + r.stderr)
+    # JSON: the shortest number that reads back exactly (the text's 8 digits
+    # may round below the distance itself)
+    r = run([splice, "distance", a, b, "--json"])
+    m = re.search(r'"distance": ([0-9.e+-]+)', r.stdout)
     return float(m.group(1)) if m else float("nan")
 
 
@@ -101,7 +103,9 @@ def main(argv):
             continue
         svgo_first, svgo_s = (float(x) for x in r.stdout.split())
         tol = max(distance(svg, out_svgo, splice), 1e-4 * extent(svg))
-        tol = float(f"{tol:.3g}") if tol > 0 else 1e-4
+        # TOL as the issue defines it, unrounded: rounded to 3 digits it could fall
+        # below svgo's own distance (1.414 → 1.41), so that svgo's output would fail it
+        tol = tol if tol > 0 else 1e-4
         out = os.path.join(work, "o.splice.svg")
         cmd = [splice, "convert", "--max-error", repr(tol), source, "-o", out]
         ok = run(cmd).returncode == 0

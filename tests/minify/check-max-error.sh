@@ -167,13 +167,17 @@ case $d in *10.1234567*|*30.55555*) bad "the cubic before the arc kept all its c
 # Through a transform baked into the coordinates: a rotation keeps the arc an
 # arc (its axis turned, proved against the input's cubics), a skew does not
 # keep the input's arc.
-printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
+# The skew on a group is baked into the path; on the path itself it is kept
+# as written when that is shorter, the arc then exactly the input's.
+printf '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100"><path transform="rotate(30 50 50)" d="M10 10A20 10 0 0 1 60 30"/><g transform="skewX(20)"><path d="M10 10A20 10 0 0 1 60 30"/></g><path transform="skewX(20)" d="M10 10A20 10 0 0 1 60 30"/></svg>' > "$tmp/arc-turned.svg"
 check arc-turned "$tmp/arc-turned.svg" 0.001 svg
 d1=$(nth_d "$tmp/arc-turned.min.svg" 1) d2=$(nth_d "$tmp/arc-turned.min.svg" 2)
 case $d1 in *[Aa]20\ 10\ 30\ 01*) ;; *) bad "the rotated arc is not an arc turned by 30 degrees: $d1" ;; esac
 # (A skewed ellipse is another ellipse: its cubics may be found to be one,
 # with other radii and axis, but not written with the input's own.)
 case $d2 in *[Aa]20\ 10\ 0*) bad "the skewed arc is written with the input's radii and axis: $d2" ;; esac
+grep -q '<path transform="skewX(20)" d="M10 10A20 10 0 0160 30"/>' "$tmp/arc-turned.min.svg" ||
+    bad "the path's own skew not kept as written (shorter than baked): $(cat "$tmp/arc-turned.min.svg")"
 
 # Elliptic arcs among cubics: the four standard cubics of an ellipse (40 × 20,
 # turned 30°) at TOL 0.02 are written with an `A` of radii 20 and 40 (the

@@ -180,6 +180,9 @@ expect("groups.svg", lambda t: '<g fill="purple"><path id="r"' in t and '<switch
 expect("groups.svg", lambda t: 'x="20"' not in t and '<path fill="lime"' in t, "x/y/width on a group kept")
 
 # Drawn larger (a <use>'s scale, a nested viewBox, a written group transform): TOL divided by it.
+expect("turned.svg", lambda t: '<rect transform="rotate(-15 140 40)" x="110" y="20" width="60" height="40" ry="8"/>' in t and
+       re.search(r'<circle transform="[^"]*" cx="50" cy="140" r="12.5"/>', t),
+       "a shape under its own transform baked into a longer path instead of kept as the element with it")
 expect("scaled.svg", lambda t: t.count('d="M.1.1H.7173V.75"') == 3, "a shape drawn larger than its units not given TOL over that scale")
 
 for f in fails:

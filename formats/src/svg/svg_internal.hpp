@@ -313,6 +313,9 @@ private:
     Attrs short_attrs(const pugi::xml_node& e, unsigned parent) const;
     bool hoisted_out(const pugi::xml_node& e, std::string_view name) const;
     bool short_group(const pugi::xml_node& g, const Rewrite& r, const Context& ctx, const Context& cc);
+    void unbake_if_shorter(const pugi::xml_node& e, const Context& ctx, Context& cc, Rewrite& r, std::string& d,
+                           std::optional<ShapeElement>& element, MinifyReport& path_report, MinifyReport& element_report,
+                           double& drawn);
     std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
                                                     double tol);
 

@@ -150,6 +150,7 @@ struct Rewrite {
     unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
     Affine total;         // ancestors' and own transform
     std::optional<Affine> written;  // short document: what is written for it, within the budget
+    std::string_view transform_text;  // short document: its own transform kept as written (not baked)
     std::optional<double> new_stroke_width;
 };
 
@@ -205,6 +206,9 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
             r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved,
                                      o_.max_error / std::max(ctx.scale, 1e-300));
         }
+        // Baked, a turned ellipse or rect is a path; with its own transform kept as the
+        // input wrote it (exact), it may stay the shorter element.
+        if (r.bake && !keep_defaults_) unbake_if_shorter(e, ctx, cc, r, d, element, path_report, element_report, drawn);
         if (r.as_element) add_to_report(element_report, drawn);
         else add_to_report(path_report, drawn);
         // A path of moves alone draws nothing (without markers, or children that animate it).
@@ -330,7 +334,8 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
         for (const auto& [an, v] : in->second)
             if (!(r.new_stroke_width && an == "stroke-width")) write_attr(an, v);
     bool as_is = r.keep || r.bake || r.wrap;
-    if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.written.value_or(r.total));
+    if (!r.transform_text.empty()) write_attr("transform", r.transform_text);
+    else if (!as_is && !r.root && !r.total.is_identity() && r.kind != Kind::reference) write_matrix(r.written.value_or(r.total));
     if (!as_is && r.kind == Kind::reference && e.attribute("transform")) {
         // Not in the rendered tree at this point: its own transform applies where it is used.
         write_attr("transform", e.attribute("transform").value());
@@ -435,6 +440,52 @@ void Walker::write_shape_data(const pugi::xml_node& e, const Context& cc, const 
         stream_shape(e, cc, m, exact);
     }
     out_->put('"');
+}
+
+// A shape whose own transform (the only one above it) would be baked: the
+// same shape in its own coordinates, the transform written as the input has
+// it, when that is shorter (an ellipse turned by rotate() stays an ellipse,
+// not a path). Its numbers then move within TOL over the transform's scale.
+void Walker::unbake_if_shorter(const pugi::xml_node& e, const Context& ctx, Context& cc, Rewrite& r, std::string& d,
+                               std::optional<ShapeElement>& element, MinifyReport& path_report, MinifyReport& element_report,
+                               double& drawn) {
+    auto t = e.attribute("transform");
+    std::string_view text = trim(t.value());
+    if (!t || text.empty() || !ctx.ctm.is_identity() || r.total.is_identity() || style_property(e, "transform") ||
+        use_tree_.count(e.internal_object()))
+        return;
+    const std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
+    const std::size_t baked = r.as_element ? element->name.size() + element->attrs.size() : 4 + 5 + d.size() + unmark;
+    const std::size_t transform = 13 + xml_escape_verbatim(text, XmlPlace::attribute).size();  // ` transform=""`
+    if (transform >= baked) return;
+    Context own = cc;
+    own.ctm = Affine{};
+    const double scale = r.total.max_scale() * std::max({ctx.scale, ctx.use_scale,
+                                                         use_scale_.count(e.internal_object()) ? use_scale_[e.internal_object()] : 0.0});
+    MinifyReport own_path;
+    std::string own_d = min_shape_data(e, own, Affine{}, scale, own_path, nullptr);
+    std::optional<ShapeElement> own_element = short_shape_element(e, own, Affine{}, o_.max_error / std::max(scale, 1e-300));
+    const bool as_element = own_element.has_value() && own_element->name.size() + own_element->attrs.size() <= 4 + 5 + own_d.size() + unmark;
+    const std::size_t unbaked = transform + (as_element ? own_element->name.size() + own_element->attrs.size() : 4 + 5 + own_d.size() + unmark);
+    if (unbaked >= baked) return;
+    r.bake = false;
+    r.new_stroke_width.reset();
+    r.transform_text = text;
+    cc.ctm = Affine{};
+    drawn = scale;
+    d = std::move(own_d);
+    path_report = own_path;
+    element = std::move(own_element);
+    r.as_element = as_element;
+    if (as_element) {
+        r.element_name = element->name;
+        r.unmark = false;
+        element_report = MinifyReport{};
+        element_report.distance = element->bound;
+        element_report.where = element->where;
+        element_report.path = shape_name(e);
+        element_report.paths = 1;
+    }
 }
 
 // The shape's `d` through MinPathOut, and what it proved in `report`.
