@@ -46,6 +46,7 @@ add_library(splice_formats STATIC
   src/svg/svg_reader.cpp
   src/svg/svg_rewrite.cpp
   src/svg/svg_short.cpp
+  src/svg/svg_short_tree.cpp
   src/svg/svg_images.cpp
 )
 add_library(splice::formats ALIAS splice_formats)

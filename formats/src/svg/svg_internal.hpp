@@ -211,7 +211,25 @@ struct Context {
     double scale = 1, use_scale = 0;
 };
 
-struct Rewrite;  // svg_rewrite.cpp
+// What a rect, circle or ellipse written as a <path> carries: its element took no markers.
+inline constexpr const char* kUnmark = " marker-start=\"none\" marker-mid=\"none\" marker-end=\"none\"";
+
+// How one element is written: what its transform becomes (svg_rewrite.cpp).
+struct Rewrite {
+    Kind kind = Kind::other;
+    bool root = false;
+    bool keep = false;    // --keep-transforms: transform attributes as they are
+    bool bake = false;    // the transforms go into the coordinates
+    bool wrap = false;    // a nested <svg> in a <g> with the ancestors' transforms
+    bool unmark = false;  // a rect, circle or ellipse as a <path> blocks inherited markers
+    bool as_element = false;         // short document: a shape kept as its own element
+    std::string element_name;        // … by this name
+    unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
+    Affine total;         // ancestors' and own transform
+    std::optional<Affine> written;  // short document: what is written for it, within the budget
+    std::string_view transform_text;  // short document: its own transform kept as written (not baked)
+    std::optional<double> new_stroke_width;
+};
 
 // One parsed document, walked for its geometry (read_svg) or written again
 // (convert_svg).
