@@ -5,7 +5,8 @@ Usage: bench/minify_peers.py SPLICE_BINARY [BUILD_DIR]   (bench/run.d/55-minify)
 
 For each input (the gallery figures as convert's exact SVG, and a path-heavy
 SVG): svgo's output and its Hausdorff distance from the original (`splice
-distance`); TOL = max(that distance, 1e-4 of the drawing's larger side);
+distance`); TOL = max(that distance, 1e-4 of the drawing's larger side),
+rounded up to 3 significant digits;
 splice convert --max-error TOL from the same original (the .pts for a figure,
 the SVG itself otherwise), checked by `splice distance --max-distance TOL`.
 Bytes of the whole file and of the `d` data alone, against the target
@@ -16,7 +17,7 @@ start: svgo's code not yet compiled by the JIT) and its warm median of 5 (svgo
 inside a long-running process). svgo missing: skipped with its install
 command.
 """
-import os, re, statistics, subprocess, sys, tempfile, time
+import math, os, re, statistics, subprocess, sys, tempfile, time
 
 here = os.path.dirname(os.path.abspath(__file__))
 src = os.path.dirname(here)
@@ -51,6 +52,17 @@ def distance(a, b, splice):
     r = run([splice, "distance", a, b, "--json"])
     m = re.search(r'"distance": ([0-9.e+-]+)', r.stdout)
     return float(m.group(1)) if m else float("nan")
+
+
+def ceil3(x):
+    """x rounded up to 3 significant digits: a TOL a user would type, never below
+    svgo's own distance (rounded to nearest, 1.414 became 1.41 and svgo's output
+    failed it); at most 1 % above it."""
+    step = 10 ** (math.floor(math.log10(x)) - 2)
+    t = float(f"{math.ceil(x / step - 1e-9) * step:.3g}")
+    while t < x:
+        t = float(f"{t + step:.3g}")
+    return t
 
 
 def main(argv):
@@ -103,9 +115,7 @@ def main(argv):
             continue
         svgo_first, svgo_s = (float(x) for x in r.stdout.split())
         tol = max(distance(svg, out_svgo, splice), 1e-4 * extent(svg))
-        # TOL as the issue defines it, unrounded: rounded to 3 digits it could fall
-        # below svgo's own distance (1.414 → 1.41), so that svgo's output would fail it
-        tol = tol if tol > 0 else 1e-4
+        tol = ceil3(tol) if tol > 0 else 1e-4
         out = os.path.join(work, "o.splice.svg")
         cmd = [splice, "convert", "--max-error", repr(tol), source, "-o", out]
         ok = run(cmd).returncode == 0
