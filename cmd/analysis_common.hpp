@@ -21,10 +21,14 @@ namespace splice::cmd {
 // for (info counts them): the other commands read the curves alone, and a
 // record is a heap block each.
 enum class ControlPoints { drop, keep };
+inline formats::Document load(const std::string& input, const formats::Overrides& overrides, const CurveOptions& curve,
+                              const formats::PtsOptions& pts = {}, ControlPoints points = ControlPoints::drop) {
+    return formats::read_document(input, overrides, formats::LineReader::kDefaultMaxInput, curve.reader_options(pts),
+                                  points == ControlPoints::keep);
+}
 inline formats::Document load(const std::string& input, const CurveOptions& curve, const formats::PtsOptions& pts = {},
                               ControlPoints points = ControlPoints::drop) {
-    return formats::read_document(input, curve.overrides(), formats::LineReader::kDefaultMaxInput, curve.reader_options(pts),
-                                  points == ControlPoints::keep);
+    return load(input, curve.overrides(), curve, pts, points);
 }
 
 // "curve 2 \"name\"" for messages (1-based, the name when there is one).

@@ -45,10 +45,7 @@ int run_distance(const DistanceOptions& o) {
     // says otherwise.
     Overrides ov = o.curve.overrides();
     if (!ov.tolerance) ov.arc_relative_tolerance = kArcRelative;
-    auto load_one = [&](const std::string& in) {
-        return read_document(in, ov, LineReader::kDefaultMaxInput, o.curve.reader_options(), false);
-    };
-    Document da = load_one(o.a), db = load_one(o.b);
+    Document da = load(o.a, ov, o.curve), db = load(o.b, ov, o.curve);
     std::vector<CubicBezier> all_a, all_b;
     for (const auto& c : da.curves)
         for (const auto& s : cubics_of(c)) all_a.push_back(s);

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <unordered_map>
 #include <limits>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <utility>
@@ -278,6 +279,38 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
     return out;
 }
 
+// A run of cubics segs[0..m), the first from `start`: what arc_choice and
+// ellipse_arc_choice fit an arc to.
+template <class Segment>
+struct CubicRun {
+    Vec2 start;
+    const Segment* segs;
+    std::size_t m;
+    CubicBezier cubic(std::size_t k) const { return {k == 0 ? start : segs[k - 1].p, segs[k].c1, segs[k].c2, segs[k].p}; }
+    Vec2 end() const { return segs[m - 1].p; }
+    // Its middle: the middle joint, or the middle cubic's midpoint.
+    Vec2 middle() const { return m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5); }
+};
+
+// `angle` as an angle from `from` turned the way of `delta` (the arc's sweep): from + x, x of delta's sign.
+inline double angle_along(double angle, double from, double delta) {
+    constexpr double pi = std::numbers::pi;
+    double x = std::remainder(angle - from, 2 * pi);
+    if (delta > 0 && x < 0) x += 2 * pi;
+    if (delta < 0 && x > 0) x -= 2 * pi;
+    return from + x;
+}
+
+// The angles the reader's arc is cut at to meet the run piece by piece: its
+// start, each joint's (joint_angle(point)), its end.
+template <class Segment, class JointAngle>
+std::vector<double> piece_angles(const ArcResult& arc, const CubicRun<Segment>& run, JointAngle joint_angle) {
+    std::vector<double> t{arc.theta1};
+    for (std::size_t k = 1; k < run.m; ++k) t.push_back(angle_along(joint_angle(run.segs[k - 1].p), arc.theta1, arc.delta));
+    t.push_back(arc.theta1 + arc.delta);
+    return t;
+}
+
 // The run segs[0..m) (cubics, the first from exact_cur) as one circular
 // arc `A R R 0 large sweep x y`: the circle through the run's ends and
 // middle; R and the end the shortest numbers within a few budgets; the arc
@@ -289,11 +322,10 @@ std::vector<Choice> choices(const Pen& pen, Vec2 exact_cur, const Segment& seg, 
 template <class Segment, class Limit>
 std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_cur, const Segment* segs, std::size_t m, double r,
                                                     Limit limit) {
-    const double pi = std::acos(-1.0);
-    auto start_of = [&](std::size_t k) { return k == 0 ? exact_cur : segs[k - 1].p; };
-    auto cubic = [&](std::size_t k) { return CubicBezier{start_of(k), segs[k].c1, segs[k].c2, segs[k].p}; };
-    const Vec2 P = exact_cur, Q = segs[m - 1].p;
-    const Vec2 M = m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5);
+    constexpr double pi = std::numbers::pi;
+    const CubicRun<Segment> run{exact_cur, segs, m};
+    auto cubic = [&](std::size_t k) { return run.cubic(k); };
+    const Vec2 P = exact_cur, Q = run.end(), M = run.middle();
     // The circle through P, M, Q (relative to P).
     const Vec2 b = M - P, c = Q - P;
     const double d = 2 * cross(b, c);
@@ -336,16 +368,10 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
                 if (ch.cost >= most || (best && ch.cost >= best->first.cost)) continue;
                 ArcResult arc = arc_to_cubics(ArcParams{pen.cur, R->value, R->value, 0, large, sweep, e->at}, 0, [](const CubicBezier&) {});
                 if (arc.kind != ArcResult::cubics || !(arc.delta * total > 0)) continue;
-                // The pieces: from the arc's start angle through the joints' angles to its end.
-                std::vector<double> t{arc.theta1};
-                for (std::size_t k = 1; k < m; ++k) {
-                    Vec2 v = segs[k - 1].p - arc.center;
-                    double x = std::remainder(std::atan2(v.y, v.x) - arc.theta1, 2 * pi);
-                    if (arc.delta > 0 && x < 0) x += 2 * pi;
-                    if (arc.delta < 0 && x > 0) x -= 2 * pi;
-                    t.push_back(arc.theta1 + x);
-                }
-                t.push_back(arc.theta1 + arc.delta);
+                const std::vector<double> t = piece_angles(arc, run, [&](Vec2 p) {
+                    const Vec2 v = p - arc.center;
+                    return std::atan2(v.y, v.x);
+                });
                 // The reader's centre is a rounded computation, ill-conditioned
                 // near a half circle (a square root of a difference): room for
                 // a relative 1e-7 of the radius. What is recorded as proved is r.
@@ -375,10 +401,10 @@ std::optional<std::pair<Choice, double>> arc_choice(const Pen& pen, Vec2 exact_c
 template <class Segment, class Limit>
 std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2 exact_cur, const Segment* segs, std::size_t m, double r,
                                                             Limit limit) {
-    const double pi = std::acos(-1.0);
-    auto start_of = [&](std::size_t k) { return k == 0 ? exact_cur : segs[k - 1].p; };
-    auto cubic = [&](std::size_t k) { return CubicBezier{start_of(k), segs[k].c1, segs[k].c2, segs[k].p}; };
-    const Vec2 P = exact_cur, Q = segs[m - 1].p;
+    constexpr double pi = std::numbers::pi;
+    const CubicRun<Segment> run{exact_cur, segs, m};
+    auto cubic = [&](std::size_t k) { return run.cubic(k); };
+    const Vec2 P = exact_cur, Q = run.end();
     const double s = dist(P, Q);
     if (!(s > 0)) return std::nullopt;
     // Points of the run relative to P, scaled by the chord (conditioning).
@@ -429,7 +455,7 @@ std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2
             const Vec2 q = unit(cubic(k).eval(u), centre, Rx, Ry, ct, st);
             if (!(std::fabs(std::sqrt(dot(q, q)) - 1) * lo_r <= r)) return std::nullopt;
         }
-    const Vec2 M = m % 2 == 0 ? segs[m / 2 - 1].p : cubic(m / 2).eval(0.5);
+    const Vec2 M = run.middle();
     const Vec2 uP = unit(P, centre, Rx, Ry, ct, st), uM = unit(M, centre, Rx, Ry, ct, st), uQ = unit(Q, centre, Rx, Ry, ct, st);
     auto turn = [](Vec2 x, Vec2 y) { return std::atan2(cross(x, y), dot(x, y)); };
     const double a1 = turn(uP, uM), a2 = turn(uM, uQ), total = a1 + a2;
@@ -460,15 +486,10 @@ std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2
                 const double stretch = std::max(arc.rx, arc.ry);
                 double coords = std::fabs(arc.center.x) + std::fabs(arc.center.y) + stretch;
                 auto map = [&](Vec2 x) { return unit(x, arc.center, arc.rx, arc.ry, cs, sn); };
-                std::vector<double> t{arc.theta1};
-                for (std::size_t k = 1; k < m; ++k) {
-                    const Vec2 v = map(segs[k - 1].p);
-                    double x = std::remainder(std::atan2(v.y, v.x) - arc.theta1, 2 * pi);
-                    if (arc.delta > 0 && x < 0) x += 2 * pi;
-                    if (arc.delta < 0 && x > 0) x -= 2 * pi;
-                    t.push_back(arc.theta1 + x);
-                }
-                t.push_back(arc.theta1 + arc.delta);
+                const std::vector<double> t = piece_angles(arc, run, [&](Vec2 p) {
+                    const Vec2 v = map(p);
+                    return std::atan2(v.y, v.x);
+                });
                 // Room: the reader's centre (a relative 1e-7 of the radius, as
                 // for circles) and the mapping's rounding (ulps of the
                 // coordinates, stretched back by max/min radius).
@@ -483,9 +504,7 @@ std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2
                     if (!((t1 - t0) * arc.delta > 0)) return false;
                     if (std::fabs(t1 - t0) <= pi / 2) return within_arc_distance_bound(u, Vec2{0, 0}, 1, t0, t1, room / stretch);
                     auto [h0, h1] = u.split(0.5);
-                    double tm = t0 + std::remainder(std::atan2(h0.p3.y, h0.p3.x) - t0, 2 * pi);
-                    if (arc.delta > 0 && tm < t0) tm += 2 * pi;
-                    if (arc.delta < 0 && tm > t0) tm -= 2 * pi;
+                    const double tm = angle_along(std::atan2(h0.p3.y, h0.p3.x), t0, arc.delta);
                     return (tm - t0) * arc.delta > 0 && (t1 - tm) * arc.delta > 0 && std::fabs(tm - t0) <= pi / 2 && std::fabs(t1 - tm) <= pi / 2 &&
                            within_arc_distance_bound(h0, Vec2{0, 0}, 1, t0, tm, room / stretch) &&
                            within_arc_distance_bound(h1, Vec2{0, 0}, 1, tm, t1, room / stretch);
@@ -498,9 +517,6 @@ std::optional<std::pair<Choice, double>> ellipse_arc_choice(const Pen& pen, Vec2
     return best;
 }
 
-// `target` written with every digit (the shortest text that reads back as
-// the same double), as an offset from `origin`: nothing when a reader's
-// origin + offset would not give target back bit for bit.
 // Every digit of v (the shortest text that reads back as v), without the
 // leading zero SVG does not need (`.5`, `-.5`).
 inline std::string exact_number(double v) {
@@ -510,6 +526,8 @@ inline std::string exact_number(double v) {
     return t;
 }
 
+// `target` written with every digit, as an offset from `origin`: nothing
+// when a reader's origin + offset would not give target back bit for bit.
 inline std::optional<PointChoice> exact_point(Vec2 target, Vec2 origin) {
     const Vec2 o = target - origin;
     if (!(origin + o == target)) return std::nullopt;

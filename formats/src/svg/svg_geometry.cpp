@@ -73,8 +73,7 @@ void Walker::shape_geometry(const pugi::xml_node& c, const Context& cc) {
 // ctm · transform · translate(x, y). Cycles are reported; the total
 // number of expansions is bounded (nested uses can multiply).
 void Walker::use_geometry(const pugi::xml_node& u, const Context& ctx, Context cc) {
-    std::string_view h = u.attribute("href").value();
-    if (h.empty()) h = u.attribute("xlink:href").value();
+    std::string_view h = use_href(u);
     pugi::xml_node target;
     if (!h.empty() && h.front() == '#') target = by_id(h.substr(1));
     if (!target) {

@@ -221,7 +221,7 @@ struct Rewrite {
     bool keep = false;    // --keep-transforms: transform attributes as they are
     bool bake = false;    // the transforms go into the coordinates
     bool wrap = false;    // a nested <svg> in a <g> with the ancestors' transforms
-    bool unmark = false;  // a rect, circle or ellipse as a <path> blocks inherited markers
+    bool unmark = false;  // a rect, circle or ellipse that markers reach: written as a <path>, it blocks them
     bool as_element = false;         // short document: a shape kept as its own element
     std::string element_name;        // … by this name
     unsigned parent_nondefault = 0;  // short document: the parent's Context::nondefault
@@ -255,6 +255,11 @@ private:
     Affine own_transform(const pugi::xml_node& e);
     std::optional<double> length(const pugi::xml_node& e, const char* name, Axis axis, const Context& ctx);
     pugi::xml_node by_id(std::string_view id);
+    // A <use>'s reference as written: href, else xlink:href (SVG 1.1).
+    static std::string_view use_href(const pugi::xml_node& u) {
+        std::string_view h = u.attribute("href").value();
+        return h.empty() ? std::string_view(u.attribute("xlink:href").value()) : h;
+    }
     // Every element in document order, without recursion.
     template <class F>
     void for_each_element(F&& f) {
@@ -318,6 +323,25 @@ private:
         double bound = 0;   // how far any point of the outline moved, at most
         Vec2 where;
     };
+    // Bytes a shape takes written as its element, or as a <path> of d (blocking
+    // inherited markers when unmark).
+    static std::size_t element_size(const ShapeElement& el) { return el.name.size() + el.attrs.size(); }
+    static std::size_t path_size(const std::string& d, bool unmark) {
+        return 4 + 5 + d.size() + (unmark ? std::string_view(kUnmark).size() : 0);
+    }
+    // The shape is written as `el`: what the start tag needs.
+    static void take_element(Rewrite& r, const ShapeElement& el) {
+        r.as_element = true;
+        r.element_name = el.name;
+    }
+    MinifyReport element_report(const pugi::xml_node& e, const ShapeElement& el) const {
+        MinifyReport m;
+        m.distance = el.bound;
+        m.where = el.where;
+        m.path = shape_name(e);
+        m.paths = 1;
+        return m;
+    }
     void short_prepare();
     bool kept_id(const pugi::xml_node& e) const;
     bool short_drops_element(const pugi::xml_node& e);
@@ -332,8 +356,7 @@ private:
     bool hoisted_out(const pugi::xml_node& e, std::string_view name) const;
     bool short_group(const pugi::xml_node& g, const Rewrite& r, const Context& ctx, const Context& cc);
     void unbake_if_shorter(const pugi::xml_node& e, const Context& ctx, Context& cc, Rewrite& r, std::string& d,
-                           std::optional<ShapeElement>& element, MinifyReport& path_report, MinifyReport& element_report,
-                           double& drawn);
+                           std::optional<ShapeElement>& element, MinifyReport& path_report, double& drawn);
     std::optional<ShapeElement> short_shape_element(const pugi::xml_node& e, const Context& cc, const Affine& m,
                                                     double tol);
 
@@ -367,6 +390,12 @@ private:
     // element besides its own (in), or not written there (out).
     std::unordered_map<const void*, Attrs> hoist_in_;
     std::unordered_map<const void*, double> use_scale_;  // a <use>'s target: the largest scale a <use> draws it at
+    // How much more than its parent's units e is drawn at, at most: by the
+    // transforms written above, nested viewports, and each <use> drawing it.
+    double scale_above(const pugi::xml_node& e, const Context& ctx) const {
+        auto u = use_scale_.find(e.internal_object());
+        return std::max({ctx.scale, ctx.use_scale, u != use_scale_.end() ? u->second : 0.0});
+    }
     double nested_scale(const pugi::xml_node& svg, const Context& ctx);
     std::unordered_map<const void*, std::vector<std::string>> hoist_out_;
     std::unordered_set<std::string_view> referenced_, editor_prefixes_, used_prefixes_;

@@ -35,8 +35,7 @@ void Walker::document(Output& out) {
 void Walker::mark_use_ancestors() {
     for_each_element([&](const pugi::xml_node& e) {
         if (std::string_view(e.name()) != "use") return;
-        std::string_view h = e.attribute("href").value();
-        if (h.empty()) h = e.attribute("xlink:href").value();
+        std::string_view h = use_href(e);
         if (h.empty() || h.front() != '#') return;
         for (pugi::xml_node a = by_id(h.substr(1)).parent(); a && a != root_; a = a.parent())
             no_bake_.insert(a.internal_object());
@@ -153,28 +152,19 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
     }
     // Short document: a shape's path, or its own element when that is shorter.
     std::string d;
-    MinifyReport path_report, element_report;
+    MinifyReport path_report;
     std::optional<ShapeElement> element;
     if (short_ && r.kind == Kind::shape) {
         Affine m = r.bake ? cc.ctm : Affine{};
         double drawn = r.bake || r.keep ? 1 : r.total.max_scale();
         // Drawn where it is, and by each <use> that draws it, larger still (not with
         // --keep-transforms: TOL is then in the shape's own units).
-        if (!r.keep) drawn *= std::max({ctx.scale, ctx.use_scale, use_scale_.count(e.internal_object()) ? use_scale_[e.internal_object()] : 0.0});
+        if (!r.keep) drawn *= scale_above(e, ctx);
         Vec2 reach;
         d = min_shape_data(e, cc, m, drawn, path_report, &reach);
         element = short_shape_element(e, cc, m, o_.max_error / std::max(drawn, 1e-300));
-        std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
         // Under CSS, selectors may name the element: it stays whenever it can.
-        if (element && (keep_defaults_ || element->name.size() + element->attrs.size() <= 4 + 5 + d.size() + unmark)) {
-            r.as_element = true;
-            r.element_name = element->name;
-            r.unmark = false;
-            element_report.distance = element->bound;
-            element_report.where = element->where;
-            element_report.path = shape_name(e);
-            element_report.paths = 1;
-        }
+        if (element && (keep_defaults_ || element_size(*element) <= path_size(d, r.unmark))) take_element(r, *element);
         // A transform written for the shape: its numbers the shortest that keep every
         // point drawn (the stroke's outline too) within what the budget leaves, when
         // nothing else is drawn in its coordinates (markers, paint servers, clips) and no
@@ -183,14 +173,14 @@ void Walker::write_element(const pugi::xml_node& e, Context ctx, bool root) {
             !use_tree_.count(e.internal_object()) && !cc.markers[0] &&
             !cc.markers[1] && !cc.markers[2] && (!cc.stroked || cc.stroke_width)) {
             double pen = cc.stroked ? std::fabs(*cc.stroke_width) / 2 : 0;
-            double moved = r.as_element ? element_report.distance : path_report.distance;
+            double moved = r.as_element ? element->bound : path_report.distance;
             r.written = short_matrix(r.total, {reach.x + pen + moved, reach.y + pen + moved}, moved,
                                      o_.max_error / std::max(ctx.scale, 1e-300));
         }
         // Baked, a turned ellipse or rect is a path; with its own transform kept as the
         // input wrote it (exact), it may stay the shorter element.
-        if (r.bake && !keep_defaults_) unbake_if_shorter(e, ctx, cc, r, d, element, path_report, element_report, drawn);
-        if (r.as_element) add_to_report(element_report, drawn);
+        if (r.bake && !keep_defaults_) unbake_if_shorter(e, ctx, cc, r, d, element, path_report, drawn);
+        if (r.as_element) add_to_report(element_report(e, *element), drawn);
         else add_to_report(path_report, drawn);
         // A path of moves alone draws nothing (without markers, or children that animate it).
         if (!r.as_element && path_report.paths == 0 && !kept_id(e) && !e.first_child() && !keep_defaults_ && !cc.markers[0] &&
@@ -299,12 +289,13 @@ void Walker::write_start_tag(const pugi::xml_node& e, const Rewrite& r) {
     bool shape = r.kind == Kind::shape;
     out_->put('<');
     out_->write(shape ? (r.as_element ? std::string_view(r.element_name) : "path") : name);
-    if (r.unmark) out_->write(kUnmark);
+    const bool unmark = r.unmark && !r.as_element;  // a kept element takes no markers anyway
+    if (unmark) out_->write(kUnmark);
     for (auto a : e.attributes()) {
         std::string_view an = a.name();
         if (shape && is_geometry_attribute(name, an)) continue;
         if (r.new_stroke_width && an == "stroke-width") continue;
-        if (r.unmark && (an == "marker-start" || an == "marker-mid" || an == "marker-end")) continue;
+        if (unmark && (an == "marker-start" || an == "marker-mid" || an == "marker-end")) continue;
         if (an == "transform" && !r.keep && !r.root) continue;  // baked, or rewritten below as the total
         if (name == "svg" && write_viewport_attr(e, r, an, a.value())) continue;
         if (!short_) write_attr(an, a.value());

@@ -158,6 +158,7 @@ std::string_view fragment(std::string_view v) {
 
 void Walker::short_prepare() {
     short_ = true;
+    std::vector<std::pair<pugi::xml_node, pugi::xml_node>> uses;  // (use, target)
     for_each_element([&](const pugi::xml_node& e) {
         std::string_view name = e.name();
         if (name == "style") keep_ids_ = keep_defaults_ = true;
@@ -194,10 +195,9 @@ void Walker::short_prepare() {
             }
         }
         if (name == "use") {
-            std::string_view h = e.attribute("href").value();
-            if (h.empty()) h = e.attribute("xlink:href").value();
-            if (auto f = fragment(h); !f.empty())
+            if (auto f = fragment(use_href(e)); !f.empty())
                 if (pugi::xml_node t = by_id(f)) {
+                    uses.push_back({e, t});
                     // What a <use> draws inherits from the <use>, not from its own ancestors.
                     use_tree_.insert(t.internal_object());
                     for (pugi::xml_node d = t.first_child(); d && d != t;) {
@@ -213,15 +213,8 @@ void Walker::short_prepare() {
     });
     // The largest scale each <use> target is drawn at: every transform and nested
     // viewport above the <use> (and above a <use> drawing that one), each counted
-    // at least 1, the target's own ancestors not at all.
-    std::vector<std::pair<pugi::xml_node, pugi::xml_node>> uses;  // (use, target)
-    for_each_element([&](const pugi::xml_node& e) {
-        if (std::string_view(e.name()) != "use") return;
-        std::string_view h = e.attribute("href").value();
-        if (h.empty()) h = e.attribute("xlink:href").value();
-        if (auto f = fragment(h); !f.empty())
-            if (pugi::xml_node t = by_id(f)) uses.push_back({e, t});
-    });
+    // at least 1, the target's own ancestors not at all (`uses`: every <use>
+    // and its target, from the pass above).
     bool quiet = quiet_;
     quiet_ = true;
     Context top;

@@ -15,26 +15,23 @@ namespace splice::formats::svg {
 // it, when that is shorter (an ellipse turned by rotate() stays an ellipse,
 // not a path). Its numbers then move within TOL over the transform's scale.
 void Walker::unbake_if_shorter(const pugi::xml_node& e, const Context& ctx, Context& cc, Rewrite& r, std::string& d,
-                               std::optional<ShapeElement>& element, MinifyReport& path_report, MinifyReport& element_report,
-                               double& drawn) {
+                               std::optional<ShapeElement>& element, MinifyReport& path_report, double& drawn) {
     auto t = e.attribute("transform");
     std::string_view text = trim(t.value());
     if (!t || text.empty() || !ctx.ctm.is_identity() || r.total.is_identity() || style_property(e, "transform") ||
         use_tree_.count(e.internal_object()))
         return;
-    const std::size_t unmark = r.unmark ? std::strlen(kUnmark) : 0;
-    const std::size_t baked = r.as_element ? element->name.size() + element->attrs.size() : 4 + 5 + d.size() + unmark;
+    const std::size_t baked = r.as_element ? element_size(*element) : path_size(d, r.unmark);
     const std::size_t transform = 13 + xml_escape_verbatim(text, XmlPlace::attribute).size();  // ` transform=""`
     if (transform >= baked) return;
     Context own = cc;
     own.ctm = Affine{};
-    const double scale = r.total.max_scale() * std::max({ctx.scale, ctx.use_scale,
-                                                         use_scale_.count(e.internal_object()) ? use_scale_[e.internal_object()] : 0.0});
+    const double scale = r.total.max_scale() * scale_above(e, ctx);
     MinifyReport own_path;
     std::string own_d = min_shape_data(e, own, Affine{}, scale, own_path, nullptr);
     std::optional<ShapeElement> own_element = short_shape_element(e, own, Affine{}, o_.max_error / std::max(scale, 1e-300));
-    const bool as_element = own_element.has_value() && own_element->name.size() + own_element->attrs.size() <= 4 + 5 + own_d.size() + unmark;
-    const std::size_t unbaked = transform + (as_element ? own_element->name.size() + own_element->attrs.size() : 4 + 5 + own_d.size() + unmark);
+    const bool as_element = own_element && element_size(*own_element) <= path_size(own_d, r.unmark);
+    const std::size_t unbaked = transform + (as_element ? element_size(*own_element) : path_size(own_d, r.unmark));
     if (unbaked >= baked) return;
     r.bake = false;
     r.new_stroke_width.reset();
@@ -44,16 +41,8 @@ void Walker::unbake_if_shorter(const pugi::xml_node& e, const Context& ctx, Cont
     d = std::move(own_d);
     path_report = own_path;
     element = std::move(own_element);
-    r.as_element = as_element;
-    if (as_element) {
-        r.element_name = element->name;
-        r.unmark = false;
-        element_report = MinifyReport{};
-        element_report.distance = element->bound;
-        element_report.where = element->where;
-        element_report.path = shape_name(e);
-        element_report.paths = 1;
-    }
+    r.as_element = false;
+    if (as_element) take_element(r, *element);
 }
 // A <g> that the short document leaves out, its children in its place: no
 // attribute left, no transform written, nothing that counts its children
